@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(shadecheck VERSION 0.1.0 DESCRIPTION "Rasterizer-vs-ray-tracer shading verification" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SHADECHECK_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(SHADECHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHADECHECK_TESTS "Build the GoogleTest suite" ON)
+
+# Pinned floating-point flags. The two engines are compared to a few ulp, so the C++
+# side must compute exactly what its source says: GCC contracts a*b+c into an FMA
+# whenever the target has one (even in ISO mode), which changed about 20% of results
+# in a probe, so contraction is off. No -ffast-math anywhere: it would let the
+# compiler reassociate sums and drop NaN/Inf checks that the stress tests rely on.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
+if(SHADECHECK_WERROR)
+  add_compile_options(-Werror)
+endif()
+# GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O2 (GCC bug
+# 105329, fixed in 13); it fires on ordinary message building, so it is off there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
+if(SHADECHECK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_subdirectory(shading)
+add_subdirectory(scenes)
+add_subdirectory(image)
+add_subdirectory(cli)
+
+if(SHADECHECK_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

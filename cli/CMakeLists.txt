@@ -1,0 +1,9 @@
+# The `shadecheck` command: argument parsing and wiring only.
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/version.h @ONLY)
+add_executable(shadecheck
+  main.cpp
+  info_command.cpp
+  scene_options.cpp
+)
+target_include_directories(shadecheck PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(shadecheck PRIVATE scenes image shading CLI11::CLI11 nlohmann_json::nlohmann_json)

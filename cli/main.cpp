@@ -1,0 +1,42 @@
+// shadecheck: render a scene with a rasterizer and a ray tracer, compare, explain, gate.
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/exit_codes.h"
+#include "cli/info_command.h"
+#include "cli/version.h"
+#include "image/image_error.h"
+#include "scenes/scene_error.h"
+
+using namespace shadecheck;
+
+int main(int argc, char** argv) {
+    CLI::App app{"shadecheck: renders one scene with OpenGL and with a ray tracer, evaluating the same\n"
+                 "Blinn-Phong formulas, then measures, explains and gates the difference.\n"
+                 "Exit codes: 0 pass, 1 warn, 2 fail, 3 images not comparable, 4 input error, 5 internal error."};
+    app.set_version_flag("--version", "shadecheck " SHADECHECK_VERSION);
+    app.require_subcommand(1);
+    int exitCode = cli::exitInternalError;
+    cli::addInfoCommand(app, exitCode);
+
+    // User errors are caught once, here: one line on stderr and the documented code.
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        int code = app.exit(error);  // prints help, version or the usage error
+        return code == 0 ? cli::exitPass : cli::exitInputError;
+    } catch (const scenes::SceneError& error) {
+        // file:line:col: message, as compilers print it, so editors can jump there.
+        std::cerr << error.what() << "\n";
+        return cli::exitInputError;
+    } catch (const image::ImageError& error) {
+        std::cerr << error.what() << "\n";
+        return cli::exitInputError;
+    } catch (const std::exception& error) {
+        std::cerr << "shadecheck: internal error: " << error.what() << "\n";
+        return cli::exitInternalError;
+    }
+    return exitCode;
+}

@@ -1,0 +1,24 @@
+// Command-line options that every scene-reading subcommand shares.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "scenes/parser.h"
+
+namespace shadecheck::cli {
+
+struct SceneOptions {
+    std::string path;
+    std::string dialect;  // "", "hw2" or "hw3"
+    std::optional<int> tessellation;
+    std::string size;  // "WxH" or ""
+
+    void addTo(CLI::App& command);
+    // Throws CLI::ValidationError for a malformed --size.
+    scenes::ParseOptions parseOptions() const;
+};
+
+}  // namespace shadecheck::cli

@@ -1,0 +1,180 @@
+// PNG out for looking at renders; EXR, PNG or JPEG in.
+#include "image/png_io.h"
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include "image/exr_io.h"
+#include "image/file_access.h"
+#include "image/image_error.h"
+
+namespace shadecheck::image {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::array<unsigned char, 8> pngMagic{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+constexpr std::array<unsigned char, 3> jpegMagic{0xff, 0xd8, 0xff};
+// Every PNG ends with the same empty IEND chunk: length 0, "IEND", its CRC.
+constexpr std::array<unsigned char, 12> pngEnd{
+    0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+
+template <std::size_t n>
+bool startsWith(std::span<const unsigned char> bytes, const std::array<unsigned char, n>& magic) {
+    return bytes.size() >= n && std::equal(magic.begin(), magic.end(), bytes.begin());
+}
+
+template <std::size_t n>
+bool endsWith(std::span<const unsigned char> bytes, const std::array<unsigned char, n>& tail) {
+    return bytes.size() >= n && std::equal(tail.begin(), tail.end(), bytes.end() - n);
+}
+
+unsigned char toLevel(float value) {
+    if (std::isnan(value)) return 0;
+    // Exact in double (a 24-bit significand times 255 needs 32 bits), so halves are
+    // real halves: 0.5 -> 127.5 -> 128. std::lround rounds halves away from zero,
+    // which for these non-negative values means up.
+    double scaled = std::clamp(static_cast<double>(value), 0.0, 1.0) * 255.0;
+    return static_cast<unsigned char>(std::lround(scaled));
+}
+
+// stb's reasons are terse and not always about the format at hand ("bad png sig" for a
+// cut JPEG: stbi_info tries every decoder and keeps the last one's complaint), so they
+// are quoted after our own words rather than standing alone.
+std::string stbReason() {
+    const char* reason = stbi_failure_reason();
+    return std::string("corrupt or truncated (stb_image: ") +
+           (reason != nullptr && *reason != '\0' ? reason : "no reason given") + ")";
+}
+
+struct StbFree {
+    void operator()(void* pixels) const { stbi_image_free(pixels); }
+};
+
+// stb's interleaved layouts: 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA.
+template <typename Level>
+void addChannels(Frame& frame, const Level* levels, int channelsInFile, float maxLevel) {
+    const bool grey = channelsInFile <= 2;
+    const bool alpha = channelsInFile == 2 || channelsInFile == 4;
+    std::span<float> r = frame.addChannel("R");
+    std::span<float> g = frame.addChannel("G");
+    std::span<float> b = frame.addChannel("B");
+    std::span<float> a = alpha ? frame.addChannel("A") : std::span<float>{};
+    for (std::size_t i = 0; i < frame.pixelCount(); ++i) {
+        const Level* pixel = levels + i * static_cast<std::size_t>(channelsInFile);
+        r[i] = pixel[0] / maxLevel;
+        g[i] = pixel[grey ? 0 : 1] / maxLevel;
+        b[i] = pixel[grey ? 0 : 2] / maxLevel;
+        if (alpha) a[i] = pixel[channelsInFile - 1] / maxLevel;
+    }
+}
+
+Frame decodeWithStb(const fs::path& path, std::span<const unsigned char> bytes,
+                    const std::string& format) {
+    if (bytes.size() > static_cast<std::size_t>(INT_MAX)) throw ImageError(path, "file too large");
+    const int size = static_cast<int>(bytes.size());
+    const std::string failure = "cannot read " + format + " file: ";
+
+    // Size first, so that a header claiming a huge image is refused before stb
+    // allocates for it.
+    int width = 0, height = 0, channels = 0;
+    if (!stbi_info_from_memory(bytes.data(), size, &width, &height, &channels)) {
+        throw ImageError(path, failure + stbReason());
+    }
+    Frame frame = [&] {
+        try {
+            return Frame(width, height);
+        } catch (const std::invalid_argument& tooLarge) {
+            throw ImageError(path, tooLarge.what());
+        }
+    }();
+
+    // stb's flip flag is global state; make sure row 0 stays the top on this thread.
+    stbi_set_flip_vertically_on_load_thread(0);
+    const bool sixteenBit = stbi_is_16_bit_from_memory(bytes.data(), size) != 0;
+    int loadedWidth = 0, loadedHeight = 0;
+    std::unique_ptr<void, StbFree> levels(
+        sixteenBit ? static_cast<void*>(stbi_load_16_from_memory(bytes.data(), size, &loadedWidth,
+                                                                 &loadedHeight, &channels, 0))
+                   : static_cast<void*>(stbi_load_from_memory(bytes.data(), size, &loadedWidth,
+                                                              &loadedHeight, &channels, 0)));
+    if (!levels) throw ImageError(path, failure + stbReason());
+    // The header was parsed twice (stbi_info, then the decoder); they must agree before
+    // we index the pixels with the first answer.
+    if (loadedWidth != width || loadedHeight != height) {
+        throw ImageError(path, failure + "size changed between header and pixels");
+    }
+    if (sixteenBit) {
+        addChannels(frame, static_cast<const stbi_us*>(levels.get()), channels, 65535.0f);
+    } else {
+        addChannels(frame, static_cast<const stbi_uc*>(levels.get()), channels, 255.0f);
+    }
+    return frame;
+}
+
+}  // namespace
+
+void writePng(const Frame& frame, const fs::path& path) {
+    for (const char* name : {"R", "G", "B"}) {
+        if (!frame.hasChannel(name)) {
+            std::ostringstream message;
+            message << "cannot write PNG: no channel " << name << " in " << frame;
+            throw ImageError(path, message.str());
+        }
+    }
+    std::span<const float> r = frame.channel("R");
+    std::span<const float> g = frame.channel("G");
+    std::span<const float> b = frame.channel("B");
+    std::vector<unsigned char> rgb(frame.pixelCount() * 3);
+    for (std::size_t i = 0; i < frame.pixelCount(); ++i) {
+        rgb[3 * i + 0] = toLevel(r[i]);
+        rgb[3 * i + 1] = toLevel(g[i]);
+        rgb[3 * i + 2] = toLevel(b[i]);
+    }
+
+    // Encode to memory and write the bytes ourselves: stbi_write_png ignores what fwrite
+    // and fclose return, so a full disk would go unnoticed.
+    std::vector<unsigned char> encoded;
+    auto append = [](void* context, void* data, int size) {
+        auto& bytes = *static_cast<std::vector<unsigned char>*>(context);
+        const auto* first = static_cast<const unsigned char*>(data);
+        bytes.insert(bytes.end(), first, first + size);
+    };
+    if (!stbi_write_png_to_func(append, &encoded, frame.width(), frame.height(), 3, rgb.data(),
+                                frame.width() * 3)) {
+        throw ImageError(path, "cannot write PNG: encoding failed");
+    }
+    detail::writeAtomically(path, [&](std::ofstream& out, const fs::path&) {
+        out.write(reinterpret_cast<const char*>(encoded.data()),
+                  static_cast<std::streamsize>(encoded.size()));
+    });
+}
+
+Frame readImage(const fs::path& path) {
+    std::vector<unsigned char> head = detail::readFileBytes(path, pngMagic.size());
+    if (hasExrMagic(head)) return readExr(path);
+    const bool png = startsWith(head, pngMagic);
+    if (!png && !startsWith(head, jpegMagic)) {
+        throw ImageError(path, "unrecognized image format (expected OpenEXR, PNG or JPEG)");
+    }
+    std::vector<unsigned char> bytes = detail::readFileBytes(path);
+    // stb decodes a PNG cut after its last pixel data without complaint, and for cuts
+    // inside a chunk it blames a chunk type made of the zeros it reads past the end;
+    // the fixed IEND chunk that ends every PNG tells truncation apart reliably.
+    if (png && !endsWith(bytes, pngEnd)) {
+        throw ImageError(path, "cannot read PNG file: truncated (no IEND chunk at the end)");
+    }
+    return decodeWithStb(path, bytes, png ? "PNG" : "JPEG");
+}
+
+}  // namespace shadecheck::image

@@ -1,0 +1,24 @@
+// PNG out for looking at renders; EXR, PNG or JPEG in, told apart by their first bytes.
+#pragma once
+
+#include <filesystem>
+
+#include "image/frame.h"
+
+namespace shadecheck::image {
+
+// Writes channels R, G, B as 8-bit RGB, level = round(clamp(v, 0, 1) * 255) with halves
+// rounded up, computed exactly (in double); NaN is written as 0 (so it never passes for
+// a bright value), -inf as 0, +inf as 255. No alpha, no gamma or tone mapping: PNG is
+// for looking, EXR holds the data. Atomic like writeExr. Throws ImageError naming path
+// if R, G or B is missing or writing fails.
+void writePng(const Frame& frame, const std::filesystem::path& path);
+
+// Reads an OpenEXR file (via readExr), a PNG or a JPEG, recognized by magic number,
+// not by extension. PNG and JPEG give channels R, G, B (R = G = B for greyscale) and A
+// if the file has alpha, each exactly level / 255 (level / 65535 for 16-bit PNGs):
+// no gamma is undone. Throws ImageError naming path for anything wrong with the file,
+// including a PNG that does not end with its IEND chunk (a cut file).
+Frame readImage(const std::filesystem::path& path);
+
+}  // namespace shadecheck::image

@@ -1,0 +1,15 @@
+# Scene model, the CSE167 scene-language parser and tessellation.
+add_library(scenes STATIC
+  scene.cpp
+  parser.cpp
+  lexer.cpp
+  dialect.cpp
+  command_reader.cpp
+  camera.cpp
+  expect.cpp
+  tessellation.cpp
+  teapot.cpp
+  obj_loader.cpp
+)
+target_include_directories(scenes PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scenes PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader)

@@ -1,0 +1,119 @@
+// The parsed scene both engines consume: camera, eye-space lights, materials, objects.
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scenes/expect.h"
+#include "scenes/mesh.h"
+#include "scenes/scene_error.h"
+
+namespace shadecheck::scenes {
+
+enum class Dialect { hw2, hw3 };
+
+// Camera as gluLookAt + gluPerspective: world-to-eye `view`, eye-to-clip `projection`
+// (vertical fovy, aspect = width / height, depth range [zNear, zFar]).
+struct Camera {
+    glm::vec3 eye{0.0f};
+    glm::vec3 center{0.0f, 0.0f, -1.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fovyDegrees = 45.0f;
+    float zNear = 0.1f;
+    float zFar = 100.0f;
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+};
+
+enum class LightType { directional, point, spot };
+
+// A light in eye space (the eye at the origin, looking down -z).
+struct Light {
+    LightType type = LightType::point;
+    glm::vec3 position{0.0f};   // point and spot lights
+    glm::vec3 direction{0.0f};  // unit; directional: towards the light; spot: along the beam
+    glm::vec3 color{0.0f};
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // c0 c1 c2 of 1/(c0 + c1 d + c2 d^2)
+    float spotCutoffDegrees = 180.0f;
+    float spotExponent = 0.0f;
+    SourceLocation location;
+
+    bool isAttenuated() const { return attenuation != glm::vec3(1.0f, 0.0f, 0.0f); }
+};
+
+struct Material {
+    glm::vec3 ambient{0.0f};
+    glm::vec3 diffuse{0.0f};
+    glm::vec3 specular{0.0f};
+    glm::vec3 emission{0.0f};
+    float shininess = 0.0f;
+
+    bool operator==(const Material&) const = default;
+};
+
+enum class ShapeKind { triangles, sphere, cube, teapot, obj };
+
+// An analytic sphere in object space; under a non-uniform model transform it is an
+// ellipsoid. The tracer's `exact` mode intersects it instead of its tessellation.
+struct AnalyticSphere {
+    glm::vec3 center{0.0f};
+    float radius = 1.0f;
+};
+
+// One object: a mesh in object space, the transform and material latched when it was
+// read, and a stable id (declaration order, from 0).
+struct Object {
+    int id = 0;
+    ShapeKind kind = ShapeKind::triangles;
+    glm::mat4 model{1.0f};  // object to world
+    Material material;
+    Mesh mesh;
+    std::optional<AnalyticSphere> sphere;
+    SourceLocation location;  // the line that declared it (the first, for a run of `tri`)
+};
+
+// The effects a scene calls for (SCENE_LANGUAGE.md, "Effects").
+struct Effects {
+    bool attenuation = false;
+    bool shadows = false;
+    bool reflection = false;
+    bool spotLights = false;
+};
+
+// How the dialect was decided, for `info` and for error messages.
+enum class DialectSource { detected, defaulted, sceneCommand, commandLine };
+
+struct Scene {
+    std::string sourceName;  // the file it was read from
+    Dialect dialect = Dialect::hw3;
+    DialectSource dialectSource = DialectSource::defaulted;
+    std::string dialectReason;  // e.g. "'light' at line 9"; empty when defaulted
+    int width = 0;
+    int height = 0;
+    Camera camera;
+    std::vector<Light> lights;
+    std::vector<Object> objects;
+    ShadingMode shading = ShadingMode::phong;  // the rasterizer's default mode
+    int tessellationLevel = 0;
+    int maxDepth = 5;  // hw3 recursion depth (1 = no reflection)
+    Effects effects;
+    std::string outputName;  // the `output` command's file name, if any
+    std::vector<Expectation> expectations;
+
+    std::size_t triangleCount() const;
+};
+
+std::string_view toString(Dialect dialect);
+std::string_view toString(DialectSource source);
+std::string_view toString(LightType type);
+std::string_view toString(ShapeKind kind);
+
+std::ostream& operator<<(std::ostream& out, const Light& light);
+std::ostream& operator<<(std::ostream& out, const Object& object);
+std::ostream& operator<<(std::ostream& out, const Scene& scene);
+
+}  // namespace shadecheck::scenes

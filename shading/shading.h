@@ -1,0 +1,28 @@
+// The shading formulas of shading/blinn_phong.glsl, compiled as C++ float code.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <type_traits>
+
+// The .glsl text is included inside this namespace, after `using namespace glm;`, so
+// that its GLSL names (vec3, dot, pow, normalize, ...) resolve to GLM's without
+// leaking `using namespace glm` or the formulas into any other namespace.
+// The text must stay float-only: an unsuffixed literal or a call that resolved to a
+// double overload would make the C++ engine compute something the GPU does not, so
+// promotion to double and double-to-float conversion are errors inside it.
+namespace shadecheck::shading {
+using namespace glm;
+#pragma GCC diagnostic push
+#pragma GCC diagnostic error "-Wdouble-promotion"
+#pragma GCC diagnostic error "-Wfloat-conversion"
+#include "shading/blinn_phong.glsl"
+#pragma GCC diagnostic pop
+
+// The calls the .glsl makes on scalars resolve to float overloads (GLM's max
+// template, std::pow(float, float) brought in by `using std::pow` in namespace glm).
+static_assert(std::is_same_v<decltype(pow(1.0f, 1.0f)), float>);
+static_assert(std::is_same_v<decltype(max(1.0f, 0.0f)), float>);
+static_assert(std::is_same_v<decltype(dot(vec3(1.0f), vec3(1.0f))), float>);
+static_assert(std::is_same_v<decltype(length(vec3(1.0f))), float>);
+}  // namespace shadecheck::shading

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per unit under test. SHADECHECK_SOURCE_DIR lets tests read the
+# shipped catalog; SHADECHECK_BINARY is the built command for end-to-end tests.
+function(shadecheck_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+endfunction()
+
+shadecheck_add_test(test_shading shading)
+shadecheck_add_test(test_frame image)
+shadecheck_add_test(test_exr_io image)
+shadecheck_add_test(test_png_io image)
+shadecheck_add_test(test_tessellation scenes)
+shadecheck_add_test(test_teapot scenes)
+shadecheck_add_test(test_obj_loader scenes)
+shadecheck_add_test(test_lexer scenes)
+shadecheck_add_test(test_parser scenes)
+shadecheck_add_test(test_parser_errors scenes)
+shadecheck_add_test(test_scene_semantics scenes)
+shadecheck_add_test(test_catalog scenes shading)
+shadecheck_add_test(test_conformance scenes)
+add_dependencies(test_conformance shadecheck)
+shadecheck_add_test(test_cli scenes)
+add_dependencies(test_cli shadecheck)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(test_conformance PRIVATE nlohmann_json::nlohmann_json)

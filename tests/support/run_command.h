@@ -1,0 +1,45 @@
+// Runs a shell command for end-to-end tests and captures its exit code and output.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace shadecheck::testing {
+
+struct CommandResult {
+    int exitCode = -1;
+    std::string out;
+    std::string err;
+};
+
+inline std::string readWholeFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// `command` is passed to /bin/sh; stderr is captured through a temporary file.
+inline CommandResult runCommand(const std::string& command) {
+    std::filesystem::path errPath = std::filesystem::temp_directory_path() /
+                                    ("shadecheck-test-stderr-" + std::to_string(::getpid()));
+    CommandResult result;
+    FILE* pipe = ::popen((command + " 2>" + errPath.string()).c_str(), "r");
+    if (!pipe) return result;
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
+    int status = ::pclose(pipe);
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.err = readWholeFile(errPath);
+    std::filesystem::remove(errPath);
+    return result;
+}
+
+}  // namespace shadecheck::testing

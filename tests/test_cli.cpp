@@ -1,0 +1,145 @@
+// End-to-end tests of the `shadecheck` command: help, version, info, exit codes.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.h"
+
+namespace {
+
+using shadecheck::testing::CommandResult;
+using shadecheck::testing::runCommand;
+
+const std::string binary = SHADECHECK_BINARY;
+const std::string lectureScene = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/lecture/mytest3.scene";
+
+CommandResult shadecheck(const std::string& arguments) { return runCommand(binary + " " + arguments); }
+
+class TempDir {
+public:
+    TempDir() : path(std::filesystem::temp_directory_path() / ("shadecheck-cli-" + std::to_string(::getpid()))) {
+        std::filesystem::create_directories(path);
+    }
+    ~TempDir() { std::filesystem::remove_all(path); }
+    std::filesystem::path write(const std::string& name, const std::string& text) const {
+        std::ofstream(path / name) << text;
+        return path / name;
+    }
+    std::filesystem::path path;
+};
+
+std::size_t lineCount(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+TEST(Cli, HelpListsInfoAndExitsZero) {
+    CommandResult result = shadecheck("--help");
+    EXPECT_EQ(result.exitCode, 0);
+    EXPECT_NE(result.out.find("info"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("Exit codes"), std::string::npos) << result.out;
+}
+
+TEST(Cli, VersionPrintsTheProjectVersion) {
+    CommandResult result = shadecheck("--version");
+    EXPECT_EQ(result.exitCode, 0);
+    EXPECT_EQ(result.out.rfind("shadecheck ", 0), 0u) << result.out;
+    EXPECT_NE(result.out.find('.'), std::string::npos) << result.out;
+}
+
+TEST(Cli, NoSubcommandIsAnInputError) {
+    EXPECT_EQ(shadecheck("").exitCode, 4);
+    EXPECT_EQ(shadecheck("frobnicate").exitCode, 4);
+}
+
+TEST(Cli, InfoDescribesTheLectureScene) {
+    CommandResult result = shadecheck("info " + lectureScene);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    for (const char* expected : {"hw2 (detected: 'light' at line", "640 x 480", "fovy 30 deg", "directional light",
+                                 "point light", "teapot, 9216 triangles", "cube, 12 triangles",
+                                 "attenuation off, shadows off, reflection off, spot lights off"}) {
+        EXPECT_NE(result.out.find(expected), std::string::npos) << "missing '" << expected << "' in\n" << result.out;
+    }
+    EXPECT_TRUE(result.err.empty()) << result.err;
+}
+
+TEST(Cli, InfoJsonCarriesTheSameContent) {
+    CommandResult result = shadecheck("info --json " + lectureScene);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    nlohmann::json info = nlohmann::json::parse(result.out);
+    EXPECT_EQ(info["dialect"], "hw2");
+    EXPECT_EQ(info["dialect_source"], "detected");
+    EXPECT_EQ(info["size"], nlohmann::json::array({640, 480}));
+    ASSERT_EQ(info["lights"].size(), 2u);
+    EXPECT_EQ(info["lights"][0]["type"], "directional");
+    EXPECT_EQ(info["lights"][1]["type"], "point");
+    ASSERT_EQ(info["objects"].size(), 2u);
+    EXPECT_EQ(info["objects"][1]["kind"], "teapot");
+    EXPECT_EQ(info["objects"][1]["material"]["shininess"], 100.0);
+    EXPECT_EQ(info["triangles"], 9216 + 12);
+    EXPECT_EQ(info["effects"]["shadows"], false);
+    EXPECT_EQ(info["tessellation"], 12);
+    EXPECT_LT(info["camera"]["near"].get<double>(), info["camera"]["far"].get<double>());
+}
+
+TEST(Cli, TessellationAndSizeOptionsOverrideTheScene) {
+    CommandResult result = shadecheck("info --json --tessellation 2 --size 64x32 " + lectureScene);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    nlohmann::json info = nlohmann::json::parse(result.out);
+    EXPECT_EQ(info["objects"][1]["triangles"], 64 * 2 * 2);
+    EXPECT_EQ(info["size"], nlohmann::json::array({64, 32}));
+}
+
+TEST(Cli, DialectOptionForcesTheDialect) {
+    // The lecture scene is hw2; forcing hw3 makes its `light` lines a dialect conflict.
+    CommandResult result = shadecheck("info --dialect hw3 " + lectureScene);
+    EXPECT_EQ(result.exitCode, 4);
+    EXPECT_NE(result.err.find("set by --dialect hw3"), std::string::npos) << result.err;
+}
+
+TEST(Cli, MalformedSceneIsOneLocatedLineAndExitFour) {
+    TempDir dir;
+    auto scene = dir.write("bad.scene", "size 64 64\ncamera 0 0 5 0 0 0 0 1 0 45\npoint 1 2 3 1 1\n");
+    CommandResult result = shadecheck("info " + scene.string());
+    EXPECT_EQ(result.exitCode, 4);
+    EXPECT_TRUE(result.out.empty()) << result.out;
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+    EXPECT_EQ(result.err.rfind(scene.string() + ":3:", 0), 0u) << result.err;
+    EXPECT_NE(result.err.find("'point' takes 6 numbers (x y z r g b), got 5"), std::string::npos) << result.err;
+}
+
+TEST(Cli, MissingOrUnreadableSceneIsExitFour) {
+    TempDir dir;
+    std::string missing = (dir.path / "nope.scene").string();
+    CommandResult result = shadecheck("info " + missing);
+    EXPECT_EQ(result.exitCode, 4);
+    EXPECT_NE(result.err.find(missing), std::string::npos) << result.err;
+    EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+
+    CommandResult directory = shadecheck("info " + dir.path.string());
+    EXPECT_EQ(directory.exitCode, 4);
+    EXPECT_NE(directory.err.find("directory"), std::string::npos) << directory.err;
+}
+
+TEST(Cli, BadOptionValuesAreExitFour) {
+    EXPECT_EQ(shadecheck("info --size 0x10 " + lectureScene).exitCode, 4);
+    EXPECT_EQ(shadecheck("info --size 1000000x1000000 " + lectureScene).exitCode, 4);
+    EXPECT_EQ(shadecheck("info --size abc " + lectureScene).exitCode, 4);
+    EXPECT_EQ(shadecheck("info --tessellation 0 " + lectureScene).exitCode, 4);
+    EXPECT_EQ(shadecheck("info --dialect hw4 " + lectureScene).exitCode, 4);
+    EXPECT_EQ(shadecheck("info").exitCode, 4);
+}
+
+TEST(Cli, ErrorsWriteNothing) {
+    // A failed parse must leave the folder as it was: no partial output of any kind.
+    TempDir dir;
+    auto scene = dir.write("bad.scene", "size 64 64\noutput out.png\nfrobnicate\n");
+    CommandResult result = runCommand("cd " + dir.path.string() + " && " + binary + " info bad.scene");
+    EXPECT_EQ(result.exitCode, 4);
+    std::size_t files = 0;
+    for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path)) ++files;
+    EXPECT_EQ(files, 1u);
+}
+
+}  // namespace

@@ -1,0 +1,335 @@
+// Tests of writeExr/readExr: bit-exact round trips, foreign files, errors and atomic writes.
+#include "image/exr_io.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <half.h>
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+#include <gtest/gtest.h>
+
+#include "image/image_error.h"
+
+namespace shadecheck::image {
+namespace {
+
+namespace fs = std::filesystem;
+using Names = std::vector<std::string>;
+
+// A fresh folder per test under the system temp directory, removed afterwards.
+class ExrIo : public testing::Test {
+protected:
+    void SetUp() override {
+        // Parameterized tests are named like "Case/0": the '/' must not nest folders.
+        std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
+        std::replace(test.begin(), test.end(), '/', '_');
+        dir = fs::temp_directory_path() /
+              ("shadecheck_test_exr_io_" + std::to_string(::getpid()) + "_" + test);
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    // Every entry left in dir, by file name.
+    Names entries() const {
+        Names names;
+        for (const auto& entry : fs::directory_iterator(dir)) {
+            names.push_back(entry.path().filename().string());
+        }
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+
+    fs::path dir;
+};
+
+std::vector<char> bytesOf(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeBytes(const fs::path& path, const std::vector<char>& bytes) {
+    std::ofstream out(path, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+float fromBits(std::uint32_t bits) { return std::bit_cast<float>(bits); }
+
+// Values a lossy or converting path would change: signed zeros, denormals, huge and
+// negative values, infinities and NaNs with payloads (quiet, signalling, negative).
+const std::vector<float> specialValues{
+    0.0f, -0.0f, std::numeric_limits<float>::denorm_min(), -1e-40f, 1e30f, -1.0f, 1.0f / 3.0f,
+    std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest(),
+    std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+    fromBits(0x7fc12345u), fromBits(0x7f800001u), fromBits(0xffc00001u)};
+
+// A frame whose channels start with specialValues and go on with arbitrary bit
+// patterns from a fixed linear congruential sequence, so every bit of every sample
+// is exercised; 37 rows span several of ZIP's 16-row blocks.
+Frame patternFrame() {
+    Frame frame(23, 37);
+    frame.addChannel("R");
+    for (const char* name : {"G", "B", "A", "N.X", "N.Y", "N.Z", "P.Z", "specular.R",
+                             "diffuse.indirect.G", "primID", "objectID"}) {
+        frame.addChannel(name);
+    }
+    std::uint32_t state = 12345;
+    for (const std::string& name : frame.channelNames()) {
+        std::span<float> values = frame.channel(name);
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            state = state * 1664525u + 1013904223u;
+            values[i] = i < specialValues.size() ? specialValues[i] : fromBits(state);
+        }
+    }
+    return frame;
+}
+
+void expectBitExact(const Frame& expected, const Frame& actual) {
+    ASSERT_EQ(actual.width(), expected.width());
+    ASSERT_EQ(actual.height(), expected.height());
+    ASSERT_EQ(actual.channelNames().size(), expected.channelNames().size()) << actual;
+    for (const std::string& name : expected.channelNames()) {
+        ASSERT_TRUE(actual.hasChannel(name)) << name << " missing from " << actual;
+        std::span<const float> want = expected.channel(name);
+        std::span<const float> got = actual.channel(name);
+        for (std::size_t i = 0; i < want.size(); ++i) {
+            ASSERT_EQ(std::bit_cast<std::uint32_t>(got[i]), std::bit_cast<std::uint32_t>(want[i]))
+                << "channel " << name << ", sample " << i;
+        }
+    }
+}
+
+// The message of the ImageError fn throws; fails the test if it throws nothing.
+template <typename Fn>
+std::string imageErrorOf(Fn fn) {
+    try {
+        fn();
+    } catch (const ImageError& error) {
+        return error.what();
+    }
+    ADD_FAILURE() << "no ImageError thrown";
+    return "";
+}
+
+// An ImageError message that starts with the path and gives a reason on one line.
+void expectNamesPath(const std::string& message, const fs::path& path, const std::string& reason) {
+    EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find(reason), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+class ExrRoundTrip : public ExrIo, public testing::WithParamInterface<ExrCompression> {};
+
+TEST_P(ExrRoundTrip, IsBitExactForEveryChannel) {
+    Frame frame = patternFrame();
+    fs::path path = dir / "pattern.exr";
+    writeExr(frame, path, GetParam());
+    Frame back = readExr(path);
+    expectBitExact(frame, back);
+    EXPECT_EQ(back.layers(), (Names{"N", "P", "diffuse.indirect", "specular"}));
+    EXPECT_EQ(entries(), Names{"pattern.exr"});  // no temporary left beside it
+}
+
+TEST_P(ExrRoundTrip, KeepsMetadata) {
+    Frame frame(2, 3);
+    frame.addChannel("R", 0.5f);
+    frame.metadata() = {{"effects", "shadows attenuation spot"},
+                        {"scene", "scenes/catalog/teapot.test"},
+                        {"note", "two\nlines, ünïcode"},
+                        {"empty", ""}};
+    fs::path path = dir / "meta.exr";
+    writeExr(frame, path, GetParam());
+    EXPECT_EQ(readExr(path).metadata(), frame.metadata());
+}
+
+INSTANTIATE_TEST_SUITE_P(Compressions, ExrRoundTrip,
+                         testing::Values(ExrCompression::none, ExrCompression::zip));
+
+TEST_F(ExrIo, ZipIsSmallerThanNoneForSmoothData) {
+    // Guards against the compression argument being ignored.
+    Frame frame(64, 64);
+    frame.addChannel("R", 0.5f);
+    writeExr(frame, dir / "none.exr", ExrCompression::none);
+    writeExr(frame, dir / "zip.exr", ExrCompression::zip);
+    EXPECT_LT(fs::file_size(dir / "zip.exr") * 4, fs::file_size(dir / "none.exr"));
+}
+
+TEST_F(ExrIo, ChannelsComeBackSortedByName) {
+    Frame frame(1, 1);
+    for (const char* name : {"R", "G", "B", "A", "N.X"}) frame.addChannel(name);
+    writeExr(frame, dir / "order.exr");
+    EXPECT_EQ(readExr(dir / "order.exr").channelNames(), (Names{"A", "B", "G", "N.X", "R"}));
+}
+
+TEST_F(ExrIo, OverwritesAnExistingFile) {
+    Frame first(1, 1);
+    first.addChannel("R", 1.0f);
+    Frame second(2, 1);
+    second.addChannel("G", 2.0f);
+    writeExr(first, dir / "out.exr");
+    writeExr(second, dir / "out.exr");
+    expectBitExact(second, readExr(dir / "out.exr"));
+    EXPECT_EQ(entries(), Names{"out.exr"});
+}
+
+// A file written with OpenEXR directly, as another renderer would: HALF and UINT
+// channels and a data window that does not start at (0, 0).
+TEST_F(ExrIo, ReadsHalfAndUintChannelsAndAnOffsetDataWindow) {
+    const int width = 4, height = 3, x0 = 10, y0 = -20;
+    Imf::Header header(100, 100);
+    header.dataWindow() = Imath::Box2i({x0, y0}, {x0 + width - 1, y0 + height - 1});
+    header.channels().insert("Y", Imf::Channel(Imf::HALF));
+    header.channels().insert("primID", Imf::Channel(Imf::UINT));
+
+    std::vector<half> luminance(width * height);
+    std::vector<std::uint32_t> ids(width * height);
+    for (int i = 0; i < width * height; ++i) {
+        luminance[i] = half(0.1f * static_cast<float>(i) - 0.5f);  // rounded to half here
+        ids[i] = 16777216u + 2u * static_cast<std::uint32_t>(i);    // exact in float
+    }
+    luminance[0] = half(65504.0f);  // largest half
+    Imf::FrameBuffer buffer;
+    buffer.insert("Y", Imf::Slice::Make(Imf::HALF, luminance.data(), header.dataWindow()));
+    buffer.insert("primID", Imf::Slice::Make(Imf::UINT, ids.data(), header.dataWindow()));
+    {
+        Imf::OutputFile file((dir / "foreign.exr").c_str(), header);
+        file.setFrameBuffer(buffer);
+        file.writePixels(height);
+    }
+
+    Frame frame = readExr(dir / "foreign.exr");
+    ASSERT_EQ(frame.width(), width);
+    ASSERT_EQ(frame.height(), height);
+    ASSERT_EQ(frame.channelNames(), (Names{"Y", "primID"}));
+    // Pixel (0, 0) of the frame is the data window's top-left corner.
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const int i = y * width + x;
+            EXPECT_EQ(frame.at("Y", x, y), static_cast<float>(luminance[i])) << x << "," << y;
+            EXPECT_EQ(frame.at("primID", x, y), static_cast<float>(ids[i])) << x << "," << y;
+        }
+    }
+    EXPECT_EQ(frame.at("Y", 0, 0), 65504.0f);
+    EXPECT_EQ(frame.at("primID", 3, 2), 16777238.0f);
+}
+
+TEST_F(ExrIo, MissingFileNamesPath) {
+    fs::path path = dir / "nowhere.exr";
+    expectNamesPath(imageErrorOf([&] { readExr(path); }), path, "no such file");
+}
+
+TEST_F(ExrIo, EmptyFileNamesPath) {
+    fs::path path = dir / "empty.exr";
+    writeBytes(path, {});
+    expectNamesPath(imageErrorOf([&] { readExr(path); }), path, "empty file");
+}
+
+TEST_F(ExrIo, DirectoryNamesPath) {
+    expectNamesPath(imageErrorOf([&] { readExr(dir); }), dir, "is a directory");
+}
+
+TEST_F(ExrIo, GarbageNamesPath) {
+    fs::path path = dir / "garbage.exr";
+    writeBytes(path, {'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd'});
+    expectNamesPath(imageErrorOf([&] { readExr(path); }), path,
+                    "not an OpenEXR file (bad magic number)");
+}
+
+TEST_F(ExrIo, TruncatedFilesNamePath) {
+    fs::path whole = dir / "whole.exr";
+    writeExr(patternFrame(), whole, ExrCompression::none);
+    std::vector<char> bytes = bytesOf(whole);
+    // Cut inside the header, inside the line offset table and inside the pixels.
+    for (std::size_t keep : {std::size_t{4}, std::size_t{40}, std::size_t{400},
+                             bytes.size() / 2, bytes.size() - 1}) {
+        fs::path cut = dir / ("cut" + std::to_string(keep) + ".exr");
+        writeBytes(cut, {bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(keep)});
+        expectNamesPath(imageErrorOf([&] { readExr(cut); }), cut, "");
+    }
+}
+
+TEST_F(ExrIo, FailedWriteToAMissingDirectoryLeavesNothing) {
+    Frame frame(2, 2);
+    frame.addChannel("R");
+    fs::path path = dir / "missing" / "out.exr";
+    expectNamesPath(imageErrorOf([&] { writeExr(frame, path); }), path, "does not exist");
+    EXPECT_FALSE(fs::exists(dir / "missing"));
+    EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(ExrIo, FailedWriteBelowAFileLeavesNothing) {
+    Frame frame(2, 2);
+    frame.addChannel("R");
+    writeExr(frame, dir / "plain.exr");
+    fs::path path = dir / "plain.exr" / "out.exr";
+    expectNamesPath(imageErrorOf([&] { writeExr(frame, path); }), path, "is not a directory");
+    EXPECT_EQ(entries(), Names{"plain.exr"});
+}
+
+TEST_F(ExrIo, FailedWriteToAnUnwritableDirectoryLeavesNothing) {
+    if (::geteuid() == 0) GTEST_SKIP() << "root may write anywhere";
+    Frame frame(2, 2);
+    frame.addChannel("R");
+    fs::create_directory(dir / "locked");
+    fs::permissions(dir / "locked", fs::perms::owner_read | fs::perms::owner_exec);
+    fs::path path = dir / "locked" / "out.exr";
+    expectNamesPath(imageErrorOf([&] { writeExr(frame, path); }), path,
+                    "cannot create temporary file");
+    fs::permissions(dir / "locked", fs::perms::owner_all);
+    EXPECT_TRUE(fs::is_empty(dir / "locked"));
+}
+
+TEST_F(ExrIo, RefusesAFrameWithoutChannels) {
+    expectNamesPath(imageErrorOf([&] { writeExr(Frame(2, 2), dir / "none.exr"); }),
+                    dir / "none.exr", "no channels");
+    EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(ExrIo, FailedWriteOntoADirectoryLeavesNoTemporary) {
+    Frame frame(2, 2);
+    frame.addChannel("R");
+    fs::create_directory(dir / "taken.exr");
+    expectNamesPath(imageErrorOf([&] { writeExr(frame, dir / "taken.exr"); }),
+                    dir / "taken.exr", "cannot move temporary file into place");
+    EXPECT_EQ(entries(), Names{"taken.exr"});
+    EXPECT_TRUE(fs::is_directory(dir / "taken.exr"));
+}
+
+TEST_F(ExrIo, FailedWriteKeepsThePreviousFileIntact) {
+    Frame good(2, 2);
+    good.addChannel("R", 1.0f);
+    writeExr(good, dir / "out.exr");
+    std::vector<char> before = bytesOf(dir / "out.exr");
+
+    // "compression" is a standard attribute of another type; OpenEXR refuses it
+    // only once the temporary file exists, so this exercises the cleanup path.
+    Frame bad = good;
+    bad.metadata()["compression"] = "lots";
+    expectNamesPath(imageErrorOf([&] { writeExr(bad, dir / "out.exr"); }), dir / "out.exr",
+                    "compression");
+    EXPECT_EQ(bytesOf(dir / "out.exr"), before);
+    EXPECT_EQ(entries(), Names{"out.exr"});
+}
+
+TEST(ExrMagic, RecognizesOnlyTheFourMagicBytes) {
+    const unsigned char exr[] = {0x76, 0x2f, 0x31, 0x01, 0x02};
+    const unsigned char png[] = {0x89, 'P', 'N', 'G'};
+    EXPECT_TRUE(hasExrMagic(exr));
+    EXPECT_FALSE(hasExrMagic(png));
+    EXPECT_FALSE(hasExrMagic(std::span<const unsigned char>(exr, 3)));
+}
+
+}  // namespace
+}  // namespace shadecheck::image

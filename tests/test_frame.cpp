@@ -1,0 +1,168 @@
+// Tests of Frame: sizes, channel bookkeeping, layers and pixel addressing.
+#include "image/frame.h"
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace shadecheck::image {
+namespace {
+
+using Names = std::vector<std::string>;
+
+// The message of the exception fn throws, or "" if it throws nothing or another type.
+template <typename Exception, typename Fn>
+std::string messageOf(Fn fn) {
+    try {
+        fn();
+    } catch (const Exception& error) {
+        return error.what();
+    }
+    return "";
+}
+
+TEST(Frame, StartsWithSizeAndNoChannels) {
+    Frame frame(640, 480);
+    EXPECT_EQ(frame.width(), 640);
+    EXPECT_EQ(frame.height(), 480);
+    EXPECT_EQ(frame.pixelCount(), 640u * 480u);
+    EXPECT_TRUE(frame.channelNames().empty());
+    EXPECT_TRUE(frame.layers().empty());
+    EXPECT_TRUE(frame.metadata().empty());
+}
+
+TEST(Frame, RejectsNonPositiveAndAbsurdSizes) {
+    EXPECT_THROW(Frame(0, 10), std::invalid_argument);
+    EXPECT_THROW(Frame(10, 0), std::invalid_argument);
+    EXPECT_THROW(Frame(-1, 10), std::invalid_argument);
+    EXPECT_THROW(Frame(10, -5), std::invalid_argument);
+    EXPECT_THROW(Frame(16385, 1), std::invalid_argument);
+    EXPECT_THROW(Frame(1, 16385), std::invalid_argument);
+    EXPECT_THROW(Frame(16384, 16384), std::invalid_argument);  // 2^28 pixels > 2^25
+    EXPECT_THROW(Frame(8193, 4096), std::invalid_argument);    // one column over 2^25
+    EXPECT_THROW(Frame(-65536, -65536), std::invalid_argument);  // product would be positive
+
+    // The largest allowed sizes are fine (no channels, so nothing is allocated).
+    EXPECT_EQ(Frame(16384, 2048).pixelCount(), std::size_t{1} << 25);
+    EXPECT_EQ(Frame(2048, 16384).pixelCount(), std::size_t{1} << 25);
+    EXPECT_EQ(Frame(1, 1).pixelCount(), 1u);
+
+    std::string message = messageOf<std::invalid_argument>([] { Frame(0, 7); });
+    EXPECT_NE(message.find("0x7"), std::string::npos) << message;
+}
+
+TEST(Frame, AddChannelFillsAndReturnsItsPixels) {
+    Frame frame(3, 2);
+    std::span<float> red = frame.addChannel("R", 0.25f);
+    ASSERT_EQ(red.size(), 6u);
+    for (float value : red) EXPECT_EQ(value, 0.25f);
+    for (float value : frame.addChannel("G")) EXPECT_EQ(value, 0.0f);
+
+    red[4] = 9.0f;
+    EXPECT_EQ(frame.channel("R")[4], 9.0f);
+    EXPECT_TRUE(frame.hasChannel("R"));
+    EXPECT_TRUE(frame.hasChannel("G"));
+    EXPECT_FALSE(frame.hasChannel("B"));
+    EXPECT_FALSE(frame.hasChannel("r"));  // names are case sensitive, as in OpenEXR
+}
+
+TEST(Frame, SpansStayValidWhenMoreChannelsAreAdded) {
+    Frame frame(4, 4);
+    std::span<float> first = frame.addChannel("R");
+    const float* before = first.data();
+    for (int i = 0; i < 40; ++i) frame.addChannel("extra" + std::to_string(i));
+    EXPECT_EQ(frame.channel("R").data(), before);
+    first[0] = 3.0f;
+    EXPECT_EQ(frame.at("R", 0, 0), 3.0f);
+}
+
+TEST(Frame, RejectsDuplicateAndEmptyChannelNames) {
+    Frame frame(2, 2);
+    frame.addChannel("N.X", 1.0f);
+    EXPECT_THROW(frame.addChannel("N.X"), std::invalid_argument);
+    EXPECT_THROW(frame.addChannel(""), std::invalid_argument);
+    EXPECT_EQ(frame.channelNames(), Names{"N.X"});
+    EXPECT_EQ(frame.channel("N.X")[0], 1.0f);  // the failed add did not reset it
+}
+
+TEST(Frame, MissingChannelErrorNamesItAndListsThePresentOnes) {
+    Frame frame(2, 2);
+    frame.addChannel("R");
+    frame.addChannel("specular.R");
+    std::string message = messageOf<std::out_of_range>([&] { frame.channel("N.Z"); });
+    EXPECT_NE(message.find("'N.Z'"), std::string::npos) << message;
+    EXPECT_NE(message.find("R specular.R"), std::string::npos) << message;
+
+    const Frame& constFrame = frame;
+    EXPECT_THROW(constFrame.channel("G"), std::out_of_range);
+    EXPECT_THROW(constFrame.at("G", 0, 0), std::out_of_range);
+
+    std::string none = messageOf<std::out_of_range>([] { Frame(1, 1).channel("R"); });
+    EXPECT_NE(none.find("none"), std::string::npos) << none;
+}
+
+TEST(Frame, ChannelNamesKeepInsertionOrder) {
+    Frame frame(1, 1);
+    Names order{"R", "G", "B", "A", "N.X", "N.Y", "N.Z", "specular.R", "primID", "P.Z"};
+    for (const std::string& name : order) frame.addChannel(name);
+    EXPECT_EQ(frame.channelNames(), order);
+}
+
+TEST(Frame, AtCountsRowsFromTheTop) {
+    Frame frame(3, 2);
+    std::span<float> values = frame.addChannel("Y");
+    // Storage is row-major from the top: index y * width + x.
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = static_cast<float>(i);
+    EXPECT_EQ(frame.at("Y", 0, 0), 0.0f);  // top left
+    EXPECT_EQ(frame.at("Y", 2, 0), 2.0f);  // top right
+    EXPECT_EQ(frame.at("Y", 0, 1), 3.0f);  // bottom left
+    EXPECT_EQ(frame.at("Y", 2, 1), 5.0f);  // bottom right
+
+    EXPECT_THROW(frame.at("Y", 3, 0), std::out_of_range);
+    EXPECT_THROW(frame.at("Y", 0, 2), std::out_of_range);
+    EXPECT_THROW(frame.at("Y", -1, 0), std::out_of_range);
+    EXPECT_THROW(frame.at("Y", 0, -1), std::out_of_range);
+}
+
+TEST(Frame, LayersAreTheDistinctPrefixesBeforeTheLastDot) {
+    Frame frame(1, 1);
+    for (const char* name : {"R", "G", "B", "A", "specular.R", "N.X", "N.Y", "N.Z", "primID",
+                             "diffuse.indirect.R", "diffuse.indirect.G", "diffuse.R"}) {
+        frame.addChannel(name);
+    }
+    EXPECT_EQ(frame.layers(), (Names{"N", "diffuse", "diffuse.indirect", "specular"}));
+    EXPECT_EQ(frame.layerChannels("N"), (Names{"N.X", "N.Y", "N.Z"}));
+    EXPECT_EQ(frame.layerChannels("diffuse"), Names{"diffuse.R"});
+    EXPECT_EQ(frame.layerChannels("diffuse.indirect"),
+              (Names{"diffuse.indirect.R", "diffuse.indirect.G"}));
+    EXPECT_EQ(frame.layerChannels(""), (Names{"R", "G", "B", "A", "primID"}));
+    EXPECT_TRUE(frame.layerChannels("P").empty());
+}
+
+TEST(Frame, LayerOfSplitsAtTheLastDot) {
+    EXPECT_EQ(layerOf("specular.R"), "specular");
+    EXPECT_EQ(layerOf("diffuse.indirect.R"), "diffuse.indirect");
+    EXPECT_EQ(layerOf("objectID"), "");
+}
+
+TEST(Frame, MetadataIsKeptWithTheFrame) {
+    Frame frame(1, 1);
+    frame.metadata()["effects"] = "shadows attenuation";
+    const Frame copy = frame;
+    EXPECT_EQ(copy.metadata().at("effects"), "shadows attenuation");
+}
+
+TEST(Frame, PrintsSizeAndChannels) {
+    Frame frame(3, 2);
+    frame.addChannel("R");
+    frame.addChannel("N.X");
+    std::ostringstream out;
+    out << frame;
+    EXPECT_EQ(out.str(), "Frame 3x2 [R N.X]");
+}
+
+}  // namespace
+}  // namespace shadecheck::image
