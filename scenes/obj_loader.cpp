@@ -14,6 +14,7 @@
 #include <optional>
 #include <span>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <tiny_obj_loader.h>
@@ -124,7 +125,8 @@ public:
         const std::optional<glm::dvec3> polygonNormal = unit(areaVector(points));
         for (const Triangle& t : triangulate(points, polygonNormal)) {
             const std::optional<glm::dvec3> flat =
-                polygonNormal ? polygonNormal : unit(glm::cross(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]));
+                polygonNormal ? polygonNormal
+                              : unit(glm::cross(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]));
             std::array<std::uint32_t, 3> ids{};
             bool shaded = true;
             for (int k = 0; k < 3 && shaded; ++k) {
@@ -153,7 +155,8 @@ private:
     }
 
     std::uint32_t checkedPosition(std::size_t face, int index) const {
-        if (index < 0 || static_cast<std::size_t>(index) >= positionCount) badIndex(face, index, "vertex", "vertices", positionCount);
+        if (index < 0 || static_cast<std::size_t>(index) >= positionCount)
+            badIndex(face, index, "vertex", "vertices", positionCount);
         const glm::dvec3 p = position(static_cast<std::uint32_t>(index));
         if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)))
             throw ObjError(path, "vertex " + std::to_string(index + 1) + " is not finite");
@@ -165,7 +168,8 @@ private:
     // or where it has zero length or is not finite, so that the face normal is used.
     std::optional<glm::dvec3> fileNormal(std::size_t face, int index) const {
         if (index == -1) return std::nullopt;
-        if (index < 0 || static_cast<std::size_t>(index) >= normalCount) badIndex(face, index, "normal", "normals", normalCount);
+        if (index < 0 || static_cast<std::size_t>(index) >= normalCount)
+            badIndex(face, index, "normal", "normals", normalCount);
         const auto i = static_cast<std::size_t>(index);
         return unit({attrib.normals[3 * i], attrib.normals[3 * i + 1], attrib.normals[3 * i + 2]});
     }
@@ -197,9 +201,10 @@ private:
 }  // namespace
 
 Mesh loadObj(const std::filesystem::path& path) {
-    std::error_code ignored;
-    const std::filesystem::file_status status = std::filesystem::status(path, ignored);
-    if (!std::filesystem::exists(status)) throw ObjError(path, "no such file");
+    std::error_code code;
+    const std::filesystem::file_status status = std::filesystem::status(path, code);
+    if (status.type() == std::filesystem::file_type::not_found) throw ObjError(path, "no such file");
+    if (code) throw ObjError(path, "cannot be read (" + code.message() + ")");  // e.g. a locked folder
     if (std::filesystem::is_directory(status)) throw ObjError(path, "is a directory, not an OBJ file");
     std::ifstream stream(path, std::ios::binary);
     if (!stream) throw ObjError(path, std::string("cannot be read (") + std::strerror(errno) + ")");

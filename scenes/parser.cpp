@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -462,8 +463,13 @@ private:
 
     void finish(int lastLine) {
         if (!cameraLine) throw SceneError({file, lastLine, 1}, "the scene has no 'camera' command");
+        // Command-line values are the caller's to validate; these are a second guard.
         if (options.width) scene.width = *options.width;
         if (options.height) scene.height = *options.height;
+        if (scene.width < 1 || scene.height < 1 || scene.width > maxImageSide || scene.height > maxImageSide ||
+            static_cast<long long>(scene.width) * scene.height > maxImagePixels) {
+            throw std::invalid_argument("ParseOptions: image size out of range");
+        }
 
         scene.tessellationLevel = options.tessellationLevel.value_or(tessellationLevel.value_or(defaultTessellationLevel));
         for (const DeferredShape& shape : deferred) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "scenes/tessellation.h"
 
@@ -96,8 +97,10 @@ constexpr double controlPoints[306][3] = {
 };
 
 // The 32 patches as 0-based indices into controlPoints, a 4 x 4 net in row-major
-// order: entry 4r + c is row r, column c. Rows run across each patch's quarter turn
-// (or along the handle and spout), columns from top to bottom (or along the tube).
+// order: entry 4r + c is row r, column c. Each row runs a quarter turn around the
+// teapot's axis, or half way around the handle's or the spout's tube; the rows follow
+// each other down the body, along the tube, or out from the knob's top and the bottom's
+// centre, where row 0 is a single point repeated.
 constexpr std::uint16_t patches[32][16] = {
     // rim
     {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15},

@@ -11,12 +11,14 @@ namespace shadecheck::scenes {
 // into two triangles, so 64 n^2 (9216 at the default level 12). 8n of them have zero
 // area: the knob's top (4 patches) and the bottom's centre (4 patches) are patch edges
 // collapsed to one point, and in each of the n quads along such an edge one of the two
-// triangles has two corners at that point. Their vertices still carry the surface's
-// limit normal (+y at the knob, -y at the bottom), never NaN.
+// triangles has two corners at that point (96 at level 12). Their vertices still carry
+// the surface's limit normal (+y at the knob, -y at the bottom), never NaN. Level 1 has
+// 4 more: the spout tip's two patches, whose four corners lie on one line.
+// Throws std::invalid_argument for a bad level.
 std::size_t teapotTriangleCount(int level);
 
 // The teapot of glutSolidTeapot(size): +y up, from y = -0.75 size (bottom) to
-// y = 0.825 size (knob), spout towards +x (tip at x = 1.71 size), handle towards -x
+// y = 0.825 size (knob), spout towards +x (tip at x = 1.717 size), handle towards -x
 // (x = -1.5 size), z in [-size, size]. Positions and unit normals come from the Bezier
 // surface itself; triangles are counter-clockwise seen from outside.
 // Layout: the patches in Newell's order (0-3 rim, 4-11 body, 12-15 handle, 16-19 spout,

@@ -24,6 +24,7 @@ void checkShapeSize(float size, const char* what);
 // Triangles of tessellateSphere(..., n): 4n slices times 2n stacks, where the two polar
 // stacks are fans of 4n triangles and the other 2n-2 stacks are 4n quads of two
 // triangles each: 8n + 8n(2n-2) = 8n(2n-1); 2208 at the default level 12.
+// Throws std::invalid_argument for a bad level.
 std::size_t sphereTriangleCount(int level);
 
 // A UV sphere with its poles on the z axis, as gluSphere: 4n slices around z and 2n

@@ -1,5 +1,5 @@
 // A main() that calls every function of blinn_phong.glsl, to check that the file is
-// legal GLSL 3.30 without a GL context (docs/PRECISION.md gives the command):
+// legal GLSL 3.30 without a GL context (glslang-tools, not a project dependency):
 //   (echo '#version 330 core'; cat shading/blinn_phong.glsl shading/glsl_check_main.frag)
 //   > /tmp/check.frag && glslangValidator /tmp/check.frag
 // Keep in sync: add a call here for every function added to blinn_phong.glsl.

@@ -5,12 +5,9 @@
 
 #include <type_traits>
 
-// The .glsl text is included inside this namespace, after `using namespace glm;`, so
-// that its GLSL names (vec3, dot, pow, normalize, ...) resolve to GLM's without
-// leaking `using namespace glm` or the formulas into any other namespace.
-// The text must stay float-only: an unsuffixed literal or a call that resolved to a
-// double overload would make the C++ engine compute something the GPU does not, so
-// promotion to double and double-to-float conversion are errors inside it.
+// Included inside the namespace, after `using namespace glm;`, so that the GLSL names
+// (vec3, dot, pow, normalize, ...) resolve to GLM's without leaking anywhere else.
+// Float-only, as on the GPU: promotion to double and narrowing are errors inside it.
 namespace shadecheck::shading {
 using namespace glm;
 #pragma GCC diagnostic push

@@ -30,3 +30,7 @@ shadecheck_add_test(test_cli scenes)
 add_dependencies(test_cli shadecheck)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_conformance PRIVATE nlohmann_json::nlohmann_json)
+# These tests write foreign files (HALF EXRs, JPEGs) with the libraries directly.
+target_link_libraries(test_exr_io PRIVATE OpenEXR::OpenEXR)
+target_link_libraries(test_png_io PRIVATE PkgConfig::STB)
+add_test(NAME ComponentBoundaries COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-boundaries)

@@ -59,6 +59,20 @@ std::string cubeObj(bool withNormals) {
     return obj.str();
 }
 
+// A regular polygon of m corners on the unit circle in the z = 0 plane, as one face.
+std::string regularPolygon(int m) {
+    std::ostringstream obj;
+    obj.precision(9);
+    for (int k = 0; k < m; ++k) {
+        const double angle = 2.0 * std::numbers::pi * k / m;
+        obj << "v " << std::cos(angle) << " " << std::sin(angle) << " 0\n";
+    }
+    obj << "f";
+    for (int k = 1; k <= m; ++k) obj << " " << k;
+    obj << "\n";
+    return obj.str();
+}
+
 class ObjLoader : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -145,14 +159,7 @@ TEST_F(ObjLoader, ConcavePolygonsAreTriangulatedInside) {
 TEST_F(ObjLoader, LargeConvexPolygonBecomesAFan) {
     // A regular 200-gon in the z = 0 plane: 198 triangles, area (m/2) sin(2 pi / m).
     const int m = 200;
-    std::ostringstream obj;
-    obj.precision(9);
-    for (int k = 0; k < m; ++k)
-        obj << "v " << std::cos(2.0 * std::numbers::pi * k / m) << " " << std::sin(2.0 * std::numbers::pi * k / m) << " 0\n";
-    obj << "f";
-    for (int k = 1; k <= m; ++k) obj << " " << k;
-    obj << "\n";
-    const Mesh mesh = loadObj(write("disk.obj", obj.str()));
+    const Mesh mesh = loadObj(write("disk.obj", regularPolygon(m)));
     ASSERT_EQ(mesh.triangleCount(), static_cast<std::size_t>(m - 2));
     for (const glm::uvec3& t : mesh.triangles) EXPECT_GT(geometricNormal(mesh, t).z, 0.0);
     EXPECT_NEAR(area(mesh), 0.5 * m * std::sin(2.0 * std::numbers::pi / m), 1e-5);
@@ -160,7 +167,8 @@ TEST_F(ObjLoader, LargeConvexPolygonBecomesAFan) {
 
 TEST_F(ObjLoader, RelativeIndicesCountBackFromTheLastDefinition) {
     const Mesh absolute = loadObj(write("absolute.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n"));
-    const Mesh relative = loadObj(write("relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf -3//-1 -2//-1 -1//-1\n"));
+    const Mesh relative =
+        loadObj(write("relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf -3//-1 -2//-1 -1//-1\n"));
     EXPECT_EQ(relative.positions, absolute.positions);
     EXPECT_EQ(relative.normals, absolute.normals);
     EXPECT_EQ(relative.triangles, absolute.triangles);
@@ -222,7 +230,7 @@ TEST_F(ObjLoader, UnreadableFileNamesThePath) {
         loadObj(path);
         FAIL() << "no error";
     } catch (const ObjError& error) {
-        EXPECT_NE(std::string(error.what()).find(path.string() + ": cannot be read"), std::string::npos) << error.what();
+        EXPECT_EQ(std::string(error.what()).rfind(path.string() + ": cannot be read (", 0), 0u) << error.what();
     }
 }
 
@@ -246,14 +254,8 @@ TEST_F(ObjLoader, MalformedFilesNameThePathAndTheProblem) {
 
 TEST_F(ObjLoader, FacesOfMoreThan255CornersAreRefused) {
     // tinyobjloader counts a face's corners in an unsigned char.
-    std::ostringstream obj;
-    const int m = 300;
-    for (int k = 0; k < m; ++k)
-        obj << "v " << std::cos(2.0 * std::numbers::pi * k / m) << " " << std::sin(2.0 * std::numbers::pi * k / m) << " 0\n";
-    obj << "f";
-    for (int k = 1; k <= m; ++k) obj << " " << k;
-    obj << "\nf 1 2 3\n";
-    EXPECT_NE(errorFor(obj.str()).find("more than 255 corners"), std::string::npos);
+    EXPECT_NE(errorFor(regularPolygon(300) + "f 1 2 3\n").find("more than 255 corners"), std::string::npos);
+    EXPECT_EQ(loadObj(write("255.obj", regularPolygon(255))).triangleCount(), 253u);
 }
 
 }  // namespace

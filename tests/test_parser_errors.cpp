@@ -229,6 +229,10 @@ TEST(ParserErrorDialect, CommandLineDialectConflictsWithHw2Command) {
 // and re-running should not jump backwards.
 TEST(ParserErrorOrder, EarliestErrorIsReported) {
     expectSceneError(header + "translate 1 x 3\nlight 1 1 1 0 1 1 1 1\npoint 0 0 0 1 1 1\n", 3, 13, {"'x'"});
+    // And the other way round: the conflict comes first, the bad number after it.
+    expectSceneError(header + "light 1 1 1 0 1 1 1 1\npoint 0 0 0 1 1 1\ntranslate 1 x 3\n", 4, 1, {"mix"});
+    // A missing `size` at line 1 comes before a later conflict.
+    expectSceneError("camera 0 0 5 0 0 0 0 1 0 45\nlight 1 1 1 0 1 1 1 1\npoint 0 0 0 1 1 1\n", 1, 1, {"'size'"});
 }
 
 // A misspelt first command is an unknown command, not a misplaced one.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -92,6 +93,12 @@ TEST(Transforms, RightMultiplyTheCurrentMatrix) {
     // T * S * (1,0,0) = T * (2,0,0) = (3,0,0); left-multiplying would give S * T: (4,0,0).
     EXPECT_TRUE(near(toWorld(scene.objects[0], {1, 0, 0}), glm::vec3(3, 0, 0)));
     EXPECT_TRUE(near(toWorld(scene.objects[0], {0, 0, 0}), glm::vec3(1, 0, 0)));
+
+    // The other order: S * T * (0,0,0) = S * (1,0,0) = (2,0,0), where T * S would give (1,0,0).
+    Scene reversed = parseBody("scale 2 2 2\ntranslate 1 0 0\nsphere 0 0 0 1\n");
+    ASSERT_EQ(reversed.objects.size(), 1u);
+    EXPECT_TRUE(near(toWorld(reversed.objects[0], {0, 0, 0}), glm::vec3(2, 0, 0)));
+    EXPECT_TRUE(near(toWorld(reversed.objects[0], {1, 0, 0}), glm::vec3(4, 0, 0)));
 }
 
 TEST(Transforms, RotateIsCounterClockwiseInDegrees) {
@@ -419,9 +426,13 @@ TEST(Camera, DepthRangeEnclosesEverythingInFront) {
 }
 
 TEST(Camera, AnalyticSurfacesLieInsideTheDepthRange) {
-    Scene scene = parse("size 200 100\ncamera 0 0 10 0 0 0 0 1 0 45\nsphere 0 0 0 1\nsphere 0 0 -30 2\n");
-    EXPECT_LE(scene.camera.zNear, 9.0f);   // the first sphere's nearest point
-    EXPECT_GE(scene.camera.zFar, 42.0f);   // the second sphere's farthest point
+    // At level 1 the unit sphere's mesh is an octahedron with corners on the axes. Seen
+    // along (1,1,1) from distance D = 4 sqrt3, the corners reach only D -+ 1/sqrt3 in
+    // depth, but the true surface, which the tracer's exact mode hits, spans D -+ 1.
+    Scene scene = parse("size 200 100\ncamera 4 4 4 0 0 0 0 1 0 45\ntessellation 1\nsphere 0 0 0 1\n");
+    const float distance = 4.0f * std::sqrt(3.0f);
+    EXPECT_LE(scene.camera.zNear, distance - 1.0f);
+    EXPECT_GE(scene.camera.zFar, distance + 1.0f);
 }
 
 TEST(Camera, OptionsOverrideDepthRangeAndSize) {
@@ -636,10 +647,20 @@ TEST(Expect, StoredWithModeMetricOpAndValue) {
     EXPECT_EQ(second.mode, ShadingMode::phong);
     EXPECT_EQ(second.metric, "interior.max");
     EXPECT_EQ(second.op, CompareOp::lessEqual);
-    // The gate compares doubles: the threshold is the number written, not its float.
-    EXPECT_DOUBLE_EQ(second.value, 1e-4);
-    EXPECT_TRUE(second.holdsFor(1e-4));
+    EXPECT_NEAR(second.value, 1e-4, 1e-9);
     EXPECT_EQ(second.location.line, 4);
+}
+
+TEST(Expect, ThresholdIsTheNumberWrittenNotItsFloat) {
+    // Expectation::value is a double and the gate compares doubles: a measured 1e-4
+    // must pass `<= 1e-4`, and a PSNR of 40.099999 must fail `>= 40.1`. Rounding the
+    // threshold through a float (1e-4 -> 9.99999975e-05, 40.1 -> 40.0999985) breaks both.
+    Scene scene = parseBody("expect phong interior.max <= 1e-4\nexpect phong overall.psnr >= 40.1\n");
+    ASSERT_EQ(scene.expectations.size(), 2u);
+    EXPECT_DOUBLE_EQ(scene.expectations[0].value, 1e-4);
+    EXPECT_TRUE(scene.expectations[0].holdsFor(1e-4));
+    EXPECT_DOUBLE_EQ(scene.expectations[1].value, 40.1);
+    EXPECT_FALSE(scene.expectations[1].holdsFor(40.099999));
 }
 
 TEST(SceneCommands, OutputShadingAndMaxdepthAreStored) {

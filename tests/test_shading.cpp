@@ -135,10 +135,13 @@ Reference reference(const Problem& p) {
 //     |float - double| <= value * (aε + s δ / N.H + e δ / c),
 // s the shininess, e the spot exponent: pow multiplies the relative error of its base
 // by the exponent. Near the cutoff the interval holds both 0 and c^e: either answer is
-// right. The constants are about twice the largest errors the RandomInputs test
-// measures (it checks that margin; docs/PRECISION.md has the numbers).
-constexpr double kCosineError = 8.0 * kEps;  // δ: measured at most 3.5ε
-constexpr double kProductUlps = 16.0;        // a: measured at most 6.1ε (color * atten)
+// right. The constants are at least twice the largest errors the RandomInputs test
+// measures (it checks that margin), and they cover a first-order count of the
+// roundings, all falling the same way: about 10ε for a cosine (normalize, then dot)
+// and 19ε on the longest product path (a spot light's specular term). The numbers
+// are in docs/PRECISION.md.
+constexpr double kCosineError = 12.0 * kEps;  // δ: measured at most 3.3ε
+constexpr double kProductUlps = 24.0;         // a: measured at most 6.4ε (color * atten)
 // Results under float's normal range (1.2e-38) lose relative precision; below this
 // absolute level any difference is accepted.
 constexpr double kTiny = 1e-36;
@@ -169,6 +172,7 @@ double halfVectorError(const Reference& r) {
 // The share of the bound a float value uses: |f - r| / (distance from r to the bound
 // on that side). Above 1 means out of bounds.
 double boundUse(double f, double r, Interval b) {
+    if (f == r) return 0.0;
     const double room = f >= r ? b.hi - r : r - b.lo;
     return std::abs(f - r) / room;
 }
@@ -177,7 +181,8 @@ double boundUse(double f, double r, Interval b) {
 // Random inputs. mt19937 is bit-portable; the doubles are built from its raw bits (the
 // 53-bit recipe of genrand_res53), and every draw is its own statement (the order in
 // which function arguments are evaluated differs between GCC and Clang), so that the
-// inputs are the same everywhere.
+// inputs depend on neither the compiler nor the standard library (only libm's exp,
+// log, sin and cos could still differ between C libraries).
 class Random {
 public:
     explicit Random(std::uint32_t seed) : engine_(seed) {}
@@ -214,14 +219,17 @@ Problem randomProblem(Random& rng, Kind kind) {
     p.normal = rng.unitFloat();
     p.toEye = rng.unitFloat();
     p.towardsLight = rng.unitFloat();
-    p.surfacePosition = vec3(rng.inBox(dvec3(-10.0), dvec3(10.0)));
+    // Positions are made in double and rounded once: no float is widened back here
+    // (GCC 12's vectorizer was seen to widen such a float as the unrounded double).
+    const dvec3 surface = rng.inBox(dvec3(-10.0), dvec3(10.0));
     const double distance = rng.logUniform(1e-3, 1e3);
-    p.lightPosition = vec3(dvec3(p.surfacePosition) + distance * rng.onSphere());
+    const dvec3 towardsLight = rng.onSphere();
+    p.surfacePosition = vec3(surface);
+    p.lightPosition = vec3(surface + distance * towardsLight);
     p.attenuation = vec3(rng.inBox(dvec3(0.0), dvec3(2.0, 1.0, 1.0)));
     // Aim the spot near the surface point so that both sides of the cutoff are hit.
-    const dvec3 towardsSurface = ref::unit(dvec3(p.surfacePosition - p.lightPosition));
     const double scatter = rng.uniform(0, 2);
-    p.spotDirection = vec3(ref::unit(towardsSurface + scatter * rng.onSphere()));
+    p.spotDirection = vec3(ref::unit(-towardsLight + scatter * rng.onSphere()));
     p.cosCutoff = std::cos(static_cast<float>(rng.uniform(0, 90)) * 0.017453292f);
     p.spotExponent = rng.uniform() < 0.2 ? 0.0f : static_cast<float>(rng.uniform(0, 128));
     p.color = rng.color(2.0);
@@ -233,9 +241,10 @@ Problem randomProblem(Random& rng, Kind kind) {
 }
 
 // Checks float results against the reference and the bound, keeps the largest share
-// of the bound used, and reports the first few failures. Errors are also kept scaled by the term's scale A = color * atten * k (per unit of
-// light times material: the error in an image where A = 1), per shininess band, for
-// the lights without a spot (the spot factor's own error is measured apart).
+// of the bound used, and reports the first few failures. Errors are also kept scaled
+// by the term's scale A = color * atten * k (per unit of light times material: the
+// error in an image where A = 1), per shininess band, for the lights without a spot
+// (the spot factor's own error is measured apart).
 constexpr int kBands = 5;  // shininess 0, (0, 1), [1, 10), [10, 100), [100, 1000]
 int bandOf(float s) { return s == 0.0f ? 0 : s < 1.0f ? 1 : s < 10.0f ? 2 : s < 100.0f ? 3 : 4; }
 

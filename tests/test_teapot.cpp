@@ -185,14 +185,14 @@ TEST(TeapotShape, RimBodyLidAndBottomAreFourQuarterTurns) {
     const int n = 4;
     const std::size_t perPatch = (n + 1) * (n + 1);
     const Mesh mesh = tessellateTeapot(size, n);
-    auto clockwise = [](glm::vec3 p) { return glm::vec3(-p.z, p.y, p.x); };
-    auto counterClockwise = [](glm::vec3 p) { return glm::vec3(p.z, p.y, -p.x); };
     for (int first : {0, 4, 8, 20, 24, 28}) {
+        auto turn = [first](glm::vec3 p) {
+            return first == 28 ? glm::vec3(p.z, p.y, -p.x) : glm::vec3(-p.z, p.y, p.x);
+        };
         for (int patch = first + 1; patch < first + 4; ++patch) {
             for (std::size_t k = 0; k < perPatch; ++k) {
                 const std::size_t from = (patch - 1) * perPatch + k, to = patch * perPatch + k;
-                const glm::vec3 p = first == 28 ? counterClockwise(mesh.positions[from]) : clockwise(mesh.positions[from]);
-                const glm::vec3 normal = first == 28 ? counterClockwise(mesh.normals[from]) : clockwise(mesh.normals[from]);
+                const glm::vec3 p = turn(mesh.positions[from]), normal = turn(mesh.normals[from]);
                 ASSERT_LT(glm::length(mesh.positions[to] - p), 1e-5f * size) << "patch " << patch << " vertex " << k;
                 ASSERT_LT(glm::length(mesh.normals[to] - normal), 1e-5f) << "patch " << patch << " vertex " << k;
             }
@@ -206,7 +206,8 @@ TEST(TeapotNormals, AreFiniteAndUnitEverywhere) {
         for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
             const glm::vec3 p = mesh.positions[i], normal = mesh.normals[i];
             ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) << "vertex " << i;
-            ASSERT_TRUE(std::isfinite(normal.x) && std::isfinite(normal.y) && std::isfinite(normal.z)) << "vertex " << i;
+            ASSERT_TRUE(std::isfinite(normal.x) && std::isfinite(normal.y) && std::isfinite(normal.z))
+                << "vertex " << i;
             ASSERT_NEAR(glm::length(normal), 1.0f, 1e-6f) << "level " << n << " vertex " << i;
         }
     }
