@@ -6,4 +6,4 @@ add_executable(shadecheck
   scene_options.cpp
 )
 target_include_directories(shadecheck PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(shadecheck PRIVATE scenes image shading CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(shadecheck PRIVATE raster raytrace scenes image shading CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@ add_library(image STATIC
   file_access.cpp
   exr_io.cpp
   png_io.cpp
+  aov.cpp
 )
 target_include_directories(image PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(image PRIVATE OpenEXR::OpenEXR PkgConfig::STB)

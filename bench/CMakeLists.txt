@@ -1,0 +1,6 @@
+# Google Benchmark programs. Build type Release; run them by hand, not from ctest.
+find_package(benchmark REQUIRED)
+add_executable(bench_raster bench_raster.cpp)
+target_link_libraries(bench_raster PRIVATE raster shading benchmark::benchmark)
+add_executable(bench_tracer bench_tracer.cpp)
+target_link_libraries(bench_tracer PRIVATE raytrace shading benchmark::benchmark)
