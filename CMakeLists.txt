@@ -45,6 +45,7 @@ add_subdirectory(scenes)
 add_subdirectory(image)
 add_subdirectory(raster)
 add_subdirectory(raytrace)
+add_subdirectory(compare)
 add_subdirectory(cli)
 add_subdirectory(bench)
 

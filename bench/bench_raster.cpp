@@ -1,2 +1,160 @@
+// Frame time of the GL pipeline beside a bare draw of the same mesh into the same
+// render targets (RasterRenderer::renderBaseline: position transform only, constant
+// outputs, the same upload and readback), measured in the same iterations, so the
+// ratio is our overhead over what llvmpipe itself needs for that geometry. A second
+// bare draw also writes gl_PrimitiveID and the object id: reading gl_PrimitiveID
+// costs llvmpipe a primitive-assembly pass of its own, so ratio_ids is the overhead
+// of the shading over a bare draw that produces the same ids.
+//
+//   cmake -S . -B build-release -DCMAKE_BUILD_TYPE=Release
+//   cmake --build build-release --target bench_raster
+//   build-release/bench/bench_raster
+//
+// Each iteration renders one frame in the mode (timed: the benchmark's time) and the
+// two bare frames (not timed, reported as counters). Counters, in milliseconds per
+// frame: frame_ms, bare_ms and bare_ids_ms (whole frames: upload, draw, readback),
+// draw_ms, bare_draw_ms and bare_ids_draw_ms (the draw stage alone, finished with
+// glFinish), upload_ms and readback_ms; ratio = frame_ms / bare_ms, ratio_ids =
+// frame_ms / bare_ids_ms, and draw_ratio, draw_ratio_ids the same for the draw stage.
+// cpu_ratio and cpu_ratio_ids are the same ratios of process CPU time (every llvmpipe
+// thread included). On a shared machine the wall times move with the load; the
+// ratios, from interleaved frames, move less, and the CPU-time ratios least.
 #include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <string>
+
+#include "image/aov.h"
+#include "raster/raster_renderer.h"
+#include "scenes/parser.h"
+
+namespace {
+
+namespace raster = shadecheck::raster;
+namespace scenes = shadecheck::scenes;
+using Clock = std::chrono::steady_clock;
+
+raster::RasterRenderer& renderer() {
+    static raster::RasterRenderer instance;
+    return instance;
+}
+
+// The source tree, from this file's own path (CMake compiles it by absolute path;
+// bench/CMakeLists.txt defines no source-directory macro).
+std::filesystem::path sourceDirectory() {
+    return std::filesystem::path(__FILE__).parent_path().parent_path();
+}
+
+const scenes::Scene& lectureScene() {
+    static const scenes::Scene scene =
+        scenes::parseSceneFile(sourceDirectory() / "scenes/catalog/lecture/mytest3.scene");
+    return scene;
+}
+
+// A UV sphere of 8n(2n - 1) = 998,000 triangles (n = 250) filling most of a
+// 1024x1024 frame, under a directional and a point light.
+const scenes::Scene& millionTriangleSphere() {
+    static const scenes::Scene scene = scenes::parseSceneText(
+        "size 1024 1024\n"
+        "camera 0 0 3.2  0 0 0  0 1 0  45\n"
+        "maxdepth 1\nshadows off\n"
+        "tessellation 250\n"
+        "directional 0.5 0.5 1  0.8 0.8 0.8\n"
+        "point -2 1 3  0.5 0.5 0.7\n"
+        "ambient 0.05 0.05 0.05\ndiffuse 0.6 0.4 0.3\nspecular 0.5 0.5 0.5\nshininess 60\n"
+        "sphere 0 0 0 1\n",
+        "million-sphere", ".");
+    return scene;
+}
+
+double msSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// CPU time of the whole process (all threads), in milliseconds.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+void frameBeside(benchmark::State& state, const scenes::Scene& scene, scenes::ShadingMode mode) {
+    raster::RasterRenderer& r = renderer();
+    shadecheck::image::Frame frame = shadecheck::image::aov::makeRenderFrame(scene.width, scene.height);
+    shadecheck::image::Frame bareFrame = shadecheck::image::aov::makeRenderFrame(scene.width, scene.height);
+    shadecheck::image::Frame idsFrame = shadecheck::image::aov::makeRenderFrame(scene.width, scene.height);
+    // Warm up: build both programs, allocate the targets, touch every buffer, and let
+    // llvmpipe compile its draw-time variants (the first draw is several times slower).
+    for (int i = 0; i < 2; ++i) {
+        r.renderInto(scene, mode, frame);
+        r.renderBaseline(scene, bareFrame);
+        r.renderBaseline(scene, idsFrame, nullptr, true);
+    }
+
+    double frameMs = 0, bareMs = 0, idsMs = 0, drawMs = 0, bareDrawMs = 0, idsDrawMs = 0, uploadMs = 0,
+           readbackMs = 0, cpuMs = 0, bareCpuMs = 0, idsCpuMs = 0;
+    for (auto _ : state) {
+        raster::RasterTimings ours;
+        double cpu = processCpuMs();
+        Clock::time_point start = Clock::now();
+        r.renderInto(scene, mode, frame, &ours);
+        const double elapsed = msSince(start);
+        cpuMs += processCpuMs() - cpu;
+        state.SetIterationTime(elapsed / 1000.0);
+        frameMs += elapsed;
+        drawMs += ours.drawMs;
+        uploadMs += ours.uploadMs;
+        readbackMs += ours.readbackMs;
+
+        raster::RasterTimings bare;
+        cpu = processCpuMs();
+        start = Clock::now();
+        r.renderBaseline(scene, bareFrame, &bare);
+        bareMs += msSince(start);
+        bareCpuMs += processCpuMs() - cpu;
+        bareDrawMs += bare.drawMs;
+
+        raster::RasterTimings ids;
+        cpu = processCpuMs();
+        start = Clock::now();
+        r.renderBaseline(scene, idsFrame, &ids, true);
+        idsMs += msSince(start);
+        idsCpuMs += processCpuMs() - cpu;
+        idsDrawMs += ids.drawMs;
+        benchmark::DoNotOptimize(frame.channel("R").data());
+        benchmark::DoNotOptimize(bareFrame.channel("R").data());
+        benchmark::DoNotOptimize(idsFrame.channel("R").data());
+    }
+    const double n = static_cast<double>(state.iterations());
+    state.counters["frame_ms"] = frameMs / n;
+    state.counters["bare_ms"] = bareMs / n;
+    state.counters["bare_ids_ms"] = idsMs / n;
+    state.counters["ratio"] = frameMs / bareMs;
+    state.counters["ratio_ids"] = frameMs / idsMs;
+    state.counters["draw_ms"] = drawMs / n;
+    state.counters["bare_draw_ms"] = bareDrawMs / n;
+    state.counters["bare_ids_draw_ms"] = idsDrawMs / n;
+    state.counters["draw_ratio"] = drawMs / bareDrawMs;
+    state.counters["draw_ratio_ids"] = drawMs / idsDrawMs;
+    state.counters["cpu_ratio"] = cpuMs / bareCpuMs;
+    state.counters["cpu_ratio_ids"] = cpuMs / idsCpuMs;
+    state.counters["upload_ms"] = uploadMs / n;
+    state.counters["readback_ms"] = readbackMs / n;
+    state.counters["triangles"] = static_cast<double>(scene.triangleCount());
+}
+
+void lecture(benchmark::State& state, scenes::ShadingMode mode) { frameBeside(state, lectureScene(), mode); }
+void sphere(benchmark::State& state, scenes::ShadingMode mode) { frameBeside(state, millionTriangleSphere(), mode); }
+
+}  // namespace
+
+BENCHMARK_CAPTURE(lecture, flat, scenes::ShadingMode::flat)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(lecture, gouraud, scenes::ShadingMode::gouraud)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(lecture, phong, scenes::ShadingMode::phong)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(sphere, flat, scenes::ShadingMode::flat)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(4.0);
+BENCHMARK_CAPTURE(sphere, gouraud, scenes::ShadingMode::gouraud)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(4.0);
+BENCHMARK_CAPTURE(sphere, phong, scenes::ShadingMode::phong)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(4.0);
+
 BENCHMARK_MAIN();

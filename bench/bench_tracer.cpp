@@ -1,2 +1,160 @@
+// Tracer throughput on a ~1M-triangle sphere at 1024x1024 (issue 4, item 10): raw
+// rtcIntersect16 on the tracer's own BVH and camera rays with no shading, beside the
+// full shaded frame (every AOV written) without and with shadow rays, in one run.
+// Target: the shaded frame at >= 70% of the raw ray rate.
+//
+//   cmake -S . -B build-release -DCMAKE_BUILD_TYPE=Release && cmake --build build-release --target bench_tracer
+//   build-release/bench/bench_tracer
+//
+// Counters: Mrays/s counts every ray cast (primary + shadow); primary_Mrays/s only
+// the primary rays, one per pixel: compare a shaded row's primary_Mrays/s with the raw
+// row of the same thread count (threads=N) from the same run.
+#include <atomic>
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+
 #include <benchmark/benchmark.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "image/aov.h"
+#include "raytrace/camera_rays.h"
+#include "raytrace/embree_device.h"
+#include "raytrace/eye_scene.h"
+#include "raytrace/fp_mode.h"
+#include "raytrace/tracer.h"
+#include "scenes/parser.h"
+
+namespace {
+
+using namespace shadecheck;
+
+constexpr int side = 1024;
+
+// tessellation 250: 8 n (2n - 1) = 998,000 triangles. The sphere covers about 55% of
+// the frame, so the background rays (cheap misses) do not flatter the rate.
+// `lights` are scene lines; `shadows` turns the shadow effect on or off.
+scenes::Scene sphereScene(bool shadows) {
+    std::string text = "size 1024 1024\ncamera 0 0 2.6  0 0 0  0 1 0  50\ntessellation 250\nmaxdepth 1\n";
+    text += shadows ? "shadows on\n" : "shadows off\n";
+    text += "directional 0.5 0.6 0.7  0.8 0.8 0.8\npoint 2 2 3  0.5 0.5 0.5\n";
+    text += "ambient 0.05 0.05 0.05\ndiffuse 0.6 0.4 0.3\nspecular 0.3 0.3 0.3\nshininess 40\nsphere 0 0 0 1\n";
+    return scenes::parseSceneText(text, "bench-sphere", ".");
+}
+
+// The tracer's own BVH (same builder, same flags) and camera rays, built once.
+struct RawSetup {
+    scenes::Scene scene = sphereScene(false);
+    raytrace::EmbreeDevice device;
+    raytrace::EyeScene bvh{device, scene, false};
+    raytrace::CameraRays camera{scene.camera, side, side};
+};
+
+RawSetup& rawSetup() {
+    static RawSetup setup;
+    return setup;
+}
+
+// The frame loop's packets (4x4 rays in 256x4-pixel strips over TBB, as
+// raytrace/frame_loop.cpp) with nothing after rtcIntersect16 but a count of hits, so
+// the rays cannot be optimized away.
+void BM_RawIntersect16(benchmark::State& state) {
+    const int threads = static_cast<int>(state.range(0));
+    RawSetup& s = rawSetup();
+    tbb::task_arena arena(threads);
+    constexpr int stripWidth = 256, stripHeight = 4;
+    const int stripsX = side / stripWidth, strips = stripsX * (side / stripHeight);
+    std::atomic<unsigned long long> hits{0};
+    for (auto _ : state) {
+        arena.execute([&] {
+            tbb::parallel_for(tbb::blocked_range<int>(0, strips), [&](const tbb::blocked_range<int>& range) {
+                raytrace::ScopedFlushDenormals flush;
+                RTCIntersectContext context;
+                rtcInitIntersectContext(&context);
+                unsigned long long local = 0;
+                for (int strip = range.begin(); strip != range.end(); ++strip) {
+                    const int x0 = (strip % stripsX) * stripWidth, y0 = (strip / stripsX) * stripHeight;
+                    for (int px = x0; px < x0 + stripWidth; px += 4) {
+                        alignas(64) int valid[16];
+                        alignas(64) RTCRayHit16 packet;
+                        for (int i = 0; i < 16; ++i) {
+                            glm::vec3 d = s.camera.direction(px + i % 4, y0 + i / 4);
+                            valid[i] = -1;
+                            packet.ray.org_x[i] = packet.ray.org_y[i] = packet.ray.org_z[i] = 0.0f;
+                            packet.ray.dir_x[i] = d.x;
+                            packet.ray.dir_y[i] = d.y;
+                            packet.ray.dir_z[i] = d.z;
+                            packet.ray.tnear[i] = s.camera.tnear();
+                            packet.ray.tfar[i] = s.camera.tfar();
+                            packet.ray.time[i] = 0.0f;
+                            packet.ray.mask[i] = 0xFFFFFFFFu;
+                            packet.ray.id[i] = static_cast<unsigned>(i);
+                            packet.ray.flags[i] = 0;
+                            packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+                            packet.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+                            packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+                        }
+                        rtcIntersect16(valid, s.bvh.handle(), &context, &packet);
+                        for (int i = 0; i < 16; ++i) local += packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+                    }
+                }
+                hits += local;
+            });
+        });
+    }
+    benchmark::DoNotOptimize(hits.load());
+    const double rays = static_cast<double>(side) * side;
+    state.counters["Mrays/s"] = benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["primary_Mrays/s"] = state.counters["Mrays/s"];
+    state.counters["covered"] = static_cast<double>(hits.load()) / static_cast<double>(state.iterations()) / rays;
+    state.counters["threads"] = threads;
+}
+
+// The full frame: shading of every hit in the given mode, every AOV layer written to
+// a reused frame (fresh pages cost ~7 us each here, which would time the allocator).
+// Tracers are cached: Google Benchmark calls a benchmark several times while it
+// settles on an iteration count, and a 1M-triangle build takes ~0.3 s.
+struct Shaded {
+    Shaded(raytrace::TraceShading mode, bool shadows, int threads)
+        : scene(sphereScene(shadows)), tracer(scene, [&] {
+              raytrace::TraceOptions options;
+              options.shading = mode;
+              options.threads = threads;
+              return options;
+          }()), frame(image::aov::makeRenderFrame(side, side)) {}
+    scenes::Scene scene;
+    raytrace::Tracer tracer;
+    image::Frame frame;
+};
+
+void shaded(benchmark::State& state, raytrace::TraceShading mode, bool shadows) {
+    const int threads = static_cast<int>(state.range(0));
+    static std::map<std::tuple<raytrace::TraceShading, bool, int>, std::unique_ptr<Shaded>> cache;
+    auto& entry = cache[{mode, shadows, threads}];
+    if (!entry) entry = std::make_unique<Shaded>(mode, shadows, threads);
+    raytrace::TraceStats stats;
+    for (auto _ : state) entry->tracer.render(entry->frame, &stats);
+    const double primary = static_cast<double>(stats.primaryRays);
+    const double all = primary + static_cast<double>(stats.shadowRays + stats.reflectionRays);
+    state.counters["Mrays/s"] = benchmark::Counter(all * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["primary_Mrays/s"] = benchmark::Counter(primary * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["shadow_rays_per_frame"] = static_cast<double>(stats.shadowRays);
+    state.counters["threads"] = threads;
+    state.counters["build_ms"] = entry->tracer.buildMs();
+}
+
+void BM_ShadedPhong(benchmark::State& state) { shaded(state, raytrace::TraceShading::phong, false); }
+void BM_ShadedGouraud(benchmark::State& state) { shaded(state, raytrace::TraceShading::gouraud, false); }
+void BM_ShadedPhongShadows(benchmark::State& state) { shaded(state, raytrace::TraceShading::phong, true); }
+
+BENCHMARK(BM_RawIntersect16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_ShadedPhong)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_ShadedGouraud)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_ShadedPhongShadows)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+}  // namespace
+
 BENCHMARK_MAIN();

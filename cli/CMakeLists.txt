@@ -4,6 +4,9 @@ add_executable(shadecheck
   main.cpp
   info_command.cpp
   scene_options.cpp
+  effects_option.cpp
+  render_command.cpp
+  compare_command.cpp
 )
 target_include_directories(shadecheck PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(shadecheck PRIVATE raster raytrace scenes image shading CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(shadecheck PRIVATE raster raytrace compare scenes image shading CLI11::CLI11 nlohmann_json::nlohmann_json)

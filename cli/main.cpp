@@ -5,7 +5,9 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/exit_codes.h"
+#include "cli/compare_command.h"
 #include "cli/info_command.h"
+#include "cli/render_command.h"
 #include "cli/version.h"
 #include "image/image_error.h"
 #include "scenes/scene_error.h"
@@ -20,6 +22,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     int exitCode = cli::exitInternalError;
     cli::addInfoCommand(app, exitCode);
+    cli::addRenderCommand(app, exitCode);
+    cli::addCompareCommand(app, exitCode);
 
     // User errors are caught once, here: one line on stderr and the documented code.
     try {

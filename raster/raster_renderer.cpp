@@ -1,0 +1,208 @@
+#include "raster/raster_renderer.h"
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "image/aov.h"
+#include "raster/aov_targets.h"
+#include "raster/gl.h"
+#include "raster/gl_check.h"
+#include "raster/gl_context.h"
+#include "raster/program.h"
+#include "raster/render_targets.h"
+#include "raster/scene_buffers.h"
+#include "raster/shader_source.h"
+#include "raster/uniform_layout.h"
+
+namespace shadecheck::raster {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// The effects this engine simulated for the scene (SCENE_LANGUAGE.md, "Effects"): of
+// the four, the rasterizer does attenuation and spot lights, never shadows or mirror
+// reflection. Written with scenes' words ("attenuation,spot", "none"), as the tracer.
+std::string simulatedEffects(const scenes::Scene& scene) {
+    scenes::Effects possible;
+    possible.attenuation = true;
+    possible.spotLights = true;
+    return scenes::toString(scene.effects.restrictedTo(possible));
+}
+
+template <typename T>
+void uploadUniforms(const GlObject& buffer, const std::vector<T>& data) {
+    glBindBuffer(GL_UNIFORM_BUFFER, buffer.get());
+    glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(T)), data.data(), GL_DYNAMIC_DRAW);
+}
+
+}  // namespace
+
+// Everything GL the renderer keeps between frames. Made on the first render, after the
+// context exists (GL names are only valid in a current context).
+struct RasterRenderer::Context {
+    Context()
+        : targets(static_cast<int>(aovTargets.size())),
+          cameraBuffer(GlObject::create(GlKind::buffer)),
+          objectBuffer(GlObject::create(GlKind::buffer)),
+          directionalBuffer(GlObject::create(GlKind::buffer)),
+          pointBuffer(GlObject::create(GlKind::buffer)),
+          spotBuffer(GlObject::create(GlKind::buffer)) {
+        GLint alignment = 0;
+        glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment);
+        checkGl("glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT)");
+        // Each object's block starts at a multiple of the alignment GL demands of
+        // glBindBufferRange offsets.
+        const std::size_t a = alignment > 0 ? static_cast<std::size_t>(alignment) : 1;
+        objectStride = (sizeof(ObjectUniforms) + a - 1) / a * a;
+    }
+
+    // The cached program for key, building (and checking) it on first use.
+    GLuint program(const ProgramKey& key) {
+        auto found = programs.find(key);
+        if (found != programs.end()) return found->second.get();
+        GlObject built = buildProgram(describe(key), surfaceSources(key));
+        bindUniformBlocks(built.get(), key);
+        checkOutputLocations(built.get());
+        return programs.emplace(key, std::move(built)).first->second.get();
+    }
+
+    void uploadUniformBuffers(const scenes::Scene& scene) {
+        const CameraUniforms camera{scene.camera.projection};
+        glBindBuffer(GL_UNIFORM_BUFFER, cameraBuffer.get());
+        glBufferData(GL_UNIFORM_BUFFER, sizeof camera, &camera, GL_DYNAMIC_DRAW);
+
+        objectStaging.assign(objectStride * scene.objects.size(), std::byte{0});
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const ObjectUniforms object = objectUniforms(scene.camera, scene.objects[i]);
+            std::memcpy(objectStaging.data() + i * objectStride, &object, sizeof object);
+        }
+        glBindBuffer(GL_UNIFORM_BUFFER, objectBuffer.get());
+        glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(objectStaging.size()), objectStaging.data(),
+                     GL_DYNAMIC_DRAW);
+
+        const LightUniforms lights = lightUniforms(scene);
+        uploadUniforms(directionalBuffer, lights.directional);
+        uploadUniforms(pointBuffer, lights.point);
+        uploadUniforms(spotBuffer, lights.spot);
+        glBindBufferBase(GL_UNIFORM_BUFFER, cameraBinding, cameraBuffer.get());
+        if (!lights.directional.empty()) glBindBufferBase(GL_UNIFORM_BUFFER, directionalLightBinding, directionalBuffer.get());
+        if (!lights.point.empty()) glBindBufferBase(GL_UNIFORM_BUFFER, pointLightBinding, pointBuffer.get());
+        if (!lights.spot.empty()) glBindBufferBase(GL_UNIFORM_BUFFER, spotLightBinding, spotBuffer.get());
+        checkGl("uploading the uniform buffers");
+    }
+
+    void drawObjects(GLuint programName) {
+        targets.bindAndClear(aovBackground());
+        glUseProgram(programName);
+        // An ordinary opaque GL frame: depth test, no blending, no culling (the lecture
+        // draws both faces; closed meshes hide their back faces by depth).
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE);
+        // GL's default, stated: flat varyings come from the triangle's last vertex.
+        glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
+        buffers.bind();
+        const std::vector<DrawRange>& ranges = buffers.ranges();
+        for (std::size_t i = 0; i < ranges.size(); ++i) {
+            if (ranges[i].indexCount == 0) continue;
+            glBindBufferRange(GL_UNIFORM_BUFFER, objectBinding, objectBuffer.get(),
+                              static_cast<GLintptr>(i * objectStride), sizeof(ObjectUniforms));
+            glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(ranges[i].indexCount), GL_UNSIGNED_INT,
+                                     reinterpret_cast<const void*>(ranges[i].firstIndex * sizeof(std::uint32_t)),
+                                     ranges[i].baseVertex);
+        }
+        checkGl("drawing the scene");
+        glFinish();
+        checkGl("glFinish");
+        glBindVertexArray(0);
+        glUseProgram(0);
+    }
+
+    RenderTargets targets;
+    SceneBuffers buffers;
+    std::map<ProgramKey, GlObject> programs;
+    GlObject cameraBuffer;
+    GlObject objectBuffer;
+    GlObject directionalBuffer;
+    GlObject pointBuffer;
+    GlObject spotBuffer;
+    std::size_t objectStride = sizeof(ObjectUniforms);
+    std::vector<std::byte> objectStaging;
+    std::vector<float> readbackStaging;
+};
+
+RasterRenderer::RasterRenderer() = default;
+RasterRenderer::~RasterRenderer() = default;
+
+std::size_t RasterRenderer::programCount() const {
+    return context ? context->programs.size() : 0;
+}
+
+image::Frame RasterRenderer::render(const scenes::Scene& scene, scenes::ShadingMode mode, RasterTimings* timings) {
+    image::Frame frame = image::aov::makeRenderFrame(scene.width, scene.height);
+    renderInto(scene, mode, frame, timings);
+    return frame;
+}
+
+void RasterRenderer::renderInto(const scenes::Scene& scene, scenes::ShadingMode mode, image::Frame& frame,
+                                RasterTimings* timings) {
+    draw(scene, programKeyFor(scene, programKindFor(mode)), frame, timings);
+    frame.metadata()[std::string(image::aov::engineKey)] = "raster";
+    frame.metadata()[std::string(image::aov::shadingKey)] = std::string(scenes::toString(mode));
+    frame.metadata()[std::string(image::aov::effectsKey)] = simulatedEffects(scene);
+    frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
+}
+
+void RasterRenderer::renderBaseline(const scenes::Scene& scene, image::Frame& frame, RasterTimings* timings,
+                                    bool writeIds) {
+    draw(scene, programKeyFor(scene, writeIds ? ProgramKind::baselineIds : ProgramKind::baseline), frame, timings);
+    frame.metadata()[std::string(image::aov::engineKey)] = "raster";
+    frame.metadata()[std::string(image::aov::shadingKey)] = writeIds ? "baseline-ids" : "baseline";
+    frame.metadata()[std::string(image::aov::effectsKey)] = scenes::toString(scenes::Effects{});
+    frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
+}
+
+void RasterRenderer::draw(const scenes::Scene& scene, const ProgramKey& key, image::Frame& frame,
+                          RasterTimings* timings) {
+    if (frame.width() != scene.width || frame.height() != scene.height) {
+        throw std::invalid_argument("the frame is " + std::to_string(frame.width()) + "x" +
+                                    std::to_string(frame.height()) + " but the scene is " +
+                                    std::to_string(scene.width) + "x" + std::to_string(scene.height));
+    }
+    RasterTimings local;
+    RasterTimings& t = timings ? *timings : local;
+
+    Clock::time_point start = Clock::now();
+    ensureGlContext();
+    if (!context) context = std::make_unique<Context>();
+    const GLuint programName = context->program(key);
+    context->targets.resize(scene.width, scene.height);
+    t.setupMs = millisecondsSince(start);
+
+    start = Clock::now();
+    context->buffers.upload(scene);
+    context->uploadUniformBuffers(scene);
+    t.uploadMs = millisecondsSince(start);
+
+    start = Clock::now();
+    context->drawObjects(programName);
+    t.drawMs = millisecondsSince(start);
+
+    start = Clock::now();
+    readAovTargets(context->targets, frame, context->readbackStaging);
+    t.readbackMs = millisecondsSince(start);
+}
+
+}  // namespace shadecheck::raster

@@ -8,16 +8,21 @@
 
 namespace shadecheck::raster {
 
+struct ProgramKey;
+
 // Wall-clock milliseconds of each stage of one render.
 struct RasterTimings {
-    double setupMs = 0.0;     // context (first use only) and program build
-    double uploadMs = 0.0;    // vertex buffers
-    double drawMs = 0.0;      // draw calls, finished (glFinish)
+    double setupMs = 0.0;     // context (first use only), program build (first use of a
+                              // specialisation only) and render targets (on a size change)
+    double uploadMs = 0.0;    // vertex, index and uniform buffers
+    double drawMs = 0.0;      // clears and draw calls, finished (glFinish)
     double readbackMs = 0.0;  // glReadPixels of every render target into the Frame
 };
 
-// One offscreen GL context for the process, created on first use and reused across
-// frames and scenes. Not thread-safe: render from one thread.
+// One offscreen GL context for the process (raster/gl_context.h), created on first use
+// and reused across frames, scenes and renderers. A renderer keeps its programs (one
+// per specialisation, see raster/shader_source.h), render targets and buffers between
+// renders. Not thread-safe: render from one thread.
 class RasterRenderer {
 public:
     RasterRenderer();
@@ -30,7 +35,29 @@ public:
     // if a shader fails to compile or link, or on a GL error.
     image::Frame render(const scenes::Scene& scene, scenes::ShadingMode mode, RasterTimings* timings = nullptr);
 
+    // As render(), into a frame made by image::aov::makeRenderFrame(scene.width,
+    // scene.height) (or returned by an earlier render of the same size), so repeated
+    // renders reuse its memory. Every channel is overwritten. Throws
+    // std::invalid_argument if the frame's size differs from the scene's, and
+    // std::out_of_range if it lacks a channel.
+    void renderInto(const scenes::Scene& scene, scenes::ShadingMode mode, image::Frame& frame,
+                    RasterTimings* timings = nullptr);
+
+    // The benchmark's bare draw: the same upload, render targets, depth test, draw calls
+    // and readback as renderInto, but with a trivial program (position transform only,
+    // constant outputs): what llvmpipe itself needs for this mesh and these targets.
+    // With writeIds the program also writes primID (gl_PrimitiveID) and objectID, which
+    // costs llvmpipe a primitive-assembly pass of its own (see baseline.frag). The
+    // frame's contents are meaningless except coverage A and those ids.
+    void renderBaseline(const scenes::Scene& scene, image::Frame& frame, RasterTimings* timings = nullptr,
+                        bool writeIds = false);
+
+    // How many distinct programs this renderer has built (its cache's size).
+    std::size_t programCount() const;
+
 private:
+    void draw(const scenes::Scene& scene, const ProgramKey& key, image::Frame& frame, RasterTimings* timings);
+
     struct Context;
     std::unique_ptr<Context> context;
 };

@@ -1,0 +1,123 @@
+#include "raytrace/tracer.h"
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "image/aov.h"
+#include "raytrace/camera_rays.h"
+#include "raytrace/embree_device.h"
+#include "raytrace/eye_scene.h"
+#include "raytrace/fp_mode.h"
+#include "raytrace/frame_loop.h"
+#include "raytrace/lights.h"
+
+namespace shadecheck::raytrace {
+
+std::string_view toString(TraceShading shading) {
+    switch (shading) {
+    case TraceShading::flat: return "flat";
+    case TraceShading::gouraud: return "gouraud";
+    case TraceShading::phong: return "phong";
+    case TraceShading::exact: return "exact";
+    }
+    return "?";
+}
+
+std::optional<TraceShading> parseTraceShading(std::string_view word) {
+    for (TraceShading s : {TraceShading::flat, TraceShading::gouraud, TraceShading::phong, TraceShading::exact}) {
+        if (word == toString(s)) return s;
+    }
+    return std::nullopt;
+}
+
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+struct Tracer::Impl {
+    Impl(const scenes::Scene& scene, const TraceOptions& options)
+        : options(options),
+          simulated(scene.effects.restrictedTo(options.allowedEffects)),
+          sceneName(scene.sourceName),
+          camera(scene.camera, scene.width, scene.height),
+          lights(prepareLights(scene.lights, simulated)),
+          arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic),
+          bvh(buildScene(scene)),
+          // maxdepth counts ray segments, the primary one included: maxdepth 1 is no
+          // reflection (SCENE_LANGUAGE.md, "Effects"), the default 5 is four bounces.
+          settings{options.shading, simulated.shadows, simulated.reflection,
+                   simulated.reflection ? scene.maxDepth : 1} {}
+
+    // The build runs in Embree's own task arena on all cores, whatever options.threads
+    // says: the only build-thread setting Embree has is process-wide (EmbreeDevice),
+    // and committing inside a smaller arena of ours measurably left Embree one thread.
+    // The BVH is the same for any thread count (tests/test_tracer.cpp checks the frame).
+    std::unique_ptr<EyeScene> buildScene(const scenes::Scene& scene) {
+        auto start = std::chrono::steady_clock::now();
+        ScopedFlushDenormals flush;
+        auto built = std::make_unique<EyeScene>(device, scene, options.shading == TraceShading::exact);
+        buildMs = millisecondsSince(start);
+        return built;
+    }
+
+    TraceOptions options;
+    scenes::Effects simulated;
+    std::string sceneName;
+    EmbreeDevice device;
+    CameraRays camera;
+    std::vector<TraceLight> lights;
+    tbb::task_arena arena;  // the trace's threads, kept across frames (see frame_loop.h)
+    double buildMs = 0.0;  // declared before bvh: buildScene() sets it while bvh is initialized
+    std::unique_ptr<EyeScene> bvh;  // destroyed before device, which it needs
+    TraceSettings settings;
+};
+
+Tracer::Tracer(const scenes::Scene& scene, const TraceOptions& options)
+    : impl(std::make_unique<Impl>(scene, options)) {}
+
+Tracer::~Tracer() = default;
+
+const scenes::Effects& Tracer::simulated() const { return impl->simulated; }
+
+double Tracer::buildMs() const { return impl->buildMs; }
+
+image::Frame Tracer::render(TraceStats* stats) const {
+    image::Frame frame = image::aov::makeRenderFrame(impl->camera.width(), impl->camera.height());
+    render(frame, stats);
+    return frame;
+}
+
+void Tracer::render(image::Frame& frame, TraceStats* stats) const {
+    auto start = std::chrono::steady_clock::now();
+    RayCounts counts = renderFrame(*impl->bvh, impl->camera, impl->lights, impl->settings, impl->arena, frame);
+    impl->device.throwIfFailed("tracing");
+    double traceMs = millisecondsSince(start);
+
+    auto& meta = frame.metadata();
+    meta[std::string(image::aov::engineKey)] = "trace";
+    meta[std::string(image::aov::shadingKey)] = std::string(toString(impl->options.shading));
+    meta[std::string(image::aov::effectsKey)] = scenes::toString(impl->simulated);
+    meta[std::string(image::aov::sceneKey)] = impl->sceneName;
+    meta[std::string(raysKey)] = "primary=" + std::to_string(counts.primary) + " shadow=" +
+                                 std::to_string(counts.shadow) + " reflection=" + std::to_string(counts.reflection);
+    if (stats) {
+        stats->simulated = impl->simulated;
+        stats->primaryRays = counts.primary;
+        stats->shadowRays = counts.shadow;
+        stats->reflectionRays = counts.reflection;
+        stats->buildMs = impl->buildMs;
+        stats->traceMs = traceMs;
+    }
+}
+
+image::Frame trace(const scenes::Scene& scene, const TraceOptions& options, TraceStats* stats) {
+    Tracer tracer(scene, options);
+    return tracer.render(stats);
+}
+
+}  // namespace shadecheck::raytrace

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string_view>
 
@@ -21,17 +22,56 @@ struct TraceOptions {
     TraceShading shading = TraceShading::phong;
     // The effects to simulate: those the scene calls for, intersected with these.
     scenes::Effects allowedEffects{true, true, true, true};
-    int threads = 0;  // 0: all cores
+    // Threads that trace; 0: all cores. The BVH build always uses all cores: Embree's
+    // only build-thread setting is process-wide (see embree_device.h).
+    int threads = 0;
 };
 
 // What one trace did.
 struct TraceStats {
     scenes::Effects simulated;  // the effects actually simulated
+    // One primary ray per pixel, covered or not: width * height.
     std::uint64_t primaryRays = 0;
+    // One per light per shaded point (primary and mirror hits) when shadows are
+    // simulated, whatever the point's N.L; 0 otherwise.
     std::uint64_t shadowRays = 0;
+    // One per mirror bounce: from each hit with a nonzero specular color, while the
+    // path has fewer than maxdepth segments; 0 without reflection.
     std::uint64_t reflectionRays = 0;
     double buildMs = 0.0;  // BVH build
     double traceMs = 0.0;  // rays and shading
+};
+
+// Frame metadata the tracer adds beside image/aov.h's keys: the rays cast, as
+// "primary=N shadow=N reflection=N".
+inline constexpr std::string_view raysKey = "shadecheck:trace.rays";
+
+// A scene prepared for tracing: eye-space geometry and its BVH, lights with the
+// effects decided. Build once, render many times (benchmarks, sweeps); render() may be
+// called from one thread at a time.
+class Tracer {
+public:
+    // Throws std::runtime_error for an Embree error.
+    Tracer(const scenes::Scene& scene, const TraceOptions& options);
+    ~Tracer();
+    Tracer(const Tracer&) = delete;
+    Tracer& operator=(const Tracer&) = delete;
+
+    const scenes::Effects& simulated() const;
+    double buildMs() const;
+
+    // A new frame with the channels of image/aov.h and the metadata filled.
+    image::Frame render(TraceStats* stats = nullptr) const;
+    // Into an existing frame of the scene's size with those channels (from
+    // aov::makeRenderFrame): every pixel of every channel is overwritten, and the
+    // metadata set. Fresh memory is slow (PLATFORM_FACTS.md), so timed loops reuse one.
+    // Throws std::invalid_argument for a frame of another size, std::out_of_range for
+    // a missing channel.
+    void render(image::Frame& frame, TraceStats* stats = nullptr) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl;
 };
 
 // Renders the scene at scene.width x scene.height into a frame with the channels of

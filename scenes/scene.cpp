@@ -60,6 +60,18 @@ std::string_view toString(ShapeKind kind) {
     return "?";
 }
 
+std::string toString(const Effects& effects) {
+    std::string list;
+    auto add = [&list](bool on, const char* name) {
+        if (on) list += (list.empty() ? "" : ",") + std::string(name);
+    };
+    add(effects.attenuation, "attenuation");
+    add(effects.shadows, "shadows");
+    add(effects.reflection, "reflection");
+    add(effects.spotLights, "spot");
+    return list.empty() ? "none" : list;
+}
+
 std::ostream& operator<<(std::ostream& out, const Light& light) {
     out << toString(light.type) << " light, color " << light.color;
     if (light.type == LightType::directional) {

@@ -82,6 +82,11 @@ struct Effects {
     bool shadows = false;
     bool reflection = false;
     bool spotLights = false;
+
+    Effects restrictedTo(const Effects& allowed) const {
+        return {attenuation && allowed.attenuation, shadows && allowed.shadows, reflection && allowed.reflection,
+                spotLights && allowed.spotLights};
+    }
 };
 
 // How the dialect was decided, for `info` and for error messages.
@@ -111,6 +116,9 @@ std::string_view toString(Dialect dialect);
 std::string_view toString(DialectSource source);
 std::string_view toString(LightType type);
 std::string_view toString(ShapeKind kind);
+// "attenuation,shadows,reflection,spot" for those on, "none" when none is: the words
+// of the command line's --effects, also written to frame metadata.
+std::string toString(const Effects& effects);
 
 std::ostream& operator<<(std::ostream& out, const Light& light);
 std::ostream& operator<<(std::ostream& out, const Object& object);

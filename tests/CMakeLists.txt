@@ -9,7 +9,10 @@ function(shadecheck_add_test name)
   target_compile_definitions(${name} PRIVATE
     SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>")
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  # libOSMesa leaks a few hundred bytes at exit (not ours): sanitizer builds suppress
+  # exactly that; child `shadecheck` processes inherit the variable.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/raster/lsan.supp")
 endfunction()
 
 shadecheck_add_test(test_shading shading)
@@ -28,6 +31,10 @@ shadecheck_add_test(test_raster raster shading)
 shadecheck_add_test(test_raster_probe raster shading)
 shadecheck_add_test(test_tracer raytrace shading)
 shadecheck_add_test(test_tracer_conformance raytrace shading)
+shadecheck_add_test(test_compare_stats compare)
+shadecheck_add_test(test_compare_classes compare)
+shadecheck_add_test(test_compare_detectors compare)
+shadecheck_add_test(test_compare_idiff compare)
 shadecheck_add_test(test_conformance scenes)
 add_dependencies(test_conformance shadecheck)
 shadecheck_add_test(test_cli scenes)

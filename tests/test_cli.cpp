@@ -11,8 +11,8 @@
 
 namespace {
 
-using shadecheck::testing::CommandResult;
-using shadecheck::testing::runCommand;
+using shadecheck::test_support::CommandResult;
+using shadecheck::test_support::runCommand;
 
 const std::string binary = SHADECHECK_BINARY;
 const std::string lectureScene = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/lecture/mytest3.scene";
@@ -140,6 +140,62 @@ TEST(Cli, ErrorsWriteNothing) {
     std::size_t files = 0;
     for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path)) ++files;
     EXPECT_EQ(files, 1u);
+}
+
+}  // namespace
+
+namespace {
+
+const std::string quadScene = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/analytic/quad-directional.scene";
+
+TEST(CliRender, WritesAnExrWithEveryLayerAndAPng) {
+    TempDir dir;
+    for (const char* engine : {"raster", "trace"}) {
+        std::string exr = (dir.path / (std::string(engine) + ".exr")).string();
+        std::string png = (dir.path / (std::string(engine) + ".png")).string();
+        CommandResult result = shadecheck("render " + quadScene + " --engine " + engine + " --shading phong --size 64x48 -o " +
+                                          exr + " --png " + png + " --time");
+        ASSERT_EQ(result.exitCode, 0) << result.err;
+        EXPECT_NE(result.out.find(std::string(engine) + " phong 64x48"), std::string::npos) << result.out;
+        EXPECT_TRUE(std::filesystem::is_regular_file(exr));
+        EXPECT_TRUE(std::filesystem::is_regular_file(png));
+    }
+    // The two engines' Phong renders of a flat quad agree: compare exits 0 within 1e-4.
+    CommandResult compared = shadecheck("compare " + (dir.path / "trace.exr").string() + " " +
+                                        (dir.path / "raster.exr").string() + " --fail 1e-4 --warn 1e-4 --allowfailures 64");
+    EXPECT_EQ(compared.exitCode, 0) << compared.out << compared.err;
+}
+
+TEST(CliRender, BadRequestsWriteNothingAndExitFour) {
+    TempDir dir;
+    std::string exr = (dir.path / "out.exr").string();
+    EXPECT_EQ(shadecheck("render " + quadScene + " --engine raster --shading exact -o " + exr).exitCode, 4);
+    EXPECT_EQ(shadecheck("render " + quadScene + " --engine trace --effects shadows,glitter -o " + exr).exitCode, 4);
+    EXPECT_EQ(shadecheck("render " + quadScene + " -o " + (dir.path / "out.png").string()).exitCode, 4);
+    auto bad = dir.write("bad.scene", "size 8 8\ncamera 0 0 5 0 0 0 0 1 0 45\nsphere 0 0 0\n");
+    CommandResult parse = shadecheck("render " + bad.string() + " -o " + exr);
+    EXPECT_EQ(parse.exitCode, 4);
+    EXPECT_EQ(parse.err.rfind(bad.string() + ":3:", 0), 0u) << parse.err;
+    std::size_t files = 0;
+    for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path)) ++files;
+    EXPECT_EQ(files, 1u);  // only bad.scene
+}
+
+TEST(CliCompare, ExitCodesFollowTheVerdict) {
+    TempDir dir;
+    std::string a = (dir.path / "a.exr").string();
+    std::string b = (dir.path / "b.exr").string();
+    std::string small = (dir.path / "small.exr").string();
+    ASSERT_EQ(shadecheck("render " + quadScene + " --engine raster --shading gouraud --size 32x32 -o " + a).exitCode, 0);
+    ASSERT_EQ(shadecheck("render " + quadScene + " --engine raster --shading flat --size 32x32 -o " + b).exitCode, 0);
+    ASSERT_EQ(shadecheck("render " + quadScene + " --engine raster --size 16x16 -o " + small).exitCode, 0);
+    EXPECT_EQ(shadecheck("compare " + a + " " + a).exitCode, 0);
+    EXPECT_EQ(shadecheck("compare " + a + " " + b).exitCode, 2);  // flat's facets against Gouraud
+    CommandResult sizes = shadecheck("compare " + a + " " + small);
+    EXPECT_EQ(sizes.exitCode, 3);
+    EXPECT_NE(sizes.err.find("32x32"), std::string::npos) << sizes.err;
+    EXPECT_NE(sizes.err.find("16x16"), std::string::npos) << sizes.err;
+    EXPECT_EQ(shadecheck("compare " + a + " " + (dir.path / "missing.exr").string()).exitCode, 4);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ const std::filesystem::path folder = std::filesystem::path(SHADECHECK_SOURCE_DIR
 
 json info(const std::string& name) {
     std::filesystem::path scene = folder / name;
-    auto result = shadecheck::testing::runCommand(std::string(SHADECHECK_BINARY) + " info --json '" + scene.string() + "'");
+    auto result = shadecheck::test_support::runCommand(std::string(SHADECHECK_BINARY) + " info --json '" + scene.string() + "'");
     EXPECT_EQ(result.exitCode, 0) << scene << ": " << result.err;
     EXPECT_TRUE(result.err.empty()) << result.err;
     return result.exitCode == 0 ? json::parse(result.out) : json::object();

@@ -20,6 +20,8 @@
 #include <ImfOutputFile.h>
 #include <gtest/gtest.h>
 
+#include "support/image_errors.h"
+
 #include "image/image_error.h"
 
 namespace shadecheck::image {
@@ -111,24 +113,8 @@ void expectBitExact(const Frame& expected, const Frame& actual) {
     }
 }
 
-// The message of the ImageError fn throws; fails the test if it throws nothing.
-template <typename Fn>
-std::string imageErrorOf(Fn fn) {
-    try {
-        fn();
-    } catch (const ImageError& error) {
-        return error.what();
-    }
-    ADD_FAILURE() << "no ImageError thrown";
-    return "";
-}
-
-// An ImageError message that starts with the path and gives a reason on one line.
-void expectNamesPath(const std::string& message, const fs::path& path, const std::string& reason) {
-    EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
-    EXPECT_NE(message.find(reason), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-}
+using shadecheck::test_support::expectNamesPath;
+using shadecheck::test_support::imageErrorOf;
 
 class ExrRoundTrip : public ExrIo, public testing::WithParamInterface<ExrCompression> {};
 

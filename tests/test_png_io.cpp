@@ -14,6 +14,8 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+
+#include "support/image_errors.h"
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -55,24 +57,8 @@ void writeBytes(const fs::path& path, const Bytes& bytes) {
               static_cast<std::streamsize>(bytes.size()));
 }
 
-// The message of the ImageError fn throws; fails the test if it throws nothing.
-template <typename Fn>
-std::string imageErrorOf(Fn fn) {
-    try {
-        fn();
-    } catch (const ImageError& error) {
-        return error.what();
-    }
-    ADD_FAILURE() << "no ImageError thrown";
-    return "";
-}
-
-// An ImageError message that starts with the path and gives a reason on one line.
-void expectNamesPath(const std::string& message, const fs::path& path, const std::string& reason) {
-    EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
-    EXPECT_NE(message.find(reason), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-}
+using shadecheck::test_support::expectNamesPath;
+using shadecheck::test_support::imageErrorOf;
 
 // Interleaved 8-bit pixels of a deterministic pattern that compresses badly, so that
 // encoded files are long enough to cut in the middle of their pixel data.

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-namespace shadecheck::testing {
+namespace shadecheck::test_support {
 
 struct CommandResult {
     int exitCode = -1;
@@ -42,4 +42,4 @@ inline CommandResult runCommand(const std::string& command) {
     return result;
 }
 
-}  // namespace shadecheck::testing
+}  // namespace shadecheck::test_support

@@ -1,0 +1,82 @@
+#include "cli/compare_command.h"
+
+#include <iostream>
+#include <memory>
+
+#include "cli/exit_codes.h"
+#include "compare/compare.h"
+#include "compare/json_report.h"
+#include "compare/not_comparable.h"
+#include "compare/read_pair.h"
+#include "compare/text_report.h"
+
+namespace shadecheck::cli {
+
+namespace {
+
+struct CompareCommandOptions {
+    std::string reference;
+    std::string test;
+    std::vector<std::string> channels;
+    std::string json;
+    compare::Thresholds thresholds;
+    compare::DetectorOptions detectors;
+    bool statisticsOnly = false;
+};
+
+}  // namespace
+
+void addCompareCommand(CLI::App& app, int& exitCode) {
+    auto options = std::make_shared<CompareCommandOptions>();
+    compare::Thresholds& t = options->thresholds;
+    compare::DetectorOptions& d = options->detectors;
+    CLI::App* command = app.add_subcommand(
+        "compare", "Compare a test image with a reference (EXR, PNG or JPEG): idiff's figures, error by cause, artifacts");
+    command->add_option("reference", options->reference, "The reference image (believed right)")->required();
+    command->add_option("test", options->test, "The image under test")->required();
+    command->add_option("--channels", options->channels, "Channels to compare (default: R,G,B of renders, else all in common)")
+        ->delimiter(',');
+    command->add_option("--fail", t.fail, "A pixel fails when some channel differs by more than this (absolute)")->capture_default_str();
+    command->add_option("--failrelative", t.failRelative, "...and by more than this relative error")->capture_default_str();
+    command->add_option("--failpercent", t.failPercent, "Fail only when more than this percent of pixels fail")->capture_default_str();
+    command->add_option("--hardfail", t.hardFail, "Fail when any difference exceeds this, whatever else allows")->capture_default_str();
+    command->add_option("--allowfailures", t.allowFailures, "Failing pixels tolerated (never overrides --hardfail)")->capture_default_str();
+    command->add_option("--warn", t.warn, "A pixel warns when some channel differs by more than this")->capture_default_str();
+    command->add_option("--warnrelative", t.warnRelative, "...and by more than this relative error")->capture_default_str();
+    command->add_option("--warnpercent", t.warnPercent, "Warn only when more than this percent of pixels warn")->capture_default_str();
+    command->add_option("--hardwarn", t.hardWarn, "Warn when any difference exceeds this")->capture_default_str();
+    command->add_option("--highlight-threshold", d.highlightThreshold, "Specular luminance that makes a highlight (linear)")->capture_default_str();
+    command->add_option("--highlight-ratio", d.highlightRatio, "Missed: test below this fraction of the reference's specular")->capture_default_str();
+    command->add_option("--facet-step", d.facetStep, "Faceting: extra color step across a primitive boundary (linear)")->capture_default_str();
+    command->add_option("--min-region", d.minRegionPixels, "Artifact regions smaller than this many pixels are dropped")->capture_default_str();
+    command->add_flag("--statistics-only", options->statisticsOnly, "Skip pixel classes and artifact detectors");
+    command->add_option("--json", options->json, "Also write every figure as JSON (schema shadecheck.compare)");
+    command->callback([options, &exitCode] {
+        try {
+            compare::validate(options->thresholds);
+            compare::validate(options->detectors);
+        } catch (const std::invalid_argument& error) {
+            throw CLI::ValidationError(error.what());
+        }
+        compare::FramePair frames = compare::readPair(options->reference, options->test);
+        compare::CompareOptions compareOptions;
+        compareOptions.channels = options->channels;
+        compareOptions.thresholds = options->thresholds;
+        compareOptions.detectors = options->detectors;
+        compareOptions.explain = !options->statisticsOnly;
+        compare::Result result;
+        try {
+            result = compare::compare(frames.reference, frames.test, compareOptions);
+        } catch (const compare::NotComparableError& error) {
+            // The library knows only the frames; the message gets the file names here.
+            std::cerr << options->reference << " vs " << options->test << ": " << error.what() << "\n";
+            exitCode = exitNotComparable;
+            return;
+        }
+        std::cout << compare::formatText(result, options->reference, options->test);
+        if (!options->json.empty()) compare::writeJson(result, options->json);
+        exitCode = compare::exitCode(result.verdict);
+    });
+}
+
+}  // namespace shadecheck::cli

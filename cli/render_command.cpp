@@ -1,0 +1,111 @@
+#include "cli/render_command.h"
+
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "cli/effects_option.h"
+#include "cli/exit_codes.h"
+#include "cli/scene_options.h"
+#include "image/aov.h"
+#include "image/exr_io.h"
+#include "image/png_io.h"
+#include "raster/raster_renderer.h"
+#include "raytrace/tracer.h"
+#include "scenes/parser.h"
+
+namespace shadecheck::cli {
+
+namespace {
+
+struct RenderOptions {
+    SceneOptions scene;
+    std::string engine = "raster";
+    std::string shading;  // empty: the scene's `shading` line
+    std::string output;
+    std::string png;
+    std::string effects = "all";
+    std::string compression = "zip";
+    bool time = false;
+};
+
+image::Frame renderRaster(const scenes::Scene& scene, const RenderOptions& options) {
+    scenes::ShadingMode mode = scene.shading;
+    if (!options.shading.empty()) {
+        auto parsed = scenes::parseShadingMode(options.shading);
+        if (!parsed) throw CLI::ValidationError("--shading", "the raster engine renders flat, gouraud or phong, not '" + options.shading + "'");
+        mode = *parsed;
+    }
+    raster::RasterRenderer renderer;
+    raster::RasterTimings timings;
+    image::Frame frame = renderer.render(scene, mode, &timings);
+    if (options.time) {
+        std::cout << "raster " << scenes::toString(mode) << " " << scene.width << "x" << scene.height << ", "
+                  << scene.triangleCount() << " triangles: setup " << timings.setupMs << " ms, upload "
+                  << timings.uploadMs << " ms, draw " << timings.drawMs << " ms, readback " << timings.readbackMs
+                  << " ms\n";
+    }
+    return frame;
+}
+
+image::Frame renderTrace(const scenes::Scene& scene, const RenderOptions& options) {
+    raytrace::TraceOptions traceOptions;
+    traceOptions.shading = *raytrace::parseTraceShading(scenes::toString(scene.shading));
+    if (!options.shading.empty()) {
+        auto parsed = raytrace::parseTraceShading(options.shading);
+        if (!parsed) throw CLI::ValidationError("--shading", "expected flat, gouraud, phong or exact, got '" + options.shading + "'");
+        traceOptions.shading = *parsed;
+    }
+    traceOptions.allowedEffects = parseEffectsList(options.effects);
+    raytrace::TraceStats stats;
+    image::Frame frame = raytrace::trace(scene, traceOptions, &stats);
+    if (options.time) {
+        std::cout << "trace " << raytrace::toString(traceOptions.shading) << " " << scene.width << "x" << scene.height
+                  << ", " << scene.triangleCount() << " triangles: build " << stats.buildMs << " ms, trace "
+                  << stats.traceMs << " ms; effects " << scenes::toString(stats.simulated) << "; rays: primary "
+                  << stats.primaryRays << ", shadow " << stats.shadowRays << ", reflection " << stats.reflectionRays
+                  << "\n";
+    }
+    return frame;
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, int& exitCode) {
+    auto options = std::make_shared<RenderOptions>();
+    CLI::App* command = app.add_subcommand("render", "Render one frame of a scene to a multi-layer EXR");
+    options->scene.addTo(*command);
+    command->add_option("--engine", options->engine, "raster (OpenGL) or trace (Embree)")
+        ->check(CLI::IsMember({"raster", "trace"}))
+        ->capture_default_str();
+    command->add_option("--shading", options->shading,
+                        "flat, gouraud or phong (both engines), exact (trace only); default: the scene's");
+    command->add_option("-o,--output", options->output, "Output EXR (float channels R G B A and AOV layers)")->required();
+    command->add_option("--png", options->png, "Also write the color as an 8-bit PNG");
+    command->add_option("--effects", options->effects,
+                        "trace: effects to simulate, of those the scene calls for: all, none, or a list of "
+                        "attenuation,shadows,reflection,spot")
+        ->capture_default_str();
+    command->add_option("--compression", options->compression, "EXR compression (lossless)")
+        ->check(CLI::IsMember({"zip", "none"}))
+        ->capture_default_str();
+    command->add_flag("--time", options->time, "Print the time of each stage");
+    command->callback([options, &exitCode] {
+        if (!options->output.ends_with(".exr")) {
+            throw CLI::ValidationError("--output", "expected a .exr file name (use --png for a PNG), got '" + options->output + "'");
+        }
+        bool raster = options->engine == "raster";
+        if (raster && options->effects != "all") {
+            throw CLI::ValidationError("--effects", "applies to --engine trace; the rasterizer simulates attenuation and spot lights only");
+        }
+        scenes::Scene scene = scenes::parseSceneFile(options->scene.path, options->scene.parseOptions());
+        image::Frame frame = raster ? renderRaster(scene, *options) : renderTrace(scene, *options);
+        frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
+        image::writeExr(frame, options->output,
+                        options->compression == "none" ? image::ExrCompression::none : image::ExrCompression::zip);
+        if (!options->png.empty()) image::writePng(frame, options->png);
+        exitCode = exitPass;
+    });
+}
+
+}  // namespace shadecheck::cli

@@ -1,0 +1,26 @@
+# Metrics, error classes, artifact detectors and verdicts over two Frames; text and JSON
+# reports. Uses image/ only (DESIGN.md): it compares any renderer's EXRs, not only ours.
+add_library(compare STATIC
+  thresholds.cpp
+  not_comparable.cpp
+  channel_selection.cpp
+  rank_histogram.cpp
+  error_stats.cpp
+  verdict.cpp
+  pixel_classes.cpp
+  components.cpp
+  detector.cpp
+  highlights.cpp
+  faceting.cpp
+  result.cpp
+  compare.cpp
+  metrics.cpp
+  text_report.cpp
+  json_report.cpp
+  read_pair.cpp
+)
+target_include_directories(compare PUBLIC ${PROJECT_SOURCE_DIR})
+# nlohmann_json is public: json_report.h returns nlohmann::json so that cli/ can add its
+# gates and timings to the same document.
+find_package(Threads REQUIRED)  # read_pair.cpp reads the two images on two threads
+target_link_libraries(compare PUBLIC image nlohmann_json::nlohmann_json PRIVATE Threads::Threads)

@@ -1,0 +1,92 @@
+// The comparison pipeline: channels, statistics, classes, detectors, verdict.
+#include "compare/compare.h"
+
+#include <array>
+#include <string_view>
+
+#include "compare/channel_selection.h"
+#include "compare/faceting.h"
+#include "compare/highlights.h"
+#include "compare/not_comparable.h"
+#include "image/aov.h"
+
+namespace shadecheck::compare {
+
+namespace {
+
+bool hasLayer(const image::Frame& frame, const std::array<std::string_view, 3>& channels) {
+    for (std::string_view c : channels) {
+        if (!frame.hasChannel(c)) return false;
+    }
+    return true;
+}
+
+ClassBreakdown measureClasses(const image::Frame& reference, const image::Frame& test,
+                              const ChannelPlanes& planes, const Thresholds& thresholds,
+                              const std::vector<PixelClass>& classes) {
+    std::array<ErrorStats, pixelClassCount> byClass = measureByClass(planes, thresholds, classes);
+    ClassBreakdown b;
+    b.interior = byClass[static_cast<std::size_t>(PixelClass::interior)];
+    b.edge = byClass[static_cast<std::size_t>(PixelClass::edge)];
+    b.coverage = byClass[static_cast<std::size_t>(PixelClass::coverage)];
+    b.background = byClass[static_cast<std::size_t>(PixelClass::background)];
+    const std::array<std::pair<std::string_view, std::array<std::string_view, 3>>, 3> terms = {{
+        {"ambient", image::aov::ambient},
+        {"diffuse", image::aov::diffuse},
+        {"specular", image::aov::specular},
+    }};
+    for (const auto& [name, channels] : terms) {
+        if (!hasLayer(reference, channels) || !hasLayer(test, channels)) continue;
+        std::vector<std::string> names(channels.begin(), channels.end());
+        ChannelPlanes termPlanes = planesOf(reference, test, names);
+        // Measuring every class and keeping interior costs a little time but no code.
+        b.interiorTerms.emplace(
+            name, measureByClass(termPlanes, thresholds,
+                                 classes)[static_cast<std::size_t>(PixelClass::interior)]);
+    }
+    return b;
+}
+
+}  // namespace
+
+Result compare(const image::Frame& reference, const image::Frame& test,
+               const CompareOptions& options) {
+    validate(options.thresholds);
+    validate(options.detectors);
+    if (reference.width() != test.width() || reference.height() != test.height()) {
+        throw NotComparableError::sizes(reference.width(), reference.height(), test.width(),
+                                        test.height());
+    }
+    ChannelSelection selection = selectChannels(reference, test, options.channels);
+
+    Result result;
+    result.width = reference.width();
+    result.height = reference.height();
+    result.channels = selection.compared;
+    result.onlyInReference = selection.onlyInReference;
+    result.onlyInTest = selection.onlyInTest;
+    result.thresholds = options.thresholds;
+    result.detectorOptions = options.detectors;
+
+    ChannelPlanes planes = planesOf(reference, test, result.channels);
+    result.overall = measure(planes, options.thresholds);
+
+    if (options.explain && canClassify(reference, test)) {
+        result.pixelClasses = classifyPixels(reference, test);
+        result.classes =
+            measureClasses(reference, test, planes, options.thresholds, result.pixelClasses);
+        if (canDetect(reference, test)) {
+            DetectorInput input = makeDetectorInput(reference, test, result.pixelClasses);
+            result.artifacts = Artifacts{detectMissedHighlights(input, options.detectors),
+                                         detectSmearedHighlights(input, options.detectors),
+                                         detectFaceting(input, options.detectors)};
+        }
+    }
+
+    Decision decision = decide(result.overall, options.thresholds);
+    result.verdict = decision.verdict;
+    result.reasons = std::move(decision.reasons);
+    return result;
+}
+
+}  // namespace shadecheck::compare

@@ -1,0 +1,36 @@
+// Compares a test frame against a reference: statistics, error by cause, artifacts, verdict.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compare/detector.h"
+#include "compare/result.h"
+#include "compare/thresholds.h"
+#include "image/frame.h"
+
+namespace shadecheck::compare {
+
+struct CompareOptions {
+    // Channels to compare; empty: the default of channel_selection.h (R, G, B for render
+    // frames, else every channel in common).
+    std::vector<std::string> channels;
+    Thresholds thresholds;
+    DetectorOptions detectors;
+    // false: statistics and verdict only, no pixel classes or detectors even when the
+    // frames carry the layers for them.
+    bool explain = true;
+};
+
+// The reference is the image believed right (idiff's first image), the test the one
+// under scrutiny; every statistic is symmetric except the detectors' "missed" versus
+// "smeared" and the region energies' "lost" versus "added".
+//
+// Throws NotComparableError when the sizes differ or the channels do not match
+// (channel_selection.h), std::invalid_argument when an option is out of range. Anything
+// else about the pixels (NaN, an empty class) is in the Result, never thrown.
+// Deterministic: the same frames and options give the same Result, bit for bit.
+Result compare(const image::Frame& reference, const image::Frame& test,
+               const CompareOptions& options = {});
+
+}  // namespace shadecheck::compare

@@ -1,0 +1,41 @@
+// Flood fill with an explicit stack: linear time, no recursion depth limit.
+#include "compare/components.h"
+
+#include <stdexcept>
+
+namespace shadecheck::compare {
+
+Components connectedComponents(std::span<const std::uint8_t> mask, int width, int height) {
+    const std::size_t n = static_cast<std::size_t>(width) * height;
+    if (mask.size() != n) throw std::invalid_argument("connectedComponents: mask size");
+    Components result;
+    result.labels.assign(n, -1);
+    std::vector<std::size_t> stack;
+    for (std::size_t start = 0; start < n; ++start) {
+        if (!mask[start] || result.labels[start] >= 0) continue;
+        const int label = result.count++;
+        result.labels[start] = label;
+        stack.push_back(start);
+        while (!stack.empty()) {
+            std::size_t i = stack.back();
+            stack.pop_back();
+            int x = static_cast<int>(i % width);
+            int y = static_cast<int>(i / width);
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    int nx = x + dx;
+                    int ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+                    std::size_t j = static_cast<std::size_t>(ny) * width + nx;
+                    if (mask[j] && result.labels[j] < 0) {
+                        result.labels[j] = label;
+                        stack.push_back(j);
+                    }
+                }
+            }
+        }
+    }
+    return result;
+}
+
+}  // namespace shadecheck::compare

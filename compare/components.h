@@ -1,0 +1,24 @@
+// 8-connected components of a pixel mask.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace shadecheck::compare {
+
+struct Components {
+    // Row-major, one per pixel: -1 where the mask is 0, else the component's number.
+    // Components are numbered 0, 1, ... in scan order of their first pixel (row by row
+    // from the top), so the numbering is deterministic.
+    std::vector<int> labels;
+    int count = 0;
+};
+
+// Pixels p and q are connected when both are set and q is one of p's 8 neighbours
+// (diagonal steps connect: a one-pixel-wide diagonal highlight stays one region).
+// mask is row-major, width * height entries, nonzero = set.
+// Throws std::invalid_argument when mask.size() != width * height.
+Components connectedComponents(std::span<const std::uint8_t> mask, int width, int height);
+
+}  // namespace shadecheck::compare

@@ -1,0 +1,153 @@
+// Shared detector machinery: input planes, option checks, and regions from a mask.
+#include "compare/detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "compare/components.h"
+#include "image/aov.h"
+
+namespace shadecheck::compare {
+
+namespace {
+
+std::vector<double> luminanceOf(const image::Frame& frame) {
+    std::span<const float> r = frame.channel(image::aov::specular[0]);
+    std::span<const float> g = frame.channel(image::aov::specular[1]);
+    std::span<const float> b = frame.channel(image::aov::specular[2]);
+    std::vector<double> y(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i) y[i] = specularLuminance(r[i], g[i], b[i]);
+    return y;
+}
+
+// A frame's id planes, looked up once rather than per pixel.
+struct IdPlanes {
+    std::span<const float> coverage, object, primitive;
+
+    explicit IdPlanes(const image::Frame& frame)
+        : coverage(frame.channel(image::aov::coverage)),
+          object(frame.channel(image::aov::objectId)),
+          primitive(frame.channel(image::aov::primitiveId)) {}
+
+    void addTo(std::vector<PrimitiveId>& ids, std::size_t i) const {
+        if (coverage[i] < 0.5f) return;  // background has no primitive (pixel_classes.h)
+        ids.push_back({static_cast<int>(object[i]), static_cast<int>(primitive[i])});
+    }
+};
+
+}  // namespace
+
+void validate(const DetectorOptions& o) {
+    auto positive = [](double v, const char* name) {
+        if (!std::isfinite(v) || v <= 0.0) {
+            throw std::invalid_argument(std::string(name) + " must be finite and > 0, got " +
+                                        std::to_string(v));
+        }
+    };
+    positive(o.highlightThreshold, "highlight threshold");
+    positive(o.facetStep, "facet step");
+    if (!(o.highlightRatio > 0.0 && o.highlightRatio < 1.0)) {
+        throw std::invalid_argument("highlight ratio must be in (0, 1), got " +
+                                    std::to_string(o.highlightRatio));
+    }
+    if (o.minRegionPixels < 1) throw std::invalid_argument("minimum region size must be >= 1");
+}
+
+double specularLuminance(double r, double g, double b) {
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+}
+
+std::ostream& operator<<(std::ostream& out, const Region& r) {
+    out << "Region{(" << r.minX << ", " << r.minY << ")-(" << r.maxX << ", " << r.maxY << ") "
+        << r.pixels << " pixels, peak ref " << r.peakReferenceSpecular << " test "
+        << r.peakTestSpecular << ", lost " << r.energyLost << " added " << r.energyAdded
+        << ", primitives";
+    for (const PrimitiveId& id : r.primitives) out << ' ' << id.object << ':' << id.primitive;
+    return out << '}';
+}
+
+bool canDetect(const image::Frame& reference, const image::Frame& test) {
+    if (!canClassify(reference, test)) return false;
+    for (const image::Frame* frame : {&reference, &test}) {
+        for (std::string_view c : image::aov::color) {
+            if (!frame->hasChannel(c)) return false;
+        }
+        for (std::string_view c : image::aov::specular) {
+            if (!frame->hasChannel(c)) return false;
+        }
+    }
+    return true;
+}
+
+DetectorInput makeDetectorInput(const image::Frame& reference, const image::Frame& test,
+                                std::span<const PixelClass> classes) {
+    if (reference.width() != test.width() || reference.height() != test.height()) {
+        throw std::invalid_argument("detectors: frames differ in size");
+    }
+    if (!canDetect(reference, test)) {
+        throw std::invalid_argument(
+            "detectors: both frames need R, G, B, A, objectID, primID and specular.R/G/B");
+    }
+    if (classes.size() != reference.pixelCount()) {
+        throw std::invalid_argument("detectors: one pixel class per pixel expected");
+    }
+    return DetectorInput{reference, test, classes, luminanceOf(reference), luminanceOf(test)};
+}
+
+DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
+                         const DetectorOptions& options) {
+    const int width = input.reference.width();
+    const int height = input.reference.height();
+    Components components = connectedComponents(mask, width, height);
+    IdPlanes referenceIds(input.reference);
+    IdPlanes testIds(input.test);
+    std::vector<Region> all(static_cast<std::size_t>(components.count));
+    std::vector<bool> started(all.size(), false);
+    for (std::size_t i = 0; i < components.labels.size(); ++i) {
+        int label = components.labels[i];
+        if (label < 0) continue;
+        Region& r = all[static_cast<std::size_t>(label)];
+        int x = static_cast<int>(i % width);
+        int y = static_cast<int>(i / width);
+        if (!started[static_cast<std::size_t>(label)]) {
+            started[static_cast<std::size_t>(label)] = true;
+            r.minX = r.maxX = x;
+            r.minY = r.maxY = y;
+            r.peakReferenceSpecular = input.referenceSpecular[i];
+            r.peakTestSpecular = input.testSpecular[i];
+        }
+        r.minX = std::min(r.minX, x);
+        r.maxX = std::max(r.maxX, x);
+        r.minY = std::min(r.minY, y);
+        r.maxY = std::max(r.maxY, y);
+        ++r.pixels;
+        double yr = input.referenceSpecular[i];
+        double yt = input.testSpecular[i];
+        r.peakReferenceSpecular = std::max(r.peakReferenceSpecular, yr);
+        r.peakTestSpecular = std::max(r.peakTestSpecular, yt);
+        r.energyLost += std::max(0.0, yr - yt);
+        r.energyAdded += std::max(0.0, yt - yr);
+        referenceIds.addTo(r.primitives, i);
+        testIds.addTo(r.primitives, i);
+    }
+    DetectorResult result;
+    for (Region& r : all) {
+        if (r.pixels < options.minRegionPixels) {
+            ++result.ignoredRegions;
+            result.ignoredPixels += r.pixels;
+            continue;
+        }
+        std::sort(r.primitives.begin(), r.primitives.end());
+        r.primitives.erase(std::unique(r.primitives.begin(), r.primitives.end()),
+                           r.primitives.end());
+        result.pixels += r.pixels;
+        result.energyLost += r.energyLost;
+        result.energyAdded += r.energyAdded;
+        result.regions.push_back(std::move(r));
+    }
+    return result;
+}
+
+}  // namespace shadecheck::compare

@@ -1,0 +1,108 @@
+// What every artifact detector shares: its options, its input and the regions it reports.
+#pragma once
+
+#include <compare>
+#include <cstddef>
+#include <cstdint>
+#include <ostream>
+#include <span>
+#include <vector>
+
+#include "compare/pixel_classes.h"
+#include "image/frame.h"
+
+namespace shadecheck::compare {
+
+// Units: specular values are linear radiance, as the engines write the specular.R/G/B
+// layer (the Blinn-Phong term, 0..1 for a white light on a white specular material).
+struct DetectorOptions {
+    // A highlight is significant where specular luminance (specularLuminance below) is
+    // at least this: 0.05 is about 13 levels of 8 bits, far above the engines' 1e-4
+    // implementation error and far below a real highlight's peak (near 1).
+    double highlightThreshold = 0.05;
+    // "Missed" means the test shows less than this fraction of the reference's specular
+    // (and "smeared" the converse): half, so that an attenuated but present highlight
+    // does not count.
+    double highlightRatio = 0.5;
+    // Faceting: the test's color step across one of its primitive boundaries exceeds
+    // the reference's step across the same pixel pair by more than this (linear units,
+    // max over R, G, B): 0.02, about 5 levels of 8 bits, well above Gouraud's and Phong's
+    // smooth per-pixel change on our catalog's spheres, well below flat shading's jumps.
+    double facetStep = 0.02;
+    // Regions with fewer pixels are dropped (single-pixel noise along silhouettes).
+    std::size_t minRegionPixels = 4;
+};
+
+// Throws std::invalid_argument naming the field for a NaN, infinite or out-of-range
+// value: thresholds must be > 0, the ratio in (0, 1), minRegionPixels >= 1.
+void validate(const DetectorOptions& options);
+
+// Rec. 709 luminance of the specular layer, linear: Y = 0.2126 R + 0.7152 G + 0.0722 B.
+double specularLuminance(double r, double g, double b);
+
+struct PrimitiveId {
+    int object = 0;     // objectID
+    int primitive = 0;  // primID
+    auto operator<=>(const PrimitiveId&) const = default;
+};
+
+// A connected set of flagged pixels (8-connected, components.h).
+//   energyLost  = sum over the region of max(0, Yr - Yt)
+//   energyAdded = sum over the region of max(0, Yt - Yr)
+// with Yr, Yt the reference's and test's specular luminance: radiance summed over
+// pixels, i.e. the highlight's brightness the test failed to show or showed extra.
+struct Region {
+    int minX = 0, minY = 0, maxX = 0, maxY = 0;  // bounding box, inclusive
+    std::size_t pixels = 0;
+    double peakReferenceSpecular = 0.0;  // max of Yr over the region
+    double peakTestSpecular = 0.0;       // max of Yt over the region
+    double energyLost = 0.0;
+    double energyAdded = 0.0;
+    // Distinct (objectID, primID) of covered pixels of the region in either frame, sorted.
+    std::vector<PrimitiveId> primitives;
+};
+
+struct DetectorResult {
+    std::vector<Region> regions;  // in scan order of each region's first pixel
+    // Totals over the reported regions.
+    std::size_t pixels = 0;
+    double energyLost = 0.0;
+    double energyAdded = 0.0;
+    // Components below minRegionPixels, not reported.
+    std::size_t ignoredRegions = 0;
+    std::size_t ignoredPixels = 0;
+
+    std::size_t count() const { return regions.size(); }
+};
+
+std::ostream& operator<<(std::ostream& out, const Region& region);
+
+// The frames plus what every detector needs of them, computed once. It refers to the
+// frames and the classes: they must outlive it.
+struct DetectorInput {
+    const image::Frame& reference;
+    const image::Frame& test;
+    std::span<const PixelClass> classes;
+    std::vector<double> referenceSpecular;  // Yr per pixel
+    std::vector<double> testSpecular;       // Yt per pixel
+
+    // Interior or edge: covered by the same object in both frames. Detectors look only
+    // there; coverage differences are the coverage class's business.
+    bool eligible(std::size_t i) const {
+        return classes[i] == PixelClass::interior || classes[i] == PixelClass::edge;
+    }
+};
+
+// Both frames can be classified (canClassify) and carry R, G, B and specular.R/G/B.
+bool canDetect(const image::Frame& reference, const image::Frame& test);
+
+// Throws std::invalid_argument unless canDetect holds, the frames have the same size
+// and classes has one entry per pixel.
+DetectorInput makeDetectorInput(const image::Frame& reference, const image::Frame& test,
+                                std::span<const PixelClass> classes);
+
+// The regions of a row-major mask of flagged pixels.
+DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
+                         const DetectorOptions& options);
+
+}  // namespace shadecheck::compare

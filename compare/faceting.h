@@ -1,0 +1,21 @@
+// Faceting: color jumps across the test's primitive boundaries that the reference lacks.
+#pragma once
+
+#include "compare/detector.h"
+
+namespace shadecheck::compare {
+
+// For each pair of horizontally or vertically adjacent pixels p, q (4-neighbours; a
+// diagonal boundary is a staircase of such pairs) that are both eligible (detector.h),
+// lie on the same object in the test and on different primitives there
+// (test objectID equal, test primID different), with
+//     step_test = max over R, G, B of |T(p) - T(q)|
+//     step_ref  = max over R, G, B of |R(p) - R(q)|,
+// both p and q are flagged when step_test - step_ref > facetStep. Flat shading jumps
+// at every triangle edge; Gouraud and Phong are continuous there (Gouraud's Mach bands
+// are a jump in slope, not in value, and stay under the threshold), and a real edge in
+// the reference (a shadow, a texture) cancels out in the subtraction. Only the test's
+// primitives matter: the reference may be an exact surface with no triangles at all.
+DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions& options);
+
+}  // namespace shadecheck::compare

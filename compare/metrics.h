@@ -1,0 +1,35 @@
+// The gate metrics CLASS.METRIC that scene files and --gate name, read off a Result.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "compare/result.h"
+
+namespace shadecheck::compare {
+
+// Every name metricValue knows, in a fixed order (keep in sync with the scene language's
+// list, scenes/expect.cpp, which compare/ may not include; a test checks the two agree):
+//   overall|interior|edge|coverage . mean|rms|psnr|max|p99|pixels|fail_percent
+//   interior.diffuse.max, interior.specular.max
+//   missed_highlight|smeared_highlight|faceting . count|pixels|energy_lost|energy_added
+std::span<const std::string_view> metricNames();
+
+bool isMetricName(std::string_view name);
+
+// The value of a metric, or nullopt when it cannot be computed for this result, which a
+// gate must treat as an error, never as zero:
+//   - the class is empty (pixels = 0): every figure but `pixels`;
+//   - the frames have no pixel classes (no A/objectID/primID): every interior, edge and
+//     coverage metric, `pixels` included;
+//   - the layer is missing from a frame: interior.diffuse.max, interior.specular.max;
+//   - the detectors did not run (no specular layer): every detector metric;
+//   - the name is unknown (isMetricName is false).
+// CLASS.pixels counts the class's pixels, NaN pixels included; CLASS.fail_percent is
+// failPercent (percent of the measured pixels); psnr may be +inf (identical pixels).
+// Detector metrics are totals over the reported regions: count = number of regions,
+// pixels = their pixels, energy_lost / energy_added = the sums defined in detector.h.
+std::optional<double> metricValue(const Result& result, std::string_view name);
+
+}  // namespace shadecheck::compare

@@ -1,0 +1,27 @@
+// Compiling and linking GLSL programs, with the driver's log traced to source lines.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "raster/gl_object.h"
+#include "raster/shader_source.h"
+
+namespace shadecheck::raster {
+
+// A shader that failed to compile or a program that failed to link. what() holds
+// the program's name, the driver's log, and for each log line that names a source
+// line ("0:12(5): error: ...") that line's file, number and text.
+class ShaderError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Compiles both stages and links them. `name` says which program this is in errors
+// ("phong 1d 1p 0s"). Throws ShaderError; GL errors throw std::runtime_error.
+GlObject buildProgram(const std::string& name, const StageSources& sources);
+
+// glGetUniformLocation that throws std::runtime_error if the uniform is not active.
+int uniformLocation(unsigned int program, const char* uniform);
+
+}  // namespace shadecheck::raster

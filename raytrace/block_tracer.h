@@ -1,0 +1,78 @@
+// One packet of 16 primary rays followed through shadows and mirror bounces.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "raytrace/eye_scene.h"
+#include "raytrace/lights.h"
+#include "raytrace/surface.h"
+#include "raytrace/tracer.h"
+
+namespace shadecheck::raytrace {
+
+// What the trace simulates, decided once per frame.
+struct TraceSettings {
+    TraceShading mode = TraceShading::phong;
+    bool shadows = false;
+    bool reflection = false;
+    int maxDepth = 1;  // ray segments per path: 1 = the primary ray only
+};
+
+struct RayCounts {
+    std::uint64_t primary = 0;
+    std::uint64_t shadow = 0;
+    std::uint64_t reflection = 0;
+};
+
+// What one pixel's primary ray found: the values of every AOV layer.
+struct PixelSample {
+    bool covered = false;
+    glm::vec3 color{0.0f};
+    glm::vec3 ambient{0.0f};
+    glm::vec3 diffuse{0.0f};
+    glm::vec3 specular{0.0f};  // direct specular plus the mirror term specular * I_R
+    glm::vec3 normal{0.0f};
+    glm::vec3 position{0.0f};
+    float depth = 0.0f;
+    unsigned primID = 0;
+    int objectID = 0;
+};
+
+// Traces packets with rtcIntersect16 / rtcOccluded16. Holds scratch space, so one
+// instance per thread; the results of a lane depend on that lane's ray alone, never
+// on which lanes share its packet or which thread runs it.
+class BlockTracer {
+public:
+    static constexpr int lanes = 16;
+
+    BlockTracer(const EyeScene& scene, const std::vector<TraceLight>& lights, const TraceSettings& settings);
+
+    // Primary rays from the eye along directions[i] (z = -1, so t is depth) for the
+    // lanes with active[i], limited to [tnear, tfar] as GL clips; fills out[i] for
+    // those lanes.
+    void trace(const glm::vec3* directions, const bool* active, float tnear, float tfar, PixelSample* out,
+               RayCounts& counts);
+
+private:
+    // One binary shadow ray per light for each lane with hit[i]; fills visibility.
+    void castShadows(const SurfacePoint* points, const bool* hit, RayCounts& counts);
+
+    const EyeScene& scene;
+    const std::vector<TraceLight>& lights;
+    TraceSettings settings;
+    // level(d, i): the direct light at the d-th surface along lane i's path and that
+    // surface's mirror weight (its specular color).
+    struct Level {
+        glm::vec3 color;
+        glm::vec3 reflectance;
+    };
+    std::array<SurfacePoint, lanes> points;   // this level's hits (a member: not re-zeroed per packet)
+    std::vector<Level> levels;                // maxDepth * lanes
+    std::vector<std::uint8_t> visibility;     // lanes * lights, 1 = lit
+};
+
+}  // namespace shadecheck::raytrace

@@ -1,0 +1,46 @@
+// Primary rays through GL's pixel centres, in eye space.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scenes/scene.h"
+
+namespace shadecheck::raytrace {
+
+// The ray through the centre of pixel (x, y), row 0 at the top, found by inverting
+// the scene's own projection, so the tracer samples exactly the image-plane points GL
+// rasterizes (gl_FragCoord = (x + 0.5, y + 0.5) with y up; PLATFORM_FACTS.md):
+//     ndc = ((x + 0.5) / w * 2 - 1,  1 - (y + 0.5) / h * 2)
+//     v   = inverse(projection) * (ndc.x, ndc.y, -1, 1)     (a point on the near plane)
+// The eye is the origin of eye space, where both engines shade, so the view matrix is
+// applied to the geometry instead (see eye_scene.h). For a perspective projection the
+// line through the near and far points passes through the eye; the direction is
+// scaled to d.z = -1, so the ray parameter t is the eye-space depth and GL's clipping
+// to [zNear, zFar] is the ray interval [tnear, tfar].
+class CameraRays {
+public:
+    CameraRays(const scenes::Camera& camera, int width, int height);
+
+    // Not unit length: z = -1 exactly.
+    glm::vec3 direction(int x, int y) const {
+        // v = ndc.x * c0 + ndc.y * c1 + (c3 - c2) for the columns c of inverse(projection),
+        // split into a part per column and a part per row; v.w cancels in v.xyz / -v.z.
+        glm::dvec3 v = columnTerm[x] + rowTerm[y];
+        double scale = -1.0 / v.z;  // one division: the rounding it adds (1e-16) is lost in the float
+        return glm::vec3(static_cast<float>(v.x * scale), static_cast<float>(v.y * scale), -1.0f);
+    }
+    float tnear() const { return zNear; }
+    float tfar() const { return zFar; }
+    int width() const { return static_cast<int>(columnTerm.size()); }
+    int height() const { return static_cast<int>(rowTerm.size()); }
+
+private:
+    std::vector<glm::dvec3> columnTerm;  // ndc.x(x) * c0
+    std::vector<glm::dvec3> rowTerm;     // ndc.y(y) * c1 + c3 - c2
+    float zNear;
+    float zFar;
+};
+
+}  // namespace shadecheck::raytrace

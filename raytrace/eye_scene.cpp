@@ -1,0 +1,94 @@
+#include "raytrace/eye_scene.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace shadecheck::raytrace {
+
+namespace {
+
+EyeObject toEyeSpace(const scenes::Object& object, const glm::mat4& view) {
+    EyeObject eye;
+    eye.id = object.id;
+    eye.material = object.material;
+    const glm::mat4 modelView = view * object.model;
+    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
+    eye.positions.reserve(object.mesh.positions.size());
+    for (glm::vec3 p : object.mesh.positions) eye.positions.push_back(glm::vec3(modelView * glm::vec4(p, 1.0f)));
+    eye.normals.reserve(object.mesh.normals.size());
+    for (glm::vec3 n : object.mesh.normals) eye.normals.push_back(glm::normalize(normalMatrix * n));
+    eye.triangles = object.mesh.triangles;
+    return eye;
+}
+
+RTCGeometry newTriangleGeometry(RTCDevice device, const EyeObject& object) {
+    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    // Embree-owned buffers: they come padded so the last vertex can be read with a
+    // 16-byte load, which our tightly packed vectors are not.
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(glm::vec3), object.positions.size()));
+    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, sizeof(glm::uvec3), object.triangles.size()));
+    if (vertices && indices) {
+        std::memcpy(vertices, object.positions.data(), object.positions.size() * sizeof(glm::vec3));
+        std::memcpy(indices, object.triangles.data(), object.triangles.size() * sizeof(glm::uvec3));
+    }
+    return geometry;
+}
+
+}  // namespace
+
+EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool analyticSpheres) {
+    const glm::mat4& view = scene.camera.view;
+    objects.reserve(scene.objects.size());
+    float extent = 0.0f;
+    for (const scenes::Object& object : scene.objects) {
+        if (analyticSpheres && object.sphere) {
+            EyeObject eye;
+            eye.id = object.id;
+            eye.material = object.material;
+            eye.ellipsoid = makeEllipsoid(glm::dmat4(view) * glm::dmat4(object.model), *object.sphere);
+            const RTCBounds& b = eye.ellipsoid->eyeBounds;
+            for (float c : {b.lower_x, b.lower_y, b.lower_z, b.upper_x, b.upper_y, b.upper_z}) {
+                extent = std::max(extent, std::abs(c));
+            }
+            objects.push_back(std::move(eye));
+        } else {
+            objects.push_back(toEyeSpace(object, view));
+            for (glm::vec3 p : objects.back().positions) {
+                extent = std::max({extent, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+            }
+        }
+    }
+    if (extent > 0.0f) offset = 1e-4f * extent;
+
+    bvh = rtcNewScene(device.handle());
+    rtcSetSceneFlags(bvh, RTC_SCENE_FLAG_ROBUST);
+    for (unsigned geomID = 0; geomID < objects.size(); ++geomID) {
+        const EyeObject& object = objects[geomID];
+        RTCGeometry geometry = nullptr;
+        if (object.ellipsoid) {
+            geometry = newEllipsoidGeometry(device.handle(), &*object.ellipsoid);
+        } else if (!object.triangles.empty()) {
+            geometry = newTriangleGeometry(device.handle(), object);
+        } else {
+            continue;  // an object without triangles (an empty OBJ) is never hit
+        }
+        rtcCommitGeometry(geometry);
+        rtcAttachGeometryByID(bvh, geometry, geomID);
+        rtcReleaseGeometry(geometry);  // the scene holds its own reference
+    }
+    rtcCommitScene(bvh);
+    try {
+        device.throwIfFailed("the BVH build");
+    } catch (...) {
+        rtcReleaseScene(bvh);  // the destructor does not run for a throwing constructor
+        throw;
+    }
+}
+
+EyeScene::~EyeScene() {
+    rtcReleaseScene(bvh);
+}
+
+}  // namespace shadecheck::raytrace

@@ -1,0 +1,61 @@
+// The scene's objects moved to eye space, and the Embree BVH over them.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+
+#include "raytrace/ellipsoid.h"
+#include "raytrace/embree_device.h"
+#include "scenes/scene.h"
+
+namespace shadecheck::raytrace {
+
+// One object as the tracer shades it. Everything is in eye space (the eye at the
+// origin looking down -z), where both engines shade, so a hit needs no transform.
+struct EyeObject {
+    int id = 0;  // scenes::Object::id, written to the objectID layer
+    scenes::Material material;
+    // Vertices by view * model in float, as a vertex shader computes them; normals by
+    // the inverse transpose of its 3x3 part, renormalized at each vertex (the Gouraud
+    // formula needs unit normals there, and Phong interpolates these).
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::uvec3> triangles;
+    // Set when the analytic surface replaces the tessellation (`exact` mode).
+    std::optional<Ellipsoid> ellipsoid;
+};
+
+// The BVH (RTC_SCENE_FLAG_ROBUST: no rays slip through shared edges) over one
+// geometry per object, geomID = index of the object in scene.objects: triangle meshes,
+// or ellipsoid user geometry for analytic spheres when analyticSpheres is set.
+class EyeScene {
+public:
+    // Builds and commits the BVH; throws std::runtime_error on an Embree error.
+    EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool analyticSpheres);
+    ~EyeScene();
+    EyeScene(const EyeScene&) = delete;
+    EyeScene& operator=(const EyeScene&) = delete;
+
+    RTCScene handle() const { return bvh; }
+    const EyeObject& object(unsigned geomID) const { return objects[geomID]; }
+    std::size_t objectCount() const { return objects.size(); }
+
+    // How far secondary rays start off the surface, along the geometric normal.
+    // A fixed epsilon is wrong for both a tiny and a huge scene: the rounding error of
+    // a hit point grows with its coordinates, so the offset is 1e-4 times the largest
+    // eye-space coordinate of the geometry (PLATFORM_FACTS.md: 1e-4 on a unit-sized
+    // scene gave no acne where a tnear epsilon did). That is ~1000x float's relative
+    // precision and far below any feature of the course scenes.
+    float rayOffset() const { return offset; }
+
+private:
+    std::vector<EyeObject> objects;
+    RTCScene bvh = nullptr;
+    float offset = 1e-4f;
+};
+
+}  // namespace shadecheck::raytrace

@@ -1,0 +1,25 @@
+// The frame loop: tiles of pixels over threads, packets within tiles, AOVs out.
+#pragma once
+
+#include <vector>
+
+#include <tbb/task_arena.h>
+
+#include "image/frame.h"
+#include "raytrace/block_tracer.h"
+#include "raytrace/camera_rays.h"
+#include "raytrace/eye_scene.h"
+#include "raytrace/lights.h"
+
+namespace shadecheck::raytrace {
+
+// Renders every pixel of frame (which has the channels of aov::makeRenderFrame and
+// the camera's size) on the threads of `arena`, and returns the rays cast. Every
+// channel of every pixel is written, background included, so a frame can be reused.
+// The arena is the caller's so that it outlives one frame: TBB hands its workers to a
+// new arena lazily, and a probe here saw a worker do 12% of a frame's tiles in a fresh
+// arena per frame against 49% in one kept across frames.
+RayCounts renderFrame(const EyeScene& scene, const CameraRays& camera, const std::vector<TraceLight>& lights,
+                      const TraceSettings& settings, tbb::task_arena& arena, image::Frame& frame);
+
+}  // namespace shadecheck::raytrace

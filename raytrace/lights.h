@@ -1,0 +1,44 @@
+// The scene's eye-space lights as the tracer evaluates them, and shadow-ray segments.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "scenes/scene.h"
+
+namespace shadecheck::raytrace {
+
+// One light with the effects decided: a term the trace does not simulate is not
+// computed at all (SCENE_LANGUAGE.md, "Effects"), so the shading picks the formula
+// (directional, point, attenuated point, spot) once here instead of per pixel.
+struct TraceLight {
+    enum class Kind { directional, point, attenuatedPoint, spot };
+    Kind kind = Kind::point;
+    glm::vec3 position{0.0f};     // eye space (point and spot)
+    glm::vec3 direction{0.0f};    // unit: towards the light (directional), along the beam (spot)
+    glm::vec3 color{0.0f};
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // c0 c1 c2; (1, 0, 0) when not simulated
+    float cosCutoff = -1.0f;      // spot only
+    float spotExponent = 0.0f;    // spot only
+};
+
+// With effects.attenuation off, point and spot lights shine unattenuated; with
+// effects.spotLights off, a spot light shines as a (possibly attenuated) point light.
+// cosCutoff = cos(cutoff) is computed in double and rounded once, so it is the float
+// nearest the true cosine: the rasterizer must pass the same float (shading/
+// blinn_phong.glsl: "compute it once on the CPU, so both engines test against the
+// same float").
+std::vector<TraceLight> prepareLights(const std::vector<scenes::Light>& lights, const scenes::Effects& simulated);
+
+// The shadow ray from origin towards a light: origin + t * direction, 0 < t < tfar.
+// A point or spot light is only hidden by surfaces closer than itself: direction is
+// the unnormalized offset to the light and tfar = 1, so t = 1 is the light. A
+// directional light is at infinity.
+struct ShadowSegment {
+    glm::vec3 direction;
+    float tfar;
+};
+ShadowSegment shadowSegment(const TraceLight& light, glm::vec3 origin);
+
+}  // namespace shadecheck::raytrace

@@ -1,0 +1,266 @@
+// Tests of error by cause: coverage, edge, interior and background pixels, per-class and
+// per-shading-term statistics, on synthetic render frames whose classes are known.
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "compare/compare.h"
+#include "compare/json_report.h"
+#include "compare/metrics.h"
+#include "compare/pixel_classes.h"
+#include "compare/text_report.h"
+#include "image/aov.h"
+
+namespace shadecheck::compare {
+namespace {
+
+using image::Frame;
+
+void set(Frame& frame, std::string_view channel, int x, int y, float value) {
+    frame.channel(channel)[static_cast<std::size_t>(y) * frame.width() + x] = value;
+}
+
+// Covers the rectangle [x0, x1) x [y0, y1) with primitive `primitive` of `object`, color
+// 0.5 grey.
+void cover(Frame& frame, int x0, int y0, int x1, int y1, int object, int primitive) {
+    for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) {
+            set(frame, "A", x, y, 1.0f);
+            set(frame, "objectID", x, y, static_cast<float>(object));
+            set(frame, "primID", x, y, static_cast<float>(primitive));
+            for (std::string_view c : image::aov::color) set(frame, c, x, y, 0.5f);
+        }
+    }
+}
+
+PixelClass classAt(const std::vector<PixelClass>& classes, const Frame& frame, int x, int y) {
+    return classes[static_cast<std::size_t>(y) * frame.width() + x];
+}
+
+std::size_t countOf(const std::vector<PixelClass>& classes, PixelClass c) {
+    return static_cast<std::size_t>(std::count(classes.begin(), classes.end(), c));
+}
+
+// 20x10, one object covering everything, primitive 0 left of x = 10 and 1 from x = 10.
+Frame twoTriangles() {
+    Frame f = image::aov::makeRenderFrame(20, 10);
+    cover(f, 0, 0, 10, 10, 0, 0);
+    cover(f, 10, 0, 20, 10, 0, 1);
+    return f;
+}
+
+TEST(CompareClasses, APrimitiveBoundaryMakesAnEdgeBandTwoPixelsWide) {
+    Frame ref = twoTriangles();
+    Frame test = twoTriangles();
+    std::vector<PixelClass> classes = classifyPixels(ref, test);
+    for (int y = 0; y < 10; ++y) {
+        for (int x = 0; x < 20; ++x) {
+            PixelClass expected = (x == 9 || x == 10) ? PixelClass::edge : PixelClass::interior;
+            EXPECT_EQ(classAt(classes, ref, x, y), expected) << x << ", " << y;
+        }
+    }
+    EXPECT_EQ(countOf(classes, PixelClass::edge), 20u);
+    EXPECT_EQ(countOf(classes, PixelClass::interior), 180u);
+}
+
+TEST(CompareClasses, BoundariesOfEitherFrameCount) {
+    Frame ref = twoTriangles();
+    Frame test = twoTriangles();
+    cover(test, 5, 0, 6, 10, 0, 7);  // the test alone has a column of another primitive
+    std::vector<PixelClass> classes = classifyPixels(ref, test);
+    // Columns 4, 5, 6 from the test's boundaries, 9 and 10 from both frames'.
+    EXPECT_EQ(countOf(classes, PixelClass::edge), 50u);
+    for (int x : {4, 5, 6, 9, 10}) EXPECT_EQ(classAt(classes, ref, x, 3), PixelClass::edge) << x;
+    EXPECT_EQ(classAt(classes, ref, 3, 3), PixelClass::interior);
+    EXPECT_EQ(classAt(classes, ref, 7, 3), PixelClass::interior);
+}
+
+TEST(CompareClasses, DiagonalNeighboursCount) {
+    Frame ref = image::aov::makeRenderFrame(11, 11);
+    cover(ref, 0, 0, 11, 11, 0, 0);
+    Frame test = ref;
+    cover(test, 5, 5, 6, 6, 0, 1);  // one pixel of another primitive
+    std::vector<PixelClass> classes = classifyPixels(ref, test);
+    EXPECT_EQ(countOf(classes, PixelClass::edge), 9u);  // the pixel and its 8 neighbours
+    EXPECT_EQ(classAt(classes, ref, 4, 4), PixelClass::edge);
+    EXPECT_EQ(classAt(classes, ref, 3, 4), PixelClass::interior);
+}
+
+TEST(CompareClasses, CoverageDifferencesAndTheirEdges) {
+    Frame ref = image::aov::makeRenderFrame(20, 10);
+    Frame test = image::aov::makeRenderFrame(20, 10);
+    cover(ref, 4, 2, 14, 8, 0, 0);   // 10 x 6
+    cover(test, 4, 2, 16, 8, 0, 0);  // 12 x 6: columns 14 and 15 are covered by the test only
+    std::vector<PixelClass> classes = classifyPixels(ref, test);
+    EXPECT_EQ(countOf(classes, PixelClass::coverage), 12u);
+    EXPECT_EQ(classAt(classes, ref, 14, 4), PixelClass::coverage);
+    EXPECT_EQ(classAt(classes, ref, 15, 4), PixelClass::coverage);
+    EXPECT_EQ(classAt(classes, ref, 13, 4), PixelClass::edge);  // the reference's rim
+    EXPECT_EQ(classAt(classes, ref, 16, 4), PixelClass::edge);  // outside the test's rim
+    EXPECT_EQ(classAt(classes, ref, 3, 4), PixelClass::edge);   // outside both rims
+    EXPECT_EQ(classAt(classes, ref, 4, 4), PixelClass::edge);   // on both rims
+    EXPECT_EQ(classAt(classes, ref, 8, 4), PixelClass::interior);
+    EXPECT_EQ(classAt(classes, ref, 0, 0), PixelClass::background);
+    EXPECT_EQ(classAt(classes, ref, 17, 4), PixelClass::background);
+    // Interior: the reference's rectangle shrunk by one pixel on each side, 8 x 4.
+    EXPECT_EQ(countOf(classes, PixelClass::interior), 32u);
+}
+
+TEST(CompareClasses, AnotherObjectIsACoverageDifference) {
+    Frame ref = image::aov::makeRenderFrame(12, 6);
+    cover(ref, 0, 0, 12, 6, 0, 0);
+    Frame test = ref;
+    cover(test, 8, 0, 12, 6, 3, 0);  // same primitive number, other object
+    std::vector<PixelClass> classes = classifyPixels(ref, test);
+    EXPECT_EQ(countOf(classes, PixelClass::coverage), 24u);
+    EXPECT_EQ(classAt(classes, ref, 7, 2), PixelClass::edge);
+    EXPECT_EQ(classAt(classes, ref, 6, 2), PixelClass::interior);
+}
+
+TEST(CompareClasses, IdsUnderZeroCoverageAreBackground) {
+    Frame ref = image::aov::makeRenderFrame(6, 6);
+    Frame test = ref;
+    set(test, "primID", 2, 2, 5.0f);  // garbage id where nothing is covered
+    std::vector<PixelClass> classes = classifyPixels(ref, test);
+    EXPECT_EQ(countOf(classes, PixelClass::background), 36u);
+}
+
+TEST(CompareClasses, StatisticsPerClassSeparateTheCauses) {
+    Frame ref = twoTriangles();
+    Frame test = twoTriangles();
+    set(test, "G", 3, 3, 0.5f + 1.0f / 128);  // interior error 2^-7
+    set(test, "R", 9, 5, 0.75f);              // edge error 0.25
+    Result r = compare(ref, test);
+    ASSERT_TRUE(r.classes);
+    const ClassBreakdown& c = *r.classes;
+    EXPECT_EQ(c.interior.size(), 180u);
+    EXPECT_EQ(c.edge.size(), 20u);
+    EXPECT_EQ(c.coverage.size(), 0u);
+    EXPECT_EQ(c.background.size(), 0u);
+    EXPECT_EQ(c.interior.max->error, 1.0 / 128);
+    EXPECT_EQ(c.interior.max->x, 3);
+    EXPECT_DOUBLE_EQ(*c.interior.mean, (1.0 / 128) / (180 * 3));
+    EXPECT_EQ(c.edge.max->error, 0.25);
+    EXPECT_EQ(c.edge.max->x, 9);
+    EXPECT_EQ(c.edge.failPixels, 1u);
+    EXPECT_DOUBLE_EQ(*c.edge.failPercent, 5.0);
+    EXPECT_EQ(r.overall.max->error, 0.25);
+    EXPECT_EQ(r.pixelClasses.size(), 200u);
+
+    EXPECT_EQ(metricValue(r, "interior.max"), 1.0 / 128);
+    EXPECT_EQ(metricValue(r, "interior.pixels"), 180.0);
+    EXPECT_EQ(metricValue(r, "edge.max"), 0.25);
+    EXPECT_EQ(metricValue(r, "edge.fail_percent"), 5.0);
+    EXPECT_EQ(metricValue(r, "edge.p99"), 0.25);  // 20 pixels: the nearest rank is the max
+}
+
+TEST(CompareClasses, AnEmptyClassHasNoStatisticsButACount) {
+    Result r = compare(twoTriangles(), twoTriangles());
+    ASSERT_TRUE(r.classes);
+    const ErrorStats& coverage = r.classes->coverage;
+    EXPECT_EQ(coverage.size(), 0u);
+    EXPECT_FALSE(coverage.mean);
+    EXPECT_FALSE(coverage.max);
+    EXPECT_FALSE(coverage.psnr);
+    EXPECT_EQ(metricValue(r, "coverage.pixels"), 0.0);
+    EXPECT_FALSE(metricValue(r, "coverage.max"));
+    EXPECT_FALSE(metricValue(r, "coverage.fail_percent"));
+    EXPECT_FALSE(metricValue(r, "coverage.psnr"));
+    nlohmann::json j = toJson(r);
+    EXPECT_TRUE(j["classes"]["coverage"]["mean"].is_null());
+    EXPECT_EQ(j["classes"]["coverage"]["pixels"], 0);
+}
+
+TEST(CompareClasses, BackgroundDoesNotDiluteTheInterior) {
+    // A 4x4 object in a 40x40 frame, one interior pixel off by 0.25.
+    Frame ref = image::aov::makeRenderFrame(40, 40);
+    cover(ref, 10, 10, 14, 14, 0, 0);
+    Frame test = ref;
+    set(test, "B", 11, 12, 0.75f);
+    Result r = compare(ref, test);
+    ASSERT_TRUE(r.classes);
+    EXPECT_EQ(r.classes->interior.size(), 4u);  // the 2x2 centre
+    EXPECT_DOUBLE_EQ(*r.classes->interior.mean, 0.25 / 12);
+    EXPECT_EQ(*r.classes->interior.p99, 0.25);
+    EXPECT_EQ(r.classes->background.size(), 40u * 40u - 16u - 20u);  // 20 outside the rim
+    EXPECT_EQ(r.classes->background.max->error, 0.0);
+}
+
+TEST(CompareClasses, ShadingTermsOfTheInterior) {
+    Frame ref = twoTriangles();
+    Frame test = twoTriangles();
+    set(test, "diffuse.G", 3, 3, 0.25f);   // interior: counts
+    set(test, "diffuse.R", 9, 3, 0.5f);    // edge: not in the interior terms
+    set(test, "specular.B", 15, 7, 0.125f);
+    Result r = compare(ref, test);
+    ASSERT_TRUE(r.classes);
+    const auto& terms = r.classes->interiorTerms;
+    ASSERT_EQ(terms.size(), 3u);
+    EXPECT_EQ(terms.at("diffuse").max->error, 0.25);
+    EXPECT_EQ(terms.at("diffuse").max->channel, "diffuse.G");
+    EXPECT_EQ(terms.at("specular").max->error, 0.125);
+    EXPECT_EQ(terms.at("ambient").max->error, 0.0);
+    EXPECT_EQ(metricValue(r, "interior.diffuse.max"), 0.25);
+    EXPECT_EQ(metricValue(r, "interior.specular.max"), 0.125);
+    EXPECT_EQ(r.overall.max->error, 0.0);  // the color itself is the same in this pair
+
+    // Without the layers the term metrics are undefined.
+    Frame bare(4, 4);
+    for (const char* c : {"R", "G", "B", "A", "objectID", "primID"}) bare.addChannel(c, 0.0f);
+    Result noTerms = compare(bare, bare);
+    ASSERT_TRUE(noTerms.classes);
+    EXPECT_TRUE(noTerms.classes->interiorTerms.empty());
+    EXPECT_FALSE(metricValue(noTerms, "interior.diffuse.max"));
+    EXPECT_FALSE(noTerms.artifacts);  // no specular layer: no detectors
+}
+
+TEST(CompareClasses, NaNIsCountedInItsClass) {
+    Frame ref = twoTriangles();
+    Frame test = twoTriangles();
+    set(test, "R", 10, 2, std::numeric_limits<float>::quiet_NaN());
+    Result r = compare(ref, test);
+    EXPECT_EQ(r.classes->edge.nonFinitePixels, 1u);
+    EXPECT_EQ(r.classes->edge.pixels, 19u);
+    EXPECT_EQ(metricValue(r, "edge.pixels"), 20.0);
+    EXPECT_EQ(r.verdict, Verdict::fail);
+}
+
+TEST(CompareClasses, NoIdLayersMeansNoClasses) {
+    Frame plain(4, 4);
+    for (const char* c : {"R", "G", "B", "A"}) plain.addChannel(c, 0.5f);
+    Result r = compare(plain, plain);
+    EXPECT_FALSE(r.classes);
+    EXPECT_TRUE(r.pixelClasses.empty());
+    EXPECT_FALSE(metricValue(r, "interior.mean"));
+    EXPECT_THROW(classifyPixels(plain, plain), std::invalid_argument);
+
+    CompareOptions statsOnly;
+    statsOnly.explain = false;
+    Result bare = compare(twoTriangles(), twoTriangles(), statsOnly);
+    EXPECT_FALSE(bare.classes);
+    EXPECT_FALSE(bare.artifacts);
+}
+
+TEST(CompareClasses, TheTextReportLeadsWithTheInterior) {
+    Frame ref = twoTriangles();
+    Frame test = twoTriangles();
+    set(test, "G", 3, 3, 0.5f + 1.0f / 128);
+    std::string text = formatText(compare(ref, test), "ref", "test");
+    std::size_t interior = text.find("\n  Interior: 180 pixels, mean ");
+    std::size_t edge = text.find("\n  Edge: 20 pixels");
+    std::size_t coverage = text.find("\n  Coverage: 0 pixels, no statistics");
+    std::size_t overall = text.find("\n  Mean error = ");
+    ASSERT_NE(interior, std::string::npos) << text;
+    ASSERT_NE(edge, std::string::npos) << text;
+    ASSERT_NE(coverage, std::string::npos) << text;
+    ASSERT_NE(overall, std::string::npos) << text;
+    EXPECT_LT(interior, edge);
+    EXPECT_LT(edge, overall);
+    EXPECT_NE(text.find("max 0.0078125 @ (3, 3, G)"), std::string::npos) << text;
+    EXPECT_NE(text.find("\n    diffuse: 180 pixels"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace shadecheck::compare

@@ -1,0 +1,310 @@
+// Tests of the artifact detectors (missed and smeared highlights, faceting) and of the
+// connected components under them, on synthetic render frames with known artifacts.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "compare/compare.h"
+#include "compare/components.h"
+#include "compare/json_report.h"
+#include "compare/metrics.h"
+#include "compare/text_report.h"
+#include "image/aov.h"
+
+namespace shadecheck::compare {
+namespace {
+
+using image::Frame;
+
+void set(Frame& frame, std::string_view channel, int x, int y, float value) {
+    frame.channel(channel)[static_cast<std::size_t>(y) * frame.width() + x] = value;
+}
+
+void setSpecular(Frame& frame, int x, int y, float value) {
+    for (std::string_view c : image::aov::specular) set(frame, c, x, y, value);
+}
+
+// 40x40, one object (id 2) covering everything, four primitives by quadrant:
+// 0 top left, 1 top right (x >= 20), 2 bottom left (y >= 20), 3 bottom right.
+Frame quadrants() {
+    Frame f = image::aov::makeRenderFrame(40, 40);
+    for (int y = 0; y < 40; ++y) {
+        for (int x = 0; x < 40; ++x) {
+            set(f, "A", x, y, 1.0f);
+            set(f, "objectID", x, y, 2.0f);
+            set(f, "primID", x, y, static_cast<float>((x >= 20) + 2 * (y >= 20)));
+            for (std::string_view c : image::aov::color) set(f, c, x, y, 0.3f);
+        }
+    }
+    return f;
+}
+
+// The 37 pixels with (x - cx)^2 + (y - cy)^2 <= 10: a disc of radius ~3.2.
+template <typename Fn>
+void disc(int cx, int cy, Fn fn) {
+    for (int dy = -3; dy <= 3; ++dy) {
+        for (int dx = -3; dx <= 3; ++dx) {
+            if (dx * dx + dy * dy <= 10) fn(cx + dx, cy + dy);
+        }
+    }
+}
+
+TEST(CompareDetectors, AMissedHighlightOf37PixelsAtAKnownPlace) {
+    Frame ref = quadrants();
+    Frame test = quadrants();
+    int discPixels = 0;
+    // Centred on the boundary between primitives 0 and 1 (x = 20), at y = 10.
+    disc(20, 10, [&](int x, int y) {
+        setSpecular(ref, x, y, 0.5f);
+        setSpecular(test, x, y, 0.125f);  // a quarter of the reference's: missed
+        ++discPixels;
+    });
+    ASSERT_EQ(discPixels, 37);
+    // A faint reference highlight below the 0.05 significance threshold: not reported.
+    for (int x = 5; x < 12; ++x) setSpecular(ref, x, 30, 0.04f);
+
+    Result r = compare(ref, test);
+    ASSERT_TRUE(r.artifacts);
+    const DetectorResult& missed = r.artifacts->missedHighlight;
+    ASSERT_EQ(missed.count(), 1u);
+    const Region& region = missed.regions[0];
+    EXPECT_EQ(region.pixels, 37u);
+    EXPECT_EQ(region.minX, 17);
+    EXPECT_EQ(region.maxX, 23);
+    EXPECT_EQ(region.minY, 7);
+    EXPECT_EQ(region.maxY, 13);
+    EXPECT_NEAR(region.peakReferenceSpecular, 0.5, 1e-12);
+    EXPECT_NEAR(region.peakTestSpecular, 0.125, 1e-12);
+    EXPECT_NEAR(region.energyLost, 37 * 0.375, 1e-9);
+    EXPECT_EQ(region.energyAdded, 0.0);
+    EXPECT_EQ(region.primitives, (std::vector<PrimitiveId>{{2, 0}, {2, 1}}));
+    EXPECT_EQ(r.artifacts->smearedHighlight.count(), 0u);
+    EXPECT_EQ(r.artifacts->faceting.count(), 0u);
+
+    EXPECT_EQ(metricValue(r, "missed_highlight.count"), 1.0);
+    EXPECT_EQ(metricValue(r, "missed_highlight.pixels"), 37.0);
+    EXPECT_NEAR(*metricValue(r, "missed_highlight.energy_lost"), 37 * 0.375, 1e-9);
+    EXPECT_EQ(metricValue(r, "missed_highlight.energy_added"), 0.0);
+    EXPECT_EQ(metricValue(r, "smeared_highlight.count"), 0.0);
+
+    std::string text = formatText(r, "ref", "test");
+    EXPECT_NE(text.find("missed_highlight: 1 region, 37 pixels, specular energy lost 13.875"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("(17, 7)-(23, 13): 37 pixels"), std::string::npos) << text;
+    EXPECT_NE(text.find("primitives 2:0 2:1"), std::string::npos) << text;
+
+    nlohmann::json j = toJson(r)["detectors"]["missed_highlight"];
+    EXPECT_EQ(j["count"], 1);
+    EXPECT_EQ(j["regions"][0]["box"]["min_x"], 17);
+    EXPECT_EQ(j["regions"][0]["pixels"], 37);
+    EXPECT_EQ(j["regions"][0]["primitives"], nlohmann::json::parse("[[2, 0], [2, 1]]"));
+}
+
+TEST(CompareDetectors, HalfOfTheReferenceIsNotMissed) {
+    Frame ref = quadrants();
+    Frame test = quadrants();
+    disc(10, 10, [&](int x, int y) {
+        setSpecular(ref, x, y, 0.5f);
+        setSpecular(test, x, y, 0.25f);  // exactly half: the rule is "less than half"
+    });
+    Result r = compare(ref, test);
+    EXPECT_EQ(r.artifacts->missedHighlight.count(), 0u);
+
+    CompareOptions o;
+    o.detectors.highlightRatio = 0.6;  // now 0.25 < 0.6 * 0.5
+    EXPECT_EQ(compare(ref, test, o).artifacts->missedHighlight.pixels, 37u);
+    o.detectors.highlightRatio = 0.5;
+    o.detectors.highlightThreshold = 0.6;  // the reference's 0.5 is no longer significant
+    disc(10, 10, [&](int x, int y) { setSpecular(test, x, y, 0.0f); });
+    EXPECT_EQ(compare(ref, test, o).artifacts->missedHighlight.count(), 0u);
+}
+
+TEST(CompareDetectors, SmallRegionsAreIgnoredAndCounted) {
+    Frame ref = quadrants();
+    Frame test = quadrants();
+    for (int x = 5; x < 8; ++x) setSpecular(ref, x, 5, 0.5f);  // 3 pixels
+    setSpecular(ref, 30, 30, 0.5f);                          // 1 pixel
+    Result r = compare(ref, test);
+    const DetectorResult& missed = r.artifacts->missedHighlight;
+    EXPECT_EQ(missed.count(), 0u);
+    EXPECT_EQ(missed.ignoredRegions, 2u);
+    EXPECT_EQ(missed.ignoredPixels, 4u);
+    EXPECT_EQ(missed.pixels, 0u);
+
+    CompareOptions o;
+    o.detectors.minRegionPixels = 3;
+    Result kept = compare(ref, test, o);
+    ASSERT_EQ(kept.artifacts->missedHighlight.count(), 1u);
+    EXPECT_EQ(kept.artifacts->missedHighlight.regions[0].pixels, 3u);
+    EXPECT_EQ(kept.artifacts->missedHighlight.ignoredRegions, 1u);
+}
+
+TEST(CompareDetectors, ASmearedHighlightIsTheConverse) {
+    Frame ref = quadrants();
+    Frame test = quadrants();
+    // A 5x4 block and a 2x2 block touching it only diagonally: one 8-connected region.
+    for (int y = 24; y < 28; ++y) {
+        for (int x = 24; x < 29; ++x) {
+            setSpecular(test, x, y, 0.75f);
+            setSpecular(ref, x, y, 0.25f);  // a third of the test's
+        }
+    }
+    for (int y = 28; y < 30; ++y) {
+        for (int x = 29; x < 31; ++x) setSpecular(test, x, y, 0.75f);
+    }
+    Result r = compare(ref, test);
+    EXPECT_EQ(r.artifacts->missedHighlight.count(), 0u);
+    const DetectorResult& smeared = r.artifacts->smearedHighlight;
+    ASSERT_EQ(smeared.count(), 1u);
+    const Region& region = smeared.regions[0];
+    EXPECT_EQ(region.pixels, 24u);
+    EXPECT_EQ(region.minX, 24);
+    EXPECT_EQ(region.maxX, 30);
+    EXPECT_EQ(region.minY, 24);
+    EXPECT_EQ(region.maxY, 29);
+    EXPECT_NEAR(region.energyAdded, 20 * 0.5 + 4 * 0.75, 1e-9);
+    EXPECT_EQ(region.energyLost, 0.0);
+    EXPECT_NEAR(region.peakTestSpecular, 0.75, 1e-12);
+    EXPECT_NEAR(region.peakReferenceSpecular, 0.25, 1e-12);
+    EXPECT_EQ(region.primitives, (std::vector<PrimitiveId>{{2, 3}}));
+    EXPECT_NEAR(*metricValue(r, "smeared_highlight.energy_added"), 13.0, 1e-9);
+}
+
+TEST(CompareDetectors, HighlightsOnCoverageDifferencesAreNotArtifacts) {
+    Frame ref = quadrants();
+    Frame test = quadrants();
+    for (int y = 5; y < 10; ++y) {
+        for (int x = 5; x < 10; ++x) {
+            setSpecular(ref, x, y, 0.5f);
+            set(test, "A", x, y, 0.0f);  // the test does not cover these pixels
+            set(test, "objectID", x, y, -1.0f);
+            set(test, "primID", x, y, -1.0f);
+        }
+    }
+    Result r = compare(ref, test);
+    EXPECT_EQ(r.classes->coverage.size(), 25u);
+    EXPECT_EQ(r.artifacts->missedHighlight.count(), 0u);
+}
+
+// 30x10: the test is flat shaded over three vertical triangles (x < 10, 10..19, 20..29)
+// with colors 0.2, 0.4, 0.6; `reference` says what the reference looks like.
+struct FacetPair {
+    Frame reference = image::aov::makeRenderFrame(30, 10);
+    Frame test = image::aov::makeRenderFrame(30, 10);
+
+    template <typename RefColor>
+    explicit FacetPair(RefColor refColor) {
+        for (int y = 0; y < 10; ++y) {
+            for (int x = 0; x < 30; ++x) {
+                for (Frame* f : {&reference, &test}) {
+                    set(*f, "A", x, y, 1.0f);
+                    set(*f, "objectID", x, y, 0.0f);
+                }
+                set(reference, "primID", x, y, 0.0f);  // an exact surface: one "primitive"
+                set(test, "primID", x, y, static_cast<float>(x / 10));
+                for (std::string_view c : image::aov::color) {
+                    set(test, c, x, y, 0.2f + 0.2f * static_cast<float>(x / 10));
+                    set(reference, c, x, y, refColor(x));
+                }
+            }
+        }
+    }
+};
+
+TEST(CompareDetectors, FacetingAtTheTestsPrimitiveBoundaries) {
+    // The reference is a smooth ramp from 0.2 to 0.6: steps of 0.0138 per pixel.
+    FacetPair pair([](int x) { return 0.2f + 0.4f * static_cast<float>(x) / 29.0f; });
+    Result r = compare(pair.reference, pair.test);
+    ASSERT_TRUE(r.artifacts);
+    const DetectorResult& faceting = r.artifacts->faceting;
+    ASSERT_EQ(faceting.count(), 2u);
+    EXPECT_EQ(faceting.regions[0].minX, 9);
+    EXPECT_EQ(faceting.regions[0].maxX, 10);
+    EXPECT_EQ(faceting.regions[0].minY, 0);
+    EXPECT_EQ(faceting.regions[0].maxY, 9);
+    EXPECT_EQ(faceting.regions[0].pixels, 20u);
+    EXPECT_EQ(faceting.regions[1].minX, 19);
+    EXPECT_EQ(faceting.regions[1].maxX, 20);
+    EXPECT_EQ(faceting.pixels, 40u);
+    EXPECT_EQ(faceting.regions[0].primitives, (std::vector<PrimitiveId>{{0, 0}, {0, 1}}));
+    EXPECT_EQ(metricValue(r, "faceting.count"), 2.0);
+    EXPECT_EQ(metricValue(r, "faceting.pixels"), 40.0);
+    EXPECT_EQ(metricValue(r, "faceting.energy_lost"), 0.0);  // no specular in this pair
+}
+
+TEST(CompareDetectors, StepsTheReferenceHasTooAreNotFaceting) {
+    FacetPair same([](int x) { return 0.2f + 0.2f * static_cast<float>(x / 10); });
+    EXPECT_EQ(compare(same.reference, same.test).artifacts->faceting.count(), 0u);
+
+    // A step just over the threshold is faceting, one just under is not.
+    FacetPair almost([](int x) { return 0.2f + 0.2f * static_cast<float>(x / 10); });
+    CompareOptions o;
+    o.detectors.facetStep = 0.2001;  // the test's steps are 0.2, the reference has none...
+    for (int y = 0; y < 10; ++y) {
+        for (int x = 0; x < 30; ++x) {
+            for (std::string_view c : image::aov::color) set(almost.reference, c, x, y, 0.4f);
+        }
+    }
+    EXPECT_EQ(compare(almost.reference, almost.test, o).artifacts->faceting.count(), 0u);
+    o.detectors.facetStep = 0.1999;
+    EXPECT_EQ(compare(almost.reference, almost.test, o).artifacts->faceting.count(), 2u);
+}
+
+TEST(CompareDetectors, NoSpecularLayerMeansNoDetectors) {
+    Frame plain(8, 8);
+    for (const char* c : {"R", "G", "B", "A", "objectID", "primID"}) plain.addChannel(c, 0.0f);
+    Result r = compare(plain, plain);
+    EXPECT_TRUE(r.classes);
+    EXPECT_FALSE(r.artifacts);
+    EXPECT_FALSE(metricValue(r, "missed_highlight.count"));
+    EXPECT_FALSE(metricValue(r, "faceting.pixels"));
+    EXPECT_TRUE(toJson(r)["detectors"].is_null());
+}
+
+TEST(CompareDetectors, BadOptionsAreRejected) {
+    Frame f = quadrants();
+    auto rejects = [&f](DetectorOptions d) {
+        CompareOptions o;
+        o.detectors = d;
+        try {
+            compare(f, f, o);
+        } catch (const std::invalid_argument&) {
+            return true;
+        }
+        return false;
+    };
+    DetectorOptions d;
+    EXPECT_FALSE(rejects(d));
+    d.highlightThreshold = 0;
+    EXPECT_TRUE(rejects(d));
+    d = {};
+    d.highlightRatio = 1.0;
+    EXPECT_TRUE(rejects(d));
+    d = {};
+    d.facetStep = std::nan("");
+    EXPECT_TRUE(rejects(d));
+    d = {};
+    d.minRegionPixels = 0;
+    EXPECT_TRUE(rejects(d));
+}
+
+TEST(CompareComponents, EightConnectedAndNumberedInScanOrder) {
+    // . X . . X
+    // X . . . X
+    // . . X . .
+    const std::vector<std::uint8_t> mask = {0, 1, 0, 0, 1,  //
+                                            1, 0, 0, 0, 1,  //
+                                            0, 0, 1, 0, 0};
+    Components c = connectedComponents(mask, 5, 3);
+    EXPECT_EQ(c.count, 3);
+    EXPECT_EQ(c.labels, (std::vector<int>{-1, 0, -1, -1, 1,  //
+                                          0, -1, -1, -1, 1,  //
+                                          -1, -1, 2, -1, -1}));
+    EXPECT_THROW(connectedComponents(mask, 4, 3), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace shadecheck::compare
