@@ -1,5 +1,7 @@
 # Google Benchmark programs. Build type Release; run them by hand, not from ctest.
 find_package(benchmark REQUIRED)
+# The benchmarks read the shipped catalog.
+add_compile_definitions(SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(bench_raster bench_raster.cpp)
 target_link_libraries(bench_raster PRIVATE raster shading benchmark::benchmark)
 add_executable(bench_tracer bench_tracer.cpp)

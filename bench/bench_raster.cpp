@@ -41,11 +41,7 @@ raster::RasterRenderer& renderer() {
     return instance;
 }
 
-// The source tree, from this file's own path (CMake compiles it by absolute path;
-// bench/CMakeLists.txt defines no source-directory macro).
-std::filesystem::path sourceDirectory() {
-    return std::filesystem::path(__FILE__).parent_path().parent_path();
-}
+std::filesystem::path sourceDirectory() { return SHADECHECK_SOURCE_DIR; }
 
 const scenes::Scene& lectureScene() {
     static const scenes::Scene scene =

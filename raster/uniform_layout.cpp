@@ -1,7 +1,5 @@
 #include "raster/uniform_layout.h"
 
-#include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -41,14 +39,6 @@ ObjectUniforms objectUniforms(const scenes::Camera& camera, const scenes::Object
     return u;
 }
 
-float spotCosCutoff(float cutoffDegrees) {
-    // Written as raytrace/lights.cpp writes it (degrees times the one rounded constant
-    // pi / 180, then cos in double, rounded once): the two engines must test against
-    // the same float, and (d * pi) / 180 could round differently from d * (pi / 180).
-    constexpr double degreesToRadians = std::numbers::pi / 180.0;
-    return static_cast<float>(std::cos(static_cast<double>(cutoffDegrees) * degreesToRadians));
-}
-
 LightUniforms lightUniforms(const scenes::Scene& scene) {
     LightUniforms lights;
     for (const scenes::Light& light : scene.lights) {
@@ -74,7 +64,7 @@ LightUniforms lightUniforms(const scenes::Scene& scene) {
                 u.direction = light.direction;
                 u.color = light.color;
                 u.attenuation = light.attenuation;
-                u.cosCutoff = spotCosCutoff(light.spotCutoffDegrees);
+                u.cosCutoff = light.spotCosCutoff();
                 u.exponent = light.spotExponent;
                 lights.spot.push_back(u);
                 break;

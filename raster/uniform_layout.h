@@ -121,9 +121,6 @@ struct LightUniforms {
 };
 LightUniforms lightUniforms(const scenes::Scene& scene);
 
-// cos(cutoff) as both engines should test it: computed once, in double, rounded.
-float spotCosCutoff(float cutoffDegrees);
-
 // Binds the program's blocks to the binding points above and checks that the driver
 // laid each one out as the structs say: every active member's offset, the array
 // stride of the light arrays, and each block's size. Throws std::logic_error naming

@@ -17,8 +17,9 @@ namespace shadecheck::raytrace {
 // the camera's size) on the threads of `arena`, and returns the rays cast. Every
 // channel of every pixel is written, background included, so a frame can be reused.
 // The arena is the caller's so that it outlives one frame: TBB hands its workers to a
-// new arena lazily, and a probe here saw a worker do 12% of a frame's tiles in a fresh
-// arena per frame against 49% in one kept across frames.
+// new arena lazily; in a probe on this 2-core VM the worker did as little as 12% of
+// the work with a fresh arena per frame and 49% with one arena kept across frames
+// (it varied with the machine's load; the kept arena never did worse).
 RayCounts renderFrame(const EyeScene& scene, const CameraRays& camera, const std::vector<TraceLight>& lights,
                       const TraceSettings& settings, tbb::task_arena& arena, image::Frame& frame);
 

@@ -20,8 +20,7 @@ std::vector<TraceLight> prepareLights(const std::vector<scenes::Light>& lights, 
             if (attenuated) t.attenuation = light.attenuation;
             if (light.type == scenes::LightType::spot && simulated.spotLights) {
                 t.kind = TraceLight::Kind::spot;
-                constexpr double degreesToRadians = 3.14159265358979323846 / 180.0;
-                t.cosCutoff = static_cast<float>(std::cos(static_cast<double>(light.spotCutoffDegrees) * degreesToRadians));
+                t.cosCutoff = light.spotCosCutoff();
                 t.spotExponent = light.spotExponent;
             } else {
                 t.kind = attenuated ? TraceLight::Kind::attenuatedPoint : TraceLight::Kind::point;

@@ -75,7 +75,18 @@ private:
 };
 
 // Renders the scene at scene.width x scene.height into a frame with the channels of
-// image/aov.h; the frame's metadata names the effects simulated.
+// image/aov.h; the frame's metadata names the effects simulated. What the layers hold:
+// - R G B: I = emission + ambient + diffuse + specular (+ specular * I_R with
+//   reflection); ambient = emission + ambient; diffuse and specular summed over the
+//   lights that reach the point; the mirror term specular * I_R is in the specular
+//   layer, so the layers add up to the color (to rounding).
+// - N: the normal the mode shades with (interpolated and renormalized; flat: the
+//   provoking vertex's; exact on an ellipsoid: the analytic one); P: the hit point,
+//   origin + t * direction; Z = -P.z, the depth GL clips against [zNear, zFar].
+// - primID: the triangle's index in its object's mesh (0 on an exact ellipsoid);
+//   objectID: Object::id. Background: A = 0, ids -1, everything else 0.
+// In gouraud and flat modes the color and layers are the vertex values (interpolated,
+// or the provoking vertex's); shadows are still decided at the hit point.
 image::Frame trace(const scenes::Scene& scene, const TraceOptions& options, TraceStats* stats = nullptr);
 
 }  // namespace shadecheck::raytrace

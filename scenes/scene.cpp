@@ -1,5 +1,7 @@
 #include "scenes/scene.h"
 
+#include <cmath>
+#include <numbers>
 #include <ostream>
 
 namespace shadecheck::scenes {
@@ -21,6 +23,11 @@ std::string SourceLocation::toString() const {
 
 SceneError::SceneError(SourceLocation location, const std::string& detail)
     : std::runtime_error(location.toString() + ": " + detail), location(std::move(location)), detail(detail) {}
+
+float Light::spotCosCutoff() const {
+    constexpr double degreesToRadians = std::numbers::pi / 180.0;
+    return static_cast<float>(std::cos(static_cast<double>(spotCutoffDegrees) * degreesToRadians));
+}
 
 std::size_t Scene::triangleCount() const {
     std::size_t count = 0;

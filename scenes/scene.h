@@ -43,6 +43,9 @@ struct Light {
     SourceLocation location;
 
     bool isAttenuated() const { return attenuation != glm::vec3(1.0f, 0.0f, 0.0f); }
+    // cos(cutoff), computed in double and rounded once, so that both engines test
+    // against the same float (the shading formula takes the cosine, not the angle).
+    float spotCosCutoff() const;
 };
 
 struct Material {

@@ -106,7 +106,7 @@ Shaded shade(const scenes::Scene& scene, const scenes::Material& m, vec3 positio
                     break;
                 case scenes::LightType::spot:
                     sample = sh::spotLight(light.position, light.direction,
-                                           raster::spotCosCutoff(light.spotCutoffDegrees), light.spotExponent,
+                                           light.spotCosCutoff(), light.spotExponent,
                                            light.color, scene.effects.attenuation ? light.attenuation : vec3(1, 0, 0),
                                            position);
                     break;

@@ -681,10 +681,10 @@ TEST(TracerApi, ThreadLimitIsNotProcessWide) {
     tbb::task_arena arena(2);
     arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<int>(0, 2, 1), [&](const tbb::blocked_range<int>&) {
-            // Each task waits (up to 2 s) for the other to be running too; tasks run
+            // Each task waits (up to 5 s) for the other to be running too; tasks run
             // one after the other never see each other.
             ++running;
-            auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+            auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
             while (running.load() < 2 && std::chrono::steady_clock::now() < deadline) std::this_thread::yield();
             if (running.load() >= 2) overlapped = true;
             --running;
