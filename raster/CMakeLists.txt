@@ -25,16 +25,22 @@ endforeach()
 set(RASTER_GLSL_HEADER "${CMAKE_CURRENT_BINARY_DIR}/generated/raster/glsl_sources.h")
 # The list travels to the script joined by "|" (a ";" would split the argument).
 string(REPLACE ";" "|" RASTER_GLSL_FILES_ARG "${RASTER_GLSL_FILES}")
+# The script rewrites the header only when its text changes (so nothing recompiles
+# for a comment-free touch); the stamp records that the step ran, so it runs only
+# after one of its inputs changed.
+set(RASTER_GLSL_STAMP "${CMAKE_CURRENT_BINARY_DIR}/glsl_sources.stamp")
 add_custom_command(
-  OUTPUT "${RASTER_GLSL_HEADER}"
+  OUTPUT "${RASTER_GLSL_STAMP}"
+  BYPRODUCTS "${RASTER_GLSL_HEADER}"
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${RASTER_GLSL_HEADER} -DROOT=${PROJECT_SOURCE_DIR}
           "-DFILES=${RASTER_GLSL_FILES_ARG}" -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_glsl.cmake
+  COMMAND ${CMAKE_COMMAND} -E touch "${RASTER_GLSL_STAMP}"
   DEPENDS ${RASTER_GLSL_DEPENDS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_glsl.cmake
   COMMENT "Embedding the GLSL sources into raster/glsl_sources.h"
   VERBATIM)
 
 add_library(raster STATIC
-  ${RASTER_GLSL_HEADER}
+  ${RASTER_GLSL_STAMP}
   gl_check.cpp
   gl_object.cpp
   gl_context.cpp
