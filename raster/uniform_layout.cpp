@@ -3,32 +3,21 @@
 #include <stdexcept>
 #include <string>
 
+#include "scenes/camera.h"
 #include "raster/check.h"
 #include "raster/gl.h"
 #include "raster/gl_check.h"
 
 namespace shadecheck::raster {
 
-glm::mat4 modelViewMatrix(const glm::mat4& view, const glm::mat4& model) {
-    return glm::mat4(glm::dmat4(view) * glm::dmat4(model));
-}
-
-glm::mat3 normalMatrix(const glm::mat4& modelView) {
-    const glm::dmat3 linear{glm::dmat4(modelView)};
-    if (glm::determinant(linear) == 0.0) {
-        throw std::invalid_argument("the object's transform is singular (a zero scale): it has no normal matrix");
-    }
-    return glm::mat3(glm::transpose(glm::inverse(linear)));
-}
-
 ObjectUniforms objectUniforms(const scenes::Camera& camera, const scenes::Object& object) {
     ObjectUniforms u{};
-    u.modelView = modelViewMatrix(camera.view, object.model);
+    u.modelView = scenes::modelViewMatrix(camera.view, object.model);
     if (glm::determinant(glm::dmat3{glm::dmat4(u.modelView)}) == 0.0) {
         // The parser refuses `scale 0`; products of tiny scales can still get here.
         throw scenes::SceneError(object.location, "the object's transform is singular: it has no normal matrix");
     }
-    const glm::mat3 normals = normalMatrix(u.modelView);
+    const glm::mat3 normals = scenes::normalMatrix(u.modelView);
     for (int column = 0; column < 3; ++column) u.normalMatrix[column] = glm::vec4(normals[column], 0.0f);
     u.ambient = object.material.ambient;
     u.diffuse = object.material.diffuse;

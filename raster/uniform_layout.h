@@ -100,14 +100,6 @@ static_assert(offsetof(SpotLightUniforms, cosCutoff) == 60);
 static_assert(offsetof(SpotLightUniforms, exponent) == 64);
 static_assert(sizeof(SpotLightUniforms) == 80);
 
-// Object to eye: view * model, multiplied in double and rounded once.
-glm::mat4 modelViewMatrix(const glm::mat4& view, const glm::mat4& model);
-
-// Normals to eye space: the inverse transpose of modelView's upper 3x3 (normals stay
-// perpendicular to surfaces under non-uniform scale), inverted in double and rounded
-// once. Throws std::invalid_argument for a singular transform (a zero scale).
-glm::mat3 normalMatrix(const glm::mat4& modelView);
-
 // The object's block. Throws scenes::SceneError at the object's line if its
 // transform is singular.
 ObjectUniforms objectUniforms(const scenes::Camera& camera, const scenes::Object& object);

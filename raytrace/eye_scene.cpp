@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "scenes/camera.h"
+
 namespace shadecheck::raytrace {
 
 namespace {
@@ -11,8 +13,10 @@ EyeObject toEyeSpace(const scenes::Object& object, const glm::mat4& view) {
     EyeObject eye;
     eye.id = object.id;
     eye.material = object.material;
-    const glm::mat4 modelView = view * object.model;
-    const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(modelView)));
+    // The same matrices the rasterizer uses (scenes/camera.h), so both engines shade the
+    // same eye-space floats.
+    const glm::mat4 modelView = scenes::modelViewMatrix(view, object.model);
+    const glm::mat3 normalMatrix = scenes::normalMatrix(modelView);
     eye.positions.reserve(object.mesh.positions.size());
     for (glm::vec3 p : object.mesh.positions) eye.positions.push_back(glm::vec3(modelView * glm::vec4(p, 1.0f)));
     eye.normals.reserve(object.mesh.normals.size());

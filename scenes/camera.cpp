@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace shadecheck::scenes {
 
@@ -39,6 +40,18 @@ DepthRange chooseDepthRange(const glm::mat4& view, const std::vector<Object>& ob
     float zFar = farthest * 1.01f;
     float zNear = std::max(nearest * 0.99f, zFar * 1e-4f);
     return {zNear, zFar};
+}
+
+glm::mat4 modelViewMatrix(const glm::mat4& view, const glm::mat4& model) {
+    return glm::mat4(glm::dmat4(view) * glm::dmat4(model));
+}
+
+glm::mat3 normalMatrix(const glm::mat4& modelView) {
+    const glm::dmat3 linear{glm::dmat4(modelView)};
+    if (glm::determinant(linear) == 0.0) {
+        throw std::invalid_argument("the object's transform is singular (a zero scale): it has no normal matrix");
+    }
+    return glm::mat3(glm::transpose(glm::inverse(linear)));
 }
 
 }  // namespace shadecheck::scenes
