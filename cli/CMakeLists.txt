@@ -7,6 +7,8 @@ add_executable(shadecheck
   effects_option.cpp
   render_command.cpp
   compare_command.cpp
+  verify.cpp
+  verify_command.cpp
 )
 target_include_directories(shadecheck PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(shadecheck PRIVATE raster raytrace compare scenes image shading CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 #include "cli/compare_command.h"
 #include "cli/info_command.h"
 #include "cli/render_command.h"
+#include "cli/verify_command.h"
 #include "cli/version.h"
 #include "image/image_error.h"
 #include "scenes/scene_error.h"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     cli::addInfoCommand(app, exitCode);
     cli::addRenderCommand(app, exitCode);
     cli::addCompareCommand(app, exitCode);
+    cli::addVerifyCommand(app, exitCode);
 
     // User errors are caught once, here: one line on stderr and the documented code.
     try {

@@ -8,6 +8,10 @@ namespace shadecheck::cli {
 
 void SceneOptions::addTo(CLI::App& command) {
     command.add_option("scene", path, "Scene file (CSE167 hw2 or hw3 language)")->required();
+    addParseOptionsTo(command);
+}
+
+void SceneOptions::addParseOptionsTo(CLI::App& command) {
     command.add_option("--dialect", dialect, "Force the scene dialect instead of detecting it")
         ->check(CLI::IsMember({"hw2", "hw3"}));
     command.add_option("--tessellation", tessellation, "Sphere and teapot tessellation level (segments per quarter turn)")

@@ -16,7 +16,10 @@ struct SceneOptions {
     std::optional<int> tessellation;
     std::string size;  // "WxH" or ""
 
+    // The scene argument and the options below.
     void addTo(CLI::App& command);
+    // --dialect, --tessellation, --size only, for commands that read several scenes.
+    void addParseOptionsTo(CLI::App& command);
     // Throws CLI::ValidationError for a malformed --size.
     scenes::ParseOptions parseOptions() const;
 };

@@ -18,6 +18,10 @@ add_library(compare STATIC
   text_report.cpp
   json_report.cpp
   read_pair.cpp
+  gate.cpp
+  suite.cpp
+  suite_report.cpp
+  finite_check.cpp
 )
 target_include_directories(compare PUBLIC ${PROJECT_SOURCE_DIR})
 # nlohmann_json is public: json_report.h returns nlohmann::json so that cli/ can add its

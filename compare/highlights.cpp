@@ -4,19 +4,37 @@
 #include <cstdint>
 #include <vector>
 
+#include "compare/components.h"
+
 namespace shadecheck::compare {
 
 namespace {
 
-// Flags pixels where `present` is significant and `absent` shows less than the ratio.
+// Flags the highlights of `present` (connected sets of significant pixels) over which
+// `absent` carries less than the ratio of their specular energy.
 DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& options,
                             const std::vector<double>& present, const std::vector<double>& absent) {
-    std::vector<std::uint8_t> mask(present.size(), 0);
-    for (std::size_t i = 0; i < mask.size(); ++i) {
-        mask[i] = input.eligible(i) && present[i] >= options.highlightThreshold &&
-                  absent[i] < options.highlightRatio * present[i];
+    std::vector<std::uint8_t> highlight(present.size(), 0);
+    for (std::size_t i = 0; i < highlight.size(); ++i) {
+        highlight[i] = input.eligible(i) && present[i] >= options.highlightThreshold;
     }
-    return regionsOf(mask, input, options);
+    Components highlights = connectedComponents(highlight, input.reference.width(), input.reference.height());
+    std::vector<double> presentEnergy(static_cast<std::size_t>(highlights.count), 0.0);
+    std::vector<double> absentEnergy(presentEnergy.size(), 0.0);
+    for (std::size_t i = 0; i < highlight.size(); ++i) {
+        if (int label = highlights.labels[i]; label >= 0) {
+            presentEnergy[static_cast<std::size_t>(label)] += present[i];
+            absentEnergy[static_cast<std::size_t>(label)] += absent[i];
+        }
+    }
+    std::vector<std::uint8_t> flagged(present.size(), 0);
+    for (std::size_t i = 0; i < flagged.size(); ++i) {
+        if (int label = highlights.labels[i]; label >= 0) {
+            auto l = static_cast<std::size_t>(label);
+            flagged[i] = absentEnergy[l] < options.highlightRatio * presentEnergy[l];
+        }
+    }
+    return regionsOf(flagged, input, options);
 }
 
 }  // namespace

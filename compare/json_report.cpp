@@ -13,12 +13,7 @@ namespace {
 
 using nlohmann::json;
 
-// JSON has no infinity or NaN: those become strings, so no figure is ever a silent 0.
-json number(double value) {
-    if (std::isnan(value)) return "nan";
-    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-    return value;
-}
+json number(double value) { return jsonNumber(value); }
 
 json number(const std::optional<double>& value) { return value ? number(*value) : json(nullptr); }
 
@@ -97,6 +92,13 @@ json detectorOptions(const DetectorOptions& o) {
 }
 
 }  // namespace
+
+// JSON has no infinity or NaN: those become strings, so no figure is ever a silent 0.
+json jsonNumber(double value) {
+    if (std::isnan(value)) return "nan";
+    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+    return value;
+}
 
 json toJson(const Result& r) {
     json j;

@@ -22,6 +22,10 @@ inline constexpr int jsonSchemaVersion = 1;
 // cli/ may add keys of its own (gates, timings) to the returned object.
 nlohmann::json toJson(const Result& result);
 
+// A number as this schema writes it: the value, or "inf" / "-inf" / "nan" (JSON has
+// none of those), so that other reports built on it follow the same convention.
+nlohmann::json jsonNumber(double value);
+
 // Writes toJson(result), indented, atomically (a temporary file renamed into place).
 // Throws image::ImageError naming path when it cannot be written.
 void writeJson(const Result& result, const std::filesystem::path& path);

@@ -6,6 +6,7 @@ add_library(scenes STATIC
   dialect.cpp
   command_reader.cpp
   camera.cpp
+  float_checks.cpp
   expect.cpp
   tessellation.cpp
   teapot.cpp

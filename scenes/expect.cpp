@@ -27,6 +27,12 @@ constexpr std::string_view metricNames[] = {
     "interior.specular.max", "interior.diffuse.max",
 };
 
+constexpr std::string_view comparisonNames[] = {"implementation", "model", "effects"};
+
+bool isListed(std::span<const std::string_view> list, std::string_view name) {
+    return std::find(list.begin(), list.end(), name) != list.end();
+}
+
 }  // namespace
 
 bool Expectation::holdsFor(double measured) const {
@@ -42,8 +48,13 @@ bool Expectation::holdsFor(double measured) const {
 
 std::span<const std::string_view> gateMetricNames() { return metricNames; }
 
+std::span<const std::string_view> gateComparisonNames() { return comparisonNames; }
+
 bool isGateMetric(std::string_view name) {
-    return std::find(std::begin(metricNames), std::end(metricNames), name) != std::end(metricNames);
+    if (isListed(metricNames, name)) return true;
+    std::size_t dot = name.find('.');
+    return dot != std::string_view::npos && isListed(comparisonNames, name.substr(0, dot)) &&
+           isListed(metricNames, name.substr(dot + 1));
 }
 
 std::string_view toString(ShadingMode mode) {

@@ -28,6 +28,15 @@ struct Expectation {
 // `verify --gate`) may name. compare/ computes each of them; a name not listed here
 // is a parse error.
 std::span<const std::string_view> gateMetricNames();
+
+// The comparisons of `verify` a gate may pick by prefixing its metric,
+// "model.interior.max": implementation (raster mode M against trace mode M), model
+// (raster M against trace exact) and effects (trace exact without the effects the
+// rasterizer cannot show against trace exact with them). Without a prefix, detector
+// metrics read the model comparison and error statistics the implementation one.
+std::span<const std::string_view> gateComparisonNames();
+
+// A metric of gateMetricNames(), optionally behind one of gateComparisonNames() and a dot.
 bool isGateMetric(std::string_view name);
 
 std::string_view toString(ShadingMode mode);

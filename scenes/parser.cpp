@@ -5,14 +5,17 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scenes/camera.h"
 #include "scenes/command_reader.h"
 #include "scenes/dialect.h"
+#include "scenes/float_checks.h"
 #include "scenes/lexer.h"
 #include "scenes/obj_loader.h"
 #include "scenes/tessellation.h"
@@ -27,6 +30,20 @@ struct DeferredShape {
     std::size_t objectIndex;
     float teapotSize;  // 0 for spheres
 };
+
+// glm::normalize in float where v's squared length is safely inside float's range (so
+// ordinary inputs give the same bits as ever), in double where it would underflow or
+// overflow. v must be nonzero and finite.
+glm::vec3 normalized(glm::vec3 v) {
+    if (lengthProblem(v) == LengthProblem::none) return glm::normalize(v);
+    return glm::vec3(glm::normalize(glm::dvec3(v)));
+}
+
+// The argument (0, 1 or 2) with the largest magnitude: the one to blame for an overflow.
+int largestMagnitude(glm::vec3 v) {
+    glm::vec3 a = glm::abs(v);
+    return a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+}
 
 class SceneParser {
 public:
@@ -138,11 +155,33 @@ private:
         glm::vec3 center = reader.vec3(3);
         glm::vec3 up = reader.vec3(6);
         float fovy = reader.number(9);
-        if (eye == center) reader.failAt(3, "'camera' looks at its own position: from and at are the same point");
-        if (up == glm::vec3(0.0f)) reader.failAt(6, "'camera' up vector is zero");
-        glm::vec3 forward = glm::normalize(center - eye);
-        if (glm::length(glm::cross(forward, glm::normalize(up))) < 1e-6f) {
-            reader.failAt(6, "'camera' up vector is parallel to the view direction");
+        // Checked in float, as glm::lookAt computes them: f = normalize(at - from),
+        // s = normalize(cross(f, up)); a zero or unrepresentable f or s makes the view NaN.
+        glm::vec3 forward = center - eye;
+        if (eye == center) {
+            reader.failAt(3, "'camera' from and at are the same point, expected a view direction (at - from) that is not zero");
+        }
+        if (LengthProblem problem = lengthProblem(forward); problem != LengthProblem::none) {
+            reader.failAt(3, "'camera' from and at are " + shortNumber(glm::distance(glm::dvec3(eye), glm::dvec3(center))) +
+                                 " apart, too " + (problem == LengthProblem::tooShort ? "close" : "far") +
+                                 " for a 32-bit float view direction, expected a distance between " +
+                                 shortNumber(minVectorLength) + " and " + shortNumber(maxVectorLength));
+        }
+        if (up == glm::vec3(0.0f)) {
+            reader.failAt(6, "'camera' up vector is zero, expected a direction that is not parallel to the view direction");
+        }
+        if (LengthProblem problem = lengthProblem(up); problem != LengthProblem::none) {
+            reader.failAt(6, "'camera' up vector has length " + shortNumber(lengthOf(up)) + ", too " +
+                                 (problem == LengthProblem::tooShort ? "short" : "long") +
+                                 " to normalize in 32-bit float, expected a length between " +
+                                 shortNumber(minVectorLength) + " and " + shortNumber(maxVectorLength));
+        }
+        glm::vec3 side = glm::cross(glm::normalize(forward), up);
+        // sin(angle between up and the view direction) below 1e-6: float rounding would
+        // decide the image's roll.
+        if (lengthOf(side) < 1e-6 * lengthOf(up) || lengthProblem(side) != LengthProblem::none) {
+            reader.failAt(6, "'camera' up vector is parallel to the view direction (at - from), so the image's roll "
+                             "is undefined, expected an up vector at an angle to it");
         }
         if (!(fovy > 0.0f && fovy < 180.0f)) {
             reader.failAt(9, "'camera' fovy must be between 0 and 180 degrees (exclusive), got " + reader.quotedWord(9));
@@ -152,13 +191,20 @@ private:
         scene.camera.up = up;
         scene.camera.fovyDegrees = fovy;
         cameraLine = reader.at(-1).line;
+        fovyLocation = reader.at(9);
     }
 
     // --- transforms: each right-multiplies the current matrix (M = M * T), as GL ---
 
     void readTranslate(CommandReader& reader) {
         reader.expectArguments({"x", "y", "z"});
-        transform() = glm::translate(transform(), reader.vec3(0));
+        glm::vec3 offset = reader.vec3(0);
+        glm::mat4 moved = glm::translate(transform(), offset);
+        if (!isFinite(moved[3])) {
+            reader.failAt(largestMagnitude(offset), "'translate' moves the current transform's origin beyond the 32-bit "
+                                                    "float range, expected offsets that keep it below 3.4e38");
+        }
+        transform() = moved;
     }
 
     void readRotate(CommandReader& reader) {
@@ -166,17 +212,38 @@ private:
         glm::vec3 axis = reader.vec3(0);
         if (axis == glm::vec3(0.0f)) reader.failAt(0, "'rotate' axis is zero");
         // glm::rotate is glRotate: counter-clockwise by `degrees` about the (normalized) axis.
-        transform() = glm::rotate(transform(), glm::radians(reader.number(3)), glm::normalize(axis));
+        transform() = glm::rotate(transform(), glm::radians(reader.number(3)), normalized(axis));
     }
 
+    // The transform's inverse transpose carries normals (N' = (M^-1)^T N), so M must stay
+    // invertible in float, and N' must stay normalizable: M may stretch or shrink by at
+    // most maxVectorLength in all (a bound on both singular values).
     void readScale(CommandReader& reader) {
         reader.expectArguments({"x", "y", "z"});
         glm::vec3 factors = reader.vec3(0);
         for (int i = 0; i < 3; ++i) {
-            // A zero factor makes the matrix singular: no inverse transpose for normals.
-            if (factors[i] == 0.0f) reader.failAt(i, "'scale' by 0 makes the transform singular");
+            if (factors[i] != 0.0f) continue;
+            std::string zero = reader.decimal(i) == 0.0 ? "0" : reader.quotedWord(i) + " (0 as a 32-bit float)";
+            reader.failAt(i, "'scale' by " + zero + " makes the transform singular: normals, carried by its inverse "
+                                 "transpose, would be NaN, expected a nonzero factor");
         }
-        transform() = glm::scale(transform(), factors);
+        glm::mat4 scaled = glm::scale(transform(), factors);
+        Stretch stretch = stretchOf(scaled);
+        glm::vec3 magnitude = glm::abs(factors);
+        if (!(stretch.most <= maxVectorLength)) {
+            reader.failAt(largestMagnitude(factors), "'scale' makes the current transform stretch by more than " +
+                                                         shortNumber(maxVectorLength) +
+                                                         ", too much for 32-bit float positions and normals, expected "
+                                                         "the scales in effect to multiply to at most that");
+        }
+        if (stretch.least < minVectorLength) {
+            int smallest = magnitude.x <= magnitude.y && magnitude.x <= magnitude.z ? 0 : (magnitude.y <= magnitude.z ? 1 : 2);
+            reader.failAt(smallest, "'scale' makes the current transform nearly singular (it shrinks by more than " +
+                                        shortNumber(1.0 / minVectorLength) +
+                                        "), so its normal matrix would overflow 32-bit float, expected the scales in "
+                                        "effect to multiply to at least " + shortNumber(minVectorLength));
+        }
+        transform() = scaled;
     }
 
     void readPush(CommandReader& reader) {
@@ -223,12 +290,17 @@ private:
         reader.number(7);
         light.location = reader.at(-1);
         if (position.w == 0.0f) {
-            if (glm::vec3(position) == glm::vec3(0.0f)) reader.failAt(0, "'light' with w = 0 needs a nonzero direction");
+            checkDirection(reader, 0, glm::vec3(position), "'light' with w = 0 is directional: its direction",
+                           "a nonzero x y z towards the light", false);
             light.type = LightType::directional;
             light.direction = glm::vec3(position);
         } else {
             light.type = LightType::point;
             light.position = glm::vec3(position) / position.w;
+            if (!isFinite(light.position)) {
+                reader.failAt(3, "'light' position (x y z) / w is beyond the 32-bit float range, expected w farther "
+                                 "from 0 or a smaller x y z");
+            }
         }
         worldLights.push_back(light);
     }
@@ -237,10 +309,13 @@ private:
     void readDirectional(CommandReader& reader) {
         reader.expectArguments({"x", "y", "z", "r", "g", "b"});
         glm::vec3 direction = reader.vec3(0);
-        if (direction == glm::vec3(0.0f)) reader.failAt(0, "'directional' direction is zero");
+        const std::string what = "'directional' direction";
+        const std::string expected = "a nonzero vector towards the light";
+        checkDirection(reader, 0, direction, what, expected, false);
         Light light;
         light.type = LightType::directional;
         light.direction = glm::vec3(transform() * glm::vec4(direction, 0.0f));
+        checkDirection(reader, 0, light.direction, what, expected, true);
         light.color = reader.color(3);
         light.location = reader.at(-1);
         worldLights.push_back(light);
@@ -250,7 +325,7 @@ private:
         reader.expectArguments({"x", "y", "z", "r", "g", "b"});
         Light light;
         light.type = LightType::point;
-        light.position = glm::vec3(transform() * glm::vec4(reader.vec3(0), 1.0f));
+        light.position = transformedPosition(reader, 0, "'point' position");
         light.color = reader.color(3);
         light.attenuation = attenuation;  // latched now: a later 'attenuation' does not change it
         light.location = reader.at(-1);
@@ -260,7 +335,9 @@ private:
     void readSpot(CommandReader& reader) {
         reader.expectArguments({"x", "y", "z", "dx", "dy", "dz", "cutoff_degrees", "exponent", "r", "g", "b"});
         glm::vec3 direction = reader.vec3(3);
-        if (direction == glm::vec3(0.0f)) reader.failAt(3, "'spot' direction is zero");
+        const std::string what = "'spot' direction";
+        const std::string expected = "a nonzero vector along the beam";
+        checkDirection(reader, 3, direction, what, expected, false);
         float cutoff = reader.number(6);
         if (!(cutoff > 0.0f && cutoff <= 90.0f)) {
             reader.failAt(6, "'spot' cutoff_degrees must be in (0, 90], got " + reader.quotedWord(6));
@@ -270,8 +347,9 @@ private:
         light.position = reader.vec3(0);
         light.direction = direction;
         if (scene.dialect == Dialect::hw3) {
-            light.position = glm::vec3(transform() * glm::vec4(light.position, 1.0f));
+            light.position = transformedPosition(reader, 0, "'spot' position");
             light.direction = glm::vec3(transform() * glm::vec4(direction, 0.0f));
+            checkDirection(reader, 3, light.direction, what, expected, true);
         }
         light.spotCutoffDegrees = cutoff;
         light.spotExponent = reader.nonNegative(7);
@@ -281,11 +359,54 @@ private:
         worldLights.push_back(light);
     }
 
+    // The engines normalize light directions in float: a zero vector, or one whose squared
+    // length underflows or overflows, would give NaN or a zero vector.
+    void checkDirection(const CommandReader& reader, int first, glm::vec3 direction, const std::string& what,
+                        const std::string& expected, bool transformed) {
+        LengthProblem problem = lengthProblem(direction);
+        if (problem == LengthProblem::none) return;
+        std::string under = transformed ? " under the current transform" : "";
+        if (problem == LengthProblem::zero) reader.failAt(first, what + " is zero" + under + ", expected " + expected);
+        reader.failAt(first, what + " has length " + shortNumber(lengthOf(direction)) + under + ", too " +
+                                 (problem == LengthProblem::tooShort ? "short" : "long") +
+                                 " to normalize in 32-bit float, expected a length between " +
+                                 shortNumber(minVectorLength) + " and " + shortNumber(maxVectorLength));
+    }
+
+    glm::vec3 transformedPosition(const CommandReader& reader, int first, const std::string& what) {
+        glm::vec3 position = glm::vec3(transform() * glm::vec4(reader.vec3(first), 1.0f));
+        if (!isFinite(position)) {
+            reader.failAt(first, what + " under the current transform is beyond the 32-bit float range, expected "
+                                        "coordinates that stay below 3.4e38");
+        }
+        return position;
+    }
+
+    // 1/(c0 + c1 d + c2 d^2) over d >= 0: with every coefficient >= 0 the denominator is
+    // smallest at d = 0, where it is c0. A negative coefficient lets it reach 0 or go
+    // negative at some distance; 0 0 0 divides by zero everywhere. c0 = 0 with c1 or c2
+    // > 0 is physical (inverse-square falloff) and stays legal: only a light exactly on
+    // a surface point (d = 0) is singular, which the shading formula must handle.
     void readAttenuation(CommandReader& reader) {
+        static constexpr const char* names[] = {"c0", "c1", "c2"};
         reader.expectArguments({"c0", "c1", "c2"});
-        glm::vec3 value(reader.nonNegative(0), reader.nonNegative(1), reader.nonNegative(2));
+        glm::vec3 value = reader.vec3(0);
+        for (int i = 0; i < 3; ++i) {
+            if (value[i] < 0.0f) {
+                reader.failAt(i, std::string("'attenuation' ") + names[i] + " is negative (" + reader.quotedWord(i) +
+                                     "): the denominator c0 + c1 d + c2 d^2 could reach 0 or go negative, expected " +
+                                     names[i] + " >= 0");
+            }
+        }
         if (value == glm::vec3(0.0f)) {
-            reader.failAt(0, "'attenuation' 0 0 0 divides by zero at every distance");
+            bool written = reader.decimal(0) == 0.0 && reader.decimal(1) == 0.0 && reader.decimal(2) == 0.0;
+            reader.failAt(0, std::string("'attenuation' ") + (written ? "0 0 0" : "rounds to 0 0 0 in 32-bit float and") +
+                                 " divides by zero at every distance, expected at least one coefficient greater than 0");
+        }
+        // The largest attenuation is 1/c0; past float's range it is infinite light.
+        if (value[0] > 0.0f && !std::isfinite(1.0f / value[0])) {
+            reader.failAt(0, "'attenuation' c0 " + reader.quotedWord(0) +
+                                 " is so small that 1/c0 overflows 32-bit float, expected 0 or at least 3e-39");
         }
         attenuation = value;
     }
@@ -375,9 +496,16 @@ private:
         }
         glm::vec3 p[3] = {pile[index[0]], pile[index[1]], pile[index[2]]};
         glm::vec3 face = glm::cross(p[1] - p[0], p[2] - p[0]);
-        // A zero-area triangle covers no pixel centre and no ray hits it, so its normal
-        // is never used for shading; it only has to be a unit vector.
-        face = glm::length(face) > 0.0f ? glm::normalize(face) : glm::vec3(0.0f, 0.0f, 1.0f);
+        if (lengthProblem(face) == LengthProblem::none) {
+            face = glm::normalize(face);
+        } else {
+            // Tiny or huge triangles: the float cross product underflows or overflows.
+            glm::dvec3 q[3] = {glm::dvec3(p[0]), glm::dvec3(p[1]), glm::dvec3(p[2])};
+            glm::dvec3 wide = glm::cross(q[1] - q[0], q[2] - q[0]);
+            // A zero-area triangle covers no pixel centre and no ray hits it, so its normal
+            // is never used for shading; it only has to be a unit vector.
+            face = wide == glm::dvec3(0.0) ? glm::vec3(0.0f, 0.0f, 1.0f) : glm::vec3(glm::normalize(wide));
+        }
 
         Object* object = scene.objects.empty() ? nullptr : &scene.objects.back();
         if (!object || object->kind != ShapeKind::triangles || object->model != transform() ||
@@ -391,7 +519,7 @@ private:
             if (withNormals) {
                 glm::vec3 given = vertexNormals[index[i]];
                 // Normals are normalized on input; a zero one falls back to the face normal.
-                normal = glm::length(given) > 0.0f ? glm::normalize(given) : face;
+                normal = given != glm::vec3(0.0f) ? normalized(given) : face;
             }
             mesh.positions.push_back(p[i]);
             mesh.normals.push_back(normal);
@@ -482,10 +610,12 @@ private:
         Camera& camera = scene.camera;
         float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
         camera.view = glm::lookAt(camera.eye, camera.center, camera.up);
+        Deepest deepest = checkObjectsInEyeSpace(camera.view);
         DepthRange range = chooseDepthRange(camera.view, scene.objects);
         camera.zNear = options.zNear.value_or(range.zNear);
         camera.zFar = options.zFar.value_or(range.zFar);
         camera.projection = glm::perspective(glm::radians(camera.fovyDegrees), aspect, camera.zNear, camera.zFar);
+        checkProjection(deepest);
 
         // Lights to eye space by the view matrix, as the lecture's display code does.
         glm::mat3 viewRotation(camera.view);
@@ -494,8 +624,16 @@ private:
                 light.position = glm::vec3(camera.view * glm::vec4(light.position, 1.0f));
             }
             if (light.type != LightType::point) light.direction = glm::normalize(viewRotation * light.direction);
+            // Directions were checked when read; a position can still leave float's range
+            // when the camera's translation is added.
+            if (!isFinite(light.position) || !isFinite(light.direction)) {
+                note({light.location, "this " + std::string(toString(light.type)) +
+                                          " light lies beyond the 32-bit float range in eye space, expected it and the "
+                                          "camera well within 3.4e38 of each other"});
+            }
             scene.lights.push_back(light);
         }
+        if (finalError) throw *finalError;
 
         Effects& effects = scene.effects;
         for (const Light& light : scene.lights) {
@@ -510,6 +648,68 @@ private:
         effects.reflection = scene.dialect == Dialect::hw3 && scene.maxDepth > 1 && anySpecular;
     }
 
+    struct Deepest {
+        const Object* object = nullptr;
+        float depth = 0.0f;
+    };
+
+    // Every object's eye-space geometry must be finite. Returns the object reaching
+    // deepest in front of the eye (to blame if the projection overflows), if any.
+    Deepest checkObjectsInEyeSpace(const glm::mat4& view) {
+        Deepest deepest;
+        for (const Object& object : scene.objects) {
+            glm::mat4 modelView = view * object.model;  // as chooseDepthRange computes it
+            bool finite = true;
+            auto check = [&](glm::vec3 point) {
+                glm::vec3 eye(modelView * glm::vec4(point, 1.0f));
+                finite = finite && isFinite(eye);
+                if (-eye.z > deepest.depth) deepest = {&object, -eye.z};
+            };
+            for (glm::vec3 point : object.mesh.positions) check(point);
+            if (object.sphere) {
+                // The bounding box chooseDepthRange uses for the true surface.
+                float r = object.sphere->radius;
+                for (int corner = 0; corner < 8; ++corner) {
+                    check(object.sphere->center + glm::vec3((corner & 1) ? r : -r, (corner & 2) ? r : -r, (corner & 4) ? r : -r));
+                }
+            }
+            if (!finite) {
+                note({object.location, "this " + std::string(toString(object.kind)) +
+                                           " object lies beyond the 32-bit float range in eye space (under its "
+                                           "transform and the camera), expected coordinates well within 3.4e38"});
+            }
+        }
+        return deepest;
+    }
+
+    // gluPerspective in float: 1/(aspect tan(fovy/2)) overflows for a fovy below about
+    // 3e-37 degrees (5e-33 for the tallest image), and 2 near far / (far - near) once
+    // the scene reaches 1.3e19 deep (near <= far).
+    void checkProjection(const Deepest& deepest) {
+        const glm::mat4& projection = scene.camera.projection;
+        if (!std::isfinite(projection[0][0]) || !std::isfinite(projection[1][1])) {
+            note({fovyLocation, "'camera' fovy of " + shortNumber(scene.camera.fovyDegrees) +
+                                    " degrees is so small that the 32-bit float projection overflows, expected a "
+                                    "wider angle"});
+        }
+        if (std::isfinite(projection[2][2]) && std::isfinite(projection[3][2])) return;
+        if (finalError) return;  // an object beyond float's range: already reported
+        if (options.zNear || options.zFar || !deepest.object) {
+            throw std::invalid_argument("ParseOptions: near and far give a non-finite projection");
+        }
+        note({deepest.object->location, "this " + std::string(toString(deepest.object->kind)) + " object reaches " +
+                                            shortNumber(deepest.depth) +
+                                            " deep in front of the eye, too deep for a 32-bit float projection (2 near "
+                                            "far overflows), expected depths below 1e19"});
+    }
+
+    // The checks after the last line see the whole scene; of their errors the earliest
+    // in the file is reported, as for the line-by-line ones.
+    void note(SceneError error) {
+        auto key = [](const SourceLocation& at) { return std::pair(at.line, at.column); };
+        if (!finalError || key(error.location) < key(finalError->location)) finalError = std::move(error);
+    }
+
     std::string file;
     std::filesystem::path baseDirectory;
     const ParseOptions& options;
@@ -518,6 +718,8 @@ private:
 
     int sizeLine = 0;
     int cameraLine = 0;
+    SourceLocation fovyLocation;  // blamed if the projection overflows (a tiny fovy)
+    std::optional<SceneError> finalError;  // the earliest from the checks in finish()
     std::vector<glm::mat4> stack{glm::mat4(1.0f)};
     Material material;
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f};

@@ -1,5 +1,6 @@
 #include "scenes/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <ostream>
@@ -33,6 +34,26 @@ std::size_t Scene::triangleCount() const {
     std::size_t count = 0;
     for (const Object& object : objects) count += object.mesh.triangleCount();
     return count;
+}
+
+float Scene::maxShininess() const {
+    float s = 0.0f;
+    for (const Object& object : objects) s = std::max(s, object.material.shininess);
+    return s;
+}
+
+double Scene::lightingScale() const {
+    auto largest = [](glm::vec3 v) { return static_cast<double>(std::max({v.x, v.y, v.z})); };
+    double material = 0.0;
+    for (const Object& object : objects) {
+        material = std::max({material, largest(object.material.diffuse), largest(object.material.specular)});
+    }
+    double lightSum = 0.0;
+    for (const Light& light : lights) {
+        const double c0 = light.attenuation.x;
+        lightSum += largest(light.color) * (c0 > 0.0 && c0 < 1.0 ? 1.0 / c0 : 1.0);
+    }
+    return material * lightSum;
 }
 
 std::string_view toString(Dialect dialect) { return dialect == Dialect::hw2 ? "hw2" : "hw3"; }

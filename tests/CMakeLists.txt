@@ -36,13 +36,40 @@ shadecheck_add_test(test_compare_classes compare)
 shadecheck_add_test(test_compare_detectors compare)
 shadecheck_add_test(test_compare_idiff compare)
 shadecheck_add_test(test_gate_vocabulary scenes compare)
+shadecheck_add_test(test_gates compare)
 shadecheck_add_test(test_conformance scenes)
 add_dependencies(test_conformance shadecheck)
 shadecheck_add_test(test_cli scenes)
 add_dependencies(test_cli shadecheck)
+shadecheck_add_test(test_verify_cli)
+add_dependencies(test_verify_cli shadecheck)
+target_link_libraries(test_verify_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_conformance PRIVATE nlohmann_json::nlohmann_json)
 # These tests write foreign files (HALF EXRs, JPEGs) with the libraries directly.
 target_link_libraries(test_exr_io PRIVATE OpenEXR::OpenEXR)
 target_link_libraries(test_png_io PRIVATE PkgConfig::STB)
 add_test(NAME ComponentBoundaries COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-boundaries)
+
+# The catalog's gates: every shipped scene with `expect` lines becomes one CTest test per
+# shading mode, running `shadecheck verify` on it (exit 0 passes; a warn or fail, 1 or
+# 2, fails the test). Labels: "verify", the mode and the catalog folder, so that
+# `ctest -L gouraud`, `ctest -L artifacts` and `ctest -I` striding shard the catalog.
+file(GLOB_RECURSE catalog_scenes CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenes/catalog/*.scene")
+list(SORT catalog_scenes)
+foreach(scene IN LISTS catalog_scenes)
+  file(STRINGS "${scene}" expect_lines REGEX "^[ \t]*expect[ \t]")
+  if(NOT expect_lines)
+    continue()
+  endif()
+  file(RELATIVE_PATH relative "${PROJECT_SOURCE_DIR}/scenes/catalog" "${scene}")
+  get_filename_component(folder "${relative}" DIRECTORY)
+  string(REGEX REPLACE "\\.scene$" "" name "${relative}")
+  foreach(mode flat gouraud phong)
+    add_test(NAME "verify/${name}/${mode}"
+             COMMAND shadecheck verify "${scene}" --modes ${mode} --quiet)
+    set_tests_properties("verify/${name}/${mode}" PROPERTIES
+      LABELS "verify;${mode};${folder}"
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/raster/lsan.supp")
+  endforeach()
+endforeach()

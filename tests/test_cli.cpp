@@ -109,6 +109,39 @@ TEST(Cli, MalformedSceneIsOneLocatedLineAndExitFour) {
     EXPECT_NE(result.err.find("'point' takes 6 numbers (x y z r g b), got 5"), std::string::npos) << result.err;
 }
 
+// Inputs that cannot be shaded (issue 7): each is one located line and exit 4, never an
+// image with NaN in it or an internal error. Both a line-by-line rule and one checked
+// after the last line (the projection of a tiny fovy).
+TEST(Cli, UnshadeableSceneIsOneLocatedLineAndExitFour) {
+    TempDir dir;
+    const std::string header = "size 64 64\ncamera 0 0 5 0 0 0 0 1 0 45\n";
+    const struct {
+        std::string text;
+        std::string location;  // ":line:col:"
+        std::string message;
+    } cases[] = {
+        {header + "attenuation 1 -1 0\npoint 0 0 0 1 1 1\n", ":3:15:", "'attenuation' c1 is negative"},
+        {header + "directional 0 0 0 1 1 1\n", ":3:13:", "'directional' direction is zero"},
+        {"size 64 64\ncamera 0 0 5 0 0 0 0 0 1 45\n", ":2:20:", "parallel to the view direction"},
+        {"size 64 64\ncamera 0 0 5 0 0 0 0 1 0 180\n", ":2:26:", "fovy must be between 0 and 180"},
+        {"size 64 64\ncamera 0 0 5 0 0 0 0 1 0 1e-40\nsphere 0 0 0 1\n", ":2:26:", "projection overflows"},
+        // These two parsed before; `render` then failed as an internal error (the normal
+        // matrix of a transform that underflowed to singular) or aborted in Embree (a NaN
+        // shadow ray towards a direction too short to normalize).
+        {header + "scale 1e-25 1e-25 1e-25\nscale 1e-25 1 1\nsphere 0 0 0 1\n", ":3:7:", "nearly singular"},
+        {header + "directional 1e-30 0 0 1 1 1\nsphere 0 0 0 1\n", ":3:13:", "too short to normalize"},
+    };
+    for (const auto& c : cases) {
+        auto scene = dir.write("bad.scene", c.text);
+        CommandResult result = shadecheck("info " + scene.string());
+        EXPECT_EQ(result.exitCode, 4) << c.text << result.err;
+        EXPECT_TRUE(result.out.empty()) << result.out;
+        EXPECT_EQ(lineCount(result.err), 1u) << result.err;
+        EXPECT_EQ(result.err.rfind(scene.string() + c.location + " ", 0), 0u) << result.err;
+        EXPECT_NE(result.err.find(c.message), std::string::npos) << result.err;
+    }
+}
+
 TEST(Cli, MissingOrUnreadableSceneIsExitFour) {
     TempDir dir;
     std::string missing = (dir.path / "nope.scene").string();

@@ -8,14 +8,19 @@
 //   space after the last token ("size 640" -> column 10);
 // - too many arguments: the column of the first extra token;
 // - a missing `camera`: reported at the end of the file (for text ending in '\n', line
-//   count + 1, column 1: where an editor puts the cursor at the end of the file).
+//   count + 1, column 1: where an editor puts the cursor at the end of the file);
+// - a bad vector (a direction, a position): the column of its first component;
+// - what is checked only after the last line (eye-space range, the projection): the
+//   column of the declaring command (the camera's fovy for a fovy too small).
 #include "scenes/parser.h"
 
+#include <cmath>
 #include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
 namespace shadecheck::scenes {
@@ -138,19 +143,79 @@ const std::vector<ErrorCase> errorCases = {
     {"SecondSize", header + "size 10 10\n", 3, 1, {"second 'size'", "line 1"}},
 
     // --- lights ---------------------------------------------------------------------
+    // attenuation: every coefficient >= 0 (a negative one lets c0 + c1 d + c2 d^2 reach 0
+    // or go negative), not all 0, and 1/c0 finite; c0 = 0 alone is legal (see below).
     {"AttenuationNegative", header + "attenuation 1 -0.5 0\n", 3, 15, {"negative", "'-0.5'"}},
-    {"AttenuationAllZero", header + "attenuation 0 0 0\n", 3, 13, {"'attenuation'", "zero"}},
-    {"DirectionalZeroLength", header + "directional 0 0 0 1 1 1\n", 3, 13, {"'directional'", "zero"}},
-    {"Hw2LightZeroDirection", header + "light 0 0 0 0 1 1 1 1\n", 3, 7, {"'light'", "direction"}},
+    {"AttenuationNegativeC0", header + "attenuation -1 0 1\n", 3, 13,
+     {"'attenuation' c0 is negative ('-1')", "could reach 0 or go negative", "expected c0 >= 0"}},
+    {"AttenuationNegativeC2", header + "attenuation 1 0 -2\n", 3, 17, {"'attenuation' c2 is negative ('-2')", "expected c2 >= 0"}},
+    {"AttenuationAllZero", header + "attenuation 0 0 0\n", 3, 13,
+     {"'attenuation' 0 0 0 divides by zero at every distance", "expected at least one coefficient greater than 0"}},
+    {"AttenuationRoundsToZero", header + "attenuation 1e-50 0 0\n", 3, 13, {"rounds to 0 0 0 in 32-bit float", "divides by zero"}},
+    {"AttenuationC0BelowFloatReciprocal", header + "attenuation 1e-40 1 0\n", 3, 13,
+     {"c0 '1e-40'", "1/c0 overflows 32-bit float", "expected 0 or at least 3e-39"}},
+    // Directions the engines normalize: nonzero, and (as written and under the current
+    // transform) of a length whose square float can hold.
+    {"DirectionalZeroLength", header + "directional 0 0 0 1 1 1\n", 3, 13,
+     {"'directional' direction is zero, expected a nonzero vector towards the light"}},
+    {"DirectionalTooShort", header + "directional 1e-20 0 0 1 1 1\n", 3, 13,
+     {"'directional' direction has length 1e-20, too short to normalize in 32-bit float", "between 1e-18 and 1e18"}},
+    {"DirectionalTooLong", header + "directional 0 1e19 0 1 1 1\n", 3, 13, {"length 1e19, too long"}},
+    {"DirectionalShrunkByTransform", header + "scale 1e-10 1e-10 1e-10\ndirectional 1e-10 0 0 1 1 1\n", 4, 13,
+     {"'directional' direction has length 1e-20 under the current transform", "too short"}},
+    {"Hw2LightZeroDirection", header + "light 0 0 0 0 1 1 1 1\n", 3, 7,
+     {"'light' with w = 0 is directional: its direction is zero", "expected a nonzero x y z towards the light"}},
+    {"Hw2LightDirectionTooShort", header + "light 1e-30 0 0 0 1 1 1 1\n", 3, 7, {"'light'", "length 1e-30", "too short"}},
+    {"Hw2LightPositionOverflows", header + "light 1e30 0 0 1e-30 1 1 1 1\n", 3, 16,
+     {"'light' position (x y z) / w is beyond the 32-bit float range", "expected w farther from 0"}},
+    {"SpotZeroDirection", header + "spot 0 0 0 0 0 0 45 1 1 1 1\n", 3, 12,
+     {"'spot' direction is zero, expected a nonzero vector along the beam"}},
+    {"SpotDirectionTooShort", header + "spot 0 0 0 0 0 1e-25 45 1 1 1 1\n", 3, 12, {"'spot' direction", "too short"}},
     {"SpotCutoffOver90", header + "spot 0 0 0 0 0 -1 95 1 1 1 1\n", 3, 19, {"cutoff", "'95'"}},
+    {"PointPositionOverflowsUnderTransform", header + "scale 1e17 1e17 1e17\npoint 1e30 0 0 1 1 1\n", 4, 7,
+     {"'point' position under the current transform is beyond the 32-bit float range"}},
 
-    // --- camera: up vector at upx, fovy at fovy, eye == center at atx ---------------
-    {"CameraUpZero", "size 100 100\ncamera 0 0 5 0 0 0 0 0 0 45\n", 2, 20, {"up", "zero"}},
-    {"CameraUpParallelToView", "size 100 100\ncamera 0 0 5 0 0 0 0 0 1 45\n", 2, 20, {"up", "parallel"}},
+    // --- camera: from == at and |at - from| at atx, up vector at upx, fovy at fovy -------
+    {"CameraUpZero", "size 100 100\ncamera 0 0 5 0 0 0 0 0 0 45\n", 2, 20,
+     {"'camera' up vector is zero, expected a direction that is not parallel to the view direction"}},
+    {"CameraUpParallelToView", "size 100 100\ncamera 0 0 5 0 0 0 0 0 1 45\n", 2, 20,
+     {"'camera' up vector is parallel to the view direction (at - from)", "expected an up vector at an angle to it"}},
+    {"CameraUpAntiParallelToView", "size 100 100\ncamera 0 0 5 0 0 0 0 0 -3 45\n", 2, 20, {"up", "parallel"}},
+    // sin(angle) = 1e-7, below the 1e-6 where float rounding would pick the roll.
+    {"CameraUpNearlyParallelToView", "size 100 100\ncamera 0 0 5 0 0 0 0 1e-7 1 45\n", 2, 20, {"up", "parallel"}},
+    {"CameraUpTooShort", "size 100 100\ncamera 0 0 5 0 0 0 0 1e-20 0 45\n", 2, 20,
+     {"'camera' up vector has length 1e-20, too short to normalize in 32-bit float"}},
     {"CameraFovyZero", "size 100 100\ncamera 0 0 5 0 0 0 0 1 0 0\n", 2, 26, {"fovy", "'0'"}},
+    {"CameraFovyNegative", "size 100 100\ncamera 0 0 5 0 0 0 0 1 0 -10\n", 2, 26,
+     {"'camera' fovy must be between 0 and 180 degrees (exclusive), got '-10'"}},
     {"CameraFovy180", "size 100 100\ncamera 0 0 5 0 0 0 0 1 0 180\n", 2, 26, {"fovy", "'180'"}},
-    {"CameraEyeIsCenter", "size 100 100\ncamera 1 2 3 1 2 3 0 1 0 45\n", 2, 14, {"'camera'", "same point"}},
+    {"CameraFovyOver180", "size 100 100\ncamera 0 0 5 0 0 0 0 1 0 270\n", 2, 26, {"fovy", "'270'"}},
+    // In (0, 180), but 1/tan(fovy/2) overflows float: found once the projection is built.
+    {"CameraFovyTooSmallForFloat", "size 100 100\ncamera 0 0 5 0 0 0 0 1 0 1e-40\nsphere 0 0 0 1\n", 2, 26,
+     {"'camera' fovy of 1e-40 degrees is so small that the 32-bit float projection overflows"}},
+    {"CameraEyeIsCenter", "size 100 100\ncamera 1 2 3 1 2 3 0 1 0 45\n", 2, 14,
+     {"'camera' from and at are the same point, expected a view direction (at - from) that is not zero"}},
+    {"CameraFromAndAtTooClose", "size 100 100\ncamera 0 0 1e-20 0 0 0 0 1 0 45\n", 2, 18,
+     {"'camera' from and at are 1e-20 apart, too close for a 32-bit float view direction"}},
+    {"CameraFromAndAtTooFar", "size 100 100\ncamera 0 0 1e30 0 0 0 0 1 0 45\n", 2, 17, {"1e30 apart, too far"}},
     {"NoCameraAtAll", "size 100 100\nsphere 0 0 0 1\n", 3, 1, {"'camera'"}},
+
+    // --- transforms that float cannot carry -----------------------------------------
+    {"ScaleByZeroFactor", header + "scale 1 1 0\n", 3, 11,
+     {"'scale' by 0 makes the transform singular", "NaN", "expected a nonzero factor"}},
+    {"ScaleRoundsToZero", header + "scale 1 1e-50 1\n", 3, 9, {"'scale' by '1e-50' (0 as a 32-bit float)", "singular"}},
+    {"ScaleAccumulatesToNearlySingular", header + "scale 1e-10 1e-10 1e-10\nscale 1 1e-10 1\n", 4, 9,
+     {"'scale' makes the current transform nearly singular", "normal matrix would overflow"}},
+    {"ScaleAccumulatesBeyondFloat", header + "scale 1e10 1 1\nscale 1e9 1 1\n", 4, 7,
+     {"'scale' makes the current transform stretch by more than 1e18"}},
+    {"TranslateBeyondFloat", header + "translate 3e38 0 0\ntranslate 0 0 1\ntranslate 1e38 0 0\n", 5, 11,
+     {"'translate' moves the current transform's origin beyond the 32-bit float range"}},
+
+    // --- objects whose eye-space geometry float cannot carry (found after the last line)
+    {"ObjectBeyondFloatInEyeSpace", header + "translate 3e38 0 0\nsphere 0 0 0 1e38\n", 4, 1,
+     {"this sphere object lies beyond the 32-bit float range in eye space"}},
+    {"ObjectTooDeepForProjection", header + "sphere 0 0 -1e25 1\n", 3, 1,
+     {"this sphere object reaches 1e25 deep", "expected depths below 1e19"}},
 
     // --- objects and shadecheck's own commands --------------------------------------
     {"SphereNegativeRadius", header + "sphere 0 0 0 -1\n", 3, 14, {"'sphere'", "greater than 0"}},
@@ -235,6 +300,16 @@ TEST(ParserErrorOrder, EarliestErrorIsReported) {
     expectSceneError("camera 0 0 5 0 0 0 0 1 0 45\nlight 1 1 1 0 1 1 1 1\npoint 0 0 0 1 1 1\n", 1, 1, {"'size'"});
 }
 
+// The eye-space checks run after the last line (the camera may come last), yet report
+// the earliest line too. A camera at x = 3e38 puts anything at x = -1e38 at -4e38.
+TEST(ParserErrorOrder, EarliestOfTheChecksAfterTheLastLineIsReported) {
+    const std::string farCamera = "size 100 100\ncamera 3e38 0 0 3e38 0 -1 0 1 0 45\n";
+    expectSceneError(farCamera + "point -1e38 0 0 1 1 1\nsphere -1e38 0 0 1\n", 3, 1,
+                     {"this point light lies beyond the 32-bit float range in eye space"});
+    expectSceneError(farCamera + "sphere -1e38 0 0 1\npoint -1e38 0 0 1 1 1\n", 3, 1,
+                     {"this sphere object lies beyond the 32-bit float range in eye space"});
+}
+
 // A misspelt first command is an unknown command, not a misplaced one.
 TEST(ParserErrorOrder, UnknownFirstCommandIsCalledUnknown) {
     expectSceneError("sise 100 100\ncamera 0 0 5 0 0 0 0 1 0 45\n", 1, 1, {"unknown command", "'sise'"});
@@ -245,6 +320,70 @@ TEST(ParserErrorSanity, AllowedNumberFormsParse) {
     const std::string text = header + "vertex +1 -1 .5\nvertex 1e-3 -0 1.\nvertex 0 +.25 -2E+1\ntri 0 1 2\n";
     EXPECT_NO_THROW(parse(text));
     EXPECT_NO_THROW(parse(replaceAll(text, '\n', "\r\n")));
+}
+
+// --- the legal side of the float-range rules: extreme but usable inputs parse, and give
+// finite unit vectors where the engines expect them ---------------------------------
+
+bool isUnit(glm::vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::abs(glm::length(v) - 1.0f) < 1e-6f;
+}
+
+// c0 = 0 is physical inverse-linear or inverse-square falloff: legal. Only at d = 0 (a
+// light exactly on a surface point) is it singular, and that is the shading formula's case.
+TEST(ParserFloatRange, AttenuationWithZeroC0IsLegal) {
+    Scene scene = parse(header + "attenuation 0 0 1\npoint 0 0 0 1 1 1\nattenuation 0 0.5 0\npoint 1 0 0 1 1 1\n");
+    ASSERT_EQ(scene.lights.size(), 2u);
+    EXPECT_EQ(scene.lights[0].attenuation, glm::vec3(0.0f, 0.0f, 1.0f));
+    EXPECT_EQ(scene.lights[1].attenuation, glm::vec3(0.0f, 0.5f, 0.0f));
+    EXPECT_TRUE(scene.effects.attenuation);
+    // The smallest c0 whose reciprocal float holds is accepted.
+    EXPECT_NO_THROW(parse(header + "attenuation 3e-39 0 0\npoint 0 0 0 1 1 1\n"));
+}
+
+TEST(ParserFloatRange, DirectionsNearTheLengthLimitsNormalize) {
+    Scene scene = parse(header + "directional 2e-18 0 0 1 1 1\ndirectional 0 5e17 0 1 1 1\n"
+                                 "spot 0 0 0 0 0 -2e-18 30 1 1 1 1\n");
+    ASSERT_EQ(scene.lights.size(), 3u);
+    for (const Light& light : scene.lights) EXPECT_TRUE(isUnit(light.direction)) << light;
+    Scene hw2 = parse(header + "light 0 0 5e17 0 1 1 1 1\nlight 2e-18 0 0 0 1 1 1 1\n");
+    for (const Light& light : hw2.lights) EXPECT_TRUE(isUnit(light.direction)) << light;
+}
+
+TEST(ParserFloatRange, TinyAndHugeTrianglesAndNormalsGetUnitNormals) {
+    // The float cross product of 1e-20 edges underflows, of 1e15 edges overflows its
+    // square; vertex normals of 1e-30 and 1e30 likewise. All still have a direction.
+    Scene scene = parse(header + "vertex 0 0 0\nvertex 1e-20 0 0\nvertex 0 1e-20 0\ntri 0 1 2\n"
+                                 "vertex 0 0 -1e15\nvertex 1e15 0 -1e15\nvertex 0 1e15 -1e15\ntri 3 4 5\n"
+                                 "vertexnormal 0 0 0 1e-30 0 0\nvertexnormal 1 0 0 0 1e30 0\n"
+                                 "vertexnormal 0 1 0 0 0 0\ntrinormal 0 1 2\n");
+    ASSERT_EQ(scene.objects.size(), 1u);
+    const std::vector<glm::vec3>& normals = scene.objects[0].mesh.normals;
+    ASSERT_EQ(normals.size(), 9u);
+    for (glm::vec3 n : normals) EXPECT_TRUE(isUnit(n)) << n.x << " " << n.y << " " << n.z;
+    EXPECT_EQ(normals[0], glm::vec3(0.0f, 0.0f, 1.0f));  // face normal of the tiny triangle
+    EXPECT_EQ(normals[6], glm::vec3(1.0f, 0.0f, 0.0f));  // 1e-30 normal: normalized, not dropped
+    EXPECT_EQ(normals[7], glm::vec3(0.0f, 1.0f, 0.0f));
+    EXPECT_EQ(normals[8], glm::vec3(0.0f, 0.0f, 1.0f));  // a zero normal falls back to the face's
+}
+
+TEST(ParserFloatRange, TransformsWithinTheStretchLimitParse) {
+    // 1e-9 and then 1e9 on another axis: each step shrinks or stretches by less than 1e18.
+    Scene scene = parse(header + "scale 1e-9 1 1\nscale 1 1e9 1\nrotate 1e-30 0 0 90\nsphere 0 0 0 1\n");
+    ASSERT_EQ(scene.objects.size(), 1u);
+    const glm::mat4& model = scene.objects[0].model;
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) EXPECT_TRUE(std::isfinite(model[c][r])) << c << "," << r;
+    }
+    EXPECT_FLOAT_EQ(model[0][0], 1e-9f);
+}
+
+TEST(ParserFloatRange, UpVectorJustOutsideTheParallelLimitParses) {
+    // sin(angle) = 1e-5: above the 1e-6 limit, so the view is a proper rotation.
+    Scene scene = parse("size 100 100\ncamera 0 0 5 0 0 0 0 1e-5 1 45\nsphere 0 0 0 1\n");
+    glm::mat3 rotation(scene.camera.view);
+    for (int c = 0; c < 3; ++c) EXPECT_TRUE(isUnit(rotation[c])) << c;
+    EXPECT_NEAR(glm::determinant(rotation), 1.0f, 1e-5f);
 }
 
 }  // namespace

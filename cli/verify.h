@@ -1,0 +1,62 @@
+// One scene through both engines in each shading mode, compared and gated: the work of
+// `verify` (DESIGN.md, "Data flow"), shared by the commands built on it.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "compare/detector.h"
+#include "compare/gate.h"
+#include "compare/suite.h"
+#include "image/frame.h"
+#include "raster/raster_renderer.h"
+#include "scenes/scene.h"
+
+namespace shadecheck::cli {
+
+struct VerifySettings {
+    std::vector<scenes::ShadingMode> modes{scenes::ShadingMode::flat, scenes::ShadingMode::gouraud,
+                                           scenes::ShadingMode::phong};
+    // The effects the traced images simulate, of those the scene calls for. Default:
+    // what the rasterizer can show too (attenuation, spot lights), so that both sides
+    // compare like with like; the others are measured apart, as comparison "effects".
+    scenes::Effects tracedEffects{true, false, false, true};
+    // Gates from the command line, for every mode; their comparison is resolved
+    // (resolveComparison) before they get here.
+    std::vector<compare::Gate> gates;
+    compare::DetectorOptions detectors;
+};
+
+// The frames of one case, for the reports that draw them.
+struct CaseFrames {
+    image::Frame raster;  // raster mode M
+    image::Frame trace;   // trace mode M
+    image::Frame exact;   // trace exact
+};
+
+// A gate without a comparison prefix reads the model comparison when it names a
+// detector (artifacts exist only against the true surface) and the implementation
+// comparison otherwise (scenes/expect.h, gateComparisonNames).
+compare::Gate resolveComparison(compare::Gate gate);
+
+// The scene's `expect` lines for one mode, as gates located at their lines.
+std::vector<compare::Gate> expectedGates(const scenes::Scene& scene, scenes::ShadingMode mode);
+
+class Verifier {
+public:
+    // One case per mode, in the order of settings.modes. Each case carries the
+    // comparisons "implementation" (reference trace M, test raster M), "model"
+    // (reference trace exact, test raster M) and, when the scene calls for effects
+    // that were left out, "effects" (reference trace exact with every effect, test
+    // trace exact as compared); its gates are, in order: the implementation budget
+    // (shading/precision_budget.h) on interior.max, a check that no rendered frame
+    // holds NaN or Inf in any layer, the scene's expect lines, settings.gates.
+    // With frames, also the rendered frames of each case.
+    std::vector<compare::SuiteCase> verify(const scenes::Scene& scene, const VerifySettings& settings,
+                                           std::vector<CaseFrames>* frames = nullptr);
+
+private:
+    raster::RasterRenderer raster;
+};
+
+}  // namespace shadecheck::cli

@@ -1,0 +1,121 @@
+#include "cli/verify_command.h"
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include "cli/effects_option.h"
+#include "cli/exit_codes.h"
+#include "cli/scene_options.h"
+#include "cli/verify.h"
+#include "compare/suite_report.h"
+#include "scenes/parser.h"
+
+namespace shadecheck::cli {
+
+namespace {
+
+struct VerifyCommandOptions {
+    std::vector<std::string> scenes;
+    SceneOptions parse;
+    std::vector<std::string> modes{"flat", "gouraud", "phong"};
+    std::string effects;  // empty: what the rasterizer can show too
+    std::vector<std::string> gates;
+    std::vector<std::string> warnGates;
+    compare::DetectorOptions detectors;
+    std::string json;
+    std::string junit;
+    bool quiet = false;
+};
+
+std::vector<compare::Gate> parseGates(const std::vector<std::string>& texts, compare::Verdict onBreach,
+                                      const std::string& option) {
+    std::vector<compare::Gate> gates;
+    for (const std::string& text : texts) {
+        compare::Gate gate;
+        try {
+            gate = resolveComparison(compare::parseGate(text, onBreach, option));
+        } catch (const compare::GateError& error) {
+            throw CLI::ValidationError(option, error.what());
+        }
+        const auto known = scenes::gateComparisonNames();
+        if (std::find(known.begin(), known.end(), gate.comparison) == known.end()) {
+            throw CLI::ValidationError(option, "'" + text + "': verify has no comparison '" + gate.comparison +
+                                                   "'; it has implementation, model and effects");
+        }
+        gates.push_back(gate);
+    }
+    return gates;
+}
+
+VerifySettings settingsOf(const VerifyCommandOptions& options) {
+    VerifySettings settings;
+    settings.modes.clear();
+    for (const std::string& word : options.modes) {
+        auto mode = scenes::parseShadingMode(word);
+        if (!mode) throw CLI::ValidationError("--modes", "expected flat, gouraud or phong, got '" + word + "'");
+        settings.modes.push_back(*mode);
+    }
+    if (!options.effects.empty()) settings.tracedEffects = parseEffectsList(options.effects);
+    settings.gates = parseGates(options.gates, compare::Verdict::fail, "--gate");
+    for (compare::Gate& gate : parseGates(options.warnGates, compare::Verdict::warn, "--warn-gate")) {
+        settings.gates.push_back(gate);
+    }
+    try {
+        compare::validate(options.detectors);
+    } catch (const std::invalid_argument& error) {
+        throw CLI::ValidationError(error.what());
+    }
+    settings.detectors = options.detectors;
+    return settings;
+}
+
+}  // namespace
+
+void addVerifyCommand(CLI::App& app, int& exitCode) {
+    auto options = std::make_shared<VerifyCommandOptions>();
+    compare::DetectorOptions& d = options->detectors;
+    CLI::App* command = app.add_subcommand(
+        "verify",
+        "Render each scene with both engines in each shading mode; report the implementation error (raster M vs "
+        "trace M) and the model error (raster M vs trace exact) by cause; gate them");
+    command->add_option("scenes", options->scenes, "Scene files")->required();
+    options->parse.addParseOptionsTo(*command);
+    command->add_option("--modes", options->modes, "Shading modes to verify")->delimiter(',')->capture_default_str();
+    command->add_option("--effects", options->effects,
+                        "Effects the traced images simulate, of those a scene calls for: all, none, or a list of "
+                        "attenuation,shadows,reflection,spot (default: attenuation,spot, what the rasterizer shows)");
+    command->add_option("--gate", options->gates,
+                        "A gate for every scene and mode, [COMPARISON.]CLASS.METRIC OP VALUE, e.g. interior.max<=1e-4 "
+                        "or model.missed_highlight.count==0; breached: fail (exit 2)");
+    command->add_option("--warn-gate", options->warnGates, "As --gate, but breached: warn (exit 1)");
+    command->add_option("--highlight-threshold", d.highlightThreshold, "Specular luminance that makes a highlight (linear)")->capture_default_str();
+    command->add_option("--highlight-ratio", d.highlightRatio, "Missed: test below this fraction of the reference's specular")->capture_default_str();
+    command->add_option("--facet-step", d.facetStep, "Faceting: extra color step across a primitive boundary (linear)")->capture_default_str();
+    command->add_option("--min-region", d.minRegionPixels, "Artifact regions smaller than this many pixels are dropped")->capture_default_str();
+    command->add_option("--json", options->json, "Write every figure, gate and timing as JSON (schema shadecheck.verify)");
+    command->add_option("--junit", options->junit, "Write JUnit XML: one test case per scene and mode");
+    command->add_flag("-q,--quiet", options->quiet, "Print only the closing verdict line");
+    command->callback([options, &exitCode] {
+        VerifySettings settings = settingsOf(*options);
+        scenes::ParseOptions parseOptions = options->parse.parseOptions();
+        // Every scene is read before anything is rendered: a typo in the last file
+        // fails the run at once, with no output written.
+        std::vector<scenes::Scene> scenes;
+        for (const std::string& path : options->scenes) scenes.push_back(scenes::parseSceneFile(path, parseOptions));
+
+        compare::SuiteReport report;
+        Verifier verifier;
+        for (const scenes::Scene& scene : scenes) {
+            for (compare::SuiteCase& c : verifier.verify(scene, settings)) report.cases.push_back(std::move(c));
+        }
+        std::string text = compare::formatSuiteText(report);
+        if (options->quiet) text = text.substr(text.rfind('\n', text.size() - 2) + 1);
+        std::cout << text;
+        if (!options->json.empty()) compare::writeSuiteJson(report, options->json);
+        if (!options->junit.empty()) compare::writeJunit(report, options->junit);
+        exitCode = compare::exitCode(report.verdict());
+    });
+}
+
+}  // namespace shadecheck::cli

@@ -1,0 +1,158 @@
+// End-to-end tests of `shadecheck verify`: comparisons, gates, exit codes and outputs.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/run_command.h"
+
+namespace {
+
+using shadecheck::test_support::CommandResult;
+using shadecheck::test_support::readWholeFile;
+using shadecheck::test_support::runCommand;
+
+const std::string binary = SHADECHECK_BINARY;
+const std::string catalog = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/";
+const std::string missedHighlight = catalog + "artifacts/missed-highlight.scene";
+const std::string quad = catalog + "analytic/quad-directional.scene";
+
+CommandResult shadecheck(const std::string& arguments) { return runCommand(binary + " " + arguments); }
+
+class TempDir {
+public:
+    explicit TempDir(const std::string& name)
+        : path(std::filesystem::temp_directory_path() / ("shadecheck-verify-" + name + "-" + std::to_string(::getpid()))) {
+        std::filesystem::create_directories(path);
+    }
+    ~TempDir() { std::filesystem::remove_all(path); }
+    std::string write(const std::string& name, const std::string& text) const {
+        std::ofstream(path / name) << text;
+        return (path / name).string();
+    }
+    std::string file(const std::string& name) const { return (path / name).string(); }
+    std::filesystem::path path;
+};
+
+// A small hw3 scene: a sphere over a floor under a point light. hw3 calls for shadows,
+// which the rasterizer cannot show.
+const char* shadowScene = R"(size 64 48
+camera 0 -4 3  0 0 0  0 0 1  40
+point 1 -1 4  1 1 1
+ambient 0.1 0.1 0.1
+diffuse 0.6 0.6 0.6
+specular 0 0 0
+maxdepth 1
+vertex -3 -3 0
+vertex 3 -3 0
+vertex 3 3 0
+vertex -3 3 0
+tri 0 1 2
+tri 0 2 3
+diffuse 0.2 0.4 0.8
+specular 0.5 0.5 0.5
+shininess 30
+sphere 0 0 1 0.7
+)";
+
+TEST(CliVerify, TheCatalogArtifactPassesItsGatesInEveryMode) {
+    TempDir dir("catalog");
+    CommandResult r = shadecheck("verify " + missedHighlight + " --size 200x200 --json " + dir.file("v.json"));
+    EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("PASS  " + missedHighlight + " [flat]"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("ok   model.missed_highlight.count >= 1: measured 1"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("PASS: 3 cases, 3 passed"), std::string::npos) << r.out;
+
+    nlohmann::json j = nlohmann::json::parse(readWholeFile(dir.file("v.json")));
+    EXPECT_EQ(j["schema"], "shadecheck.verify");
+    ASSERT_EQ(j["cases"].size(), 3u);
+    const nlohmann::json& gouraud = j["cases"][1];
+    EXPECT_EQ(gouraud["name"], "gouraud");
+    EXPECT_EQ(gouraud["comparisons"]["implementation"]["reference"], "trace gouraud");
+    EXPECT_EQ(gouraud["comparisons"]["model"]["reference"], "trace exact");
+    EXPECT_EQ(gouraud["comparisons"]["model"]["result"]["detectors"]["missed_highlight"]["count"], 1);
+    // Gates in order: the budget, the NaN check, then the scene's expect lines.
+    ASSERT_GE(gouraud["gates"].size(), 4u);
+    EXPECT_EQ(gouraud["gates"][0]["metric"], "interior.max");
+    EXPECT_NE(gouraud["gates"][0]["origin"].get<std::string>().find("budget"), std::string::npos);
+    EXPECT_EQ(gouraud["gates"][1]["metric"], "non_finite_values");
+    EXPECT_EQ(gouraud["gates"][2]["origin"], missedHighlight + ":" + "26:1");
+    for (const char* stage : {"raster", "trace", "compare"}) EXPECT_TRUE(gouraud["timings_ms"].contains(stage)) << stage;
+}
+
+TEST(CliVerify, GatesDecideTheExitCode) {
+    const std::string base = "verify " + quad + " --size 48x48 --modes phong ";
+    EXPECT_EQ(shadecheck(base + "--gate 'interior.max<=1e-3'").exitCode, 0);
+    CommandResult fail = shadecheck(base + "--gate 'model.overall.max<1e-12'");
+    EXPECT_EQ(fail.exitCode, 2) << fail.out;
+    EXPECT_NE(fail.out.find("FAIL model.overall.max < 1e-12: measured"), std::string::npos) << fail.out;
+    CommandResult warn = shadecheck(base + "--warn-gate 'overall.max<1e-12'");
+    EXPECT_EQ(warn.exitCode, 1) << warn.out;
+    EXPECT_NE(warn.out.find("WARN implementation.overall.max < 1e-12"), std::string::npos) << warn.out;
+    EXPECT_EQ(shadecheck(base + "--warn-gate 'overall.max<1e-12' --gate 'model.overall.max<1e-12'").exitCode, 2)
+        << "fail outweighs warn";
+    // No comparison "effects" in a scene that leaves no effect out: breached, not passed.
+    CommandResult absent = shadecheck(base + "--gate 'effects.overall.max<=1'");
+    EXPECT_EQ(absent.exitCode, 2) << absent.out;
+    EXPECT_NE(absent.out.find("no comparison 'effects'"), std::string::npos) << absent.out;
+}
+
+TEST(CliVerify, BadGatesAndScenesAreInputErrorsThatWriteNothing) {
+    TempDir dir("errors");
+    const std::string outputs = " --json " + dir.file("v.json") + " --junit " + dir.file("v.xml");
+    CommandResult unknown = shadecheck("verify " + quad + " --gate 'interior.maximum<=1'" + outputs);
+    EXPECT_EQ(unknown.exitCode, 4);
+    EXPECT_NE(unknown.err.find("unknown gate metric 'interior.maximum'"), std::string::npos) << unknown.err;
+    CommandResult comparison = shadecheck("verify " + quad + " --gate 'modle.interior.max<=1'" + outputs);
+    EXPECT_EQ(comparison.exitCode, 4);
+    EXPECT_NE(comparison.err.find("no comparison 'modle'"), std::string::npos) << comparison.err;
+    EXPECT_EQ(shadecheck("verify " + quad + " --gate interior.max" + outputs).exitCode, 4);
+    EXPECT_EQ(shadecheck("verify " + quad + " --modes exact" + outputs).exitCode, 4);
+    // A bad scene among good ones: nothing rendered, nothing written.
+    std::string bad = dir.write("bad.scene", "size 10 10\nsphere 0 0 0\n");
+    CommandResult parse = shadecheck("verify " + quad + " " + bad + outputs);
+    EXPECT_EQ(parse.exitCode, 4);
+    EXPECT_NE(parse.err.find("bad.scene:2:"), std::string::npos) << parse.err;
+    EXPECT_EQ(parse.out, "");
+    EXPECT_EQ(shadecheck("verify " + dir.file("missing.scene")).exitCode, 4);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("v.json")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("v.xml")));
+}
+
+TEST(CliVerify, EffectsTheRasterizerLacksAreLeftOutAndMeasuredApart) {
+    TempDir dir("effects");
+    std::string scene = dir.write("shadow.scene", shadowScene);
+    CommandResult r = shadecheck("verify " + scene + " --modes phong --json " + dir.file("v.json"));
+    EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("left out of the traced images (the rasterizer cannot show them): shadows"),
+              std::string::npos)
+        << r.out;
+    nlohmann::json j = nlohmann::json::parse(readWholeFile(dir.file("v.json")));
+    const nlohmann::json& effects = j["cases"][0]["comparisons"]["effects"];
+    EXPECT_EQ(effects["reference"], "trace exact with shadows");
+    EXPECT_GT(effects["result"]["overall"]["max"]["error"].get<double>(), 0.1) << "the sphere's shadow on the floor";
+
+    // Asked to trace the shadows too, the implementation error is no longer rounding:
+    // the budget gate catches it.
+    CommandResult all = shadecheck("verify " + scene + " --modes phong --effects all");
+    EXPECT_EQ(all.exitCode, 2) << all.out;
+    EXPECT_NE(all.out.find("FAIL implementation.interior.max <="), std::string::npos) << all.out;
+}
+
+TEST(CliVerify, JunitHasOneTestCasePerSceneAndMode) {
+    TempDir dir("junit");
+    CommandResult r = shadecheck("verify " + quad + " " + missedHighlight + " --size 64x64 --modes gouraud,phong " +
+                                 "--gate 'model.missed_highlight.count==0' --junit " + dir.file("v.xml"));
+    EXPECT_EQ(r.exitCode, 2) << "Gouraud misses the highlight: " << r.out;
+    std::string xml = readWholeFile(dir.file("v.xml"));
+    EXPECT_NE(xml.find("<testsuites name=\"shadecheck verify\" tests=\"4\" failures=\"1\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<testcase classname=\"" + missedHighlight + "\" name=\"gouraud\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<failure type=\"gate\" message=\"1 gate failed\">model.missed_highlight.count == 0: "
+                       "measured 1 (--gate)"),
+              std::string::npos)
+        << xml;
+}
+
+}  // namespace
