@@ -5,6 +5,8 @@
 
 #include "cli/exit_codes.h"
 #include "compare/compare.h"
+#include "compare/diff_frame.h"
+#include "compare/heatmap.h"
 #include "compare/json_report.h"
 #include "compare/not_comparable.h"
 #include "compare/read_pair.h"
@@ -19,6 +21,9 @@ struct CompareCommandOptions {
     std::string test;
     std::vector<std::string> channels;
     std::string json;
+    std::string heatmap;
+    std::string diff;
+    compare::HeatmapOptions heatmapOptions;
     compare::Thresholds thresholds;
     compare::DetectorOptions detectors;
     bool statisticsOnly = false;
@@ -51,10 +56,15 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
     command->add_option("--min-region", d.minRegionPixels, "Artifact regions smaller than this many pixels are dropped")->capture_default_str();
     command->add_flag("--statistics-only", options->statisticsOnly, "Skip pixel classes and artifact detectors");
     command->add_option("--json", options->json, "Also write every figure as JSON (schema shadecheck.compare)");
+    command->add_option("--heatmap", options->heatmap, "Also write a heat map of max |test-ref| per pixel, artifacts outlined (PNG)");
+    command->add_option("--heatmap-min", options->heatmapOptions.minError, "Heat map scale's low end (default: its top / 1e4)");
+    command->add_option("--heatmap-max", options->heatmapOptions.maxError, "Heat map scale's top (default: the power of ten above the largest error)");
+    command->add_option("--diff", options->diff, "Also write test - reference per channel, error and class as EXR");
     command->callback([options, &exitCode] {
         try {
             compare::validate(options->thresholds);
             compare::validate(options->detectors);
+            compare::validate(options->heatmapOptions);
         } catch (const std::invalid_argument& error) {
             throw CLI::ValidationError(error.what());
         }
@@ -75,6 +85,10 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
         }
         std::cout << compare::formatText(result, options->reference, options->test);
         if (!options->json.empty()) compare::writeJson(result, options->json);
+        if (!options->heatmap.empty()) {
+            compare::writeHeatmap(result, frames.reference, frames.test, options->heatmap, options->heatmapOptions);
+        }
+        if (!options->diff.empty()) compare::writeDiff(result, frames.reference, frames.test, options->diff);
         exitCode = compare::exitCode(result.verdict);
     });
 }

@@ -35,12 +35,7 @@ raytrace::TraceShading traceShadingOf(ShadingMode mode) {
     return raytrace::TraceShading::phong;
 }
 
-struct Traced {
-    image::Frame frame;
-    double ms = 0.0;
-};
-
-Traced traceTimed(const scenes::Scene& scene, raytrace::TraceShading shading, const scenes::Effects& effects) {
+TracedFrame traceTimed(const scenes::Scene& scene, raytrace::TraceShading shading, const scenes::Effects& effects) {
     raytrace::TraceOptions options;
     options.shading = shading;
     options.allowedEffects = effects;
@@ -118,15 +113,30 @@ std::vector<compare::Gate> expectedGates(const scenes::Scene& scene, ShadingMode
     return gates;
 }
 
+SceneReferences traceReferences(const scenes::Scene& scene, const VerifySettings& settings) {
+    SceneReferences references{scene.effects.restrictedTo(settings.tracedEffects),
+                               traceTimed(scene, raytrace::TraceShading::exact, settings.tracedEffects),
+                               std::nullopt,
+                               {}};
+    if (scenes::toString(references.traced) != scenes::toString(scene.effects)) {
+        references.exactWithEffects = traceTimed(scene, raytrace::TraceShading::exact, {true, true, true, true});
+    }
+    for (ShadingMode mode : settings.modes) {
+        references.byMode.emplace_back(mode, traceTimed(scene, traceShadingOf(mode), settings.tracedEffects));
+    }
+    return references;
+}
+
 std::vector<compare::SuiteCase> Verifier::verify(const scenes::Scene& scene, const VerifySettings& settings,
                                                  std::vector<CaseFrames>* frames) {
-    const scenes::Effects traced = scene.effects.restrictedTo(settings.tracedEffects);
-    const scenes::Effects all{true, true, true, true};
-    const bool effectsLeftOut = scenes::toString(traced) != scenes::toString(scene.effects);
+    return verify(scene, traceReferences(scene, settings), settings, frames);
+}
 
-    Traced exact = traceTimed(scene, raytrace::TraceShading::exact, settings.tracedEffects);
-    std::optional<Traced> exactWithEffects;
-    if (effectsLeftOut) exactWithEffects = traceTimed(scene, raytrace::TraceShading::exact, all);
+std::vector<compare::SuiteCase> Verifier::verify(const scenes::Scene& scene, const SceneReferences& references,
+                                                 const VerifySettings& settings, std::vector<CaseFrames>* frames) {
+    const scenes::Effects& traced = references.traced;
+    const TracedFrame& exact = references.exact;
+    const std::optional<TracedFrame>& exactWithEffects = references.exactWithEffects;
 
     const double budget = shading::implementationErrorBudget(scene.maxShininess(), scene.lightingScale());
     compare::Gate budgetGate;
@@ -138,7 +148,7 @@ std::vector<compare::SuiteCase> Verifier::verify(const scenes::Scene& scene, con
                         ", A = " + g(scene.lightingScale()) + ": docs/PRECISION.md";
 
     std::vector<compare::SuiteCase> cases;
-    for (ShadingMode mode : settings.modes) {
+    for (const auto& [mode, trace] : references.byMode) {
         compare::SuiteCase c;
         c.suite = scene.sourceName;
         c.name = std::string(scenes::toString(mode));
@@ -148,7 +158,6 @@ std::vector<compare::SuiteCase> Verifier::verify(const scenes::Scene& scene, con
         Clock::time_point start = Clock::now();
         image::Frame rasterFrame = raster.render(scene, mode, &rasterTimings);
         c.timingsMs.emplace_back("raster", msSince(start));
-        Traced trace = traceTimed(scene, traceShadingOf(mode), settings.tracedEffects);
         c.timingsMs.emplace_back("trace", trace.ms);
         if (cases.empty()) {
             // Rendered once per scene; charged to its first case so that the cases'
@@ -186,7 +195,7 @@ std::vector<compare::SuiteCase> Verifier::verify(const scenes::Scene& scene, con
         compare::applyGates(c, expectedGates(scene, mode));
         compare::applyGates(c, settings.gates);
 
-        if (frames) frames->push_back({std::move(rasterFrame), std::move(trace.frame), exact.frame});
+        if (frames) frames->push_back({std::move(rasterFrame), trace.frame, exact.frame});
         cases.push_back(std::move(c));
     }
     return cases;

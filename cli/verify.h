@@ -42,6 +42,21 @@ compare::Gate resolveComparison(compare::Gate gate);
 // The scene's `expect` lines for one mode, as gates located at their lines.
 std::vector<compare::Gate> expectedGates(const scenes::Scene& scene, scenes::ShadingMode mode);
 
+// What the tracer renders for one scene: the references each raster render is compared
+// with. They do not depend on the rasterizer, so a caller that rasterizes one scene many
+// times (mutation testing) traces it once.
+struct TracedFrame {
+    image::Frame frame;
+    double ms = 0.0;
+};
+struct SceneReferences {
+    scenes::Effects traced;  // the effects simulated in every frame below
+    TracedFrame exact;
+    std::optional<TracedFrame> exactWithEffects;  // when the scene calls for effects left out
+    std::vector<std::pair<scenes::ShadingMode, TracedFrame>> byMode;  // in settings.modes order
+};
+SceneReferences traceReferences(const scenes::Scene& scene, const VerifySettings& settings);
+
 class Verifier {
 public:
     // One case per mode, in the order of settings.modes. Each case carries the
@@ -54,6 +69,13 @@ public:
     // With frames, also the rendered frames of each case.
     std::vector<compare::SuiteCase> verify(const scenes::Scene& scene, const VerifySettings& settings,
                                            std::vector<CaseFrames>* frames = nullptr);
+
+    // As above, against references traced earlier with the same settings.
+    std::vector<compare::SuiteCase> verify(const scenes::Scene& scene, const SceneReferences& references,
+                                           const VerifySettings& settings, std::vector<CaseFrames>* frames = nullptr);
+
+    // The rasterizer every case renders with, for callers that configure it.
+    raster::RasterRenderer& rasterizer() { return raster; }
 
 private:
     raster::RasterRenderer raster;

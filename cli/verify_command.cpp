@@ -1,6 +1,7 @@
 #include "cli/verify_command.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -8,6 +9,8 @@
 #include "cli/exit_codes.h"
 #include "cli/scene_options.h"
 #include "cli/verify.h"
+#include "compare/diff_frame.h"
+#include "compare/heatmap.h"
 #include "compare/suite_report.h"
 #include "scenes/parser.h"
 
@@ -25,8 +28,30 @@ struct VerifyCommandOptions {
     compare::DetectorOptions detectors;
     std::string json;
     std::string junit;
+    std::string heatmap;
+    std::string diff;
+    compare::HeatmapOptions heatmapOptions;
     bool quiet = false;
 };
+
+// `path` itself when the run has one case; else path's stem, ".SCENE.MODE" and its
+// extension, SCENE the scene file's stem (or its whole path, '/' as '-', when two
+// scenes of the run share a stem).
+std::string caseOutputPath(const std::filesystem::path& path, const std::string& scene, const std::string& mode,
+                           const std::vector<std::string>& allScenes, std::size_t caseCount) {
+    if (caseCount == 1) return path.string();
+    namespace fs = std::filesystem;
+    std::string name = fs::path(scene).stem().string();
+    std::size_t sameStem = 0;
+    for (const std::string& other : allScenes) sameStem += fs::path(other).stem().string() == name;
+    if (sameStem > 1) {
+        name = fs::path(scene).replace_extension().string();
+        std::replace(name.begin(), name.end(), '/', '-');
+    }
+    fs::path out = path;
+    out.replace_filename(path.stem().string() + "." + name + "." + mode + path.extension().string());
+    return out.string();
+}
 
 std::vector<compare::Gate> parseGates(const std::vector<std::string>& texts, compare::Verdict onBreach,
                                       const std::string& option) {
@@ -63,6 +88,7 @@ VerifySettings settingsOf(const VerifyCommandOptions& options) {
     }
     try {
         compare::validate(options.detectors);
+        compare::validate(options.heatmapOptions);
     } catch (const std::invalid_argument& error) {
         throw CLI::ValidationError(error.what());
     }
@@ -95,6 +121,14 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
     command->add_option("--min-region", d.minRegionPixels, "Artifact regions smaller than this many pixels are dropped")->capture_default_str();
     command->add_option("--json", options->json, "Write every figure, gate and timing as JSON (schema shadecheck.verify)");
     command->add_option("--junit", options->junit, "Write JUnit XML: one test case per scene and mode");
+    command->add_option("--heatmap", options->heatmap,
+                        "Write the model error (raster vs trace exact) as a heat map PNG, artifacts outlined; with "
+                        "several scenes or modes, FILE.SCENE.MODE.png each");
+    command->add_option("--heatmap-min", options->heatmapOptions.minError, "Heat map scale's low end (default: its top / 1e4)");
+    command->add_option("--heatmap-max", options->heatmapOptions.maxError, "Heat map scale's top (default: the power of ten above the largest error)");
+    command->add_option("--diff", options->diff,
+                        "Write the model error as EXR: test - reference per channel, error and pixel class; named "
+                        "as --heatmap");
     command->add_flag("-q,--quiet", options->quiet, "Print only the closing verdict line");
     command->callback([options, &exitCode] {
         VerifySettings settings = settingsOf(*options);
@@ -106,8 +140,26 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
 
         compare::SuiteReport report;
         Verifier verifier;
+        const bool drawn = !options->heatmap.empty() || !options->diff.empty();
+        const std::size_t caseCount = scenes.size() * settings.modes.size();
         for (const scenes::Scene& scene : scenes) {
-            for (compare::SuiteCase& c : verifier.verify(scene, settings)) report.cases.push_back(std::move(c));
+            std::vector<CaseFrames> frames;
+            for (compare::SuiteCase& c : verifier.verify(scene, settings, drawn ? &frames : nullptr)) {
+                report.cases.push_back(std::move(c));
+            }
+            for (std::size_t i = 0; i < frames.size(); ++i) {
+                const compare::SuiteCase& c = report.cases[report.cases.size() - frames.size() + i];
+                const compare::Result& model = c.find("model")->result;
+                if (!options->heatmap.empty()) {
+                    compare::writeHeatmap(model, frames[i].exact, frames[i].raster,
+                                          caseOutputPath(options->heatmap, c.suite, c.name, options->scenes, caseCount),
+                                          options->heatmapOptions);
+                }
+                if (!options->diff.empty()) {
+                    compare::writeDiff(model, frames[i].exact, frames[i].raster,
+                                       caseOutputPath(options->diff, c.suite, c.name, options->scenes, caseCount));
+                }
+            }
         }
         std::string text = compare::formatSuiteText(report);
         if (options->quiet) text = text.substr(text.rfind('\n', text.size() - 2) + 1);

@@ -22,6 +22,11 @@ add_library(compare STATIC
   suite.cpp
   suite_report.cpp
   finite_check.cpp
+  canvas.cpp
+  pixel_font.cpp
+  diff_frame.cpp
+  heatmap.cpp
+  heatmap_legend.cpp
 )
 target_include_directories(compare PUBLIC ${PROJECT_SOURCE_DIR})
 # nlohmann_json is public: json_report.h returns nlohmann::json so that cli/ can add its

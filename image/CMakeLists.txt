@@ -5,6 +5,7 @@ add_library(image STATIC
   exr_io.cpp
   png_io.cpp
   aov.cpp
+  colormap.cpp
 )
 target_include_directories(image PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(image PRIVATE OpenEXR::OpenEXR PkgConfig::STB)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -141,7 +142,17 @@ void writePng(const Frame& frame, const fs::path& path) {
         rgb[3 * i + 1] = toLevel(g[i]);
         rgb[3 * i + 2] = toLevel(b[i]);
     }
+    writePngRgb8(frame.width(), frame.height(), rgb, path);
+}
 
+void writePngRgb8(int width, int height, std::span<const std::uint8_t> rgb, const fs::path& path) {
+    // stb takes the row stride as an int: width * 3 must fit.
+    if (width <= 0 || height <= 0 || width > INT_MAX / 3 ||
+        rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3) {
+        throw std::invalid_argument("writePngRgb8: " + std::to_string(rgb.size()) +
+                                    " levels for " + std::to_string(width) + "x" +
+                                    std::to_string(height) + " RGB pixels");
+    }
     // Encode to memory and write the bytes ourselves: stbi_write_png ignores what fwrite
     // and fclose return, so a full disk would go unnoticed.
     std::vector<unsigned char> encoded;
@@ -150,8 +161,7 @@ void writePng(const Frame& frame, const fs::path& path) {
         const auto* first = static_cast<const unsigned char*>(data);
         bytes.insert(bytes.end(), first, first + size);
     };
-    if (!stbi_write_png_to_func(append, &encoded, frame.width(), frame.height(), 3, rgb.data(),
-                                frame.width() * 3)) {
+    if (!stbi_write_png_to_func(append, &encoded, width, height, 3, rgb.data(), width * 3)) {
         throw ImageError(path, "cannot write PNG: encoding failed");
     }
     detail::writeAtomically(path, [&](std::ofstream& out, const fs::path&) {

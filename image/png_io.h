@@ -1,7 +1,9 @@
 // PNG out for looking at renders; EXR, PNG or JPEG in, told apart by their first bytes.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
 
 #include "image/frame.h"
 
@@ -13,6 +15,13 @@ namespace shadecheck::image {
 // for looking, EXR holds the data. Atomic like writeExr. Throws ImageError naming path
 // if R, G or B is missing or writing fails.
 void writePng(const Frame& frame, const std::filesystem::path& path);
+
+// Writes ready-made 8-bit levels (rows from the top, pixels interleaved R G B) as they
+// are, atomically: for pictures drawn in 8 bits, such as heat maps. Throws
+// std::invalid_argument unless width, height > 0 and rgb holds width * height * 3
+// levels; ImageError naming path if writing fails.
+void writePngRgb8(int width, int height, std::span<const std::uint8_t> rgb,
+                  const std::filesystem::path& path);
 
 // Reads an OpenEXR file (via readExr), a PNG or a JPEG, recognized by magic number,
 // not by extension. PNG and JPEG give channels R, G, B (R = G = B for greyscale) and A

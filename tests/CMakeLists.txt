@@ -41,7 +41,7 @@ shadecheck_add_test(test_conformance scenes)
 add_dependencies(test_conformance shadecheck)
 shadecheck_add_test(test_cli scenes)
 add_dependencies(test_cli shadecheck)
-shadecheck_add_test(test_verify_cli)
+shadecheck_add_test(test_verify_cli image)
 add_dependencies(test_verify_cli shadecheck)
 target_link_libraries(test_verify_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
@@ -49,6 +49,10 @@ target_link_libraries(test_conformance PRIVATE nlohmann_json::nlohmann_json)
 # These tests write foreign files (HALF EXRs, JPEGs) with the libraries directly.
 target_link_libraries(test_exr_io PRIVATE OpenEXR::OpenEXR)
 target_link_libraries(test_png_io PRIVATE PkgConfig::STB)
+shadecheck_add_test(test_colormap image)
+shadecheck_add_test(test_diff_frame compare)
+shadecheck_add_test(test_heatmap compare)
+add_dependencies(test_heatmap shadecheck)  # its end-to-end test runs `shadecheck compare`
 add_test(NAME ComponentBoundaries COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-boundaries)
 
 # The catalog's gates: every shipped scene with `expect` lines becomes one CTest test per

@@ -1,4 +1,5 @@
 // End-to-end tests of `shadecheck verify`: comparisons, gates, exit codes and outputs.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -6,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "image/exr_io.h"
 #include "support/run_command.h"
 
 namespace {
@@ -153,6 +155,37 @@ TEST(CliVerify, JunitHasOneTestCasePerSceneAndMode) {
                        "measured 1 (--gate)"),
               std::string::npos)
         << xml;
+}
+
+TEST(CliVerify, HeatmapsAndDiffsOfTheModelErrorOnePerCase) {
+    TempDir dir("pictures");
+    CommandResult r = shadecheck("verify " + missedHighlight + " " + quad + " --size 64x64 --modes gouraud,phong" +
+                                 " --heatmap " + dir.file("h.png") + " --diff " + dir.file("d.exr"));
+    EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+    for (const char* scene : {"missed-highlight", "quad-directional"}) {
+        for (const char* mode : {"gouraud", "phong"}) {
+            std::string stem = std::string(".") + scene + "." + mode;
+            EXPECT_TRUE(std::filesystem::exists(dir.file("h" + stem + ".png"))) << stem;
+            EXPECT_TRUE(std::filesystem::exists(dir.file("d" + stem + ".exr"))) << stem;
+        }
+    }
+    // One case: the name as given. The diff is the model comparison: its error channel
+    // and the compare of the two renders agree on the largest error.
+    CommandResult one = shadecheck("verify " + quad + " --size 32x32 --modes flat --diff " + dir.file("one.exr") +
+                                   " --json " + dir.file("one.json"));
+    ASSERT_EQ(one.exitCode, 0) << one.out << one.err;
+    nlohmann::json j = nlohmann::json::parse(readWholeFile(dir.file("one.json")));
+    double modelMax = j["cases"][0]["comparisons"]["model"]["result"]["overall"]["max"]["error"].get<double>();
+    EXPECT_GT(modelMax, 0.01) << "flat shading's facets against the true quad's specular";
+    shadecheck::image::Frame diff = shadecheck::image::readExr(dir.file("one.exr"));
+    std::span<const float> error = diff.channel("error");
+    EXPECT_FLOAT_EQ(*std::max_element(error.begin(), error.end()), static_cast<float>(modelMax));
+    EXPECT_TRUE(diff.hasChannel("class"));
+
+    CommandResult bad = shadecheck("verify " + quad + " --size 32x32 --modes flat --heatmap " +
+                                   dir.file("missing/h.png"));
+    EXPECT_EQ(bad.exitCode, 4);
+    EXPECT_NE(bad.err.find("missing/h.png"), std::string::npos) << bad.err;
 }
 
 }  // namespace
