@@ -8,6 +8,7 @@
 #include "cli/compare_command.h"
 #include "cli/info_command.h"
 #include "cli/render_command.h"
+#include "cli/sweep_command.h"
 #include "cli/verify_command.h"
 #include "cli/version.h"
 #include "image/image_error.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     cli::addRenderCommand(app, exitCode);
     cli::addCompareCommand(app, exitCode);
     cli::addVerifyCommand(app, exitCode);
+    cli::addSweepCommand(app, exitCode);
 
     // User errors are caught once, here: one line on stderr and the documented code.
     try {

@@ -11,11 +11,13 @@ void SceneOptions::addTo(CLI::App& command) {
     addParseOptionsTo(command);
 }
 
-void SceneOptions::addParseOptionsTo(CLI::App& command) {
+void SceneOptions::addParseOptionsTo(CLI::App& command, bool withTessellation) {
     command.add_option("--dialect", dialect, "Force the scene dialect instead of detecting it")
         ->check(CLI::IsMember({"hw2", "hw3"}));
-    command.add_option("--tessellation", tessellation, "Sphere and teapot tessellation level (segments per quarter turn)")
-        ->check(CLI::Range(1, scenes::maxTessellationLevel));
+    if (withTessellation) {
+        command.add_option("--tessellation", tessellation, "Sphere and teapot tessellation level (segments per quarter turn)")
+            ->check(CLI::Range(1, scenes::maxTessellationLevel));
+    }
     command.add_option("--size", size, "Image size WxH, overriding the scene's 'size'");
 }
 

@@ -18,8 +18,9 @@ struct SceneOptions {
 
     // The scene argument and the options below.
     void addTo(CLI::App& command);
-    // --dialect, --tessellation, --size only, for commands that read several scenes.
-    void addParseOptionsTo(CLI::App& command);
+    // --dialect, --tessellation, --size only, for commands that read several scenes;
+    // without --tessellation for those that take a list of levels.
+    void addParseOptionsTo(CLI::App& command, bool withTessellation = true);
     // Throws CLI::ValidationError for a malformed --size.
     scenes::ParseOptions parseOptions() const;
 };

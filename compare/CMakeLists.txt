@@ -26,6 +26,7 @@ add_library(compare STATIC
   pixel_font.cpp
   diff_frame.cpp
   heatmap.cpp
+  svg_plot.cpp
   heatmap_legend.cpp
 )
 target_include_directories(compare PUBLIC ${PROJECT_SOURCE_DIR})
