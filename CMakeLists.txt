@@ -12,6 +12,9 @@ endif()
 option(SHADECHECK_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(SHADECHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHADECHECK_TESTS "Build the GoogleTest suite" ON)
+# libFuzzer targets for every input format (tests/fuzz/); clang only, built by
+# scripts/fuzz into its own folder: only the readers are built, instrumented.
+option(SHADECHECK_FUZZ "Build the libFuzzer targets of the scene and image readers (clang)" OFF)
 
 # Pinned floating-point flags. The two engines are compared to a few ulp, so the C++
 # side must compute exactly what its source says: GCC contracts a*b+c into an FMA
@@ -46,6 +49,16 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(shading)
+if(SHADECHECK_FUZZ)
+  # The readers are what untrusted bytes reach; the fuzzer's coverage and sanitizer
+  # instrumentation goes on them and on the targets, nothing else is built.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(scenes)
+  add_subdirectory(image)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(scenes)
 add_subdirectory(image)
 add_subdirectory(raster)
