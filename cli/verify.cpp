@@ -26,15 +26,6 @@ std::string g(double value) {
     return buffer;
 }
 
-raytrace::TraceShading traceShadingOf(ShadingMode mode) {
-    switch (mode) {
-    case ShadingMode::flat: return raytrace::TraceShading::flat;
-    case ShadingMode::gouraud: return raytrace::TraceShading::gouraud;
-    case ShadingMode::phong: return raytrace::TraceShading::phong;
-    }
-    return raytrace::TraceShading::phong;
-}
-
 TracedFrame traceTimed(const scenes::Scene& scene, raytrace::TraceShading shading, const scenes::Effects& effects) {
     raytrace::TraceOptions options;
     options.shading = shading;
@@ -122,7 +113,7 @@ SceneReferences traceReferences(const scenes::Scene& scene, const VerifySettings
         references.exactWithEffects = traceTimed(scene, raytrace::TraceShading::exact, {true, true, true, true});
     }
     for (ShadingMode mode : settings.modes) {
-        references.byMode.emplace_back(mode, traceTimed(scene, traceShadingOf(mode), settings.tracedEffects));
+        references.byMode.emplace_back(mode, traceTimed(scene, raytrace::traceShadingFor(mode), settings.tracedEffects));
     }
     return references;
 }

@@ -120,4 +120,13 @@ image::Frame trace(const scenes::Scene& scene, const TraceOptions& options, Trac
     return tracer.render(stats);
 }
 
+TraceShading traceShadingFor(scenes::ShadingMode mode) {
+    switch (mode) {
+    case scenes::ShadingMode::flat: return TraceShading::flat;
+    case scenes::ShadingMode::gouraud: return TraceShading::gouraud;
+    case scenes::ShadingMode::phong: return TraceShading::phong;
+    }
+    return TraceShading::phong;
+}
+
 }  // namespace shadecheck::raytrace

@@ -17,6 +17,8 @@ enum class TraceShading { flat, gouraud, phong, exact };
 
 std::string_view toString(TraceShading shading);
 std::optional<TraceShading> parseTraceShading(std::string_view word);
+// The tracer's counterpart of a raster shading mode (flat, gouraud, phong).
+TraceShading traceShadingFor(scenes::ShadingMode mode);
 
 struct TraceOptions {
     TraceShading shading = TraceShading::phong;

@@ -35,15 +35,6 @@ double median(std::vector<double> samples) {
     return n % 2 ? samples[n / 2] : (samples[n / 2 - 1] + samples[n / 2]) / 2.0;
 }
 
-raytrace::TraceShading traceShadingOf(ShadingMode mode) {
-    switch (mode) {
-    case ShadingMode::flat: return raytrace::TraceShading::flat;
-    case ShadingMode::gouraud: return raytrace::TraceShading::gouraud;
-    case ShadingMode::phong: return raytrace::TraceShading::phong;
-    }
-    return raytrace::TraceShading::phong;
-}
-
 // Like with like: the tracer simulates only what the rasterizer can show too.
 const scenes::Effects rasterizable{true, false, false, true};
 
@@ -126,7 +117,7 @@ Sweep runSweep(const std::filesystem::path& scenePath, const SweepOptions& optio
             row.rasterMs = median(samples);
 
             raytrace::TraceOptions traceOptions;
-            traceOptions.shading = traceShadingOf(mode);
+            traceOptions.shading = raytrace::traceShadingFor(mode);
             traceOptions.allowedEffects = rasterizable;
             raytrace::Tracer tracer(scene, traceOptions);
             row.traceSetupMs = tracer.buildMs();
