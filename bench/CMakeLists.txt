@@ -11,6 +11,6 @@ target_link_libraries(bench_compare PRIVATE compare benchmark::benchmark)
 
 # The accuracy-vs-time sweep's timing harness, a library: `shadecheck sweep` (cli/) runs
 # it, so it must not depend on Google Benchmark.
-add_library(sweep STATIC sweep/sweep.cpp sweep/highlight_law.cpp)
+add_library(sweep STATIC sweep/sweep.cpp sweep/highlight_law.cpp sweep/light_orbit.cpp)
 target_include_directories(sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sweep PUBLIC compare scenes PRIVATE raster raytrace image nlohmann_json::nlohmann_json)

@@ -215,8 +215,12 @@ std::map<std::string, std::string> figures(const std::string& text) {
 bool summarize() {
     bool equal = true;
     bool compared = false;
+    // Both sides may use every core: shadecheck reads the two files at once, each on
+    // hardware_concurrency() threads, and computes the statistics on as many; oiiotool
+    // runs with its default thread count, which is the same.
     std::printf("\n3840x2160 float RGB EXR pair, statistics-only compare including file reading, "
-                "%u hardware threads\n", std::thread::hardware_concurrency());
+                "%u hardware threads (both tools use them all)\n",
+                std::thread::hardware_concurrency());
     for (image::ExrCompression c : {image::ExrCompression::zip, image::ExrCompression::none}) {
         std::string name = compressionName(c);
         double ours = median(seconds["shadecheck " + name]);

@@ -9,8 +9,10 @@ add_executable(shadecheck
   compare_command.cpp
   verify.cpp
   verify_command.cpp
+  mutate_command.cpp
   progress_bar.cpp
   sweep_command.cpp
+  report_command.cpp
 )
 target_include_directories(shadecheck PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(shadecheck PRIVATE sweep raster raytrace compare scenes image shading CLI11::CLI11 nlohmann_json::nlohmann_json)

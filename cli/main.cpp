@@ -7,7 +7,9 @@
 #include "cli/exit_codes.h"
 #include "cli/compare_command.h"
 #include "cli/info_command.h"
+#include "cli/mutate_command.h"
 #include "cli/render_command.h"
+#include "cli/report_command.h"
 #include "cli/sweep_command.h"
 #include "cli/verify_command.h"
 #include "cli/version.h"
@@ -27,7 +29,9 @@ int main(int argc, char** argv) {
     cli::addRenderCommand(app, exitCode);
     cli::addCompareCommand(app, exitCode);
     cli::addVerifyCommand(app, exitCode);
+    cli::addMutateCommand(app, exitCode);
     cli::addSweepCommand(app, exitCode);
+    cli::addReportCommand(app, exitCode);
 
     // User errors are caught once, here: one line on stderr and the documented code.
     try {

@@ -7,6 +7,7 @@
 
 #include "cli/effects_option.h"
 #include "cli/exit_codes.h"
+#include "cli/report_command.h"
 #include "cli/scene_options.h"
 #include "cli/verify.h"
 #include "compare/diff_frame.h"
@@ -30,6 +31,7 @@ struct VerifyCommandOptions {
     std::string junit;
     std::string heatmap;
     std::string diff;
+    std::string html;
     compare::HeatmapOptions heatmapOptions;
     bool quiet = false;
 };
@@ -129,6 +131,9 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
     command->add_option("--diff", options->diff,
                         "Write the model error as EXR: test - reference per channel, error and pixel class; named "
                         "as --heatmap");
+    command->add_option("--html", options->html,
+                        "Write DIR/index.html: every case's frames, heat map, values under the cursor, artifact "
+                        "regions and gates on one self-contained page (shadecheck report)");
     command->add_flag("-q,--quiet", options->quiet, "Print only the closing verdict line");
     command->callback([options, &exitCode] {
         VerifySettings settings = settingsOf(*options);
@@ -140,7 +145,8 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
 
         compare::SuiteReport report;
         Verifier verifier;
-        const bool drawn = !options->heatmap.empty() || !options->diff.empty();
+        const bool drawn = !options->heatmap.empty() || !options->diff.empty() || !options->html.empty();
+        compare::HtmlReport page("shadecheck verify");
         const std::size_t caseCount = scenes.size() * settings.modes.size();
         for (const scenes::Scene& scene : scenes) {
             std::vector<CaseFrames> frames;
@@ -160,12 +166,16 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
                                        caseOutputPath(options->diff, c.suite, c.name, options->scenes, caseCount));
                 }
             }
+            if (!options->html.empty()) {
+                addVerifiedCases(page, std::span(report.cases).last(frames.size()), frames);
+            }
         }
         std::string text = compare::formatSuiteText(report);
         if (options->quiet) text = text.substr(text.rfind('\n', text.size() - 2) + 1);
         std::cout << text;
         if (!options->json.empty()) compare::writeSuiteJson(report, options->json);
         if (!options->junit.empty()) compare::writeJunit(report, options->junit);
+        if (!options->html.empty()) std::cout << "report: " << writeReportPage(page, options->html).string() << "\n";
         exitCode = compare::exitCode(report.verdict());
     });
 }

@@ -1,12 +1,24 @@
 // Two passes over the pixels: idiff's sums, counts and maximum plus a histogram of the
 // per-pixel error (pass 1), then the values of the one histogram bucket that holds the
-// 99th percentile (pass 2).
+// 99th percentile (pass 2). Both passes use every core for a large frame, and give the
+// same bits on any number of threads (see measureLabelled).
 #include "compare/error_stats.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <limits>
+#include <mutex>
 #include <stdexcept>
+#include <system_error>
+#include <thread>
 #include <type_traits>
+#include <vector>
 
 #include "compare/rank_histogram.h"
 
@@ -14,23 +26,91 @@ namespace shadecheck::compare {
 
 namespace {
 
-struct Accumulator {
-    // Per channel, so that the additions form independent chains (a 4K frame is 25M of
-    // them); combined in channel order at the end, so still deterministic.
-    std::vector<double> sum;
-    std::vector<double> sumSquares;
+constexpr std::size_t noPixel = static_cast<std::size_t>(-1);
+
+// The work is cut into blocks of a fixed number of pixels, never a number derived from
+// the thread count, so that what is merged, and in what order, is always the same.
+constexpr std::size_t blockPixels = std::size_t{1} << 16;
+// Below this many pixels everything runs on the calling thread: starting threads would
+// cost more than they save (a 4K frame has 8.3M pixels; our tests' frames a few dozen).
+constexpr std::size_t parallelPixels = std::size_t{1} << 18;
+
+// Runs task(0) .. task(tasks - 1), each exactly once, on up to `threads` threads (the
+// calling one included), taking tasks in increasing order as threads become free. If a
+// task throws (std::bad_alloc collecting pass 2's values), the remaining tasks are
+// skipped and the first exception is rethrown here, after every thread has stopped.
+void runTasks(std::size_t tasks, unsigned threads, const std::function<void(std::size_t)>& task) {
+    std::atomic<std::size_t> next{0};
+    std::mutex failing;
+    std::exception_ptr failure;
+    auto work = [&] {
+        for (std::size_t k = next++; k < tasks; k = next++) {
+            try {
+                task(k);
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(failing);
+                if (!failure) failure = std::current_exception();
+                next = tasks;
+            }
+        }
+    };
+    const std::size_t helpers = std::min<std::size_t>(threads, tasks) - 1;
+    std::vector<std::jthread> pool;
+    for (std::size_t t = 0; t < helpers; ++t) {
+        try {
+            pool.emplace_back(work);
+        } catch (const std::system_error&) {
+            break;  // no more threads to be had: the running ones share the tasks
+        }
+    }
+    work();
+    for (std::jthread& thread : pool) thread.join();
+    if (failure) std::rethrow_exception(failure);
+}
+
+unsigned threadsFor(std::size_t pixels) {
+    return pixels < parallelPixels ? 1u : std::max(std::thread::hardware_concurrency(), 1u);
+}
+
+// The figures that do not depend on the order in which pixels are visited, once merged
+// in scan order: counts, the maximum (first in scan order among equals), the peak.
+struct Tally {
     std::size_t pixels = 0;
     std::size_t nonFinite = 0;
+    std::size_t firstNonFinite = noPixel;  // pixel index
     std::size_t warn = 0;
     std::size_t fail = 0;
     double maxError = -1.0;  // below any difference, so the first measured pixel sets it
-    double peak = 1.0;       // max(1, largest |value|), for the PSNR
     std::size_t maxPixel = 0;
     std::size_t maxChannel = 0;
-    RankHistogram errors;    // of the per-pixel error e, for the percentile
-    std::optional<NonFiniteValue> firstNonFinite;
+    double peak = 1.0;  // max(1, largest |value|), for the PSNR
 
-    explicit Accumulator(std::size_t channels) : sum(channels, 0.0), sumSquares(channels, 0.0) {}
+    // Adds `later`, a tally of pixels that all come after this one's in scan order. The
+    // maximum moves only on a strictly larger error, so ties keep the earlier pixel.
+    void merge(const Tally& later) {
+        pixels += later.pixels;
+        nonFinite += later.nonFinite;
+        if (firstNonFinite == noPixel) firstNonFinite = later.firstNonFinite;
+        warn += later.warn;
+        fail += later.fail;
+        if (later.maxError > maxError) {
+            maxError = later.maxError;
+            maxPixel = later.maxPixel;
+            maxChannel = later.maxChannel;
+        }
+        peak = std::max(peak, later.peak);
+    }
+};
+
+// The figures that do depend on the order: sums of floating-point numbers. Per channel,
+// so that the additions form independent chains (a 4K frame is 25M of them); combined
+// in channel order at the end.
+struct Sums {
+    std::vector<double> sum;
+    std::vector<double> sumSquares;
+    RankHistogram errors;  // of the per-pixel error e, for the percentile
+
+    explicit Sums(std::size_t channels) : sum(channels, 0.0), sumSquares(channels, 0.0) {}
 };
 
 // idiff's rule for one channel: over the absolute threshold and over the relative one,
@@ -65,24 +145,70 @@ struct Planes {
 
     std::size_t count() const { return Fixed > 0 ? Fixed : channels; }
 
+    // Without short-circuits: one branch per pixel instead of two per channel.
     bool finite(std::size_t i) const {
         bool ok = true;
         for (std::size_t c = 0; c < count(); ++c) {
-            ok = ok && std::isfinite(reference[c][i]) && std::isfinite(test[c][i]);
+            ok &= std::isfinite(reference[c][i]) & std::isfinite(test[c][i]);
         }
         return ok;
     }
 
-    // The per-pixel error e = max over channels of |t - r|, computed exactly as in
-    // addRun so that pass 2 finds the values pass 1 counted. Both values are floats,
-    // so their difference is exact in double (for any exponent gap under 29 bits).
+    // d = |t - r| of channel c, in double. Both values are floats, so their difference
+    // is exact in double (for any exponent gap under 29 bits); every pass computes d
+    // this one way, so that pass 2 finds the values pass 1 counted.
+    double difference(std::size_t c, std::size_t i) const {
+        return std::fabs(static_cast<double>(test[c][i]) - static_cast<double>(reference[c][i]));
+    }
+
+    // The per-pixel error e = max over channels of d.
     double pixelError(std::size_t i) const {
         double e = 0.0;
-        for (std::size_t c = 0; c < count(); ++c) {
-            e = std::max(e, std::fabs(static_cast<double>(test[c][i]) - reference[c][i]));
-        }
+        for (std::size_t c = 0; c < count(); ++c) e = std::max(e, difference(c, i));
         return e;
     }
+
+    // out[j] = e of pixel begin + j rounded to float, for j < n, computed in float: IEEE
+    // float subtraction rounds the exact difference to nearest, and rounding to nearest
+    // keeps order, so this is round(e) exactly for a finite pixel (for one with a NaN it
+    // is anything, and such a pixel is never collected anyway).
+    void pixelErrorsAsFloat(std::size_t begin, std::size_t n, float* out) const {
+        for (std::size_t j = 0; j < n; ++j) out[j] = 0.0f;
+        for (std::size_t c = 0; c < count(); ++c) {
+            const float* r = reference[c] + begin;
+            const float* t = test[c] + begin;
+            for (std::size_t j = 0; j < n; ++j) out[j] = std::max(out[j], std::fabs(t[j] - r[j]));
+        }
+    }
+};
+
+// The floats that a double of one histogram bucket [lo, hi) can round to, widened to
+// [largest float <= lo, smallest float >= hi]: a pixel whose float error (above) lies
+// outside cannot have its exact error in the bucket, since rounding keeps order.
+struct FloatRange {
+    float low = 0.0f;
+    float high = 0.0f;
+
+    static FloatRange around(std::uint32_t bucket) {
+        const double lo = std::bit_cast<double>(std::uint64_t{bucket} << 46);
+        const double hi = std::bit_cast<double>(std::uint64_t{bucket + 1} << 46);
+        constexpr double largest = std::numeric_limits<float>::max();
+        constexpr float infinity = std::numeric_limits<float>::infinity();
+        FloatRange range;
+        // Converting a double beyond float's range is undefined, hence the tests first.
+        range.low = lo >= largest ? std::numeric_limits<float>::max() : static_cast<float>(lo);
+        if (static_cast<double>(range.low) > lo) range.low = std::nextafter(range.low, -infinity);
+        // A thread may run with flush-to-zero on (Embree asks for it): a float difference
+        // below the smallest normal float then comes out 0, where the double one does
+        // not. Such a pixel's error is below that too, so only a bucket reaching below it
+        // can hold it; for those, 0 is a candidate as well.
+        if (lo < std::numeric_limits<float>::min()) range.low = 0.0f;
+        range.high = hi > largest ? infinity : static_cast<float>(hi);
+        if (static_cast<double>(range.high) < hi) range.high = std::nextafter(range.high, infinity);
+        return range;
+    }
+
+    bool holds(float e) const { return e >= low && e <= high; }
 };
 
 std::optional<NonFiniteValue> nonFiniteAt(const ChannelPlanes& p, std::size_t i) {
@@ -99,142 +225,237 @@ std::optional<NonFiniteValue> nonFiniteAt(const ChannelPlanes& p, std::size_t i)
     return std::nullopt;
 }
 
-// Pixels [begin, end) into the accumulator. The sums, maximum and counts live in local
-// variables for the whole run, which the compiler keeps in registers (the accumulator's
-// members it cannot: they might alias), and with the channel count fixed (1 to 4) the
-// loops over channels unroll: that is most of the speed of a 4K compare. The maximum
-// keeps the first in scan order (strict >), and sums merge in run order.
+// The order-dependent part of pass 1 over pixels [begin, end) of one label: sums of
+// d and d^2 started from zero in scan order, then added to the label's totals, and the
+// histogram. The sums live in local variables for the whole run, which the compiler
+// keeps in registers (the members it cannot: they might alias), and with the channel
+// count fixed the loops over channels unroll.
 template <std::size_t Fixed>
-void addRun(Accumulator& acc, const ChannelPlanes& named, const Planes<Fixed>& p,
-            const Thresholds& t, std::size_t begin, std::size_t end) {
-    using Sums = std::conditional_t<Fixed == 0, std::vector<double>, std::array<double, Fixed>>;
+void sumRun(Sums& sums, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
+    using Local = std::conditional_t<Fixed == 0, std::vector<double>, std::array<double, Fixed>>;
     const std::size_t channels = p.count();
-    Sums sum{};
-    Sums sumSquares{};
+    Local sum{};
+    Local sumSquares{};
     if constexpr (Fixed == 0) {
         sum.assign(channels, 0.0);
         sumSquares.assign(channels, 0.0);
     }
-    double maxError = acc.maxError;
-    std::size_t maxPixel = acc.maxPixel;
-    std::size_t maxChannel = acc.maxChannel;
-    double peak = acc.peak;
+    for (std::size_t i = begin; i < end; ++i) {
+        if (!p.finite(i)) continue;
+        double pixelError = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            double d = p.difference(c, i);
+            sum[c] += d;
+            sumSquares[c] += d * d;
+            pixelError = std::max(pixelError, d);
+        }
+        sums.errors.add(pixelError);
+    }
+    for (std::size_t c = 0; c < channels; ++c) {
+        sums.sum[c] += sum[c];
+        sums.sumSquares[c] += sumSquares[c];
+    }
+}
+
+// The order-independent part of pass 1 over pixels [begin, end) of one label. Relative
+// false: both relative thresholds are 0, where exceeds(d, ...) is d > absolute, compared
+// without branches. The peak is kept per channel and in float (the largest |value| of
+// floats is a float), so that its maxima do not form one chain through every channel.
+template <std::size_t Fixed, bool Relative>
+void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin,
+              std::size_t end) {
+    using Peaks = std::conditional_t<Fixed == 0, std::vector<float>, std::array<float, Fixed>>;
+    const std::size_t channels = p.count();
+    double maxError = tally.maxError;
+    std::size_t maxPixel = tally.maxPixel;
+    std::size_t maxChannel = tally.maxChannel;
+    Peaks peak{};
+    if constexpr (Fixed == 0) peak.assign(channels, 0.0f);
     std::size_t pixels = 0, warn = 0, fail = 0;
     for (std::size_t i = begin; i < end; ++i) {
         if (!p.finite(i)) {
-            if (acc.nonFinite++ == 0) acc.firstNonFinite = nonFiniteAt(named, i);
+            if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
             continue;
         }
-        double pixelError = 0.0;
         bool warns = false;
         bool fails = false;
         for (std::size_t c = 0; c < channels; ++c) {
-            double r = p.reference[c][i];
-            double v = p.test[c][i];
-            double d = std::fabs(v - r);  // exact: see Planes::pixelError
-            sum[c] += d;
-            sumSquares[c] += d * d;
+            const float r = p.reference[c][i];
+            const float v = p.test[c][i];
+            const double d = p.difference(c, i);
             if (d > maxError) {
                 maxError = d;
                 maxPixel = i;
                 maxChannel = c;
             }
-            pixelError = std::max(pixelError, d);
-            peak = std::max(peak, std::max(std::fabs(r), std::fabs(v)));
-            warns = warns || exceeds(d, r, v, t.warn, t.warnRelative);
-            fails = fails || exceeds(d, r, v, t.fail, t.failRelative);
+            peak[c] = std::max(peak[c], std::max(std::fabs(r), std::fabs(v)));
+            if constexpr (Relative) {
+                warns = warns || exceeds(d, r, v, t.warn, t.warnRelative);
+                fails = fails || exceeds(d, r, v, t.fail, t.failRelative);
+            } else {
+                warns |= d > t.warn;
+                fails |= d > t.fail;
+            }
         }
         ++pixels;
         warn += warns;
         fail += fails;
-        acc.errors.add(pixelError);
     }
+    tally.maxError = maxError;
+    tally.maxPixel = maxPixel;
+    tally.maxChannel = maxChannel;
     for (std::size_t c = 0; c < channels; ++c) {
-        acc.sum[c] += sum[c];
-        acc.sumSquares[c] += sumSquares[c];
+        tally.peak = std::max(tally.peak, static_cast<double>(peak[c]));
     }
-    acc.maxError = maxError;
-    acc.maxPixel = maxPixel;
-    acc.maxChannel = maxChannel;
-    acc.peak = peak;
-    acc.pixels += pixels;
-    acc.warn += warn;
-    acc.fail += fail;
+    tally.pixels += pixels;
+    tally.warn += warn;
+    tally.fail += fail;
 }
 
-ErrorStats finish(const Accumulator& acc, const ChannelPlanes& p) {
+// Calls run(label, begin, end) for each maximal stretch of pixels in [begin, end) with
+// the same label (a whole frame, or a row's stretch of a class), in scan order.
+template <typename LabelOf, typename Run>
+void forEachRun(std::size_t begin, std::size_t end, LabelOf labelOf, Run run) {
+    while (begin < end) {
+        std::size_t label = labelOf(begin);
+        std::size_t stop = begin + 1;
+        while (stop < end && labelOf(stop) == label) ++stop;
+        run(label, begin, stop);
+        begin = stop;
+    }
+}
+
+ErrorStats finish(const Tally& tally, const Sums& sums, const ChannelPlanes& p) {
     ErrorStats s;
-    s.pixels = acc.pixels;
-    s.nonFinitePixels = acc.nonFinite;
-    s.firstNonFinite = acc.firstNonFinite;
-    s.warnPixels = acc.warn;
-    s.failPixels = acc.fail;
-    if (acc.pixels == 0) return s;
+    s.pixels = tally.pixels;
+    s.nonFinitePixels = tally.nonFinite;
+    if (tally.firstNonFinite != noPixel) s.firstNonFinite = nonFiniteAt(p, tally.firstNonFinite);
+    s.warnPixels = tally.warn;
+    s.failPixels = tally.fail;
+    if (tally.pixels == 0) return s;
     double sum = 0.0;
     double sumSquares = 0.0;
-    for (std::size_t c = 0; c < acc.sum.size(); ++c) {
-        sum += acc.sum[c];
-        sumSquares += acc.sumSquares[c];
+    for (std::size_t c = 0; c < sums.sum.size(); ++c) {
+        sum += sums.sum[c];
+        sumSquares += sums.sumSquares[c];
     }
-    double values = static_cast<double>(acc.pixels) * static_cast<double>(p.names.size());
+    double values = static_cast<double>(tally.pixels) * static_cast<double>(p.names.size());
     s.mean = sum / values;
     s.rms = std::sqrt(sumSquares / values);
-    s.peak = acc.peak;
-    s.psnr = *s.rms > 0.0 ? 20.0 * std::log10(acc.peak / *s.rms)
+    s.peak = tally.peak;
+    s.psnr = *s.rms > 0.0 ? 20.0 * std::log10(tally.peak / *s.rms)
                           : std::numeric_limits<double>::infinity();
-    s.warnPercent = 100.0 * static_cast<double>(acc.warn) / static_cast<double>(acc.pixels);
-    s.failPercent = 100.0 * static_cast<double>(acc.fail) / static_cast<double>(acc.pixels);
+    s.warnPercent = 100.0 * static_cast<double>(tally.warn) / static_cast<double>(tally.pixels);
+    s.failPercent = 100.0 * static_cast<double>(tally.fail) / static_cast<double>(tally.pixels);
     MaxError m;
-    m.error = acc.maxError;
-    m.x = static_cast<int>(acc.maxPixel % p.width);
-    m.y = static_cast<int>(acc.maxPixel / p.width);
-    m.channel = p.names[acc.maxChannel];
+    m.error = tally.maxError;
+    m.x = static_cast<int>(tally.maxPixel % p.width);
+    m.y = static_cast<int>(tally.maxPixel / p.width);
+    m.channel = p.names[tally.maxChannel];
     for (std::size_t c = 0; c < p.names.size(); ++c) {
-        m.reference.push_back(p.reference[c][acc.maxPixel]);
-        m.test.push_back(p.test[c][acc.maxPixel]);
+        m.reference.push_back(p.reference[c][tally.maxPixel]);
+        m.test.push_back(p.test[c][tally.maxPixel]);
     }
     s.max = std::move(m);
     return s;
 }
 
 // Statistics of the pixels grouped by labelOf(i) in [0, labels).
+//
+// Why the result is the same on any number of threads: pass 1 is split by the kind of
+// figure. The sums are floating-point additions, whose result depends on their order,
+// so they (and the histogram, to balance the work) stay one walk over the frame in scan
+// order: task 0, exactly what a single thread computes. Everything else (the Tally) is
+// computed per block of blockPixels pixels, the blocks being tasks 1.. on whatever
+// thread is free, and merged in block order, which makes it independent of who
+// computed what. Pass 2 collects each block's bucket values separately and joins them
+// in block order; the selected rank does not depend on that order anyway.
 template <std::size_t Fixed, typename LabelOf>
 std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresholds& t,
                                         std::size_t labels, LabelOf labelOf) {
     const Planes<Fixed> p(named);
     const std::size_t n = static_cast<std::size_t>(named.width) * named.height;
-    std::vector<Accumulator> acc(labels, Accumulator(named.names.size()));
-    // Runs of pixels with the same label (a whole frame, or a row's stretch of a class).
-    for (std::size_t begin = 0; begin < n;) {
-        std::size_t label = labelOf(begin);
-        std::size_t end = begin + 1;
-        while (end < n && labelOf(end) == label) ++end;
-        addRun(acc[label], named, p, t, begin, end);
-        begin = end;
+    const std::size_t blocks = (n + blockPixels - 1) / blockPixels;
+    const unsigned threads = threadsFor(n);
+    auto blockBegin = [n](std::size_t b) { return std::min(n, b * blockPixels); };
+
+    const bool relative = t.warnRelative != 0.0 || t.failRelative != 0.0;
+    std::vector<Sums> sums(labels, Sums(named.names.size()));
+    std::vector<Tally> blockTallies(blocks * labels);  // [block * labels + label]
+    runTasks(1 + blocks, threads, [&](std::size_t task) {
+        if (task == 0) {
+            forEachRun(0, n, labelOf, [&](std::size_t label, std::size_t begin, std::size_t end) {
+                sumRun(sums[label], p, begin, end);
+            });
+            return;
+        }
+        const std::size_t b = task - 1;
+        Tally* tallies = &blockTallies[b * labels];
+        forEachRun(blockBegin(b), blockBegin(b + 1), labelOf,
+                   [&](std::size_t label, std::size_t begin, std::size_t end) {
+                       if (relative) tallyRun<Fixed, true>(tallies[label], p, t, begin, end);
+                       else tallyRun<Fixed, false>(tallies[label], p, t, begin, end);
+                   });
+    });
+    std::vector<Tally> tally(labels);
+    for (std::size_t b = 0; b < blocks; ++b) {
+        for (std::size_t l = 0; l < labels; ++l) tally[l].merge(blockTallies[b * labels + l]);
     }
 
     // p99 by nearest rank, k = ceil(0.99 N) = (99 N + 99) / 100 in integers: pass 2
-    // collects the values of each label's bucket holding rank k.
+    // collects the values of each label's bucket holding rank k. Bucket 0 holds only
+    // e = 0 (a nonzero difference of two floats is at least 2^-149, whose bucket is far
+    // above 0), so when rank k lies there, as for identical frames, p99 is 0 without a
+    // pass 2, which would otherwise collect every pixel of the frame.
     std::vector<RankHistogram::Position> where(labels);
-    std::vector<std::vector<double>> bucket(labels);
+    std::vector<bool> collect(labels, false);
     bool any = false;
     for (std::size_t l = 0; l < labels; ++l) {
-        if (acc[l].pixels == 0) continue;
-        where[l] = acc[l].errors.locate((99 * acc[l].pixels + 99) / 100);
-        any = true;
+        if (tally[l].pixels == 0) continue;
+        where[l] = sums[l].errors.locate((99 * tally[l].pixels + 99) / 100);
+        collect[l] = where[l].bucket != RankHistogram::bucketOf(0.0);
+        any = any || collect[l];
     }
+    std::vector<std::vector<double>> blockValues(any ? blocks * labels : 0);
     if (any) {
-        for (std::size_t i = 0; i < n; ++i) {
-            std::size_t l = labelOf(i);
-            if (acc[l].pixels == 0 || !p.finite(i)) continue;
-            double e = p.pixelError(i);
-            if (RankHistogram::bucketOf(e) == where[l].bucket) bucket[l].push_back(e);
+        std::vector<FloatRange> candidates(labels);
+        for (std::size_t l = 0; l < labels; ++l) {
+            if (collect[l]) candidates[l] = FloatRange::around(where[l].bucket);
         }
+        runTasks(blocks, threads, [&](std::size_t b) {
+            // Tiles of float errors first, a loop the compiler vectorizes; then the exact
+            // test, only for the pixels whose float error says they may be in the bucket.
+            constexpr std::size_t tile = 256;
+            std::array<float, tile> errorF;
+            for (std::size_t t0 = blockBegin(b); t0 < blockBegin(b + 1); t0 += tile) {
+                const std::size_t count = std::min(tile, blockBegin(b + 1) - t0);
+                p.pixelErrorsAsFloat(t0, count, errorF.data());
+                for (std::size_t j = 0; j < count; ++j) {
+                    const std::size_t i = t0 + j;
+                    const std::size_t l = labelOf(i);
+                    if (!collect[l] || !candidates[l].holds(errorF[j]) || !p.finite(i)) continue;
+                    double e = p.pixelError(i);
+                    if (RankHistogram::bucketOf(e) == where[l].bucket) {
+                        blockValues[b * labels + l].push_back(e);
+                    }
+                }
+            }
+        });
     }
     std::vector<ErrorStats> stats;
     for (std::size_t l = 0; l < labels; ++l) {
-        stats.push_back(finish(acc[l], named));
-        if (acc[l].pixels > 0) stats.back().p99 = selectRank(bucket[l], where[l].rankInBucket);
+        stats.push_back(finish(tally[l], sums[l], named));
+        if (tally[l].pixels == 0) continue;
+        if (!collect[l]) {
+            stats.back().p99 = 0.0;
+            continue;
+        }
+        std::vector<double> bucket;
+        for (std::size_t b = 0; b < blocks; ++b) {
+            const std::vector<double>& values = blockValues[b * labels + l];
+            bucket.insert(bucket.end(), values.begin(), values.end());
+        }
+        stats.back().p99 = selectRank(bucket, where[l].rankInBucket);
     }
     return stats;
 }

@@ -1,6 +1,7 @@
 # Frames of named float channels, EXR and PNG/JPEG in and out.
 add_library(image STATIC
   frame.cpp
+  plane_allocator.cpp
   file_access.cpp
   exr_io.cpp
   png_io.cpp
@@ -9,3 +10,4 @@ add_library(image STATIC
 )
 target_include_directories(image PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(image PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
+target_link_libraries(image PRIVATE OpenEXR::OpenEXRCore ZLIB::ZLIB)  # exr_io.cpp: scanline files through OpenEXRCore

@@ -3,10 +3,17 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <bit>
 #include <cstdint>
+#include <cstring>
+#include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <system_error>
+#include <thread>
 #include <vector>
 
 #include <ImfChannelList.h>
@@ -16,6 +23,12 @@
 #include <ImfOutputFile.h>
 #include <ImfStdIO.h>
 #include <ImfStringAttribute.h>
+#include <openexr.h>
+#include <zlib.h>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "image/file_access.h"
 #include "image/image_error.h"
@@ -65,7 +78,10 @@ Frame frameFor(const Imath::Box2i& window, const std::filesystem::path& path) {
     }
 }
 
-Frame readOpenExr(const std::filesystem::path& path) {
+// The whole first part through OpenEXR's C++ InputFile: any part type the library reads
+// (scanline or tiled), any compression, with its own error messages. The fallback of
+// readWithCore, which takes the common case faster.
+Frame readWithInputFile(const std::filesystem::path& path) {
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
     const Imath::Box2i& window = header.dataWindow();
@@ -96,6 +112,358 @@ Frame readOpenExr(const std::filesystem::path& path) {
     file.readPixels(window.min.y, window.max.y);
     return frame;
 }
+
+// --- The fast path: OpenEXRCore ------------------------------------------------------
+//
+// Why a second reader: InputFile (OpenEXR 3.1) moves every value from its line buffer
+// into the frame buffer one byte at a time (ImfMisc's copyIntoFrameBuffer), which made
+// an uncompressed 3840x2160 RGB file take 300 ms to read here against 65 ms through
+// OpenEXRCore, the C library shipped with OpenEXR 3.1 that later versions build
+// InputFile on. Core decodes a chunk (1 scanline for NONE, 16 for ZIP) straight into
+// the planes, and its chunks are independent, so several threads decode one file. The
+// bits cannot depend on the thread count: each chunk is decoded by exactly one thread
+// into rows no other chunk touches.
+//
+// Core takes only what it is tested on (tests/test_exr_io.cpp): the first part being a
+// flat scanline image, compressed losslessly. Anything else, and any error Core reports
+// on the way (a truncated or corrupt file), goes to readWithInputFile, so that the
+// C++ library stays the judge of odd files and their error messages stay as they were.
+
+// Core reports errors through this callback as well as by return code; the return code
+// is all we use (a failure means: read with InputFile instead), so it stays quiet
+// rather than printing to stderr, which is Core's default.
+void ignoreCoreMessage(exr_const_context_t, exr_result_t, const char*) {}
+
+// Owns an open Core read context; invalid() when the file did not open.
+class CoreFile {
+public:
+    explicit CoreFile(const std::filesystem::path& path) {
+        exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+        init.error_handler_fn = &ignoreCoreMessage;
+        if (exr_start_read(&context, path.c_str(), &init) != EXR_ERR_SUCCESS) {
+            exr_finish(&context);  // harmless when start_read left nothing
+            context = nullptr;
+        }
+    }
+    ~CoreFile() { exr_finish(&context); }
+    CoreFile(const CoreFile&) = delete;
+    CoreFile& operator=(const CoreFile&) = delete;
+
+    bool valid() const { return context != nullptr; }
+    exr_const_context_t get() const { return context; }
+
+private:
+    exr_context_t context = nullptr;
+};
+
+// ZIP and ZIPS chunks, undone as OpenEXRCore undoes them (zlib's uncompress, then
+// OpenEXR's byte predictor, then the interleave of the two halves; ImfZip.cpp and Core's
+// internal_zip.c). Ours because of the predictor: Core runs it one byte at a time
+// through a loop-carried dependency, about 2 cycles a byte, 100 ms of a 4K RGB float
+// frame here; as a running sum 16 bytes at a time it takes a fifth of that. The bytes
+// are the same: integer arithmetic modulo 256.
+//
+// The predictor stored each byte as b[i] - b[i-1] + 128 (mod 256); undoing it is
+// b[i] = b[i-1] + s[i] - 128 = b[i-1] + (s[i] ^ 0x80), a prefix sum of s[i] ^ 0x80 from
+// b[0] = s[0].
+void undoZipPredictor(std::uint8_t* bytes, std::size_t count) {
+    if (count < 2) return;
+    std::size_t i = 1;
+#if defined(__SSE2__)
+    __m128i carry = _mm_set1_epi8(static_cast<char>(bytes[0]));  // b[i-1], in every lane
+    const __m128i flip = _mm_set1_epi8(static_cast<char>(0x80));
+    for (; i + 16 <= count; i += 16) {
+        auto* at = reinterpret_cast<__m128i*>(bytes + i);
+        __m128i x = _mm_xor_si128(_mm_loadu_si128(at), flip);
+        // Prefix sum within the 16 lanes in four shifted adds (Hillis-Steele).
+        x = _mm_add_epi8(x, _mm_slli_si128(x, 1));
+        x = _mm_add_epi8(x, _mm_slli_si128(x, 2));
+        x = _mm_add_epi8(x, _mm_slli_si128(x, 4));
+        x = _mm_add_epi8(x, _mm_slli_si128(x, 8));
+        x = _mm_add_epi8(x, carry);
+        _mm_storeu_si128(at, x);
+        // Lane 15 into every lane, with SSE2 only: bytes 8..15 doubled into 16-bit lanes,
+        // the top 16-bit lane copied over the upper four, the top 32-bit lane over all.
+        __m128i top = _mm_shufflehi_epi16(_mm_unpackhi_epi8(x, x), 0xFF);
+        carry = _mm_shuffle_epi32(top, 0xFF);
+    }
+#endif
+    for (; i < count; ++i) bytes[i] = static_cast<std::uint8_t>(bytes[i - 1] + bytes[i] - 128);
+}
+
+// out[2k] = first[k], out[2k+1] = second[k] for k < pairs: the ZIP interleave.
+void interleavePairs(std::uint8_t* out, const std::uint8_t* first, const std::uint8_t* second,
+                     std::size_t pairs) {
+    for (std::size_t k = 0; k < pairs; ++k) {
+        out[2 * k] = first[k];
+        out[2 * k + 1] = second[k];
+    }
+}
+
+// Where undoZip puts a chunk's bytes: into Core's unpacked buffer, for Core to unpack
+// into the planes, or (direct) into the planes themselves. Direct is for files whose
+// channels are all FLOAT, read on a little-endian machine: a chunk's bytes are then
+// exactly our floats, row by row and channel by channel, and writing them in place
+// saves Core's copy (about 20 ms of CPU per 4K RGB file here).
+struct ZipTarget {
+    std::vector<std::uint8_t> scratch;  // zlib's output
+    bool direct = false;
+    std::span<float* const> planes;     // direct only, like the fields below
+    std::size_t width = 0;
+    std::size_t firstRow = 0;           // the chunk's first row in the frame
+};
+
+// Core's decompress_fn contract: packed_buffer holds the chunk as read, unpacked_buffer
+// (the same buffer when the writer stored the chunk uncompressed, which it does when
+// compression would not make it smaller) receives unpacked_size bytes. The pipeline's
+// user data is the thread's ZipTarget.
+exr_result_t undoZip(exr_decode_pipeline_t* pipeline) {
+    const std::size_t packed = pipeline->chunk.packed_size;
+    const std::size_t unpacked = pipeline->chunk.unpacked_size;
+    auto* in = static_cast<const std::uint8_t*>(pipeline->packed_buffer);
+    auto* out = static_cast<std::uint8_t*>(pipeline->unpacked_buffer);
+    auto& target = *static_cast<ZipTarget*>(pipeline->decoding_user_data);
+    if (packed == 0 || in == nullptr || (!target.direct && out == nullptr)) {
+        return EXR_ERR_INVALID_ARGUMENT;
+    }
+    // Direct: the chunk is `lines` rows of every channel in turn; segment s is row
+    // s / channels of channel s % channels.
+    const std::size_t channels = target.planes.size();
+    const std::size_t rowBytes = target.width * sizeof(float);
+    const std::size_t segments = target.direct && rowBytes > 0 ? unpacked / rowBytes : 0;
+    const std::size_t lines = static_cast<std::size_t>(pipeline->chunk.height);
+    if (target.direct && (rowBytes == 0 || channels == 0 || unpacked % rowBytes != 0 ||
+                          segments != channels * lines)) {
+        return EXR_ERR_CORRUPT_CHUNK;
+    }
+    auto segmentStart = [&](std::size_t s) {
+        float* row = target.planes[s % channels] + (target.firstRow + s / channels) * target.width;
+        return reinterpret_cast<std::uint8_t*>(row);
+    };
+    if (packed == unpacked) {  // stored as is
+        if (!target.direct) {
+            if (out != in) std::memcpy(out, in, unpacked);
+        } else {
+            for (std::size_t s = 0; s < segments; ++s) {
+                std::memcpy(segmentStart(s), in + s * rowBytes, rowBytes);
+            }
+        }
+        return EXR_ERR_SUCCESS;
+    }
+    std::vector<std::uint8_t>& scratch = target.scratch;
+    try {
+        if (scratch.size() < unpacked) scratch.resize(unpacked);
+    } catch (const std::bad_alloc&) {
+        return EXR_ERR_OUT_OF_MEMORY;  // no exception may cross Core's C frames
+    }
+    uLongf size = unpacked;
+    int status = uncompress(scratch.data(), &size, in, static_cast<uLong>(packed));
+    if (status != Z_OK || size != unpacked) {
+        return status == Z_MEM_ERROR ? EXR_ERR_OUT_OF_MEMORY : EXR_ERR_CORRUPT_CHUNK;
+    }
+    undoZipPredictor(scratch.data(), unpacked);
+    // The first half holds the even bytes, the second the odd ones; with an odd count
+    // the first half has the extra (last) byte.
+    const std::uint8_t* first = scratch.data();
+    const std::uint8_t* second = scratch.data() + (unpacked + 1) / 2;
+    if (!target.direct) {
+        interleavePairs(out, first, second, unpacked / 2);
+        if (unpacked % 2 == 1) out[unpacked - 1] = first[unpacked / 2];
+        return EXR_ERR_SUCCESS;
+    }
+    // Rows are a whole number of floats, so every segment starts on an even byte.
+    for (std::size_t s = 0; s < segments; ++s) {
+        const std::size_t half = s * rowBytes / 2;
+        interleavePairs(segmentStart(s), first + half, second + half, rowBytes / 2);
+    }
+    return EXR_ERR_SUCCESS;
+}
+
+// Decodes chunks of part 0 into the planes, one pipeline (buffers reused from chunk to
+// chunk) per thread. Returns false on any error.
+class ChunkDecoder {
+public:
+    ChunkDecoder(exr_const_context_t context, const exr_attr_box2i_t& window,
+                 exr_compression_t compression, std::span<float* const> planes)
+        : context(context), window(window), compression(compression), planes(planes) {}
+    ~ChunkDecoder() {
+        if (initialized) exr_decoding_destroy(context, &pipeline);
+    }
+    ChunkDecoder(const ChunkDecoder&) = delete;
+    ChunkDecoder& operator=(const ChunkDecoder&) = delete;
+
+    // The chunk of `lines` scanlines that starts at scanline y (absolute, as in the file;
+    // fewer at the bottom of the window).
+    bool decode(int y, int lines) {
+        exr_chunk_info_t chunk;
+        if (exr_read_scanline_chunk_info(context, 0, y, &chunk) != EXR_ERR_SUCCESS) return false;
+        // Core computes these from the header, but a chunk outside the window would
+        // write outside the planes, and chunks that did not tile the window would leave
+        // pixels unwritten, so that is checked, not assumed.
+        const std::int64_t width = std::int64_t{window.max.x} - window.min.x + 1;
+        const std::int64_t height =
+            std::min<std::int64_t>(lines, std::int64_t{window.max.y} - y + 1);
+        if (chunk.start_x != window.min.x || chunk.width != width || chunk.start_y != y ||
+            chunk.height != height) {
+            return false;
+        }
+        // Core passes an empty chunk on to unpacking, which would then copy whatever its
+        // buffer held: a file that has one is left to InputFile.
+        if (chunk.packed_size == 0 || chunk.unpacked_size == 0) return false;
+        exr_result_t status = initialized ? exr_decoding_update(context, 0, &chunk, &pipeline)
+                                          : exr_decoding_initialize(context, 0, &chunk, &pipeline);
+        initialized = true;  // destroy is needed after a failed initialize too
+        if (status != EXR_ERR_SUCCESS) return false;
+        if (pipeline.channel_count != static_cast<int>(planes.size())) return false;
+        const std::size_t firstRow = static_cast<std::size_t>(chunk.start_y - window.min.y);
+        for (int c = 0; c < pipeline.channel_count; ++c) {
+            exr_coding_channel_info_t& channel = pipeline.channels[c];
+            // Planar float: Core converts HALF and UINT channels to float on the way.
+            float* firstPixel = planes[c] + firstRow * static_cast<std::size_t>(width);
+            channel.decode_to_ptr = reinterpret_cast<std::uint8_t*>(firstPixel);
+            channel.user_bytes_per_element = sizeof(float);
+            channel.user_data_type = EXR_PIXEL_FLOAT;
+            channel.user_pixel_stride = sizeof(float);
+            channel.user_line_stride = static_cast<std::int32_t>(width * sizeof(float));
+        }
+        // Chosen again per chunk: cheap, and the choice may depend on the chunk's size.
+        if (exr_decoding_choose_default_routines(context, 0, &pipeline) != EXR_ERR_SUCCESS) {
+            return false;
+        }
+        if (pipeline.decompress_fn != nullptr &&
+            (compression == EXR_COMPRESSION_ZIP || compression == EXR_COMPRESSION_ZIPS)) {
+            bool allFloat = std::endian::native == std::endian::little;
+            for (int c = 0; c < pipeline.channel_count; ++c) {
+                allFloat = allFloat && pipeline.channels[c].data_type == EXR_PIXEL_FLOAT &&
+                           pipeline.channels[c].bytes_per_element == sizeof(float);
+            }
+            zip.direct = allFloat;
+            zip.planes = planes;
+            zip.width = static_cast<std::size_t>(width);
+            zip.firstRow = firstRow;
+            pipeline.decompress_fn = &undoZip;
+            pipeline.decoding_user_data = &zip;
+            if (zip.direct) pipeline.unpack_and_convert_fn = nullptr;  // undoZip did it
+        }
+        return exr_decoding_run(context, 0, &pipeline) == EXR_ERR_SUCCESS;
+    }
+
+private:
+    exr_const_context_t context;
+    exr_attr_box2i_t window;
+    exr_compression_t compression;
+    std::span<float* const> planes;
+    exr_decode_pipeline_t pipeline{};  // all zero, as EXR_DECODE_PIPELINE_INITIALIZER
+    bool initialized = false;
+    ZipTarget zip;  // undoZip's
+};
+
+bool coreTakes(exr_const_context_t context, exr_compression_t compression) {
+    exr_storage_t storage;
+    if (exr_get_storage(context, 0, &storage) != EXR_ERR_SUCCESS) return false;
+    switch (compression) {
+        case EXR_COMPRESSION_NONE:
+        case EXR_COMPRESSION_RLE:
+        case EXR_COMPRESSION_ZIPS:
+        case EXR_COMPRESSION_ZIP:
+        case EXR_COMPRESSION_PIZ: return storage == EXR_STORAGE_SCANLINE;
+        default: return false;
+    }
+}
+
+// The frame, or nullopt for "let InputFile read it". Throws ImageError only for what
+// InputFile would refuse too: a subsampled channel, a data window we cannot hold.
+std::optional<Frame> readWithCore(const std::filesystem::path& path, unsigned threads) {
+    CoreFile file(path);
+    if (!file.valid()) return std::nullopt;
+    exr_const_context_t context = file.get();
+    exr_compression_t compression;
+    if (exr_get_compression(context, 0, &compression) != EXR_ERR_SUCCESS ||
+        !coreTakes(context, compression)) {
+        return std::nullopt;
+    }
+
+    exr_attr_box2i_t window;
+    const exr_attr_chlist_t* channels = nullptr;
+    std::int32_t chunks = 0;
+    std::int32_t linesPerChunk = 0;
+    if (exr_get_data_window(context, 0, &window) != EXR_ERR_SUCCESS ||
+        exr_get_channels(context, 0, &channels) != EXR_ERR_SUCCESS || channels == nullptr ||
+        exr_get_chunk_count(context, 0, &chunks) != EXR_ERR_SUCCESS ||
+        exr_get_scanlines_per_chunk(context, 0, &linesPerChunk) != EXR_ERR_SUCCESS ||
+        chunks < 1 || linesPerChunk < 1) {
+        return std::nullopt;
+    }
+    Frame frame = frameFor(Imath::Box2i({window.min.x, window.min.y}, {window.max.x, window.max.y}),
+                           path);
+    // The chunks must tile the window, every row in exactly one (see decode).
+    if (chunks != (std::int64_t{frame.height()} + linesPerChunk - 1) / linesPerChunk) {
+        return std::nullopt;
+    }
+    // Channels in the file's order, which is Core's decoding order too.
+    std::vector<float*> planes;
+    for (int c = 0; c < channels->num_channels; ++c) {
+        const exr_attr_chlist_entry_t& channel = channels->entries[c];
+        std::string name(channel.name.str, static_cast<std::size_t>(channel.name.length));
+        if (channel.x_sampling != 1 || channel.y_sampling != 1) {
+            throw ImageError(path, "channel " + name + " is subsampled, which is not supported");
+        }
+        // Unfilled: the chunks below write every pixel (decode checks that they tile the
+        // window), and on any failure the frame is dropped unread.
+        planes.push_back(frame.addChannelForOverwrite(std::move(name)).data());
+    }
+
+    // Chunks are handed out one at a time, so a thread slowed by the machine's other
+    // work takes fewer; which thread decodes a chunk does not change its bits.
+    std::atomic<std::int32_t> next{0};
+    std::atomic<bool> failed{false};
+    auto work = [&] {
+        ChunkDecoder decoder(context, window, compression, planes);
+        for (std::int32_t k = next++; k < chunks && !failed; k = next++) {
+            // In 64 bits: a hostile window near 2^31 must not overflow.
+            const std::int64_t y = std::int64_t{window.min.y} + std::int64_t{k} * linesPerChunk;
+            if (y > window.max.y || !decoder.decode(static_cast<int>(y), linesPerChunk)) {
+                failed = true;
+            }
+        }
+    };
+    const unsigned workers =
+        std::min<unsigned>(std::max(threads, 1u), static_cast<unsigned>(chunks));
+    {
+        std::vector<std::jthread> helpers;
+        for (unsigned t = 1; t < workers; ++t) {
+            try {
+                helpers.emplace_back(work);
+            } catch (const std::system_error&) {
+                break;  // no more threads to be had: the ones running share the chunks
+            }
+        }
+        work();
+    }  // joined here
+    if (failed) return std::nullopt;
+
+    std::int32_t attributes = 0;
+    if (exr_get_attribute_count(context, 0, &attributes) != EXR_ERR_SUCCESS) return std::nullopt;
+    for (std::int32_t i = 0; i < attributes; ++i) {
+        const exr_attribute_t* attribute = nullptr;
+        if (exr_get_attribute_by_index(context, 0, EXR_ATTR_LIST_FILE_ORDER, i, &attribute) !=
+                EXR_ERR_SUCCESS ||
+            attribute == nullptr) {
+            return std::nullopt;
+        }
+        // As in readWithInputFile: string attributes only, and not the part's "type".
+        if (attribute->type != EXR_ATTR_STRING || std::string_view(attribute->name) == "type") {
+            continue;
+        }
+        const exr_attr_string_t* text = attribute->string;
+        frame.metadata()[attribute->name] =
+            text->length > 0 ? std::string(text->str, static_cast<std::size_t>(text->length))
+                             : std::string();
+    }
+    return frame;
+}
+
+unsigned defaultThreads() { return std::max(std::thread::hardware_concurrency(), 1u); }
 
 }  // namespace
 
@@ -129,11 +497,14 @@ void writeExr(const Frame& frame, const std::filesystem::path& path, ExrCompress
     });
 }
 
-Frame readExr(const std::filesystem::path& path) {
+Frame readExr(const std::filesystem::path& path) { return readExr(path, defaultThreads()); }
+
+Frame readExr(const std::filesystem::path& path, unsigned threads) {
     std::vector<unsigned char> head = detail::readFileBytes(path, exrMagic.size());
     if (!hasExrMagic(head)) throw ImageError(path, "not an OpenEXR file (bad magic number)");
     try {
-        return readOpenExr(path);
+        if (std::optional<Frame> frame = readWithCore(path, threads)) return std::move(*frame);
+        return readWithInputFile(path);
     } catch (const ImageError&) {
         throw;
     } catch (const std::exception& failure) {

@@ -24,7 +24,11 @@ void writeExr(const Frame& frame, const std::filesystem::path& path,
 // which may be nonzero, is dropped. Channels come back in the file's order, which is
 // sorted by name (OpenEXR keeps channel lists sorted), not the writer's order.
 // Throws ImageError naming path for anything wrong with the file.
+//
+// Decodes on std::thread::hardware_concurrency() threads (the overload: on `threads`,
+// at least 1); the result is bit-identical for any thread count.
 Frame readExr(const std::filesystem::path& path);
+Frame readExr(const std::filesystem::path& path, unsigned threads);
 
 // True if bytes start with OpenEXR's magic number 0x76 0x2f 0x31 0x01.
 bool hasExrMagic(std::span<const unsigned char> bytes);

@@ -31,11 +31,24 @@ Frame::Frame(int width, int height) : w(width), h(height) {
     }
 }
 
-std::span<float> Frame::addChannel(std::string name, float fill) {
+void Frame::checkNewName(const std::string& name) const {
     if (name.empty()) throw std::invalid_argument("channel name is empty");
     if (hasChannel(name)) throw std::invalid_argument("channel '" + name + "' already exists");
-    names.push_back(std::move(name));
+}
+
+std::span<float> Frame::addChannel(std::string name, float fill) {
+    checkNewName(name);
+    names.reserve(names.size() + 1);  // so that nothing throws once the plane is in
     pixels.emplace_back(pixelCount(), fill);
+    names.push_back(std::move(name));
+    return pixels.back();
+}
+
+std::span<float> Frame::addChannelForOverwrite(std::string name) {
+    checkNewName(name);
+    names.reserve(names.size() + 1);
+    pixels.emplace_back(pixelCount());  // default-initialized: see PlaneAllocator::construct
+    names.push_back(std::move(name));
     return pixels.back();
 }
 
@@ -59,7 +72,7 @@ std::span<const float> Frame::channel(std::string_view name) const {
 }
 
 float Frame::at(std::string_view channelName, int x, int y) const {
-    const std::vector<float>& values = pixels[indexOf(channelName)];
+    const auto& values = pixels[indexOf(channelName)];
     if (x < 0 || x >= w || y < 0 || y >= h) {
         throw std::out_of_range("pixel (" + std::to_string(x) + ", " + std::to_string(y) +
                                 ") is outside the " + std::to_string(w) + "x" +

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "image/plane_allocator.h"
+
 namespace shadecheck::image {
 
 // Channel names follow OpenEXR's layer convention: the part before the last '.' is
@@ -38,6 +40,11 @@ public:
     // valid when more channels are added (each channel owns its own buffer).
     std::span<float> addChannel(std::string name, float fill = 0.0f);
 
+    // addChannel for a writer that sets every pixel before anything reads one (a file
+    // reader): the pixels start unspecified, and reading one before it is written is an
+    // error. Why: filling first would be a pass over 33 MB per 4K plane for nothing.
+    std::span<float> addChannelForOverwrite(std::string name);
+
     bool hasChannel(std::string_view name) const;
 
     // Throws std::out_of_range naming the missing channel and listing present ones.
@@ -66,11 +73,14 @@ public:
 
 private:
     std::size_t indexOf(std::string_view name) const;  // throws std::out_of_range
+    void checkNewName(const std::string& name) const;   // throws std::invalid_argument
 
     int w;
     int h;
     std::vector<std::string> names;
-    std::vector<std::vector<float>> pixels;  // pixels[i] belongs to names[i]
+    // pixels[i] belongs to names[i]. Planes of a 4K frame are 33 MB each: PlaneAllocator
+    // puts them on huge pages, which these VMs fault in faster than 4 KiB pages.
+    std::vector<std::vector<float, PlaneAllocator<float>>> pixels;
     std::map<std::string, std::string> meta;
 };
 

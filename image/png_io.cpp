@@ -145,7 +145,7 @@ void writePng(const Frame& frame, const fs::path& path) {
     writePngRgb8(frame.width(), frame.height(), rgb, path);
 }
 
-void writePngRgb8(int width, int height, std::span<const std::uint8_t> rgb, const fs::path& path) {
+std::vector<std::uint8_t> encodePngRgb8(int width, int height, std::span<const std::uint8_t> rgb) {
     // stb takes the row stride as an int: width * 3 must fit.
     if (width <= 0 || height <= 0 || width > INT_MAX / 3 ||
         rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3) {
@@ -153,15 +153,25 @@ void writePngRgb8(int width, int height, std::span<const std::uint8_t> rgb, cons
                                     " levels for " + std::to_string(width) + "x" +
                                     std::to_string(height) + " RGB pixels");
     }
-    // Encode to memory and write the bytes ourselves: stbi_write_png ignores what fwrite
-    // and fclose return, so a full disk would go unnoticed.
-    std::vector<unsigned char> encoded;
+    std::vector<std::uint8_t> encoded;
     auto append = [](void* context, void* data, int size) {
-        auto& bytes = *static_cast<std::vector<unsigned char>*>(context);
-        const auto* first = static_cast<const unsigned char*>(data);
+        auto& bytes = *static_cast<std::vector<std::uint8_t>*>(context);
+        const auto* first = static_cast<const std::uint8_t*>(data);
         bytes.insert(bytes.end(), first, first + size);
     };
     if (!stbi_write_png_to_func(append, &encoded, width, height, 3, rgb.data(), width * 3)) {
+        throw std::runtime_error("cannot encode PNG");
+    }
+    return encoded;
+}
+
+void writePngRgb8(int width, int height, std::span<const std::uint8_t> rgb, const fs::path& path) {
+    // Encode to memory and write the bytes ourselves: stbi_write_png ignores what fwrite
+    // and fclose return, so a full disk would go unnoticed.
+    std::vector<std::uint8_t> encoded;
+    try {
+        encoded = encodePngRgb8(width, height, rgb);
+    } catch (const std::runtime_error&) {
         throw ImageError(path, "cannot write PNG: encoding failed");
     }
     detail::writeAtomically(path, [&](std::ofstream& out, const fs::path&) {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <vector>
 
 #include "image/frame.h"
 
@@ -22,6 +23,11 @@ void writePng(const Frame& frame, const std::filesystem::path& path);
 // levels; ImageError naming path if writing fails.
 void writePngRgb8(int width, int height, std::span<const std::uint8_t> rgb,
                   const std::filesystem::path& path);
+
+// The bytes of the PNG file writePngRgb8 writes, in memory: for documents that inline
+// their pictures (the HTML report's data: URIs). Throws std::invalid_argument as
+// writePngRgb8 does, std::runtime_error if encoding fails.
+std::vector<std::uint8_t> encodePngRgb8(int width, int height, std::span<const std::uint8_t> rgb);
 
 // Reads an OpenEXR file (via readExr), a PNG or a JPEG, recognized by magic number,
 // not by extension. PNG and JPEG give channels R, G, B (R = G = B for greyscale) and A

@@ -52,6 +52,7 @@ add_library(raster STATIC
   scene_buffers.cpp
   raster_renderer.cpp
   formula_probe.cpp
+  mutation.cpp
 )
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # OSMesa only: linking the system libGL as well turns every gl* call into a no-op.

@@ -14,6 +14,7 @@
 #include "raster/gl.h"
 #include "raster/gl_check.h"
 #include "raster/gl_context.h"
+#include "raster/mutation.h"
 #include "raster/program.h"
 #include "raster/render_targets.h"
 #include "raster/scene_buffers.h"
@@ -37,6 +38,21 @@ std::string simulatedEffects(const scenes::Scene& scene) {
     possible.attenuation = true;
     possible.spotLights = true;
     return scenes::toString(scene.effects.restrictedTo(possible));
+}
+
+// The light-not-in-eye-space mutant: the lights back where the scene file put them,
+// world space, by the inverse of the (rigid) view matrix; w = 1 for positions, 0 for
+// directions, which stay unit.
+void undoViewTransform(LightUniforms& lights, const glm::mat4& view) {
+    const glm::mat4 toWorld = glm::inverse(view);
+    auto point = [&toWorld](glm::vec3 p) { return glm::vec3(toWorld * glm::vec4(p, 1.0f)); };
+    auto direction = [&toWorld](glm::vec3 d) { return glm::vec3(toWorld * glm::vec4(d, 0.0f)); };
+    for (DirectionalLightUniforms& light : lights.directional) light.direction = direction(light.direction);
+    for (PointLightUniforms& light : lights.point) light.position = point(light.position);
+    for (SpotLightUniforms& light : lights.spot) {
+        light.position = point(light.position);
+        light.direction = direction(light.direction);
+    }
 }
 
 template <typename T>
@@ -66,17 +82,18 @@ struct RasterRenderer::Context {
         objectStride = (sizeof(ObjectUniforms) + a - 1) / a * a;
     }
 
-    // The cached program for key, building (and checking) it on first use.
-    GLuint program(const ProgramKey& key) {
+    // The cached program for key, building (and checking) it on first use; with the
+    // mutation's edits when there is one (the cache is emptied when it changes).
+    GLuint program(const ProgramKey& key, const Mutation* mutation) {
         auto found = programs.find(key);
         if (found != programs.end()) return found->second.get();
-        GlObject built = buildProgram(describe(key), surfaceSources(key));
+        GlObject built = buildProgram(describe(key), surfaceSources(key, mutation));
         bindUniformBlocks(built.get(), key);
         checkOutputLocations(built.get());
         return programs.emplace(key, std::move(built)).first->second.get();
     }
 
-    void uploadUniformBuffers(const scenes::Scene& scene) {
+    void uploadUniformBuffers(const scenes::Scene& scene, const Mutation* mutation) {
         const CameraUniforms camera{scene.camera.projection};
         glBindBuffer(GL_UNIFORM_BUFFER, cameraBuffer.get());
         glBufferData(GL_UNIFORM_BUFFER, sizeof camera, &camera, GL_DYNAMIC_DRAW);
@@ -90,7 +107,8 @@ struct RasterRenderer::Context {
         glBufferData(GL_UNIFORM_BUFFER, static_cast<GLsizeiptr>(objectStaging.size()), objectStaging.data(),
                      GL_DYNAMIC_DRAW);
 
-        const LightUniforms lights = lightUniforms(scene);
+        LightUniforms lights = lightUniforms(scene);
+        if (mutation && mutation->lightsInWorldSpace) undoViewTransform(lights, scene.camera.view);
         uploadUniforms(directionalBuffer, lights.directional);
         uploadUniforms(pointBuffer, lights.point);
         uploadUniforms(spotBuffer, lights.spot);
@@ -101,7 +119,7 @@ struct RasterRenderer::Context {
         checkGl("uploading the uniform buffers");
     }
 
-    void drawObjects(GLuint programName) {
+    void drawObjects(GLuint programName, const Mutation* mutation) {
         targets.bindAndClear(aovBackground());
         glUseProgram(programName);
         // An ordinary opaque GL frame: depth test, no blending, no culling (the lecture
@@ -112,7 +130,8 @@ struct RasterRenderer::Context {
         glDisable(GL_BLEND);
         glDisable(GL_CULL_FACE);
         // GL's default, stated: flat varyings come from the triangle's last vertex.
-        glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
+        const bool firstVertex = mutation && mutation->firstProvokingVertex;
+        glProvokingVertex(firstVertex ? GL_FIRST_VERTEX_CONVENTION : GL_LAST_VERTEX_CONVENTION);
         buffers.bind();
         const std::vector<DrawRange>& ranges = buffers.ranges();
         for (std::size_t i = 0; i < ranges.size(); ++i) {
@@ -148,6 +167,12 @@ RasterRenderer::~RasterRenderer() = default;
 
 std::size_t RasterRenderer::programCount() const {
     return context ? context->programs.size() : 0;
+}
+
+void RasterRenderer::setMutation(const Mutation* mutation) {
+    if (mutation) checkEdits(*mutation);
+    activeMutation = mutation;
+    if (context) context->programs.clear();
 }
 
 image::Frame RasterRenderer::render(const scenes::Scene& scene, scenes::ShadingMode mode, RasterTimings* timings) {
@@ -187,17 +212,21 @@ void RasterRenderer::draw(const scenes::Scene& scene, const ProgramKey& key, ima
     Clock::time_point start = Clock::now();
     ensureGlContext();
     if (!context) context = std::make_unique<Context>();
-    const GLuint programName = context->program(key);
+    // The baselines carry no shading: a mutation changes neither their program nor
+    // anything they upload or draw.
+    const bool surface = key.kind != ProgramKind::baseline && key.kind != ProgramKind::baselineIds;
+    const Mutation* planted = surface ? activeMutation : nullptr;
+    const GLuint programName = context->program(key, planted);
     context->targets.resize(scene.width, scene.height);
     t.setupMs = millisecondsSince(start);
 
     start = Clock::now();
-    context->buffers.upload(scene);
-    context->uploadUniformBuffers(scene);
+    context->buffers.upload(scene, planted && planted->rotateTriangleNormals);
+    context->uploadUniformBuffers(scene, planted);
     t.uploadMs = millisecondsSince(start);
 
     start = Clock::now();
-    context->drawObjects(programName);
+    context->drawObjects(programName, planted);
     t.drawMs = millisecondsSince(start);
 
     start = Clock::now();

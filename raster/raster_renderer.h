@@ -8,6 +8,7 @@
 
 namespace shadecheck::raster {
 
+struct Mutation;
 struct ProgramKey;
 
 // Wall-clock milliseconds of each stage of one render.
@@ -55,11 +56,20 @@ public:
     // How many distinct programs this renderer has built (its cache's size).
     std::size_t programCount() const;
 
+    // For mutation testing only (raster/mutation.h, `shadecheck mutate`): renders from
+    // now on with the bug planted, or as normal again with null. Empties the program
+    // cache either way, so no program outlives the mutation it was built with. The
+    // mutation must outlive its use (the catalog's do). Throws std::logic_error, and
+    // keeps the current mutation, when one of its edits does not apply.
+    void setMutation(const Mutation* mutation);
+    const Mutation* mutation() const { return activeMutation; }
+
 private:
     void draw(const scenes::Scene& scene, const ProgramKey& key, image::Frame& frame, RasterTimings* timings);
 
     struct Context;
     std::unique_ptr<Context> context;
+    const Mutation* activeMutation = nullptr;  // null: the normal build's programs and uploads
 };
 
 }  // namespace shadecheck::raster

@@ -39,7 +39,7 @@ SceneBuffers::SceneBuffers()
     checkGl("setting up the vertex array");
 }
 
-void SceneBuffers::upload(const scenes::Scene& scene) {
+void SceneBuffers::upload(const scenes::Scene& scene, bool rotateTriangleNormals) {
     vertices.clear();
     indices.clear();
     drawRanges.clear();
@@ -57,8 +57,10 @@ void SceneBuffers::upload(const scenes::Scene& scene) {
         range.firstIndex = indices.size();
         range.indexCount = mesh.triangles.size() * 3;
         range.baseVertex = static_cast<int>(vertices.size());
-        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-            vertices.push_back({mesh.positions[i], mesh.normals[i]});
+        if (!rotateTriangleNormals) {
+            for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+                vertices.push_back({mesh.positions[i], mesh.normals[i]});
+            }
         }
         for (const glm::uvec3& triangle : mesh.triangles) {
             for (int k = 0; k < 3; ++k) {
@@ -67,7 +69,14 @@ void SceneBuffers::upload(const scenes::Scene& scene) {
                                                 " has a triangle with vertex index " +
                                                 std::to_string(triangle[k]) + " out of range");
                 }
-                indices.push_back(triangle[k]);
+            }
+            for (int k = 0; k < 3; ++k) {
+                if (rotateTriangleNormals) {
+                    indices.push_back(static_cast<std::uint32_t>(vertices.size() - static_cast<std::size_t>(range.baseVertex)));
+                    vertices.push_back({mesh.positions[triangle[k]], mesh.normals[triangle[(k + 1) % 3]]});
+                } else {
+                    indices.push_back(triangle[k]);
+                }
             }
         }
         drawRanges.push_back(range);

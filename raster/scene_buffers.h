@@ -32,8 +32,10 @@ public:
     SceneBuffers();
 
     // Copies every object's mesh into the buffers, reusing their storage (and the
-    // staging memory) when the new scene fits.
-    void upload(const scenes::Scene& scene);
+    // staging memory) when the new scene fits. rotateTriangleNormals is a planted bug
+    // for mutation testing (raster/mutation.h): each triangle gets vertices of its own,
+    // corner k with the position of corner k and the normal of corner k + 1 (mod 3).
+    void upload(const scenes::Scene& scene, bool rotateTriangleNormals = false);
 
     void bind() const;
     const std::vector<DrawRange>& ranges() const { return drawRanges; }

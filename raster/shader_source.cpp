@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "raster/glsl_sources.h"
+#include "raster/mutation.h"
 
 namespace shadecheck::raster {
 
@@ -115,7 +116,7 @@ std::string preamble(const ProgramKey& key, std::string_view interfaceDirection)
 
 }  // namespace
 
-StageSources surfaceSources(const ProgramKey& key) {
+StageSources surfaceSources(const ProgramKey& key, const Mutation* mutation) {
     StageSources sources{ShaderSource(preamble(key, "out")), ShaderSource(preamble(key, "in"))};
     if (key.kind == ProgramKind::baseline || key.kind == ProgramKind::baselineIds) {
         sources.vertex.add(glsl::uniforms);
@@ -124,14 +125,23 @@ StageSources surfaceSources(const ProgramKey& key) {
         sources.fragment.add(glsl::baselineFragment);
         return sources;
     }
+    if (mutation) checkEdits(*mutation);
+    // The normal build adds the embedded text itself; only a mutant's pieces are copies.
+    auto add = [mutation](ShaderSource& stage, const EmbeddedSource& piece) {
+        if (mutation) {
+            stage.add(std::string(piece.path), applyEdits(*mutation, piece.path, piece.text));
+        } else {
+            stage.add(piece);
+        }
+    };
     for (ShaderSource* stage : {&sources.vertex, &sources.fragment}) {
-        stage->add(glsl::blinnPhong);
-        stage->add(glsl::uniforms);
-        stage->add(glsl::lighting);
-        stage->add(glsl::interface);
+        add(*stage, glsl::blinnPhong);
+        add(*stage, glsl::uniforms);
+        add(*stage, glsl::lighting);
+        add(*stage, glsl::interface);
     }
-    sources.vertex.add(glsl::surfaceVertex);
-    sources.fragment.add(glsl::surfaceFragment);
+    add(sources.vertex, glsl::surfaceVertex);
+    add(sources.fragment, glsl::surfaceFragment);
     return sources;
 }
 

@@ -69,9 +69,15 @@ struct StageSources {
     ShaderSource fragment;
 };
 
+struct Mutation;
+
 // The two stages of the surface (or baseline) program for key: GLSL 3.30 core, with
 // shading/blinn_phong.glsl embedded verbatim and the specialisation as #defines.
-StageSources surfaceSources(const ProgramKey& key);
+// With a mutation (raster/mutation.h, for mutation testing only), each piece of a
+// surface program is its text with the mutation's edits applied (the pieces keep
+// their names, so driver messages still point at the file); the baselines carry no
+// shading and take none. Throws std::logic_error for an edit that does not apply.
+StageSources surfaceSources(const ProgramKey& key, const Mutation* mutation = nullptr);
 
 // The probe's stages: a full-screen triangle and probe.frag, with the kernel (GLSL
 // text defining probeKernel) embedded after the formulas. See formula_probe.h.

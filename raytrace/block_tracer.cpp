@@ -170,7 +170,9 @@ void BlockTracer::trace(const glm::vec3* directions, const bool* active, float t
 
     // Fold each path back from its deepest surface, as the recursion would:
     // I_d = direct_d + specular_d * I_(d+1), with I = 0 past the last surface (a miss
-    // sees the black background).
+    // sees the black background). Each product and sum is limited as the formula's
+    // own are (limitRadiance): a specular color near float's maximum times a radiance
+    // of up to 1e30 would overflow, and the next product with a zero color be NaN.
     for (int i = 0; i < lanes; ++i) {
         if (!active[i]) continue;
         if (deepest[i] < 0) {
@@ -181,11 +183,11 @@ void BlockTracer::trace(const glm::vec3* directions, const bool* active, float t
         glm::vec3 reflected(0.0f);
         for (int d = deepest[i]; d >= 1; --d) {
             const Level& level = levels[static_cast<std::size_t>(d) * lanes + i];
-            reflected = level.color + level.reflectance * reflected;
+            reflected = limitRadiance(level.color + limitRadiance(level.reflectance * reflected));
         }
-        const glm::vec3 mirror = levels[static_cast<std::size_t>(i)].reflectance * reflected;
-        out[i].color += mirror;
-        out[i].specular += mirror;  // the mirror term is weighted by specular: its layer
+        const glm::vec3 mirror = limitRadiance(levels[static_cast<std::size_t>(i)].reflectance * reflected);
+        out[i].color = limitRadiance(out[i].color + mirror);
+        out[i].specular = limitRadiance(out[i].specular + mirror);  // the mirror term is weighted by specular: its layer
     }
 }
 

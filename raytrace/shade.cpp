@@ -36,6 +36,13 @@ sh::LightTerms directLight(const std::vector<TraceLight>& lights, const std::uin
     return total;
 }
 
+// The ambient layer: emission + ambient as the formula adds them with no light, as the
+// rasterizer's shaders write it (limited to largestRadiance: two material colors near
+// float's maximum add up to infinity).
+glm::vec3 ambientLayer(const scenes::Material& m) {
+    return sh::shadedColor(m.ambient, m.emission, sh::noLight());
+}
+
 // What a vertex shader (gouraud, flat) or fragment shader (phong) computes at one point.
 Shade shadeAt(const std::vector<TraceLight>& lights, const std::uint8_t* visible, const scenes::Material& m,
               glm::vec3 position, glm::vec3 normal, glm::vec3 viewer) {
@@ -43,7 +50,7 @@ Shade shadeAt(const std::vector<TraceLight>& lights, const std::uint8_t* visible
     sh::LightTerms terms = directLight(lights, visible, m, position, normal, toEye);
     Shade s;
     s.color = sh::shadedColor(m.ambient, m.emission, terms);
-    s.ambient = m.emission + m.ambient;  // the same sum, in the same order, as shadedColor's first step
+    s.ambient = ambientLayer(m);
     s.diffuse = terms.diffuse;
     s.specular = terms.specular;
     return s;
@@ -67,13 +74,24 @@ Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, co
     Shade result;
     for (int k = 0; k < 3; ++k) {
         Shade vertex = shadeAt(lights, visible, m, object.positions[tri[k]], object.normals[tri[k]], point.viewer);
-        result.color += w[k] * vertex.color;
         result.diffuse += w[k] * vertex.diffuse;
         result.specular += w[k] * vertex.specular;
     }
     // Ambient and emission are one color per object: no interpolation to round it.
-    result.ambient = m.emission + m.ambient;
+    result.ambient = ambientLayer(m);
+    // The color is the sum of the interpolated parts, as GL's fragment shader adds them
+    // (raster/shaders/surface.frag), not the interpolated sum: the formula limits each
+    // sum to largestRadiance, which is not linear, so where a vertex's sum reaches the
+    // limit, limiting before interpolating would differ from GL by up to the limit.
+    sh::LightTerms parts;
+    parts.diffuse = result.diffuse;
+    parts.specular = result.specular;
+    result.color = sh::shadedColor(result.ambient, glm::vec3(0.0f), parts);
     return result;
+}
+
+glm::vec3 limitRadiance(glm::vec3 radiance) {
+    return sh::limitRadiance(radiance);
 }
 
 }  // namespace shadecheck::raytrace

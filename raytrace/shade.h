@@ -32,4 +32,9 @@ struct Shade {
 Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,
             TraceShading mode);
 
+// The shared formula's limit on radiance (shading/blinn_phong.glsl, largestRadiance),
+// for the sums the tracer adds beyond the formula (mirror terms): each component
+// limited to 1e30, so that they cannot overflow to infinity. radiance >= 0, not NaN.
+glm::vec3 limitRadiance(glm::vec3 radiance);
+
 }  // namespace shadecheck::raytrace

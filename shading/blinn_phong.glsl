@@ -23,6 +23,28 @@
 //     atten    = 1 / (c0 + c1 d + c2 d^2),  spot = max(-L.D, 0)^exponent inside the cone
 // and I = emission + ambient + sum of diffuse + sum of specular. The specular term is
 // not gated on N.L > 0: the lecture's shader does not gate it, so neither do we.
+// Where the formula has no value or float has no room, it takes a stated convention,
+// the same in both compilers (docs/PRECISION.md, sections 2 and 7): pow(0, 0) = 1,
+// no specular term at L = -E, a light at the surface point adds nothing, a cosine
+// above 1 counts as 1, and radiance is limited to largestRadiance.
+
+// Radiance is limited to largestRadiance (1e30), so that no sum or product of the
+// formulas overflows to infinity. Colors, intensities and material factors may be any
+// float up to 3.4e38 (the scene language allows it), so color * kd, color * atten and
+// emission + ambient can overflow, and an infinite factor times a zero one (a light
+// outside its spot cone, N.L = 0, a black material) is NaN. 1e30 is far above any
+// image value anyone displays, and far enough below float's 3.4e38 that what the
+// engines do with a result afterwards cannot overflow either: GL interpolates Gouraud
+// values (perspective division included) and the tracer sums weighted vertex values
+// and mirror terms (docs/PRECISION.md, section 7). Values below it keep their bits:
+// min(x, 1e30) = x.
+const float largestRadiance = 1.0e30f;
+
+// radiance with each component limited to largestRadiance; radiance must be >= 0 and
+// not NaN (min of NaN differs between GLSL implementations).
+vec3 limitRadiance(vec3 radiance) {
+    return min(radiance, vec3(largestRadiance));
+}
 
 // One light as seen from one surface point.
 struct LightSample {
@@ -43,6 +65,13 @@ struct LightTerms {
 // got pow(0, 0) = 0 and pow(-0.5, 0) = pow(-0.5, 2) = NaN, where C++ gives 1, 1 and
 // 0.25. So the cases are spelled out, the same way in both compilers: exponent 0
 // gives 1 (the limit of x^0), and c <= 0 gives 0 for any positive exponent.
+// A cosine above 1 is taken as 1. The cosines come from dot products of vectors whose
+// lengths are 1 only to a few ulp, so N.H rounds to 1 + 1.2e-7 at a highlight's peak;
+// raised to a huge exponent that is no longer a cosine power but an overflow:
+// (1 + 1.2e-7)^s is 1.13 at s = 1e6 and infinite from s = 7.4e8 (shininess may be
+// any float), and the next product with a zero gives NaN. pow(1, s) = 1 exactly in
+// both compilers (llvmpipe: exp2(log2(1) * s) = exp2(0)), so the lobe stays in
+// [0, 1]; cosines up to 1 keep their bits.
 float cosinePower(float cosine, float exponent) {
     if (exponent == 0.0f) {
         return 1.0f;
@@ -50,7 +79,7 @@ float cosinePower(float cosine, float exponent) {
     if (cosine <= 0.0f) {
         return 0.0f;
     }
-    return pow(cosine, exponent);
+    return pow(min(cosine, 1.0f), exponent);
 }
 
 // The Blinn-Phong lobe max(N.H, 0)^shininess (0^0 = 1, see cosinePower).
@@ -58,10 +87,19 @@ float specularLobe(float nDotH, float shininess) {
     return cosinePower(nDotH, shininess);
 }
 
-// 1 / (c0 + c1 d + c2 d^2), d = distance from the surface point to the light.
+// 1 / (c0 + c1 d + c2 d^2), d = distance from the surface point to the light,
+// limited to largestRadiance. The scene language allows c0 = 0 (inverse-linear and
+// inverse-square falloff), and then the denominator reaches 0 at d = 0, or underflows
+// to 0 for small d (c2 d^2 < 1e-38 is flushed to 0 by llvmpipe, and 1 / 0 is
+// undefined in GLSL): a denominator below 1 / largestRadiance gives largestRadiance
+// instead of dividing, in both compilers.
 float quadraticAttenuation(vec3 coefficients, float lightDistance) {
-    return 1.0f / (coefficients.x + coefficients.y * lightDistance
-                   + coefficients.z * lightDistance * lightDistance);
+    float denominator = coefficients.x + coefficients.y * lightDistance
+                        + coefficients.z * lightDistance * lightDistance;
+    if (denominator < 1.0e-30f) {
+        return largestRadiance;
+    }
+    return 1.0f / denominator;
 }
 
 // The lecture's (and fixed-function OpenGL's) spot: with c = -L.D, D the unit direction
@@ -86,20 +124,57 @@ LightSample directionalLight(vec3 towardsLight, vec3 color) {
 }
 
 // A point light without attenuation (the scene did not ask for it, so no term is
-// computed). A light exactly at the surface point has no direction (L is NaN).
+// computed).
+// A light at the surface point (closer than 1e-18) lights it with nothing: L = 0 and
+// intensity 0, so both of its terms are exactly 0. There L = normalize(0) has no
+// direction (NaN in both compilers), and with c0 = 0 the attenuation is 1/0. Why 0
+// rather than some direction: a light on a surface lies in the surface's tangent plane,
+// so the points around it see it at grazing incidence (N.L -> 0 as they approach, and
+// N.L = 0 exactly on a plane); no other choice is the limit from every side. 1e-18:
+// below it the squared distance (< 1e-36) nears float's smallest normal number
+// (1.2e-38), under which llvmpipe flushes it to 0 (normalize then gives inf and NaN)
+// and C++ keeps a denormal; the parser uses the same length limit for directions.
+// A light farther than 1e18 (legal: lights need only be finite) has a squared distance
+// beyond 1e36 that overflows float from 1.8e19 on, and normalize would give 0 there:
+// the offset is scaled by 1e-20 first, which changes its direction by rounding only.
 LightSample pointLight(vec3 lightPosition, vec3 color, vec3 surfacePosition) {
+    vec3 offset = lightPosition - surfacePosition;
+    float squaredDistance = dot(offset, offset);
     LightSample light;
-    light.toLight = normalize(lightPosition - surfacePosition);
+    if (squaredDistance < 1.0e-36f) {
+        light.toLight = vec3(0.0f);
+        light.intensity = vec3(0.0f);
+        return light;
+    }
+    if (squaredDistance > 1.0e36f) {
+        offset = offset * 1.0e-20f;
+    }
+    light.toLight = normalize(offset);
     light.intensity = color;
     return light;
 }
 
+// |lightPosition - surfacePosition|, finite for any two finite points: beyond 1e18 it is
+// measured on the offset scaled by 1e-20 (its square would overflow, and 0 * inf in
+// c1 d is NaN), and limited to 1e38 (the offset of two points near float's maximum
+// can be longer than any float). Nearer, the plain length, bit for bit.
+float lightDistance(vec3 lightPosition, vec3 surfacePosition) {
+    vec3 offset = lightPosition - surfacePosition;
+    if (dot(offset, offset) > 1.0e36f) {
+        return min(length(offset * 1.0e-20f) * 1.0e20f, 1.0e38f);
+    }
+    return length(offset);
+}
+
 // A point light attenuated by 1 / (c0 + c1 d + c2 d^2); attenuation = (c0, c1, c2).
+// color * atten is limited to largestRadiance: a color near float's maximum times an
+// attenuation above 1 (c0 < 1, or c0 = 0 near the light) overflows. At the surface
+// point the intensity stays 0 (0 times the limited attenuation).
 LightSample attenuatedPointLight(vec3 lightPosition, vec3 color, vec3 attenuation,
                                  vec3 surfacePosition) {
     LightSample light = pointLight(lightPosition, color, surfacePosition);
-    float d = length(lightPosition - surfacePosition);
-    light.intensity = light.intensity * quadraticAttenuation(attenuation, d);
+    float d = lightDistance(lightPosition, surfacePosition);
+    light.intensity = limitRadiance(light.intensity * quadraticAttenuation(attenuation, d));
     return light;
 }
 
@@ -120,10 +195,14 @@ LightSample spotLight(vec3 lightPosition, vec3 spotDirection, float cosCutoff,
 // unit vector towards the eye, kd/ks (diffuse/specular) the material colors.
 //     diffuse  = intensity * kd * max(N.L, 0)
 //     specular = intensity * ks * max(N.H, 0)^shininess,  H = normalize(L + E)
+// The products intensity * kd and intensity * ks are limited to largestRadiance before
+// the cosine factors (<= 1) multiply them: an infinite product times N.L = 0 would be
+// NaN.
 LightTerms blinnPhong(LightSample light, vec3 normal, vec3 toEye, vec3 diffuse,
                       vec3 specular, float shininess) {
     LightTerms terms;
-    terms.diffuse = light.intensity * diffuse * max(dot(normal, light.toLight), 0.0f);
+    terms.diffuse = limitRadiance(light.intensity * diffuse)
+                    * max(dot(normal, light.toLight), 0.0f);
 
     // When L = -E, L + E is zero and normalize(0) is NaN: there is no half vector.
     // The light is then exactly behind the surface as seen from the eye (N.L and N.E
@@ -138,7 +217,7 @@ LightTerms blinnPhong(LightSample light, vec3 normal, vec3 toEye, vec3 diffuse,
         return terms;
     }
     vec3 halfVector = normalize(halfSum);
-    terms.specular = light.intensity * specular
+    terms.specular = limitRadiance(light.intensity * specular)
                      * specularLobe(dot(normal, halfVector), shininess);
     return terms;
 }
@@ -151,16 +230,20 @@ LightTerms noLight() {
     return terms;
 }
 
-// The sum of two lights' terms, part by part.
+// The sum of two lights' terms, part by part, limited to largestRadiance (two terms
+// of up to 1e30 each must not add up past it, light after light).
 LightTerms addTerms(LightTerms a, LightTerms b) {
     LightTerms terms;
-    terms.diffuse = a.diffuse + b.diffuse;
-    terms.specular = a.specular + b.specular;
+    terms.diffuse = limitRadiance(a.diffuse + b.diffuse);
+    terms.specular = limitRadiance(a.specular + b.specular);
     return terms;
 }
 
 // The pixel's color: emission + ambient + all lights' diffuse + all lights' specular.
-// Ambient and emission are added as-is; they do not multiply any light.
+// Ambient and emission are added as-is; they do not multiply any light. Added in that
+// order, each partial sum limited to largestRadiance (emission and ambient are
+// material colors, up to 3.4e38 each).
 vec3 shadedColor(vec3 ambient, vec3 emission, LightTerms total) {
-    return emission + ambient + total.diffuse + total.specular;
+    vec3 constant = limitRadiance(emission + ambient);
+    return limitRadiance(limitRadiance(constant + total.diffuse) + total.specular);
 }

@@ -9,11 +9,11 @@ out vec4 fragColor;
 
 void main() {
     float scalars = quadraticAttenuation(v, s) + spotFalloff(v, v, s, s)
-                    + specularLobe(s, s) + cosinePower(s, s);
+                    + specularLobe(s, s) + cosinePower(s, s) + lightDistance(v, v);
     LightTerms total = noLight();
     total = addTerms(total, blinnPhong(directionalLight(v, v), v, v, v, v, s));
     total = addTerms(total, blinnPhong(pointLight(v, v, v), v, v, v, v, s));
     total = addTerms(total, blinnPhong(attenuatedPointLight(v, v, v, v), v, v, v, v, s));
     total = addTerms(total, blinnPhong(spotLight(v, v, s, s, v, v, v), v, v, v, v, s));
-    fragColor = vec4(shadedColor(v, v, total) * scalars, 1.0f);
+    fragColor = vec4(limitRadiance(shadedColor(v, v, total)) * scalars, 1.0f);
 }

@@ -56,6 +56,9 @@ shadecheck_add_test(test_colormap image)
 shadecheck_add_test(test_diff_frame compare)
 shadecheck_add_test(test_heatmap compare)
 add_dependencies(test_heatmap shadecheck)  # its end-to-end test runs `shadecheck compare`
+shadecheck_add_test(test_mutation raster scenes)
+add_dependencies(test_mutation shadecheck)  # its end-to-end tests run `shadecheck mutate`
+target_link_libraries(test_mutation PRIVATE nlohmann_json::nlohmann_json)
 add_test(NAME ComponentBoundaries COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-boundaries)
 
 # The catalog's gates: every shipped scene with `expect` lines becomes one CTest test per
@@ -72,6 +75,7 @@ foreach(scene IN LISTS catalog_scenes)
   file(RELATIVE_PATH relative "${PROJECT_SOURCE_DIR}/scenes/catalog" "${scene}")
   get_filename_component(folder "${relative}" DIRECTORY)
   string(REGEX REPLACE "\\.scene$" "" name "${relative}")
+  list(APPEND gated_catalog_scenes "${scene}")
   foreach(mode flat gouraud phong)
     add_test(NAME "verify/${name}/${mode}"
              COMMAND shadecheck verify "${scene}" --modes ${mode} --quiet)
@@ -80,3 +84,45 @@ foreach(scene IN LISTS catalog_scenes)
       ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/raster/lsan.supp")
   endforeach()
 endforeach()
+
+# Mutation testing of those gates (docs/MUTATION.md): every shading bug of the catalog
+# (raster/mutation.h), planted in the rasterizer one at a time, must be caught by some
+# gated scene, and the unmutated build must pass them all. 240x180 keeps the run short
+# (docs/MUTATION.md has the measured times) while every scene keeps interior pixels
+# (pixels whose 3x3 neighbourhood is one triangle) for the implementation budget to
+# measure; at 160x120 the finely tessellated spheres have none and their budget gate
+# cannot be measured. The sanitizer build runs every mutant too, only slower.
+add_test(NAME "mutate/catalog" COMMAND shadecheck mutate ${gated_catalog_scenes} --size 240x180)
+set_tests_properties("mutate/catalog" PROPERTIES
+  LABELS "mutate"
+  TIMEOUT 1800
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/raster/lsan.supp")
+
+# The HTML report (compare/html_report.h, `shadecheck report`, `verify --html`): its
+# encodings and data, the light orbit, the command end to end; and the page itself in
+# a real browser, labelled "browser" (skipped where Chromium is not installed).
+shadecheck_add_test(test_html_report compare)
+target_link_libraries(test_html_report PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+shadecheck_add_test(test_light_orbit sweep scenes)
+shadecheck_add_test(test_report_cli image)
+add_dependencies(test_report_cli shadecheck)
+target_link_libraries(test_report_cli PRIVATE nlohmann_json::nlohmann_json)
+add_executable(test_report_browser test_report_browser.cpp)
+target_link_libraries(test_report_browser PRIVATE GTest::gtest_main)
+add_dependencies(test_report_browser shadecheck)
+target_compile_definitions(test_report_browser PRIVATE
+  SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SHADECHECK_BINARY="$<TARGET_FILE:shadecheck>"
+  SHADECHECK_BROWSER_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/report_browser")
+gtest_discover_tests(test_report_browser DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS browser TIMEOUT 300
+             ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/raster/lsan.supp")
+
+# The stress catalog's own tests (every scene of scenes/catalog/stress, both engines,
+# every mode: finite and bit-identical run to run; the documented exceptions' gates),
+# labelled "stress" with the catalog's verify cases, so `ctest -L stress` runs all of it.
+add_executable(test_stress_catalog test_stress_catalog.cpp)
+target_link_libraries(test_stress_catalog PRIVATE raster raytrace scenes shading GTest::gtest_main)
+target_compile_definitions(test_stress_catalog PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_stress_catalog DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS stress ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/raster/lsan.supp")

@@ -1,7 +1,9 @@
 // Tests of compare/'s statistics, channel selection, thresholds, verdicts, exit codes,
 // gate metrics and reports, on small synthetic frames whose figures are known exactly.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -10,6 +12,9 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 #include <unistd.h>
 
 #include "compare/compare.h"
@@ -166,6 +171,111 @@ TEST(CompareStats, RankHistogramSelectsExactlyWhatASortGives) {
     }
     EXPECT_THROW(histogram.locate(0), std::out_of_range);
     EXPECT_THROW(histogram.locate(5001), std::out_of_range);
+}
+
+// A frame large enough to be measured in many blocks on every core: the figures must be
+// those of one walk in scan order, bit for bit, whatever thread computed which block.
+TEST(CompareStats, LargeFramesGiveTheFiguresOfOneWalkInScanOrder) {
+    const int width = 1024, height = 640;  // 655360 pixels: 10 blocks of 2^16
+    Frame ref(width, height);
+    Frame test(width, height);
+    std::uint32_t state = 4242;
+    for (const char* c : {"R", "G", "B"}) {
+        std::span<float> a = ref.addChannel(c);
+        std::span<float> b = test.addChannel(c);
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            state = state * 1664525u + 1013904223u;
+            a[i] = static_cast<float>(state >> 8) / 16777216.0f * 3.0f - 1.0f;
+            state = state * 1664525u + 1013904223u;
+            b[i] = a[i] + (static_cast<float>(state >> 8) / 16777216.0f - 0.5f) * 1e-3f;
+        }
+    }
+    // The largest error twice, in two blocks: the first in scan order is the maximum.
+    // Non-finite values in later blocks only: the first of them is reported.
+    const std::size_t first = 3 * 65536 + 17, second = 7 * 65536 + 5;
+    ref.channel("G")[first] = 0.25f;
+    test.channel("G")[first] = 0.75f;
+    ref.channel("R")[second] = 0.5f;
+    test.channel("R")[second] = 1.0f;
+    test.channel("B")[5 * 65536 + 3] = nan;
+    ref.channel("R")[9 * 65536 + 1] = std::numeric_limits<float>::infinity();
+
+    // The reference figures, computed the plain way: one pass, sums in scan order.
+    std::vector<double> sum(3, 0.0), sumSquares(3, 0.0);
+    std::vector<double> errors;
+    std::size_t pixels = 0;
+    for (std::size_t i = 0; i < ref.pixelCount(); ++i) {
+        bool finite = true;
+        for (const char* c : {"R", "G", "B"}) {
+            finite = finite && std::isfinite(ref.channel(c)[i]) &&
+                     std::isfinite(test.channel(c)[i]);
+        }
+        if (!finite) continue;
+        ++pixels;
+        double e = 0.0;
+        for (int c = 0; c < 3; ++c) {
+            const char* name = std::array{"R", "G", "B"}[c];
+            double d = std::fabs(double{test.channel(name)[i]} - ref.channel(name)[i]);
+            sum[c] += d;
+            sumSquares[c] += d * d;
+            e = std::max(e, d);
+        }
+        errors.push_back(e);
+    }
+    std::sort(errors.begin(), errors.end());
+    const double values = static_cast<double>(pixels) * 3.0;
+
+    const ErrorStats s = compare(ref, test).overall;
+    ASSERT_TRUE(s.mean && s.rms && s.p99 && s.max && s.firstNonFinite) << s;
+    EXPECT_EQ(s.pixels, pixels);
+    EXPECT_EQ(s.nonFinitePixels, 2u);
+    EXPECT_EQ(*s.mean, (sum[0] + sum[1] + sum[2]) / values);
+    EXPECT_EQ(*s.rms, std::sqrt((sumSquares[0] + sumSquares[1] + sumSquares[2]) / values));
+    EXPECT_EQ(*s.p99, errors[(99 * pixels + 99) / 100 - 1]);
+    EXPECT_EQ(s.max->x, static_cast<int>(first % width));
+    EXPECT_EQ(s.max->y, static_cast<int>(first / width));
+    EXPECT_EQ(s.max->channel, "G");
+    EXPECT_EQ(s.firstNonFinite->x, 3);
+    EXPECT_EQ(s.firstNonFinite->y, static_cast<int>(5 * 65536 / width));
+    EXPECT_EQ(s.firstNonFinite->channel, "B");
+    EXPECT_FALSE(s.firstNonFinite->inReference);
+    // Run to run, the same bits.
+    EXPECT_EQ(toJson(compare(ref, test)).dump(), toJson(compare(ref, test)).dump());
+}
+
+#if defined(__SSE__)
+// With flush-to-zero on, as Embree's threads run, a float difference below the smallest
+// normal float comes out 0; the statistics are in double and must not change.
+TEST(CompareStats, FlushToZeroDoesNotChangeTheFigures) {
+    Frame ref = flat(200, 1, 1.5e-38f, {"R"});
+    Frame test = flat(200, 1, 1.5e-38f, {"R"});
+    std::span<float> t = test.channel("R");
+    for (int i = 0; i < 200; ++i) {
+        for (int step = 0; step <= i; ++step) t[i] = std::nextafter(t[i], 1.0f);  // i + 1 ulp
+    }
+    const Result plain = compare(ref, test);
+    ASSERT_TRUE(plain.overall.p99);
+    EXPECT_EQ(*plain.overall.p99, std::ldexp(198.0, -149));  // rank 198 of 200: 198 ulp
+    const unsigned int saved = _mm_getcsr();
+    for (unsigned int mode : {0x8000u, 0x8040u}) {  // FTZ; FTZ and DAZ, as Embree sets
+        _mm_setcsr(saved | mode);
+        const Result flushed = compare(ref, test);
+        _mm_setcsr(saved);
+        EXPECT_EQ(toJson(flushed).dump(), toJson(plain).dump()) << "MXCSR bits " << mode;
+    }
+}
+#endif
+
+TEST(CompareStats, MostlyIdenticalFramesHaveP99Zero) {
+    // Over 99% of the pixels without error: the percentile is exactly 0.
+    Frame ref = flat(1000, 600, 0.5f);
+    Frame test = flat(1000, 600, 0.5f);
+    for (int x = 0; x < 1000; x += 2) set(test, "G", x, 7, 0.75f);
+    const ErrorStats s = compare(ref, test).overall;
+    ASSERT_TRUE(s.p99 && s.max) << s;
+    EXPECT_EQ(*s.p99, 0.0);
+    EXPECT_EQ(s.max->error, 0.25);
+    EXPECT_EQ(s.failPixels, 500u);
 }
 
 TEST(CompareStats, IdenticalFramesHaveInfinitePsnrAndPass) {

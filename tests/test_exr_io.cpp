@@ -17,7 +17,9 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfTiledOutputFile.h>
 #include <gtest/gtest.h>
 
 #include "support/image_errors.h"
@@ -209,6 +211,157 @@ TEST_F(ExrIo, ReadsHalfAndUintChannelsAndAnOffsetDataWindow) {
     }
     EXPECT_EQ(frame.at("Y", 0, 0), 65504.0f);
     EXPECT_EQ(frame.at("primID", 3, 2), 16777238.0f);
+}
+
+// Foreign files in every layout readExr decodes itself (scanline, lossless, through
+// OpenEXRCore) or hands to OpenEXR's InputFile (tiled, lossy): the values must be what
+// InputFile itself reads, bit for bit, and must not depend on the thread count.
+struct ForeignLayout {
+    Imf::Compression compression;
+    Imf::LineOrder lineOrder;
+    bool tiled;
+};
+
+std::ostream& operator<<(std::ostream& out, const ForeignLayout& layout) {
+    return out << "compression " << static_cast<int>(layout.compression) << " line order "
+               << static_cast<int>(layout.lineOrder) << (layout.tiled ? " tiled" : " scanline");
+}
+
+class ExrForeign : public ExrIo, public testing::WithParamInterface<ForeignLayout> {};
+
+// A FLOAT, a HALF and a UINT channel of arbitrary bits (HALF and UINT kept finite and
+// below 2^24, which convert exactly), over an offset data window of 37 x 71 pixels:
+// more rows than one chunk of any compression (16 for ZIP, 32 for PIZ) and a last
+// chunk that is cut short.
+void writeForeign(const fs::path& path, const ForeignLayout& layout) {
+    const int width = 37, height = 71, x0 = -3, y0 = 5;
+    Imf::Header header(64, 128);
+    header.dataWindow() = Imath::Box2i({x0, y0}, {x0 + width - 1, y0 + height - 1});
+    header.compression() = layout.compression;
+    header.lineOrder() = layout.lineOrder;
+    header.channels().insert("B", Imf::Channel(Imf::FLOAT));
+    header.channels().insert("Y", Imf::Channel(Imf::HALF));
+    header.channels().insert("id", Imf::Channel(Imf::UINT));
+    std::vector<float> floats(width * height);
+    std::vector<half> halves(width * height);
+    std::vector<std::uint32_t> ids(width * height);
+    std::uint32_t state = 777;
+    for (int i = 0; i < width * height; ++i) {
+        state = state * 1664525u + 1013904223u;
+        floats[i] = i < static_cast<int>(specialValues.size()) ? specialValues[i] : fromBits(state);
+        halves[i] = half(static_cast<float>(state >> 20) / 64.0f - 8.0f);
+        ids[i] = state >> 8;
+    }
+    Imf::FrameBuffer buffer;
+    buffer.insert("B", Imf::Slice::Make(Imf::FLOAT, floats.data(), header.dataWindow()));
+    buffer.insert("Y", Imf::Slice::Make(Imf::HALF, halves.data(), header.dataWindow()));
+    buffer.insert("id", Imf::Slice::Make(Imf::UINT, ids.data(), header.dataWindow()));
+    if (layout.tiled) {
+        header.setTileDescription(Imf::TileDescription(16, 8));
+        Imf::TiledOutputFile file(path.c_str(), header);
+        file.setFrameBuffer(buffer);
+        file.writeTiles(0, file.numXTiles() - 1, 0, file.numYTiles() - 1);
+    } else {
+        Imf::OutputFile file(path.c_str(), header);
+        file.setFrameBuffer(buffer);
+        file.writePixels(height);
+    }
+}
+
+// What OpenEXR's InputFile reads, every channel as float: the reference.
+Frame readWithOpenExr(const fs::path& path) {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i& window = file.header().dataWindow();
+    Frame frame(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
+    Imf::FrameBuffer buffer;
+    for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
+        float* pixels = frame.addChannel(it.name()).data();
+        buffer.insert(it.name(), Imf::Slice::Make(Imf::FLOAT, pixels, window));
+    }
+    file.setFrameBuffer(buffer);
+    file.readPixels(window.min.y, window.max.y);
+    return frame;
+}
+
+TEST_P(ExrForeign, ReadsWhatOpenExrReadsOnAnyThreadCount) {
+    fs::path path = dir / "foreign.exr";
+    writeForeign(path, GetParam());
+    Frame expected = readWithOpenExr(path);
+    for (unsigned threads : {1u, 2u, 7u}) {
+        SCOPED_TRACE("threads " + std::to_string(threads));
+        expectBitExact(expected, readExr(path, threads));
+    }
+    expectBitExact(expected, readExr(path));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Layouts, ExrForeign,
+    testing::Values(ForeignLayout{Imf::NO_COMPRESSION, Imf::INCREASING_Y, false},
+                    ForeignLayout{Imf::NO_COMPRESSION, Imf::DECREASING_Y, false},
+                    ForeignLayout{Imf::RLE_COMPRESSION, Imf::INCREASING_Y, false},
+                    ForeignLayout{Imf::ZIPS_COMPRESSION, Imf::INCREASING_Y, false},
+                    ForeignLayout{Imf::ZIP_COMPRESSION, Imf::INCREASING_Y, false},
+                    ForeignLayout{Imf::ZIP_COMPRESSION, Imf::DECREASING_Y, false},
+                    ForeignLayout{Imf::PIZ_COMPRESSION, Imf::INCREASING_Y, false},
+                    ForeignLayout{Imf::PXR24_COMPRESSION, Imf::INCREASING_Y, false},
+                    ForeignLayout{Imf::ZIP_COMPRESSION, Imf::INCREASING_Y, true},
+                    ForeignLayout{Imf::NO_COMPRESSION, Imf::INCREASING_Y, true}));
+
+// Every HALF bit pattern (NaN payloads, infinities, denormals) and UINTs beyond 2^24,
+// which round to float: converted as OpenEXR's InputFile converts them, bit for bit.
+TEST_F(ExrIo, ConvertsEveryHalfAndLargeUintsAsOpenExrDoes) {
+    const int width = 256, height = 256;
+    Imf::Header header(width, height);
+    header.channels().insert("Y", Imf::Channel(Imf::HALF));
+    header.channels().insert("id", Imf::Channel(Imf::UINT));
+    std::vector<half> halves(width * height);
+    std::vector<std::uint32_t> ids(width * height);
+    for (int i = 0; i < width * height; ++i) {
+        halves[i].setBits(static_cast<unsigned short>(i));
+        ids[i] = 0xFFFFFFFFu - static_cast<std::uint32_t>(i) * 65521u;
+    }
+    Imf::FrameBuffer buffer;
+    buffer.insert("Y", Imf::Slice::Make(Imf::HALF, halves.data(), header.dataWindow()));
+    buffer.insert("id", Imf::Slice::Make(Imf::UINT, ids.data(), header.dataWindow()));
+    for (Imf::Compression compression : {Imf::NO_COMPRESSION, Imf::ZIP_COMPRESSION}) {
+        header.compression() = compression;
+        fs::path path = dir / "conversions.exr";
+        {
+            Imf::OutputFile file(path.c_str(), header);
+            file.setFrameBuffer(buffer);
+            file.writePixels(height);
+        }
+        expectBitExact(readWithOpenExr(path), readExr(path));
+    }
+}
+
+// A frame large enough for huge-page planes and a few hundred chunks, decoded on one
+// thread and on several: the same bits as written. One channel of arbitrary bits, one
+// smooth, so that ZIP chunks are really compressed (OpenEXR stores a chunk as is when
+// compressing does not make it smaller) and undone by the predictor.
+TEST_F(ExrIo, LargeFrameRoundTripsOnAnyThreadCount) {
+    Frame frame(1021, 600);  // 2.3 MiB per plane; rows of an odd byte count
+    std::uint32_t state = 99;
+    std::span<float> bits = frame.addChannel("R");
+    for (float& v : bits) {
+        state = state * 1664525u + 1013904223u;
+        v = fromBits(state);
+    }
+    std::span<float> smooth = frame.addChannel("G");
+    for (std::size_t i = 0; i < smooth.size(); ++i) {
+        smooth[i] = 0.5f + 0.25f * std::sin(0.001f * static_cast<float>(i));
+    }
+    std::uintmax_t uncompressed = 0;
+    for (ExrCompression compression : {ExrCompression::none, ExrCompression::zip}) {
+        fs::path path = dir / "large.exr";
+        writeExr(frame, path, compression);
+        if (compression == ExrCompression::none) uncompressed = fs::file_size(path);
+        else EXPECT_LT(fs::file_size(path), uncompressed);  // ZIP chunks were compressed
+        for (unsigned threads : {1u, 3u}) {
+            SCOPED_TRACE("threads " + std::to_string(threads));
+            expectBitExact(frame, readExr(path, threads));
+        }
+    }
 }
 
 TEST_F(ExrIo, MissingFileNamesPath) {

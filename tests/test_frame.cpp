@@ -1,6 +1,8 @@
 // Tests of Frame: sizes, channel bookkeeping, layers and pixel addressing.
 #include "image/frame.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -67,6 +69,44 @@ TEST(Frame, AddChannelFillsAndReturnsItsPixels) {
     EXPECT_TRUE(frame.hasChannel("G"));
     EXPECT_FALSE(frame.hasChannel("B"));
     EXPECT_FALSE(frame.hasChannel("r"));  // names are case sensitive, as in OpenEXR
+}
+
+// Planes of 2 MiB and more get their own huge-page mapping (plane_allocator.h): they
+// must behave like any other, filled, aligned for floats, copied deeply.
+TEST(Frame, LargePlanesAreFilledAndCopiedLikeSmallOnes) {
+    Frame frame(1024, 1024);  // 4 MiB per plane
+    std::span<float> large = frame.addChannel("R", 0.5f);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(large.data()) % alignof(float), 0u);
+    EXPECT_TRUE(std::all_of(large.begin(), large.end(), [](float v) { return v == 0.5f; }));
+    for (float value : frame.addChannel("G")) ASSERT_EQ(value, 0.0f);
+    large.back() = 7.0f;
+
+    Frame copy = frame;
+    EXPECT_EQ(copy.at("R", 1023, 1023), 7.0f);
+    EXPECT_EQ(copy.at("R", 0, 0), 0.5f);
+    copy.channel("R")[0] = 1.0f;
+    EXPECT_EQ(frame.at("R", 0, 0), 0.5f);  // a copy owns its own planes
+
+    Frame moved = std::move(copy);
+    EXPECT_EQ(moved.at("R", 0, 0), 1.0f);
+    EXPECT_EQ(moved.at("G", 512, 512), 0.0f);
+}
+
+TEST(Frame, AddChannelForOverwriteChecksNamesAndKeepsWhatIsWritten) {
+    Frame frame(1024, 1024);
+    frame.addChannel("R");
+    EXPECT_THROW(frame.addChannelForOverwrite("R"), std::invalid_argument);
+    EXPECT_THROW(frame.addChannelForOverwrite(""), std::invalid_argument);
+    EXPECT_EQ(frame.channelNames(), (Names{"R"}));  // a refused name leaves no trace
+
+    Frame tiny(3, 2);
+    EXPECT_EQ(tiny.addChannelForOverwrite("G").size(), 6u);
+    std::span<float> large = frame.addChannelForOverwrite("G");
+    ASSERT_EQ(large.size(), frame.pixelCount());
+    for (std::size_t i = 0; i < large.size(); ++i) large[i] = static_cast<float>(i % 977);
+    EXPECT_EQ(frame.at("G", 1023, 1023), static_cast<float>((1024u * 1024u - 1) % 977));
+    EXPECT_EQ(Frame(frame).at("G", 5, 0), 5.0f);
+    EXPECT_EQ(frame.channelNames(), (Names{"R", "G"}));
 }
 
 TEST(Frame, SpansStayValidWhenMoreChannelsAreAdded) {

@@ -643,6 +643,181 @@ TEST(RasterProbe, SumsCopiesAndConventionsAreBitIdentical) {
     }
 }
 
+// The guards of docs/PRECISION.md section 7 hold in GLSL as in C++: a light at the
+// surface point adds nothing, the attenuation has no pole, radiance is limited to
+// largestRadiance (1e30) instead of overflowing, a cosine above 1 counts as 1. Each
+// case below was NaN or infinite in GLSL before its guard (llvmpipe: normalize(0) =
+// NaN, 1/0 = inf, inf * 0 = NaN, exp2(log2(1 + 1.2e-7) * 1e9) = inf). Where the
+// arithmetic is exact (zeros, the limit, products of powers of two, axis-aligned
+// vectors) the two compilers give the same bits; elsewhere GLSL is finite and close.
+bool finite4(vec4 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w); }
+
+TEST(RasterProbe, GuardsHoldInGlslAsInCxx) {
+    const float big = FLT_MAX;
+    const float limit = sh::largestRadiance;
+
+    // Light samples: light position, surface point, color, attenuation.
+    const ProbeKernel lights = kernel("lightGuards", 4, 7,
+                                      "vec3 l = inputs[0].xyz, p = inputs[1].xyz, c = inputs[2].xyz, k = inputs[3].xyz;\n"
+                                      "LightSample plain = pointLight(l, c, p);\n"
+                                      "LightSample att = attenuatedPointLight(l, c, k, p);\n"
+                                      "LightSample spot = spotLight(l, vec3(0.0f, 0.0f, -1.0f), -1.0f, 2.0f, c, k, p);\n"
+                                      "LightTerms t = blinnPhong(att, vec3(0.0f, 0.0f, 1.0f), vec3(0.0f, 0.0f, 1.0f),\n"
+                                      "                          vec3(1.0f), vec3(1.0f), 10.0f);\n"
+                                      "outputs[0] = vec4(plain.toLight, 0.0f);\n"
+                                      "outputs[1] = vec4(plain.intensity, 0.0f);\n"
+                                      "outputs[2] = vec4(att.toLight, 0.0f);\n"
+                                      "outputs[3] = vec4(att.intensity, 0.0f);\n"
+                                      "outputs[4] = vec4(spot.intensity, 0.0f);\n"
+                                      "outputs[5] = vec4(t.diffuse, 0.0f);\n"
+                                      "outputs[6] = vec4(t.specular, 0.0f);");
+    struct LightCase {
+        vec3 light, surface, color, attenuation;
+        bool atPoint;  // closer than 1e-18: everything 0
+    };
+    const vec3 p(0.25f, -0.5f, -3.0f);
+    const vec3 white(1.0f), hot(big);
+    const vec3 inverseSquare(0.0f, 0.0f, 1.0f), inverseLinear(0.0f, 1.0f, 0.0f), tinyC0(1e-30f, 0.0f, 1.0f);
+    std::vector<LightCase> cases;
+    for (const vec3 k : {vec3(1.0f, 0.0f, 0.0f), inverseSquare, inverseLinear, tinyC0}) {
+        for (const vec3 color : {white, hot}) {
+            cases.push_back({p, p, color, k, true});
+            cases.push_back({p + vec3(1e-19f, 0.0f, 0.0f), p, color, k, true});
+            cases.push_back({vec3(0.0f), vec3(0.0f), color, k, true});
+            cases.push_back({vec3(0.0f, 0.0f, 1e-20f), vec3(0.0f), color, k, true});
+            cases.push_back({vec3(0.0f, 0.0f, 1e-17f), vec3(0.0f), color, k, false});
+            cases.push_back({vec3(0.0f, 0.0f, 1e-3f), vec3(0.0f), color, k, false});
+            // Farther than 1e18: the squared distance overflows from 1.8e19 on.
+            cases.push_back({vec3(1e30f, 0.0f, 1e30f), p, color, k, false});
+            cases.push_back({vec3(0.0f, 3e19f, 0.0f), p, color, k, false});
+        }
+    }
+    std::vector<vec4> inputs;
+    for (const LightCase& c : cases)
+        inputs.insert(inputs.end(), {v4(c.light), v4(c.surface), v4(c.color), v4(c.attenuation)});
+    const std::vector<vec4> gl = probe().evaluate(lights, inputs);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const LightCase& c = cases[i];
+        const std::string at = fmt("light - surface = (%g, %g, %g), c0 = %g", c.light.x - c.surface.x,
+                                   c.light.y - c.surface.y, c.light.z - c.surface.z, c.attenuation.x) +
+                               fmt(", color %g", c.color.x);
+        for (int o = 0; o < 7; ++o) EXPECT_TRUE(finite4(gl[7 * i + o])) << "output " << o << " at " << at;
+        const sh::LightSample att = sh::attenuatedPointLight(c.light, c.color, c.attenuation, c.surface);
+        if (c.atPoint) {
+            for (int o = 0; o < 7; ++o) EXPECT_EQ(gl[7 * i + o], vec4(0.0f)) << "output " << o << " at " << at;
+            EXPECT_EQ(att.intensity, vec3(0.0f)) << at;
+            continue;
+        }
+        // L is the direction to the light to normalize's rounding (llvmpipe gives
+        // 1 - 6e-8 for some lengths); straight above the point N.L = L.z.
+        EXPECT_LE(vectorError(gl[7 * i], ref::unit(wide(c.light) - wide(c.surface))), kDirectionEps) << at;
+        EXPECT_LE(vectorError(gl[7 * i + 2], ref::unit(wide(c.light) - wide(c.surface))), kDirectionEps) << at;
+        if (c.light.x != 0.0f || c.light.y != 0.0f) {
+            // A far light: its attenuated intensity as in C++ (0 for c1 or c2 > 0 at
+            // 1e30, 1/c0 without them), never NaN.
+            for (int ch = 0; ch < 3; ++ch) {
+                EXPECT_NEAR(gl[7 * i + 3][ch], att.intensity[ch], 8.0 * kEps * att.intensity[ch]) << at;
+            }
+            continue;
+        }
+        EXPECT_EQ(vec3(gl[7 * i + 1]), c.color) << at;
+        for (int ch = 0; ch < 3; ++ch) {
+            // The attenuated intensity (limited) and the diffuse term, within a few ε of C++.
+            EXPECT_LE(gl[7 * i + 3][ch], limit) << at;
+            EXPECT_NEAR(gl[7 * i + 3][ch], att.intensity[ch], 8.0 * kEps * att.intensity[ch]) << at;
+            EXPECT_NEAR(gl[7 * i + 5][ch], att.intensity[ch], 8.0 * kEps * att.intensity[ch]) << at;
+        }
+    }
+
+    // Radiance: huge intensities and materials through blinnPhong, addTerms and
+    // shadedColor, with axis-aligned vectors (N.L exactly 1 or 0).
+    const ProbeKernel radiance = kernel("radianceGuards", 6, 5,
+                                        "LightSample light;\n"
+                                        "light.toLight = inputs[0].xyz;\n"
+                                        "light.intensity = inputs[1].xyz;\n"
+                                        "LightTerms t = blinnPhong(light, vec3(0.0f, 0.0f, 1.0f), inputs[0].xyz,\n"
+                                        "                          inputs[2].xyz, inputs[3].xyz, inputs[0].w);\n"
+                                        "LightTerms sum = addTerms(addTerms(t, t), t);\n"
+                                        "outputs[0] = vec4(t.diffuse, 0.0f);\n"
+                                        "outputs[1] = vec4(t.specular, 0.0f);\n"
+                                        "outputs[2] = vec4(sum.diffuse, 0.0f);\n"
+                                        "outputs[3] = vec4(sum.specular, 0.0f);\n"
+                                        "outputs[4] = vec4(shadedColor(inputs[4].xyz, inputs[5].xyz, sum), 0.0f);");
+    struct RadianceCase {
+        vec3 toLight, intensity, kd, ks, ambient, emission;
+        float shininess;
+    };
+    const vec3 up(0.0f, 0.0f, 1.0f), side(1.0f, 0.0f, 0.0f);
+    const std::vector<RadianceCase> radianceCases = {
+        {up, hot, vec3(10.0f, 0.0f, 1.0f), vec3(0.0f, 10.0f, 1.0f), vec3(big), vec3(big), 10.0f},
+        {side, hot, vec3(10.0f, 0.0f, 1.0f), vec3(0.0f, 10.0f, 1.0f), vec3(0.0f), vec3(big), 0.0f},
+        {up, vec3(1e29f), vec3(2.0f), vec3(4.0f), vec3(1e29f), vec3(0.0f), 0.0f},
+        {up, vec3(0.5f), vec3(0.25f), vec3(0.5f), vec3(0.125f), vec3(0.0f), 0.0f},
+    };
+    inputs.clear();
+    for (const RadianceCase& c : radianceCases)
+        inputs.insert(inputs.end(), {v4(c.toLight, c.shininess), v4(c.intensity), v4(c.kd), v4(c.ks),
+                                     v4(c.ambient), v4(c.emission)});
+    const std::vector<vec4> out = probe().evaluate(radiance, inputs);
+    for (std::size_t i = 0; i < radianceCases.size(); ++i) {
+        const RadianceCase& c = radianceCases[i];
+        sh::LightSample light;
+        light.toLight = c.toLight;
+        light.intensity = c.intensity;
+        const sh::LightTerms t = sh::blinnPhong(light, up, c.toLight, c.kd, c.ks, c.shininess);
+        const sh::LightTerms sum = sh::addTerms(sh::addTerms(t, t), t);
+        const vec3 color = sh::shadedColor(c.ambient, c.emission, sum);
+        for (int o = 0; o < 5; ++o) {
+            EXPECT_TRUE(finite4(out[5 * i + o])) << "case " << i << ", output " << o;
+            for (int ch = 0; ch < 3; ++ch) EXPECT_LE(out[5 * i + o][ch], limit) << "case " << i << ", output " << o;
+        }
+        // N = L = E (or L in the tangent plane with shininess 0): every product is exact
+        // or the limit, and H = normalize(L + E) is an axis vector, so the bits agree.
+        const vec3 expected[5] = {t.diffuse, t.specular, sum.diffuse, sum.specular, color};
+        for (int o = 0; o < 5; ++o) {
+            for (int ch = 0; ch < 3; ++ch) {
+                EXPECT_TRUE(sameBits(out[5 * i + o][ch], expected[o][ch]))
+                    << "case " << i << ", output " << o << ", channel " << ch << ": " << out[5 * i + o][ch]
+                    << " vs " << expected[o][ch];
+            }
+        }
+    }
+    EXPECT_EQ(vec3(out[0]), vec3(limit, 0.0f, limit));   // color * kd overflowed
+    EXPECT_EQ(vec3(out[5]), vec3(0.0f));                // ... times N.L = 0: 0, not NaN
+    EXPECT_EQ(vec3(out[4]), vec3(limit));               // emission + ambient overflowed
+
+    // Scalars: the power of a cosine above 1, and the attenuation's denominator at 0.
+    const ProbeKernel scalars = kernel("scalarGuards", 2, 1,
+                                       "outputs[0] = vec4(cosinePower(inputs[0].x, inputs[0].y),\n"
+                                       "                  specularLobe(inputs[0].x, inputs[0].y),\n"
+                                       "                  spotFalloff(vec3(0.0f, 0.0f, -1.0f), vec3(0.0f, 0.0f, inputs[0].x), 0.5f, inputs[0].y),\n"
+                                       "                  quadraticAttenuation(inputs[1].xyz, inputs[0].z));");
+    struct ScalarCase {
+        float cosine, exponent, distance;
+        vec3 attenuation;
+    };
+    const float above = std::nextafter(1.0f, 2.0f);
+    const std::vector<ScalarCase> scalarCases = {
+        {above, 1e9f, 0.0f, inverseSquare},       {above, big, 1e-20f, inverseSquare},
+        {1.0001f, 1e6f, 1e-31f, inverseLinear},   {1.0f, 1e9f, 0.0f, inverseLinear},
+        {above, 2.0f, 0.0f, vec3(3e-39f, 0.0f, 0.0f)}, {0.5f, 2.0f, 2.0f, inverseSquare},
+    };
+    inputs.clear();
+    for (const ScalarCase& c : scalarCases)
+        inputs.insert(inputs.end(), {vec4(c.cosine, c.exponent, c.distance, 0.0f), v4(c.attenuation)});
+    const std::vector<vec4> sc = probe().evaluate(scalars, inputs);
+    for (std::size_t i = 0; i < scalarCases.size(); ++i) {
+        const ScalarCase& c = scalarCases[i];
+        const std::string at = fmt("c = %.9g, e = %g, d = %g", c.cosine, c.exponent, c.distance);
+        const float power = c.cosine > 1.0f ? 1.0f : sh::cosinePower(c.cosine, c.exponent);
+        EXPECT_EQ(sc[i].x, power) << at;
+        EXPECT_EQ(sc[i].y, power) << at;
+        EXPECT_EQ(sc[i].z, power) << at;
+        EXPECT_TRUE(sameBits(sc[i].w, sh::quadraticAttenuation(c.attenuation, c.distance))) << at;
+        EXPECT_LE(sc[i].w, limit) << at;
+    }
+}
+
 // The spot cutoff is inclusive, in GLSL as in C++: with D = (0, 0, -1), -L.D is
 // exactly L.z (the other products are exact zeros), so a cutoff of exactly L.z puts
 // the point on the cone's edge, inside; the next float up puts it outside.

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <ostream>
 #include <random>
@@ -570,6 +571,187 @@ TEST(ShadingFormula, SumsAndFinalColor) {
     EXPECT_EQ(sh::shadedColor(vec3(0.0f), vec3(0.0f), sum), sum.diffuse + sum.specular);
 }
 
+// ---------------------------------------------------------------------------------
+// The guards of docs/PRECISION.md section 7: inputs the scene language allows where the
+// formula has no value or float has no room. Each case was NaN or infinite before its
+// guard; now it is finite and takes the stated convention.
+
+bool finiteTerms(const sh::LightTerms& t) { return finite(t.diffuse) && finite(t.specular); }
+
+const vec3 kFloatMax(std::numeric_limits<float>::max());
+
+// A light exactly at the surface point, and closer to it than 1e-18: no direction, so
+// L = 0 and no light, for every kind of point light and every attenuation (c0 = 0
+// included, where 1/(c0 + c1 d + c2 d^2) is 1/0 at d = 0). Both terms are exactly 0.
+TEST(ShadingGuards, LightAtTheSurfacePointAddsNothing) {
+    const vec3 surface(0.5f, -2.0f, -3.0f);
+    const vec3 nearby[] = {surface, surface + vec3(1e-19f, 0.0f, 0.0f),
+                           surface + vec3(5e-19f, -5e-19f, 5e-19f)};
+    const vec3 attenuations[] = {vec3(1.0f, 0.0f, 0.0f), vec3(0.0f, 0.0f, 1.0f),
+                                 vec3(0.0f, 1.0f, 0.0f), vec3(1e-30f, 0.0f, 1.0f)};
+    for (const vec3 light : nearby) {
+        Problem p;
+        p.kind = Kind::Point;
+        p.lightPosition = light;
+        p.surfacePosition = surface;
+        p.normal = kZ;
+        p.toEye = kZ;
+        p.shininess = 10.0f;
+        p.spotDirection = vec3(0.0f, 0.0f, -1.0f);
+        p.cosCutoff = -1.0f;
+        const sh::LightSample plain = floatLight(p);
+        EXPECT_EQ(plain.toLight, vec3(0.0f));
+        EXPECT_EQ(plain.intensity, vec3(0.0f));
+        for (const vec3 k : attenuations) {
+            p.attenuation = k;
+            for (Kind kind : {Kind::Point, Kind::Attenuated, Kind::Spot}) {
+                p.kind = kind;
+                for (float s : {0.0f, 10.0f}) {
+                    p.shininess = s;
+                    const sh::LightTerms t = floatTerms(p);
+                    EXPECT_EQ(t.diffuse, vec3(0.0f)) << int(kind) << " c0 " << k.x;
+                    EXPECT_EQ(t.specular, vec3(0.0f)) << int(kind) << " c0 " << k.x;
+                }
+            }
+        }
+    }
+    // Just beyond the threshold the light has a direction again: straight up here, so
+    // N.L = 1 and, with c0 = 0, an attenuation of 1/d^2 = 1e34, limited to 1e30.
+    Problem p;
+    p.kind = Kind::Attenuated;
+    p.surfacePosition = vec3(0.0f);
+    p.lightPosition = vec3(0.0f, 0.0f, 1e-17f);
+    p.attenuation = vec3(0.0f, 0.0f, 1.0f);
+    p.normal = kZ;
+    p.toEye = kZ;
+    const sh::LightSample light = floatLight(p);
+    EXPECT_LT(glm::length(light.toLight - kZ), 1e-6f);  // normalize rounds (to 1 - 6e-8 here)
+    EXPECT_EQ(light.intensity, vec3(sh::largestRadiance));
+    EXPECT_NEAR(floatTerms(p).diffuse.x, 1e30, 1e24);
+}
+
+// 1/(c0 + c1 d + c2 d^2) with a denominator of 0, or one that underflows (c2 d^2 =
+// 1e-40 is a denormal, flushed to 0 by llvmpipe): largestRadiance, never 1/0. Above the
+// threshold the plain quotient.
+TEST(ShadingGuards, AttenuationHasNoPole) {
+    EXPECT_EQ(sh::quadraticAttenuation(vec3(0.0f, 0.0f, 1.0f), 0.0f), sh::largestRadiance);
+    EXPECT_EQ(sh::quadraticAttenuation(vec3(0.0f, 1.0f, 0.0f), 0.0f), sh::largestRadiance);
+    EXPECT_EQ(sh::quadraticAttenuation(vec3(0.0f, 0.0f, 1.0f), 1e-20f), sh::largestRadiance);
+    EXPECT_EQ(sh::quadraticAttenuation(vec3(0.0f, 1.0f, 0.0f), 1e-31f), sh::largestRadiance);
+    EXPECT_EQ(sh::quadraticAttenuation(vec3(0.0f, 1.0f, 0.0f), 4e-30f), 1.0f / 4e-30f);
+    EXPECT_EQ(sh::quadraticAttenuation(vec3(0.0f, 0.0f, 1.0f), 1e-10f), 1.0f / (1e-10f * 1e-10f));
+    // The smallest c0 the parser accepts (3e-39, a denormal) at d = 0.
+    EXPECT_EQ(sh::quadraticAttenuation(vec3(3e-39f, 0.0f, 0.0f), 0.0f), sh::largestRadiance);
+}
+
+// Colors and intensities up to float's maximum (the scene language allows them): the
+// products and sums are limited to largestRadiance = 1e30 instead of overflowing, so a
+// zero factor after them gives 0, not NaN, and values below the limit keep their bits.
+TEST(ShadingGuards, RadianceIsLimitedNotInfinite) {
+    const float big = std::numeric_limits<float>::max();
+    // color * kd overflows; times N.L = 1, and times N.L = 0.
+    Problem p = directional(kZ, kZ, kZ, 10.0f);
+    p.color = kFloatMax;
+    p.diffuse = vec3(10.0f, 0.0f, 1.0f);
+    p.specular = vec3(0.0f, 10.0f, 1.0f);
+    sh::LightTerms t = floatTerms(p);
+    EXPECT_EQ(t.diffuse, vec3(sh::largestRadiance, 0.0f, sh::largestRadiance));
+    EXPECT_EQ(t.specular, vec3(0.0f, sh::largestRadiance, sh::largestRadiance));
+    p.towardsLight = vec3(1.0f, 0.0f, 0.0f);  // N.L = 0 exactly
+    EXPECT_EQ(floatTerms(p).diffuse, vec3(0.0f));
+    // color * atten overflows (c0 = 1e-30), the spot factor is 0 outside the cone.
+    Problem spot;
+    spot.kind = Kind::Spot;
+    spot.surfacePosition = vec3(0.0f);
+    spot.lightPosition = vec3(0.0f, 0.0f, 1.0f);
+    spot.attenuation = vec3(1e-30f, 0.0f, 0.0f);
+    spot.color = kFloatMax;
+    spot.spotDirection = vec3(1.0f, 0.0f, 0.0f);  // pointing away: -L.D = 0
+    spot.cosCutoff = 0.5f;
+    spot.normal = kZ;
+    spot.toEye = kZ;
+    EXPECT_EQ(floatLight(spot).intensity, vec3(0.0f));
+    spot.spotDirection = vec3(0.0f, 0.0f, -1.0f);  // straight at the point
+    EXPECT_EQ(floatLight(spot).intensity, vec3(sh::largestRadiance));
+    EXPECT_TRUE(finiteTerms(floatTerms(spot)));
+    // Sums: light after light, and emission + ambient.
+    sh::LightTerms hot;
+    hot.diffuse = vec3(sh::largestRadiance);
+    hot.specular = vec3(sh::largestRadiance);
+    sh::LightTerms sum = sh::noLight();
+    for (int i = 0; i < 4; ++i) sum = sh::addTerms(sum, hot);
+    EXPECT_EQ(sum.diffuse, vec3(sh::largestRadiance));
+    EXPECT_EQ(sum.specular, vec3(sh::largestRadiance));
+    EXPECT_EQ(sh::shadedColor(vec3(big), vec3(big), sum), vec3(sh::largestRadiance));
+    EXPECT_EQ(sh::shadedColor(vec3(big), vec3(big), sh::noLight()), vec3(sh::largestRadiance));
+    // Below the limit nothing changes.
+    sh::LightTerms warm;
+    warm.diffuse = vec3(1e29f);
+    warm.specular = vec3(3e29f);
+    const sh::LightTerms two = sh::addTerms(warm, warm);
+    EXPECT_EQ(two.diffuse, vec3(1e29f) + vec3(1e29f));
+    EXPECT_EQ(two.specular, vec3(3e29f) + vec3(3e29f));
+    EXPECT_EQ(sh::shadedColor(vec3(1e28f), vec3(2e28f), two),
+              vec3(2e28f) + vec3(1e28f) + two.diffuse + two.specular);
+    EXPECT_EQ(sh::limitRadiance(vec3(0.0f, 1e30f, 1.5e30f)), vec3(0.0f, 1e30f, 1e30f));
+}
+
+// A light farther than 1e18 (any finite position is legal): its squared distance
+// overflows from 1.8e19 on, where normalize gave 0 (no direction) and c1 d with c1 = 0
+// gave 0 * inf = NaN. Now L is the direction to it and d its distance, to rounding,
+// and d is limited to 1e38 where the offset itself is longer than any float.
+TEST(ShadingGuards, FarLightsKeepTheirDirection) {
+    const vec3 surface(0.5f, -2.0f, -3.0f);
+    const vec3 fars[] = {vec3(1e30f, 0.0f, 1e30f), vec3(-3e19f, 2e19f, 0.0f), vec3(0.0f, 0.0f, 5e18f)};
+    const vec3 attenuations[] = {vec3(2.0f, 0.0f, 0.0f), vec3(1.0f, 0.0f, 1e-38f), vec3(0.0f, 1e-20f, 0.0f)};
+    for (const vec3 light : fars) {
+        const dvec3 offset = dvec3(light) - dvec3(surface);
+        const double d = std::sqrt(glm::dot(offset, offset));
+        const sh::LightSample plain = sh::pointLight(light, vec3(1.0f), surface);
+        EXPECT_NEAR(glm::length(dvec3(plain.toLight) - offset / d), 0.0, 8.0 * kEps) << light.x;
+        EXPECT_NEAR(sh::lightDistance(light, surface), d, 4.0 * kEps * d) << light.x;
+        for (const vec3 k : attenuations) {
+            const sh::LightSample a = sh::attenuatedPointLight(light, vec3(1.0f), k, surface);
+            const double exact = 1.0 / (double(k.x) + double(k.y) * d + double(k.z) * d * d);
+            EXPECT_NEAR(a.intensity.x, exact, kProductUlps * kEps * exact) << light.x << ", c " << k.x << " " << k.y;
+        }
+    }
+    // Two points near float's maximum on opposite sides: the offset is longer than any
+    // float; the distance is limited to 1e38 and the attenuation is 0, not NaN.
+    const float big = std::numeric_limits<float>::max();
+    const vec3 corner(big), opposite(-1e19f);
+    EXPECT_EQ(sh::lightDistance(corner, opposite), 1e38f);
+    const sh::LightSample a = sh::attenuatedPointLight(corner, vec3(1.0f), vec3(1.0f, 0.0f, 1.0f), opposite);
+    EXPECT_EQ(a.intensity, vec3(0.0f));
+    EXPECT_NEAR(glm::length(dvec3(a.toLight) - dvec3(1.0 / std::sqrt(3.0))), 0.0, 8.0 * kEps);
+    // Nearer than 1e18, the plain length, bit for bit.
+    EXPECT_EQ(sh::lightDistance(vec3(3.0f, 4.0f, 12.0f), vec3(0.0f)), 13.0f);
+    EXPECT_EQ(sh::lightDistance(vec3(1e17f, 0.0f, 0.0f), vec3(0.0f)), glm::length(vec3(1e17f, 0.0f, 0.0f)));
+}
+
+// A cosine rounded above 1 counts as 1: the lobe stays in [0, 1] at any exponent. Before,
+// (1 + 1.2e-7)^s was 1.13 at s = 1e6 and infinite from s = 7.4e8.
+TEST(ShadingGuards, CosineAboveOneIsOne) {
+    const float above = std::nextafter(1.0f, 2.0f);
+    for (float s : {1.0f, 1e6f, 1e9f, std::numeric_limits<float>::max()}) {
+        EXPECT_EQ(sh::cosinePower(above, s), 1.0f) << s;
+        EXPECT_EQ(sh::specularLobe(1.0001f, s), 1.0f) << s;
+    }
+    EXPECT_EQ(sh::cosinePower(1.0f, 1e9f), 1.0f);
+    // Below 1 the power as before, down to 0 for a huge exponent.
+    EXPECT_EQ(sh::cosinePower(0.5f, 2.0f), 0.25f);
+    EXPECT_EQ(sh::cosinePower(std::nextafter(1.0f, 0.0f), std::numeric_limits<float>::max()), 0.0f);
+    // The spot factor is a cosine power too.
+    EXPECT_EQ(sh::spotFalloff(vec3(0.0f, 0.0f, -1.0f), vec3(0.0f, 0.0f, 1.0001f), 0.5f, 1e9f), 1.0f);
+    // Through blinnPhong: a normal a few ulp longer than 1 right at H (N.H > 1), at a
+    // shininess near float's maximum, with a zero specular color in one channel (an
+    // infinite lobe would make that channel NaN).
+    Problem p = directional(vec3(0.0f, 0.0f, 1.0000002f), kZ, kZ, 3e38f);
+    p.specular = vec3(0.0f, 0.5f, 1.0f);
+    const sh::LightTerms t = floatTerms(p);
+    EXPECT_EQ(t.specular, vec3(0.0f, 0.5f, 1.0f));
+}
+
 // The text of a file under the source tree, or "" if it cannot be read.
 std::string sourceText(const std::string& path) {
     std::ifstream file(SHADECHECK_SOURCE_DIR "/" + path);
@@ -656,6 +838,6 @@ TEST(ShadingSource, GlslCheckCallsEveryFunction) {
             EXPECT_NE(main.find(name + "("), std::string::npos) << name;
         }
     }
-    EXPECT_EQ(functions, 12);  // so that the scan cannot silently find nothing
+    EXPECT_EQ(functions, 14);  // so that the scan cannot silently find nothing
 }
 }  // namespace

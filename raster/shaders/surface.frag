@@ -14,7 +14,16 @@ void main() {
 #if SHADING_FLAT
     vec3 normal = eyeNormal;
 #else
-    vec3 normal = normalize(eyeNormal);
+    // Vertex normals that cancel (a mesh folded onto itself: opposite normals at the
+    // corners) interpolate to 0 somewhere, and normalize(0) is NaN. There the face
+    // normal is used, as the tracer does (raytrace/surface.cpp): the cross product of
+    // the surface point's screen derivatives lies along it, towards the viewer, and is
+    // turned to the counter-clockwise side for a back face, as Embree's Ng is. The
+    // derivatives are taken outside the branch: GLSL leaves them undefined inside
+    // non-uniform control flow.
+    vec3 face = cross(dFdx(eyePosition), dFdy(eyePosition));
+    face = gl_FrontFacing ? face : -face;
+    vec3 normal = dot(eyeNormal, eyeNormal) > 0.0f ? normalize(eyeNormal) : normalize(face);
 #endif
 
 #if SHADING_PHONG

@@ -1,0 +1,420 @@
+// Tests of the HTML report (compare/html_report.h): the encodings the page decodes
+// (half floats, delta-coded byte planes, zlib, base64), the page's data decoded back
+// as the page's script decodes it, self-containment, and escaping.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <zlib.h>
+
+#include "compare/compare.h"
+#include "compare/html_report.h"
+#include "compare/suite.h"
+#include "image/aov.h"
+
+namespace shadecheck::compare {
+namespace {
+
+using namespace html_detail;
+using image::Frame;
+using nlohmann::json;
+
+// --- half floats --------------------------------------------------------------------
+
+TEST(HalfFloat, ExactValuesKeepTheirBits) {
+    EXPECT_EQ(0x0000u, halfBits(0.0f));
+    EXPECT_EQ(0x8000u, halfBits(-0.0f));
+    EXPECT_EQ(0x3c00u, halfBits(1.0f));
+    EXPECT_EQ(0xc000u, halfBits(-2.0f));
+    EXPECT_EQ(0x3555u, halfBits(0x1.554p-2f));  // 0.333251953125
+    EXPECT_EQ(0x7bffu, halfBits(65504.0f));     // the largest half
+    EXPECT_EQ(0x0400u, halfBits(0x1p-14f));     // the smallest normal
+    EXPECT_EQ(0x0001u, halfBits(0x1p-24f));     // the smallest subnormal
+    EXPECT_EQ(0x03ffu, halfBits(0x3ffp-24f));   // the largest subnormal
+    EXPECT_EQ(0x7c00u, halfBits(std::numeric_limits<float>::infinity()));
+    EXPECT_EQ(0xfc00u, halfBits(-std::numeric_limits<float>::infinity()));
+}
+
+TEST(HalfFloat, EveryHalfRoundTrips) {
+    for (std::uint32_t h = 0; h < 65536; ++h) {
+        const auto bits = static_cast<std::uint16_t>(h);
+        const float v = halfValue(bits);
+        if (std::isnan(v)) {
+            EXPECT_TRUE(std::isnan(halfValue(halfBits(v)))) << std::hex << h;
+            continue;
+        }
+        ASSERT_EQ(bits, halfBits(v)) << std::hex << h << " = " << v;
+    }
+}
+
+TEST(HalfFloat, RoundsToNearestTiesToEven) {
+    // Between 1 (0x3c00) and its successor 1 + 2^-10: halfway ties go to the even one.
+    EXPECT_EQ(0x3c00u, halfBits(1.0f + 0x1p-11f));
+    EXPECT_EQ(0x3c02u, halfBits(1.0f + 3 * 0x1p-11f));
+    EXPECT_EQ(0x3c01u, halfBits(1.0f + 0x1p-11f + 0x1p-20f));
+    EXPECT_EQ(0x3c00u, halfBits(1.0f + 0x1p-11f - 0x1p-20f));
+    // A carry out of the significand goes into the exponent: just under 2 rounds to 2.
+    EXPECT_EQ(0x4000u, halfBits(2.0f - 0x1p-13f));
+    // Subnormals: ties to even in units of 2^-24.
+    EXPECT_EQ(0x0000u, halfBits(0x1p-25f));
+    EXPECT_EQ(0x0002u, halfBits(3 * 0x1p-25f));
+    EXPECT_EQ(0x0001u, halfBits(0x1p-25f + 0x1p-30f));
+    EXPECT_EQ(0x0000u, halfBits(1e-30f));
+    // The largest subnormal rounds up into the smallest normal.
+    EXPECT_EQ(0x0400u, halfBits(0x3ffp-24f + 0x1p-25f));
+    // Overflow: from 65520 (65504 + half an ulp) up, infinity; below it, 65504.
+    EXPECT_EQ(0x7bffu, halfBits(65519.996f));
+    EXPECT_EQ(0x7c00u, halfBits(65520.0f));
+    EXPECT_EQ(0xfc00u, halfBits(-1e10f));
+}
+
+TEST(HalfFloat, NanStaysNan) {
+    const std::uint16_t bits = halfBits(std::numeric_limits<float>::quiet_NaN());
+    EXPECT_EQ(0x7c00u, bits & 0x7c00u);
+    EXPECT_NE(0u, bits & 0x03ffu);
+    EXPECT_TRUE(std::isnan(halfValue(bits)));
+}
+
+TEST(HalfFloat, NearestOfNeighbours) {
+    // For values across the range, no other half is nearer than the one chosen.
+    for (float v = 1e-7f; v < 60000.0f; v *= 1.0137f) {
+        const std::uint16_t h = halfBits(v);
+        const double error = std::abs(static_cast<double>(halfValue(h)) - v);
+        for (int d : {-1, 1}) {
+            const auto neighbour = static_cast<std::uint16_t>(h + d);
+            if (std::isinf(halfValue(neighbour))) continue;
+            EXPECT_LE(error, std::abs(static_cast<double>(halfValue(neighbour)) - v)) << v;
+        }
+    }
+}
+
+// --- planes, base64, zlib -----------------------------------------------------------
+
+TEST(HalfPlanes, DeltaCodedAlongRowsLowBytesThenHighBytes) {
+    const std::vector<std::vector<std::uint16_t>> planes{{0x0102, 0x0105, 0x0100, 0x3c00, 0x3c00, 0x0001}};
+    const std::vector<std::uint8_t> packed = packHalfPlanes(3, 2, planes);
+    // Row 0: 0x0102, +3, -5 (0xfffb); row 1 starts from 0 again: 0x3c00, 0, 0xc401.
+    const std::vector<std::uint8_t> expected{0x02, 0x03, 0xfb, 0x00, 0x00, 0x01,   // low bytes
+                                             0x01, 0x00, 0xff, 0x3c, 0x00, 0xc4};  // high bytes
+    EXPECT_EQ(expected, packed);
+    EXPECT_THROW(packHalfPlanes(4, 2, planes), std::invalid_argument);
+}
+
+TEST(Base64, Rfc4648Vectors) {
+    auto b = [](std::string text) {
+        return base64(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    };
+    EXPECT_EQ("", b(""));
+    EXPECT_EQ("Zg==", b("f"));
+    EXPECT_EQ("Zm8=", b("fo"));
+    EXPECT_EQ("Zm9v", b("foo"));
+    EXPECT_EQ("Zm9vYg==", b("foob"));
+    EXPECT_EQ("Zm9vYmE=", b("fooba"));
+    EXPECT_EQ("Zm9vYmFy", b("foobar"));
+    const std::vector<std::uint8_t> high{0xff, 0xfe, 0x00};
+    EXPECT_EQ("//4A", base64(high));
+}
+
+std::vector<std::uint8_t> fromBase64(const std::string& text) {
+    std::vector<std::uint8_t> out;
+    std::uint32_t group = 0;
+    int bits = 0;
+    for (char c : text) {
+        int v = c >= 'A' && c <= 'Z' ? c - 'A' : c >= 'a' && c <= 'z' ? c - 'a' + 26 : c >= '0' && c <= '9' ? c - '0' + 52
+              : c == '+' ? 62 : c == '/' ? 63 : -1;
+        if (v < 0) continue;  // padding
+        group = (group << 6) | static_cast<std::uint32_t>(v);
+        bits += 6;
+        if (bits >= 8) {
+            bits -= 8;
+            out.push_back(static_cast<std::uint8_t>((group >> bits) & 0xffu));
+        }
+    }
+    return out;
+}
+
+std::vector<std::uint8_t> inflate(const std::vector<std::uint8_t>& stream, std::size_t size) {
+    std::vector<std::uint8_t> out(size + 1);
+    uLongf length = static_cast<uLongf>(out.size());
+    EXPECT_EQ(Z_OK, uncompress(out.data(), &length, stream.data(), static_cast<uLong>(stream.size())));
+    out.resize(length);
+    return out;
+}
+
+TEST(Zlib, StreamInflatesToTheInput) {
+    std::vector<std::uint8_t> bytes(10000);
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>((i * i) % 251);
+    const std::vector<std::uint8_t> stream = zlibCompress(bytes);
+    EXPECT_EQ(0x78, stream.at(0));  // a zlib header (RFC 1950), not raw deflate or gzip
+    EXPECT_EQ(bytes, inflate(stream, bytes.size()));
+}
+
+// --- the page -----------------------------------------------------------------------
+
+constexpr int width = 12;
+constexpr int height = 8;
+
+// A render-like frame: a square object covering the middle, shaded with a gradient, a
+// specular spot in the reference only (so that the test misses a highlight).
+Frame render(bool withHighlight, float shift) {
+    Frame f = image::aov::makeRenderFrame(width, height);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * width + x;
+            if (x < 1 || x > 10 || y < 1 || y > 6) continue;
+            const float ambient = 0.1f, diffuse = 0.05f * x + shift;
+            const bool spot = withHighlight && x >= 4 && x <= 7 && y >= 2 && y <= 5;
+            const float specular = spot ? 0.9f : 0.0f;
+            f.channel("A")[i] = 1.0f;
+            f.channel("objectID")[i] = 0.0f;
+            f.channel("primID")[i] = 0.0f;
+            for (int c = 0; c < 3; ++c) {
+                f.channel(image::aov::ambient[c])[i] = ambient;
+                f.channel(image::aov::diffuse[c])[i] = diffuse;
+                f.channel(image::aov::specular[c])[i] = specular;
+                f.channel(image::aov::color[c])[i] = ambient + diffuse + specular;
+            }
+        }
+    }
+    return f;
+}
+
+SuiteCase caseOf(const std::string& suite, const std::string& name, const Frame& reference, const Frame& test) {
+    SuiteCase c;
+    c.suite = suite;
+    c.name = name;
+    c.comparisons.push_back({"model", "trace exact", "raster " + name, compare::compare(reference, test, {})});
+    Gate gate = parseGate("model.missed_highlight.count == 0");
+    applyGates(c, std::vector<Gate>{gate});
+    c.notes.push_back("a note");
+    c.timingsMs.emplace_back("raster", 1.5);
+    return c;
+}
+
+std::string between(const std::string& text, const std::string& open, const std::string& close) {
+    const std::size_t start = text.find(open);
+    if (start == std::string::npos) return {};
+    const std::size_t end = text.find(close, start + open.size());
+    return text.substr(start + open.size(), end - start - open.size());
+}
+
+json pageData(const std::string& page) {
+    return json::parse(between(page, "<script type=\"application/json\" id=\"report-data\">", "</script>"));
+}
+
+std::string blobText(const std::string& page, std::size_t id) {
+    return between(page, "<script type=\"application/octet-stream\" id=\"blob-" + std::to_string(id) + "\">", "</script>");
+}
+
+// The page script's decoding, in C++: inflate, then per half plane undo the row deltas.
+std::vector<std::vector<std::uint16_t>> decodePlanes(const std::string& page, const json& description, std::size_t id) {
+    const std::size_t n = description["width"].get<std::size_t>() * description["height"].get<std::size_t>();
+    const std::size_t w = description["width"].get<std::size_t>();
+    std::size_t expected = 0;
+    for (const json& p : description["planes"]) expected += p["type"] == "half" ? 2 * n : n;
+    const std::vector<std::uint8_t> raw = inflate(fromBase64(blobText(page, id)), expected);
+    EXPECT_EQ(expected, raw.size());
+    std::vector<std::vector<std::uint16_t>> planes;
+    std::size_t at = 0;
+    for (const json& p : description["planes"]) {
+        std::vector<std::uint16_t> plane(n);
+        if (p["type"] == "half") {
+            for (std::size_t row = 0; row < n; row += w) {
+                std::uint16_t h = 0;
+                for (std::size_t i = row; i < row + w; ++i) {
+                    h = static_cast<std::uint16_t>(h + raw[at + i] + (raw[at + n + i] << 8));
+                    plane[i] = h;
+                }
+            }
+            at += 2 * n;
+        } else {
+            for (std::size_t i = 0; i < n; ++i) plane[i] = raw[at + i];
+            at += n;
+        }
+        planes.push_back(std::move(plane));
+    }
+    return planes;
+}
+
+TEST(HtmlReport, FramesDecodeToTheirHalfValues) {
+    const Frame reference = render(true, 0.0f), test = render(false, 0.01f);
+    HtmlReport report("a title");
+    report.addCase(caseOf("s.scene", "gouraud", reference, test), reference, test);
+    const std::string page = report.html();
+    const json data = pageData(page);
+    ASSERT_EQ(1u, data["cases"].size());
+    const json& frames = data["cases"][0]["frames"];
+    EXPECT_EQ(width, frames["width"]);
+    EXPECT_EQ("raster gouraud", frames["testName"]);
+    EXPECT_EQ("trace exact", frames["referenceName"]);
+    for (const auto& [key, frame] : {std::pair{"test", &test}, std::pair{"reference", &reference}}) {
+        const std::size_t id = frames[key].get<std::size_t>();
+        const json& description = data["blobs"][id];
+        ASSERT_EQ("planes", description["encoding"]);
+        const auto planes = decodePlanes(page, description, id);
+        ASSERT_EQ(12u, planes.size()) << "R G B and the three terms";
+        for (std::size_t p = 0; p < planes.size(); ++p) {
+            const std::string name = description["planes"][p]["name"];
+            std::span<const float> values = frame->channel(name);
+            for (std::size_t i = 0; i < values.size(); ++i) {
+                ASSERT_EQ(halfBits(values[i]), planes[p][i]) << key << " " << name << " pixel " << i;
+            }
+        }
+    }
+    // The error plane is max |test - reference| over R, G, B; the class plane follows.
+    const std::size_t errorId = frames["error"].get<std::size_t>();
+    const auto error = decodePlanes(page, data["blobs"][errorId], errorId);
+    ASSERT_EQ(2u, error.size());
+    const std::size_t spot = 3 * width + 5, plain = 6 * width + 2, outside = 0;
+    EXPECT_NEAR(0.89, halfValue(error[0][spot]), 1e-3);
+    EXPECT_NEAR(0.01, halfValue(error[0][plain]), 1e-5);
+    EXPECT_EQ(0.0f, halfValue(error[0][outside]));
+    EXPECT_EQ(static_cast<std::uint16_t>(PixelClass::interior), error[1][spot]);
+    EXPECT_EQ(static_cast<std::uint16_t>(PixelClass::edge), error[1][outside]) << "next to the object's corner";
+}
+
+TEST(HtmlReport, CaseCarriesRegionsGatesStatisticsAndHeatMap) {
+    const Frame reference = render(true, 0.0f), test = render(false, 0.0f);
+    HtmlReport report("t");
+    report.addCase(caseOf("s.scene", "gouraud", reference, test), reference, test);
+    const std::string page = report.html();
+    const json data = pageData(page);
+    const json& c = data["cases"][0];
+    EXPECT_EQ("fail", c["verdict"]) << "the missed highlight breaches the gate";
+    EXPECT_EQ("fail", data["verdict"]);
+    EXPECT_EQ(1, data["counts"]["fail"]);
+    ASSERT_EQ(1u, c["gates"].size());
+    EXPECT_EQ("fail", c["gates"][0]["verdict"]);
+    ASSERT_GE(c["frames"]["regions"].size(), 1u);
+    const json& region = c["frames"]["regions"][0];
+    EXPECT_EQ("missed", region["kind"]);
+    EXPECT_EQ("M1", region["label"]);
+    EXPECT_EQ(json::array({4, 2, 7, 5}), region["box"]);
+    EXPECT_EQ(16, region["pixels"]);
+    const json& rows = c["comparisons"][0]["rows"];
+    EXPECT_EQ("overall", rows[0][0]);
+    EXPECT_EQ("interior", rows[1][0]);
+    EXPECT_EQ(1, c["comparisons"][0]["artifacts"]["missed"]["count"]);
+    // The heat map: a PNG of the frame's size times its zoom.
+    const json& heat = c["frames"]["heatmap"];
+    const std::size_t heatId = heat["blob"].get<std::size_t>();
+    EXPECT_EQ("png", data["blobs"][heatId]["encoding"]);
+    const std::vector<std::uint8_t> png = fromBase64(blobText(page, heatId));
+    ASSERT_GT(png.size(), 24u);
+    EXPECT_EQ(0, std::memcmp(png.data(), "\x89PNG", 4));
+    auto be32 = [&](std::size_t at) {
+        return (png[at] << 24) | (png[at + 1] << 16) | (png[at + 2] << 8) | png[at + 3];
+    };
+    EXPECT_EQ(width * heat["zoom"].get<int>(), be32(16));
+    EXPECT_EQ(height * heat["zoom"].get<int>(), be32(20));
+    EXPECT_EQ(data["palette"]["missed"], "#00ffff");
+}
+
+TEST(HtmlReport, ARepeatedReferenceIsStoredOnce) {
+    const Frame reference = render(true, 0.0f), flat = render(false, 0.02f), phong = render(true, 0.001f);
+    HtmlReport report("t");
+    report.addCase(caseOf("s.scene", "flat", reference, flat), reference, flat);
+    report.addCase(caseOf("s.scene", "phong", reference, phong), reference, phong);
+    const json data = pageData(report.html());
+    const json& a = data["cases"][0]["frames"];
+    const json& b = data["cases"][1]["frames"];
+    EXPECT_EQ(a["reference"], b["reference"]);
+    EXPECT_NE(a["test"], b["test"]);
+    ASSERT_EQ(1u, data["suites"].size());
+    EXPECT_EQ(json::array({0, 1}), data["suites"][0]["cases"]);
+}
+
+TEST(HtmlReport, SelfContained) {
+    const Frame reference = render(true, 0.0f), test = render(false, 0.0f);
+    HtmlReport report("t");
+    report.addCase(caseOf("s.scene", "gouraud", reference, test), reference, test);
+    report.addFigure("s.scene", "a plot", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10\" height=\"10\"></svg>");
+    const std::string page = report.html();
+    EXPECT_TRUE(page.starts_with("<!DOCTYPE html>"));
+    for (const char* external : {"src=\"http", "href=\"http", "src='http", "<link", "@import", "url(", "fetch(",
+                                 "XMLHttpRequest", "<script src"}) {
+        EXPECT_EQ(std::string::npos, page.find(external)) << external;
+    }
+    EXPECT_EQ(std::string::npos, page.find("@@")) << "a template token left unfilled";
+    EXPECT_NE(std::string::npos, page.find("DecompressionStream"));
+    EXPECT_NE(std::string::npos, page.find("image-rendering: pixelated"));
+}
+
+TEST(HtmlReport, TextIsEscapedWhereverItLands) {
+    // A suite name that would end the data's <script> element, a title with markup and
+    // with a template token in it.
+    const std::string suite = "evil</script><script>alert(1)</script>.scene";
+    const Frame reference = render(true, 0.0f), test = render(false, 0.0f);
+    HtmlReport report("<b>@@DATA@@</b>");
+    report.addCase(caseOf(suite, "gouraud", reference, test), reference, test);
+    const std::string page = report.html();
+    EXPECT_NE(std::string::npos, page.find("<title>&lt;b&gt;@@DATA@@&lt;/b&gt;</title>"));
+    EXPECT_EQ(std::string::npos, page.find("<script>alert"));
+    EXPECT_EQ(std::string::npos, page.find("evil</script>"));
+    const json data = pageData(page);
+    EXPECT_EQ(suite, data["cases"][0]["suite"]);
+    EXPECT_EQ("<b>@@DATA@@</b>", data["title"]);
+}
+
+TEST(HtmlReport, AnimationsKeepTheirFramesInOrder) {
+    Frame a = render(true, 0.0f), b = render(false, 0.0f);
+    HtmlReport report("t");
+    SuiteCase c;
+    c.suite = "s.scene";
+    c.name = "phong";
+    report.addCase(c);
+    const std::size_t animation =
+        report.addAnimation("s.scene", "orbit", "a caption", {{"gouraud", ""}, {"phong specular", "specular"}});
+    const Frame* first[] = {&a, &b};
+    const Frame* second[] = {&b, &a};
+    report.addAnimationFrame(animation, first, "frame one");
+    report.addAnimationFrame(animation, second, "frame two");
+    const json data = pageData(report.html());
+    const json& anim = data["suites"][0]["animations"][0];
+    EXPECT_EQ("orbit", anim["title"]);
+    EXPECT_EQ(json::array({"gouraud", "phong specular"}), anim["tracks"]);
+    EXPECT_EQ(width, anim["width"]);
+    EXPECT_EQ(height, anim["height"]);
+    ASSERT_EQ(2u, anim["frames"].size());
+    // Track 0 draws the color, track 1 the specular layer (b's is black, a's has the
+    // spot); a frame repeated is stored as the same pictures.
+    EXPECT_NE(anim["frames"][0][0], anim["frames"][1][0]);
+    EXPECT_NE(anim["frames"][0][0], anim["frames"][0][1]);
+    EXPECT_NE(anim["frames"][0][1], anim["frames"][1][1]);
+    report.addAnimationFrame(animation, first, "frame three");
+    const json again = pageData(report.html())["suites"][0]["animations"][0]["frames"];
+    EXPECT_EQ(again[0], again[2]);
+    EXPECT_EQ(json::array({"frame one", "frame two"}), anim["captions"]);
+    EXPECT_EQ(nullptr, data["cases"][0]["frames"]);
+    const Frame* one[] = {&a};
+    EXPECT_THROW(report.addAnimationFrame(animation, one, ""), std::invalid_argument);
+    EXPECT_THROW(report.addAnimationFrame(animation + 1, first, ""), std::invalid_argument);
+    EXPECT_THROW(report.addAnimation("s.scene", "none", "", {}), std::invalid_argument);
+    const Frame other = image::aov::makeRenderFrame(width + 1, height);
+    const Frame* wrongSize[] = {&a, &other};
+    EXPECT_THROW(report.addAnimationFrame(animation, wrongSize, ""), std::invalid_argument);
+    Frame bare(width, height);
+    for (const char* c : {"R", "G", "B"}) bare.addChannel(c);
+    const Frame* noSpecular[] = {&a, &bare};
+    EXPECT_THROW(report.addAnimationFrame(animation, noSpecular, ""), std::invalid_argument);
+}
+
+TEST(HtmlReport, RefusesWhatItCannotDraw) {
+    const Frame reference = render(true, 0.0f), test = render(false, 0.0f);
+    HtmlReport report("t");
+    const SuiteCase c = caseOf("s.scene", "gouraud", reference, test);
+    EXPECT_THROW(report.addCase(c, reference, test, "implementation"), std::invalid_argument);
+    const Frame small = image::aov::makeRenderFrame(4, 4);
+    EXPECT_THROW(report.addCase(c, small, small), std::invalid_argument);
+    EXPECT_THROW(report.addFigure("s.scene", "x", "<?xml version=\"1.0\"?><svg/>"), std::invalid_argument);
+    EXPECT_EQ(0u, report.caseCount());
+}
+
+}  // namespace
+}  // namespace shadecheck::compare
