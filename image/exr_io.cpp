@@ -6,6 +6,7 @@
 #include <atomic>
 #include <bit>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <new>
 #include <optional>
@@ -78,6 +79,83 @@ Frame frameFor(const Imath::Box2i& window, const std::filesystem::path& path) {
     }
 }
 
+// OpenEXR's compression codes, the byte stored in the header; Imf::Compression and
+// Core's exr_compression_t both use these values.
+constexpr std::array<std::string_view, 10> compressionNames{
+    "none", "RLE", "ZIPS", "ZIP", "PIZ", "PXR24", "B44", "B44A", "DWAA", "DWAB"};
+
+// The largest factor by which a compression can expand its stored bytes, or 0 for one
+// we do not read. Bounds of the formats themselves, not measurements:
+//   RLE    a run of at most 128 bytes is stored in 2;
+//   ZIP(S) deflate's own limit, 1032:1 (zlib's documentation);
+//   PIZ    OpenEXR's Huffman coder stores a run of at most 256 16-bit symbols in no less
+//          than 10 bits (symbol, run code, 8-bit count): 512 bytes in 1.25;
+//   PXR24  deflate after 32-bit values shrink to 24 bits: 1032 * 4/3;
+//   B44(A) a 4x4 block of HALF (32 bytes) in 14 bytes, or 3 when flat (B44A).
+// DWAA and DWAB are lossy, and their expansion (deflate over run-length codes over a
+// DCT) has no such bound: a header's claim could not be checked before allocating.
+// A header that claims more pixel data than its file can hold is a lie we refuse before
+// allocating anything: a 4 KiB file must not cost 3 GiB.
+std::uint64_t maxExpansion(int compression) {
+    switch (compression) {
+        case 0: return 1;
+        case 1: return 64;
+        case 2:
+        case 3: return 1032;
+        case 4: return 410;
+        case 5: return 1376;
+        case 6: return 3;
+        case 7: return 11;
+        default: return 0;
+    }
+}
+
+std::string byteCount(std::uint64_t bytes) {
+    char text[32];
+    if (bytes < 1024) {
+        std::snprintf(text, sizeof text, "%llu bytes", static_cast<unsigned long long>(bytes));
+    } else if (bytes < (std::uint64_t{1} << 20)) {
+        std::snprintf(text, sizeof text, "%.1f KiB", static_cast<double>(bytes) / 1024.0);
+    } else if (bytes < (std::uint64_t{1} << 30)) {
+        std::snprintf(text, sizeof text, "%.1f MiB", static_cast<double>(bytes) / (1 << 20));
+    } else {
+        std::snprintf(text, sizeof text, "%.1f GiB", static_cast<double>(bytes) / (1 << 30));
+    }
+    return text;
+}
+
+// Throws ImageError unless we read the file's compression and the file is large enough
+// to hold `storedBytes` of pixel data (width * height * the channels' sizes) under it.
+// Both readers call this with their header's figures, before allocating.
+void checkPixelDataFits(const std::filesystem::path& path, int compression,
+                        std::uint64_t storedBytes) {
+    const std::string_view name = compression >= 0 && compression < 10
+                                      ? compressionNames[static_cast<std::size_t>(compression)]
+                                      : std::string_view("unknown");
+    const std::uint64_t expansion = maxExpansion(compression);
+    if (expansion == 0) {
+        throw ImageError(path, std::string(name) +
+                                   " compression is not supported (lossy): save the file "
+                                   "with ZIP, PIZ, RLE or no compression");
+    }
+    std::error_code error;
+    const std::uintmax_t fileBytes = std::filesystem::file_size(path, error);
+    if (error) throw ImageError(path, "cannot get the file's size: " + error.message());
+    if (storedBytes / expansion > fileBytes) {
+        throw ImageError(path, "the header claims " + byteCount(storedBytes) +
+                                   " of pixel data, more than a file of " +
+                                   byteCount(fileBytes) + " can hold with " +
+                                   std::string(name) + " compression (truncated or corrupt)");
+    }
+}
+
+// width * height * the sum of the channels' stored sizes, in 64 bits (at most
+// 2^28 pixels times a few thousand bytes: no overflow for any header Frame accepts).
+std::uint64_t storedPixelBytes(const Frame& frame, std::uint64_t bytesPerPixel) {
+    return static_cast<std::uint64_t>(frame.width()) * static_cast<std::uint64_t>(frame.height()) *
+           bytesPerPixel;
+}
+
 // The whole first part through OpenEXR's C++ InputFile: any part type the library reads
 // (scanline or tiled), any compression, with its own error messages. The fallback of
 // readWithCore, which takes the common case faster.
@@ -86,6 +164,12 @@ Frame readWithInputFile(const std::filesystem::path& path) {
     const Imf::Header& header = file.header();
     const Imath::Box2i& window = header.dataWindow();
     Frame frame = frameFor(window, path);
+    std::uint64_t bytesPerPixel = 0;
+    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+        bytesPerPixel += it.channel().type == Imf::HALF ? 2 : 4;
+    }
+    checkPixelDataFits(path, static_cast<int>(header.compression()),
+                       storedPixelBytes(frame, bytesPerPixel));
 
     Imf::FrameBuffer buffer;
     for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
@@ -400,6 +484,11 @@ std::optional<Frame> readWithCore(const std::filesystem::path& path, unsigned th
     if (chunks != (std::int64_t{frame.height()} + linesPerChunk - 1) / linesPerChunk) {
         return std::nullopt;
     }
+    std::uint64_t bytesPerPixel = 0;
+    for (int c = 0; c < channels->num_channels; ++c) {
+        bytesPerPixel += channels->entries[c].pixel_type == EXR_PIXEL_HALF ? 2 : 4;
+    }
+    checkPixelDataFits(path, static_cast<int>(compression), storedPixelBytes(frame, bytesPerPixel));
     // Channels in the file's order, which is Core's decoding order too.
     std::vector<float*> planes;
     for (int c = 0; c < channels->num_channels; ++c) {

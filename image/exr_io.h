@@ -23,7 +23,10 @@ void writeExr(const Frame& frame, const std::filesystem::path& path,
 // every string attribute into metadata. The frame is the data window; its origin,
 // which may be nonzero, is dropped. Channels come back in the file's order, which is
 // sorted by name (OpenEXR keeps channel lists sorted), not the writer's order.
-// Throws ImageError naming path for anything wrong with the file.
+// Throws ImageError naming path for anything wrong with the file, including, before
+// anything is allocated, a header claiming more pixel data than the file can hold under
+// its compression's largest expansion, and DWAA/DWAB compression (lossy, and with no
+// such bound).
 //
 // Decodes on std::thread::hardware_concurrency() threads (the overload: on `threads`,
 // at least 1); the result is bit-identical for any thread count.

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -304,6 +305,8 @@ INSTANTIATE_TEST_SUITE_P(
                     ForeignLayout{Imf::ZIP_COMPRESSION, Imf::DECREASING_Y, false},
                     ForeignLayout{Imf::PIZ_COMPRESSION, Imf::INCREASING_Y, false},
                     ForeignLayout{Imf::PXR24_COMPRESSION, Imf::INCREASING_Y, false},
+                    ForeignLayout{Imf::B44_COMPRESSION, Imf::INCREASING_Y, false},
+                    ForeignLayout{Imf::B44A_COMPRESSION, Imf::INCREASING_Y, false},
                     ForeignLayout{Imf::ZIP_COMPRESSION, Imf::INCREASING_Y, true},
                     ForeignLayout{Imf::NO_COMPRESSION, Imf::INCREASING_Y, true}));
 
@@ -396,6 +399,57 @@ TEST_F(ExrIo, TruncatedFilesNamePath) {
         fs::path cut = dir / ("cut" + std::to_string(keep) + ".exr");
         writeBytes(cut, {bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(keep)});
         expectNamesPath(imageErrorOf([&] { readExr(cut); }), cut, "");
+    }
+}
+
+// The bytes of path with its header's data window made (0,0)-(side-1,side-1): a small
+// file whose header claims a huge image.
+std::vector<char> withDataWindowSide(const fs::path& path, std::int32_t side) {
+    std::vector<char> bytes = bytesOf(path);
+    const std::string key("dataWindow\0box2i\0", 17);
+    auto at = std::search(bytes.begin(), bytes.end(), key.begin(), key.end());
+    EXPECT_NE(at, bytes.end());
+    // After the name and type: the attribute's size (4 bytes), then xMin yMin xMax yMax.
+    const std::size_t maxAt = static_cast<std::size_t>(at - bytes.begin()) + key.size() + 4 + 8;
+    const std::int32_t max = side - 1;  // little-endian, as EXR stores it
+    for (std::size_t k = 0; k < 2; ++k) std::memcpy(&bytes[maxAt + 4 * k], &max, 4);
+    return bytes;
+}
+
+// A fuzzer's find: a small file whose header claimed a frame near the size limit, with
+// many channels, made the reader allocate gigabytes before it noticed that the pixel
+// data was not there. 5792^2 pixels is just under Frame's limit of 2^25.
+TEST_F(ExrIo, AHeaderClaimingMorePixelsThanTheFileHoldsIsRefused) {
+    for (ExrCompression compression : {ExrCompression::none, ExrCompression::zip}) {
+        fs::path small = dir / "small.exr";
+        writeExr(patternFrame(), small, compression);
+        fs::path liar = dir / "liar.exr";
+        writeBytes(liar, withDataWindowSide(small, 5792));
+        expectNamesPath(imageErrorOf([&] { readExr(liar); }), liar, "the header claims");
+        for (unsigned threads : {1u, 2u}) {
+            expectNamesPath(imageErrorOf([&] { readExr(liar, threads); }), liar,
+                            "the header claims");
+        }
+    }
+}
+
+TEST_F(ExrIo, LossyDwaCompressionIsRefusedWithTheWayOut) {
+    for (Imf::Compression compression : {Imf::DWAA_COMPRESSION, Imf::DWAB_COMPRESSION}) {
+        fs::path path = dir / "dwa.exr";
+        Imf::Header header(8, 8);
+        header.compression() = compression;
+        header.channels().insert("Y", Imf::Channel(Imf::HALF));
+        std::vector<half> luminance(64, half(0.5f));
+        Imf::FrameBuffer buffer;
+        buffer.insert("Y", Imf::Slice::Make(Imf::HALF, luminance.data(), header.dataWindow()));
+        {
+            Imf::OutputFile file(path.c_str(), header);
+            file.setFrameBuffer(buffer);
+            file.writePixels(8);
+        }
+        const std::string name = compression == Imf::DWAA_COMPRESSION ? "DWAA" : "DWAB";
+        expectNamesPath(imageErrorOf([&] { readExr(path); }), path,
+                        name + " compression is not supported (lossy): save the file with ZIP");
     }
 }
 
