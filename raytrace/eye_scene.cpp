@@ -19,8 +19,12 @@ EyeObject toEyeSpace(const scenes::Object& object, const glm::mat4& view) {
     const glm::mat3 normalMatrix = scenes::normalMatrix(modelView);
     eye.positions.reserve(object.mesh.positions.size());
     for (glm::vec3 p : object.mesh.positions) eye.positions.push_back(glm::vec3(modelView * glm::vec4(p, 1.0f)));
+    eye.transformedNormals.reserve(object.mesh.normals.size());
     eye.normals.reserve(object.mesh.normals.size());
-    for (glm::vec3 n : object.mesh.normals) eye.normals.push_back(glm::normalize(normalMatrix * n));
+    for (glm::vec3 n : object.mesh.normals) {
+        eye.transformedNormals.push_back(normalMatrix * n);
+        eye.normals.push_back(glm::normalize(eye.transformedNormals.back()));
+    }
     eye.triangles = object.mesh.triangles;
     return eye;
 }

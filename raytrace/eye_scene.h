@@ -20,9 +20,12 @@ struct EyeObject {
     int id = 0;  // scenes::Object::id, written to the objectID layer
     scenes::Material material;
     // Vertices by view * model in float, as a vertex shader computes them; normals by
-    // the inverse transpose of its 3x3 part, renormalized at each vertex (the Gouraud
-    // formula needs unit normals there, and Phong interpolates these).
+    // the inverse transpose of its 3x3 part, as they come out of it (what GL's vertex
+    // shader hands Phong to interpolate: under a non-uniform scale their lengths differ,
+    // which weights the interpolation) and renormalized (what the formula needs at a
+    // vertex, for Gouraud and flat).
     std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> transformedNormals;
     std::vector<glm::vec3> normals;
     std::vector<glm::uvec3> triangles;
     // Set when the analytic surface replaces the tessellation (`exact` mode).

@@ -20,8 +20,10 @@ SurfacePoint surfacePoint(const EyeObject& object, unsigned primID, float u, flo
     if (mode == TraceShading::flat) {
         point.normal = object.normals[tri[2]];
     } else {
-        glm::vec3 sum = (1.0f - u - v) * object.normals[tri[0]] + u * object.normals[tri[1]] +
-                        v * object.normals[tri[2]];
+        // As GL interpolates eyeNormal (raster/shaders/surface.vert): the transformed
+        // normals, not yet unit length.
+        const std::vector<glm::vec3>& n = object.transformedNormals;
+        glm::vec3 sum = (1.0f - u - v) * n[tri[0]] + u * n[tri[1]] + v * n[tri[2]];
         // Vertex normals that cancel (a mesh folded onto itself) leave no direction:
         // fall back to the face's rather than shade with NaN.
         point.normal = glm::dot(sum, sum) > 0.0f ? glm::normalize(sum) : glm::normalize(ng);
