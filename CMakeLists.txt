@@ -48,6 +48,7 @@ find_package(tinyobjloader CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
+include(scripts/embed_text.cmake)
 add_subdirectory(shading)
 if(SHADECHECK_FUZZ)
   # The readers are what untrusted bytes reach; the fuzzer's coverage and sanitizer

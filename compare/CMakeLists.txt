@@ -36,31 +36,18 @@ find_package(Threads REQUIRED)  # read_pair.cpp reads the two images on two thre
 target_link_libraries(compare PUBLIC image nlohmann_json::nlohmann_json PRIVATE Threads::Threads)
 
 # The HTML report (html_report.h): its page is compare/report/'s template, embedded
-# into a generated header at build time (embed_assets.cmake), the per-pixel values
+# into a generated header at build time (scripts/embed_text.cmake), the per-pixel values
 # zlib-compressed for the browser's DecompressionStream.
 set(COMPARE_REPORT_ASSETS
   reportHtml=compare/report/report.html
   reportCss=compare/report/report.css
   reportJs=compare/report/report.js
 )
-set(COMPARE_REPORT_DEPENDS)
-foreach(entry IN LISTS COMPARE_REPORT_ASSETS)
-  string(REGEX REPLACE "^[^=]*=" "" path "${entry}")
-  list(APPEND COMPARE_REPORT_DEPENDS "${PROJECT_SOURCE_DIR}/${path}")
-endforeach()
-set(COMPARE_REPORT_HEADER "${CMAKE_CURRENT_BINARY_DIR}/generated/compare/report_assets.h")
-string(REPLACE ";" "|" COMPARE_REPORT_ASSETS_ARG "${COMPARE_REPORT_ASSETS}")
-set(COMPARE_REPORT_STAMP "${CMAKE_CURRENT_BINARY_DIR}/report_assets.stamp")
-add_custom_command(
-  OUTPUT "${COMPARE_REPORT_STAMP}"
-  BYPRODUCTS "${COMPARE_REPORT_HEADER}"
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${COMPARE_REPORT_HEADER} -DROOT=${PROJECT_SOURCE_DIR}
-          "-DFILES=${COMPARE_REPORT_ASSETS_ARG}" -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
-  COMMAND ${CMAKE_COMMAND} -E touch "${COMPARE_REPORT_STAMP}"
-  DEPENDS ${COMPARE_REPORT_DEPENDS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
-  COMMENT "Embedding the HTML report's template into compare/report_assets.h"
-  VERBATIM)
+shadecheck_embed_text(TARGET compare
+  HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/compare/report_assets.h
+  NAMESPACE shadecheck::compare::assets DELIMITER asset
+  FILES ${COMPARE_REPORT_ASSETS})
 find_package(ZLIB REQUIRED)
-target_sources(compare PRIVATE ${COMPARE_REPORT_STAMP} html_report.cpp)
+target_sources(compare PRIVATE html_report.cpp)
 target_include_directories(compare PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(compare PRIVATE ZLIB::ZLIB)

@@ -17,30 +17,7 @@ set(RASTER_GLSL_FILES
   fullscreenVertex=raster/shaders/fullscreen.vert
   probeFragment=raster/shaders/probe.frag
 )
-set(RASTER_GLSL_DEPENDS)
-foreach(entry IN LISTS RASTER_GLSL_FILES)
-  string(REGEX REPLACE "^[^=]*=" "" path "${entry}")
-  list(APPEND RASTER_GLSL_DEPENDS "${PROJECT_SOURCE_DIR}/${path}")
-endforeach()
-set(RASTER_GLSL_HEADER "${CMAKE_CURRENT_BINARY_DIR}/generated/raster/glsl_sources.h")
-# The list travels to the script joined by "|" (a ";" would split the argument).
-string(REPLACE ";" "|" RASTER_GLSL_FILES_ARG "${RASTER_GLSL_FILES}")
-# The script rewrites the header only when its text changes (so nothing recompiles
-# for a comment-free touch); the stamp records that the step ran, so it runs only
-# after one of its inputs changed.
-set(RASTER_GLSL_STAMP "${CMAKE_CURRENT_BINARY_DIR}/glsl_sources.stamp")
-add_custom_command(
-  OUTPUT "${RASTER_GLSL_STAMP}"
-  BYPRODUCTS "${RASTER_GLSL_HEADER}"
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${RASTER_GLSL_HEADER} -DROOT=${PROJECT_SOURCE_DIR}
-          "-DFILES=${RASTER_GLSL_FILES_ARG}" -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_glsl.cmake
-  COMMAND ${CMAKE_COMMAND} -E touch "${RASTER_GLSL_STAMP}"
-  DEPENDS ${RASTER_GLSL_DEPENDS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_glsl.cmake
-  COMMENT "Embedding the GLSL sources into raster/glsl_sources.h"
-  VERBATIM)
-
 add_library(raster STATIC
-  ${RASTER_GLSL_STAMP}
   gl_check.cpp
   gl_object.cpp
   gl_context.cpp
@@ -54,6 +31,11 @@ add_library(raster STATIC
   formula_probe.cpp
   mutation.cpp
 )
+shadecheck_embed_text(TARGET raster
+  HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/raster/glsl_sources.h
+  NAMESPACE shadecheck::raster::glsl DELIMITER glsl
+  INCLUDE raster/embedded_source.h SOURCE_STRUCT EmbeddedSource
+  FILES ${RASTER_GLSL_FILES})
 target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # OSMesa only: linking the system libGL as well turns every gl* call into a no-op.
 target_link_libraries(raster PUBLIC scenes image PRIVATE shading PkgConfig::OSMESA)

@@ -1,4 +1,4 @@
-// A source file embedded into the binary at build time (see embed_glsl.cmake).
+// A source file embedded into the binary at build time (see scripts/embed_text.cmake).
 #pragma once
 
 #include <string_view>
