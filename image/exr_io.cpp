@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <limits>
 #include <new>
 #include <optional>
 #include <stdexcept>
@@ -15,6 +17,7 @@
 #include <string_view>
 #include <system_error>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <ImfChannelList.h>
@@ -149,6 +152,95 @@ void checkPixelDataFits(const std::filesystem::path& path, int compression,
     }
 }
 
+// The value sizes of the attribute types OpenEXR's C++ library reads as fixed-size
+// values, whatever size the header states (the file format's standard types).
+std::optional<std::int64_t> fixedValueBytes(std::string_view type) {
+    static constexpr std::pair<std::string_view, std::int64_t> sizes[] = {
+        {"box2i", 16}, {"box2f", 16}, {"chromaticities", 32}, {"compression", 1},
+        {"deepImageState", 1}, {"double", 8}, {"envmap", 1}, {"float", 4}, {"int", 4},
+        {"keycode", 28}, {"lineOrder", 1}, {"m33f", 36}, {"m33d", 72}, {"m44f", 64},
+        {"m44d", 128}, {"rational", 8}, {"tiledesc", 9}, {"timecode", 8}, {"v2i", 8},
+        {"v2f", 8}, {"v2d", 16}, {"v3i", 12}, {"v3f", 12}, {"v3d", 24}};
+    for (const auto& [name, bytes] : sizes) {
+        if (name == type) return bytes;
+    }
+    return std::nullopt;
+}
+
+// OpenEXR 3.1's InputFile allocates a value at whatever size the header gives before
+// reading it (an unknown type's bytes, a preview's pixels), so a 1 KiB file could ask
+// for 1.6 GB (found by fuzz_image); and it reads the standard types as fixed-size values
+// and channel lists up to their terminating 0, ignoring the stated size, so a header
+// whose sizes lie is parsed out of step with them. This walks the headers as InputFile
+// reads them and refuses any file where the two readings part: after the magic number
+// and the version word, attributes `name\0 type\0 size value` (size a little-endian
+// int32) until an empty name ends a header (a multi-part file, version bit 12, has
+// several, and an empty header ends them); every stated size must be the size read,
+// and every value must fit in the file. Throws ImageError otherwise.
+void checkHeadersAreConsistent(const std::filesystem::path& path) {
+    std::error_code error;
+    const std::uintmax_t fileBytes = std::filesystem::file_size(path, error);
+    if (error) throw ImageError(path, "cannot get the file's size: " + error.message());
+    std::ifstream in(path, std::ios::binary);
+    const auto truncated = [&] { return ImageError(path, "truncated file (the header is cut short)"); };
+    auto readUint32 = [&] {
+        unsigned char b[4];
+        if (!in.read(reinterpret_cast<char*>(b), 4)) throw truncated();
+        return std::uint32_t{b[0]} | std::uint32_t{b[1]} << 8 | std::uint32_t{b[2]} << 16 |
+               std::uint32_t{b[3]} << 24;
+    };
+    // A name: at most 255 bytes and a terminating 0.
+    auto readName = [&] {
+        std::string text;
+        for (int c = in.get(); c != 0; c = in.get()) {
+            if (c == std::ifstream::traits_type::eof()) throw truncated();
+            if (text.size() == 255) throw ImageError(path, "corrupt header (a name of over 255 bytes)");
+            text.push_back(static_cast<char>(c));
+        }
+        return text;
+    };
+    in.seekg(4);
+    const bool multipart = (readUint32() & 0x1000) != 0;
+    bool headerStart = true;
+    for (;;) {
+        const std::string name = readName();
+        if (name.empty()) {
+            if (!multipart || headerStart) return;  // the last header ended
+            headerStart = true;                   // another header begins
+            continue;
+        }
+        headerStart = false;
+        const std::string type = readName();
+        const auto stated = static_cast<std::int64_t>(static_cast<std::int32_t>(readUint32()));
+        const auto start = static_cast<std::int64_t>(in.tellg());
+        const std::int64_t left = static_cast<std::int64_t>(fileBytes) - start;
+        std::int64_t read = stated;  // what InputFile reads for the value
+        if (std::optional<std::int64_t> fixed = fixedValueBytes(type)) {
+            read = *fixed;
+        } else if (type == "chlist") {  // channels `name\0` + 16 bytes, then a 0
+            read = 1;
+            for (std::string channel = readName(); !channel.empty(); channel = readName()) {
+                read += static_cast<std::int64_t>(channel.size()) + 1 + 16;
+                if (read > left) break;
+                in.seekg(16, std::ios::cur);
+            }
+        } else if (type == "preview") {  // width, height, then 4 bytes a pixel
+            const std::uint64_t width = readUint32(), height = readUint32();
+            read = width * height <= static_cast<std::uint64_t>(left) / 4
+                       ? 8 + static_cast<std::int64_t>(width * height * 4)
+                       : std::numeric_limits<std::int64_t>::max();
+        }
+        if (stated < 0 || read != stated || stated > left) {
+            throw ImageError(path, "corrupt header: attribute " + name + " (" + type +
+                                       ") states " + std::to_string(stated) +
+                                       " bytes, which " +
+                                       (read != stated ? "its value does not have"
+                                                       : "the file does not hold"));
+        }
+        in.seekg(start + stated);
+    }
+}
+
 // width * height * the sum of the channels' stored sizes, in 64 bits (at most
 // 2^28 pixels times a few thousand bytes: no overflow for any header Frame accepts).
 std::uint64_t storedPixelBytes(const Frame& frame, std::uint64_t bytesPerPixel) {
@@ -210,33 +302,51 @@ Frame readWithInputFile(const std::filesystem::path& path) {
 //
 // Core takes only what it is tested on (tests/test_exr_io.cpp): the first part being a
 // flat scanline image, compressed losslessly. Anything else, and any error Core reports
-// on the way (a truncated or corrupt file), goes to readWithInputFile, so that the
-// C++ library stays the judge of odd files and their error messages stay as they were.
+// while decoding (a truncated or corrupt chunk), goes to readWithInputFile, so that the
+// C++ library stays the judge of odd pixel data and its messages stay as they were. The
+// headers are Core's to judge (CoreFile): a file they are wrong in is refused.
 
-// Core reports errors through this callback as well as by return code; the return code
-// is all we use (a failure means: read with InputFile instead), so it stays quiet
-// rather than printing to stderr, which is Core's default.
-void ignoreCoreMessage(exr_const_context_t, exr_result_t, const char*) {}
+// Core reports errors through this callback as well as by return code. While the file
+// is opened, the message is kept (not printed, Core's default): when the headers are bad
+// it becomes ours. Later ones, from chunks decoded on several threads at once, are
+// dropped: they only mean "read with InputFile instead".
+struct CoreMessage {
+    std::atomic<bool> keeping{true};
+    std::string text;
+};
 
-// Owns an open Core read context; invalid() when the file did not open.
+void keepCoreMessage(exr_const_context_t context, exr_result_t, const char* message) {
+    void* userData = nullptr;
+    if (exr_get_user_data(context, &userData) != EXR_ERR_SUCCESS || userData == nullptr) return;
+    auto& kept = *static_cast<CoreMessage*>(userData);
+    if (kept.keeping && message != nullptr) kept.text = message;
+}
+
+// Owns an open Core read context. Opening parses and checks the headers; a file whose
+// headers Core refuses is refused, with its message.
 class CoreFile {
 public:
     explicit CoreFile(const std::filesystem::path& path) {
         exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
-        init.error_handler_fn = &ignoreCoreMessage;
-        if (exr_start_read(&context, path.c_str(), &init) != EXR_ERR_SUCCESS) {
+        init.error_handler_fn = &keepCoreMessage;
+        init.user_data = &message;
+        const exr_result_t opened = exr_start_read(&context, path.c_str(), &init);
+        message.keeping = false;  // before any decoding thread starts
+        if (opened != EXR_ERR_SUCCESS) {
             exr_finish(&context);  // harmless when start_read left nothing
-            context = nullptr;
+            throw ImageError(path, "cannot read OpenEXR file: " +
+                                       (message.text.empty() ? std::string("corrupt header")
+                                                             : message.text));
         }
     }
     ~CoreFile() { exr_finish(&context); }
     CoreFile(const CoreFile&) = delete;
     CoreFile& operator=(const CoreFile&) = delete;
 
-    bool valid() const { return context != nullptr; }
     exr_const_context_t get() const { return context; }
 
 private:
+    CoreMessage message;  // before context: Core may call back until exr_finish
     exr_context_t context = nullptr;
 };
 
@@ -459,7 +569,6 @@ bool coreTakes(exr_const_context_t context, exr_compression_t compression) {
 // InputFile would refuse too: a subsampled channel, a data window we cannot hold.
 std::optional<Frame> readWithCore(const std::filesystem::path& path, unsigned threads) {
     CoreFile file(path);
-    if (!file.valid()) return std::nullopt;
     exr_const_context_t context = file.get();
     exr_compression_t compression;
     if (exr_get_compression(context, 0, &compression) != EXR_ERR_SUCCESS ||
@@ -591,6 +700,7 @@ Frame readExr(const std::filesystem::path& path) { return readExr(path, defaultT
 Frame readExr(const std::filesystem::path& path, unsigned threads) {
     std::vector<unsigned char> head = detail::readFileBytes(path, exrMagic.size());
     if (!hasExrMagic(head)) throw ImageError(path, "not an OpenEXR file (bad magic number)");
+    checkHeadersAreConsistent(path);
     try {
         if (std::optional<Frame> frame = readWithCore(path, threads)) return std::move(*frame);
         return readWithInputFile(path);

@@ -5,6 +5,8 @@
 #include <array>
 #include <climits>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -77,6 +79,57 @@ void addChannels(Frame& frame, const Level* levels, int channelsInFile, float ma
         g[i] = pixel[grey ? 0 : 1] / maxLevel;
         b[i] = pixel[grey ? 0 : 2] / maxLevel;
         if (alpha) a[i] = pixel[channelsInFile - 1] / maxLevel;
+    }
+}
+
+// stb allocates what a PNG's headers claim before it reads the data behind the claims:
+// a chunk's buffer at the chunk's stated length, and its inflate buffer from IHDR
+// (height rows of a filter byte and the row's samples), growing it for streams that
+// inflate beyond. So an 81-byte file made it allocate 654 MB (found by fuzz_image).
+// Refused first: a chunk longer than what is left of the file (each chunk is a 4-byte
+// big-endian length, a 4-byte type, the data and a 4-byte CRC), and pixel data, as
+// IHDR (always the first chunk, at byte 8) describes it, that cannot come out of the
+// file: deflate expands at most 1032:1 (zlib's documentation). Interlaced images have a
+// little more filter data than this counts, so the bound stays safe.
+void checkPngClaimsFit(const fs::path& path, std::span<const unsigned char> bytes) {
+    auto uint32At = [&](std::size_t at) {
+        return std::uint64_t{bytes[at]} << 24 | std::uint64_t{bytes[at + 1]} << 16 |
+               std::uint64_t{bytes[at + 2]} << 8 | std::uint64_t{bytes[at + 3]};
+    };
+    for (std::size_t at = pngMagic.size(); at + 12 <= bytes.size();) {
+        const std::uint64_t length = uint32At(at);
+        if (length > bytes.size() - at - 12) {
+            const std::string type(reinterpret_cast<const char*>(bytes.data() + at + 4), 4);
+            throw ImageError(path, "cannot read PNG file: chunk " + type + " claims " +
+                                       std::to_string(length) +
+                                       " bytes, more than the file holds (truncated or corrupt)");
+        }
+        at += 12 + static_cast<std::size_t>(length);
+    }
+    if (bytes.size() < 8 + 8 + 13 || std::memcmp(bytes.data() + 12, "IHDR", 4) != 0) {
+        throw ImageError(path, "cannot read PNG file: no IHDR chunk first");
+    }
+    const std::uint64_t width = uint32At(16), height = uint32At(20);
+    const std::uint64_t bitDepth = bytes[24];
+    std::uint64_t samples = 0;
+    switch (bytes[25]) {  // the colour type
+        case 0: samples = 1; break;  // grey
+        case 2: samples = 3; break;  // RGB
+        case 3: samples = 1; break;  // palette index
+        case 4: samples = 2; break;  // grey, alpha
+        case 6: samples = 4; break;  // RGBA
+        default: throw ImageError(path, "cannot read PNG file: unknown colour type");
+    }
+    // Both below 2^31 per the PNG specification (stb checks that too), so no overflow.
+    if (width == 0 || height == 0 || width > 0x7fffffff || height > 0x7fffffff) {
+        throw ImageError(path, "cannot read PNG file: bad image size in IHDR");
+    }
+    const std::uint64_t rawBytes = height * (1 + (width * samples * bitDepth + 7) / 8);
+    if (rawBytes / 1032 > bytes.size()) {
+        throw ImageError(path, "cannot read PNG file: the header claims " + std::to_string(width) +
+                                   "x" + std::to_string(height) + " pixels, more than a file of " +
+                                   std::to_string(bytes.size()) +
+                                   " bytes can hold (truncated or corrupt)");
     }
 }
 
@@ -194,6 +247,7 @@ Frame readImage(const fs::path& path) {
     if (png && !endsWith(bytes, pngEnd)) {
         throw ImageError(path, "cannot read PNG file: truncated (no IEND chunk at the end)");
     }
+    if (png) checkPngClaimsFit(path, bytes);
     return decodeWithStb(path, bytes, png ? "PNG" : "JPEG");
 }
 

@@ -19,6 +19,9 @@
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
+#include <ImfMultiPartOutputFile.h>
+#include <ImfOutputPart.h>
+#include <ImfPartType.h>
 #include <ImfOutputFile.h>
 #include <ImfTiledOutputFile.h>
 #include <gtest/gtest.h>
@@ -431,6 +434,64 @@ TEST_F(ExrIo, AHeaderClaimingMorePixelsThanTheFileHoldsIsRefused) {
                             "the header claims");
         }
     }
+}
+
+// Another: OpenEXR 3.1's InputFile allocates an unknown attribute at the size the header
+// states before reading it, and reads standard types and channel lists without looking
+// at their stated sizes, so a header whose sizes lie is read out of step, and the fuzzer's
+// file (channels stated 4 bytes short) then asked for 1.6 GB. Sizes must be true.
+TEST_F(ExrIo, AHeaderWhoseAttributeSizesLieIsRefused) {
+    fs::path small = dir / "small.exr";
+    writeExr(patternFrame(), small, ExrCompression::zip);
+    struct Lie {
+        std::string attribute;  // name\0type\0, then the size to overwrite
+        std::int32_t statedBytes;
+        std::string reason;
+    };
+    const std::vector<Lie> lies = {
+        {std::string("dataWindow\0box2i\0", 17), 1634692198,
+         "attribute dataWindow (box2i) states 1634692198 bytes, which its value does not have"},
+        {std::string("dataWindow\0box2i\0", 17), 12, "attribute dataWindow (box2i) states 12 bytes"},
+        {std::string("channels\0chlist\0", 16), 0, "attribute channels (chlist) states 0 bytes"},
+        {std::string("compression\0compression\0", 24), -1, "attribute compression (compression) states -1 bytes"},
+    };
+    for (const Lie& lie : lies) {
+        SCOPED_TRACE(lie.reason);
+        std::vector<char> bytes = bytesOf(small);
+        auto at = std::search(bytes.begin(), bytes.end(), lie.attribute.begin(), lie.attribute.end());
+        ASSERT_NE(at, bytes.end());
+        std::memcpy(&*(at + static_cast<std::ptrdiff_t>(lie.attribute.size())), &lie.statedBytes, 4);
+        fs::path liar = dir / "liar.exr";
+        writeBytes(liar, bytes);
+        expectNamesPath(imageErrorOf([&] { readExr(liar); }), liar, "corrupt header: " + lie.reason);
+    }
+}
+
+// Two parts, so that the header walk (checkHeaderFits) crosses a part boundary.
+TEST_F(ExrIo, ReadsTheFirstPartOfAMultiPartFile) {
+    fs::path path = dir / "parts.exr";
+    std::vector<float> first(6 * 4, 0.25f), second(6 * 4, 0.75f);
+    std::vector<Imf::Header> headers(2, Imf::Header(6, 4));
+    for (int part = 0; part < 2; ++part) {
+        headers[part].setName(part == 0 ? "beauty" : "extra");
+        headers[part].setType(Imf::SCANLINEIMAGE);
+        headers[part].channels().insert("Y", Imf::Channel(Imf::FLOAT));
+    }
+    {
+        Imf::MultiPartOutputFile file(path.c_str(), headers.data(), 2);
+        for (int part = 0; part < 2; ++part) {
+            Imf::OutputPart out(file, part);
+            Imf::FrameBuffer buffer;
+            float* values = part == 0 ? first.data() : second.data();
+            buffer.insert("Y", Imf::Slice::Make(Imf::FLOAT, values, headers[part].dataWindow()));
+            out.setFrameBuffer(buffer);
+            out.writePixels(4);
+        }
+    }
+    Frame frame = readExr(path);
+    ASSERT_EQ(frame.channelNames(), Names{"Y"});
+    EXPECT_EQ(frame.at("Y", 5, 3), 0.25f);
+    EXPECT_EQ(frame.metadata().at("name"), "beauty");
 }
 
 TEST_F(ExrIo, LossyDwaCompressionIsRefusedWithTheWayOut) {

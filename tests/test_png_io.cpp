@@ -339,6 +339,39 @@ TEST_F(PngIo, CorruptPngNamesPath) {
                     "corrupt or truncated (stb_image: ");
 }
 
+// A fuzzer's find: stb sizes its inflate buffer from the header, so a small PNG whose
+// IHDR claims a large image made it allocate 1.5 GB before decoding anything.
+TEST_F(PngIo, APngClaimingMorePixelsThanItCanHoldIsRefused) {
+    const Bytes pixels = noise(4, 4, 3);
+    ASSERT_TRUE(stbi_write_png((dir / "small.png").c_str(), 4, 4, 3, pixels.data(), 12));
+    Bytes bytes = bytesOf(dir / "small.png");
+    // IHDR's width and height, big-endian, at bytes 16 and 20: 5000 x 5000 is within
+    // Frame's size limit, and its 75 MB of pixel data cannot come out of 100 bytes.
+    for (std::size_t at : {std::size_t{16}, std::size_t{20}}) {
+        bytes[at] = 0;
+        bytes[at + 1] = 0;
+        bytes[at + 2] = 5000 >> 8;
+        bytes[at + 3] = 5000 & 0xff;
+    }
+    writeBytes(dir / "liar.png", bytes);
+    expectNamesPath(imageErrorOf([&] { readImage(dir / "liar.png"); }), dir / "liar.png",
+                    "cannot read PNG file: the header claims 5000x5000 pixels, more than a file of");
+}
+
+// Another: a chunk whose stated length is far beyond the file's end (stb allocates it).
+TEST_F(PngIo, APngChunkLongerThanTheFileIsRefused) {
+    const Bytes pixels = noise(4, 4, 3);
+    ASSERT_TRUE(stbi_write_png((dir / "small.png").c_str(), 4, 4, 3, pixels.data(), 12));
+    Bytes bytes = bytesOf(dir / "small.png");
+    // The first chunk after IHDR (8 + 25 bytes in) is IDAT: state 654 MB for it.
+    ASSERT_EQ(std::string(bytes.begin() + 37, bytes.begin() + 41), "IDAT");
+    const Bytes length{0x27, 0x00, 0x00, 0x18};
+    std::copy(length.begin(), length.end(), bytes.begin() + 33);
+    writeBytes(dir / "liar.png", bytes);
+    expectNamesPath(imageErrorOf([&] { readImage(dir / "liar.png"); }), dir / "liar.png",
+                    "cannot read PNG file: chunk IDAT claims 654311448 bytes, more than the file holds");
+}
+
 TEST_F(PngIo, TruncatedJpegNamesPath) {
     const Bytes pixels = noise(32, 32, 3);
     ASSERT_TRUE(stbi_write_jpg((dir / "whole.jpg").c_str(), 32, 32, 3, pixels.data(), 90));
