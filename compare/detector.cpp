@@ -59,6 +59,18 @@ double specularLuminance(double r, double g, double b) {
     return 0.2126 * r + 0.7152 * g + 0.0722 * b;
 }
 
+double peakSpecularLuminance(const image::Frame& frame) {
+    std::span<const float> a = frame.channel(image::aov::coverage);
+    std::span<const float> r = frame.channel(image::aov::specular[0]);
+    std::span<const float> g = frame.channel(image::aov::specular[1]);
+    std::span<const float> b = frame.channel(image::aov::specular[2]);
+    double peak = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (a[i] >= 0.5f) peak = std::max(peak, specularLuminance(r[i], g[i], b[i]));
+    }
+    return peak;
+}
+
 std::ostream& operator<<(std::ostream& out, const Region& r) {
     out << "Region{(" << r.minX << ", " << r.minY << ")-(" << r.maxX << ", " << r.maxY << ") "
         << r.pixels << " pixels, peak ref " << r.peakReferenceSpecular << " test "

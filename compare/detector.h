@@ -40,6 +40,10 @@ void validate(const DetectorOptions& options);
 // Rec. 709 luminance of the specular layer, linear: Y = 0.2126 R + 0.7152 G + 0.0722 B.
 double specularLuminance(double r, double g, double b);
 
+// The largest specular luminance over the frame's covered pixels (A >= 0.5): the peak
+// of its brightest highlight, 0 when it has none. The frame needs A and specular.R/G/B.
+double peakSpecularLuminance(const image::Frame& frame);
+
 struct PrimitiveId {
     int object = 0;     // objectID
     int primitive = 0;  // primID

@@ -264,6 +264,17 @@ TEST(CompareDetectors, NoSpecularLayerMeansNoDetectors) {
     EXPECT_TRUE(toJson(r)["detectors"].is_null());
 }
 
+TEST(CompareDetectors, PeakSpecularLuminanceIsTheBrightestCoveredPixel) {
+    Frame f = quadrants();
+    EXPECT_EQ(peakSpecularLuminance(f), 0.0);
+    set(f, "specular.G", 5, 5, 0.5f);   // Y = 0.7152 * 0.5
+    set(f, "specular.R", 30, 30, 0.6f);  // Y = 0.2126 * 0.6: less
+    EXPECT_DOUBLE_EQ(peakSpecularLuminance(f), 0.7152 * 0.5);
+    setSpecular(f, 7, 7, 2.0f);
+    set(f, "A", 7, 7, 0.0f);  // brighter, but not on a surface
+    EXPECT_DOUBLE_EQ(peakSpecularLuminance(f), 0.7152 * 0.5);
+}
+
 TEST(CompareDetectors, BadOptionsAreRejected) {
     Frame f = quadrants();
     auto rejects = [&f](DetectorOptions d) {

@@ -23,19 +23,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-// The largest specular luminance over covered pixels: the highlight's peak.
-double peakSpecular(const image::Frame& frame) {
-    std::span<const float> a = frame.channel(image::aov::coverage);
-    std::span<const float> r = frame.channel(image::aov::specular[0]);
-    std::span<const float> g = frame.channel(image::aov::specular[1]);
-    std::span<const float> b = frame.channel(image::aov::specular[2]);
-    double peak = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        if (a[i] >= 0.5f) peak = std::max(peak, compare::specularLuminance(r[i], g[i], b[i]));
-    }
-    return peak;
-}
-
 scenes::Object& theSphere(scenes::Scene& scene) {
     if (scene.objects.size() != 1 || !scene.objects[0].sphere) {
         throw std::invalid_argument(scene.sourceName +
@@ -153,8 +140,8 @@ std::vector<HighlightLawRow> runHighlightLaw(const std::filesystem::path& sceneP
                     compare::Result result = compare::compare(exact, gouraud, compareOptions);
                     ++row.highlights;
                     if (result.artifacts && result.artifacts->missedHighlight.count() > 0) ++row.missed;
-                    const double truePeak = peakSpecular(exact);
-                    keptSum += truePeak > 0.0 ? peakSpecular(gouraud) / truePeak : 0.0;
+                    const double truePeak = compare::peakSpecularLuminance(exact);
+                    keptSum += truePeak > 0.0 ? compare::peakSpecularLuminance(gouraud) / truePeak : 0.0;
                 }
             }
             row.missedFraction = static_cast<double>(row.missed) / row.highlights;

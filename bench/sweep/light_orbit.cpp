@@ -39,18 +39,6 @@ void addHighlights(const image::Frame& frame, std::optional<std::array<int, 4>>&
     }
 }
 
-double peakSpecular(const image::Frame& frame) {
-    std::span<const float> a = frame.channel(image::aov::coverage);
-    std::span<const float> r = frame.channel(image::aov::specular[0]);
-    std::span<const float> g = frame.channel(image::aov::specular[1]);
-    std::span<const float> b = frame.channel(image::aov::specular[2]);
-    double peak = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        if (a[i] >= 0.5f) peak = std::max(peak, compare::specularLuminance(r[i], g[i], b[i]));
-    }
-    return peak;
-}
-
 // v turned by angle about eye-space +y: x' = x cos + z sin, z' = z cos - x sin, which
 // takes +z (azimuth 0, towards the eye) to +x (azimuth 90 degrees, the right) for a
 // quarter turn. In double, rounded once.
@@ -111,10 +99,10 @@ void renderLightOrbit(const scenes::Scene& scene, const LightOrbit& orbit,
         moved.lights[0] = orbitLight(scene.lights[0], center, frame.azimuthDegrees);
         for (scenes::ShadingMode mode : modes) {
             frame.renders.emplace_back(mode, raster.render(moved, mode));
-            frame.peakSpecular.push_back(peakSpecular(frame.renders.back().second));
+            frame.peakSpecular.push_back(compare::peakSpecularLuminance(frame.renders.back().second));
             addHighlights(frame.renders.back().second, frame.highlightBox);
         }
-        if (traceExact) frame.exactPeakSpecular = peakSpecular(raytrace::trace(moved, exact));
+        if (traceExact) frame.exactPeakSpecular = compare::peakSpecularLuminance(raytrace::trace(moved, exact));
         sink(frame);
         if (progress) progress(static_cast<std::size_t>(i + 1), static_cast<std::size_t>(orbit.frames));
     }
