@@ -250,18 +250,13 @@ std::uint64_t storedPixelBytes(const Frame& frame, std::uint64_t bytesPerPixel) 
 
 // The whole first part through OpenEXR's C++ InputFile: any part type the library reads
 // (scanline or tiled), any compression, with its own error messages. The fallback of
-// readWithCore, which takes the common case faster.
+// readWithCore, which takes the common case faster and, before this runs, has checked
+// the header's claims against the file (checkPixelDataFits).
 Frame readWithInputFile(const std::filesystem::path& path) {
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
     const Imath::Box2i& window = header.dataWindow();
     Frame frame = frameFor(window, path);
-    std::uint64_t bytesPerPixel = 0;
-    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
-        bytesPerPixel += it.channel().type == Imf::HALF ? 2 : 4;
-    }
-    checkPixelDataFits(path, static_cast<int>(header.compression()),
-                       storedPixelBytes(frame, bytesPerPixel));
 
     Imf::FrameBuffer buffer;
     for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
@@ -571,33 +566,36 @@ std::optional<Frame> readWithCore(const std::filesystem::path& path, unsigned th
     CoreFile file(path);
     exr_const_context_t context = file.get();
     exr_compression_t compression;
-    if (exr_get_compression(context, 0, &compression) != EXR_ERR_SUCCESS ||
-        !coreTakes(context, compression)) {
-        return std::nullopt;
-    }
-
     exr_attr_box2i_t window;
     const exr_attr_chlist_t* channels = nullptr;
-    std::int32_t chunks = 0;
-    std::int32_t linesPerChunk = 0;
-    if (exr_get_data_window(context, 0, &window) != EXR_ERR_SUCCESS ||
-        exr_get_channels(context, 0, &channels) != EXR_ERR_SUCCESS || channels == nullptr ||
-        exr_get_chunk_count(context, 0, &chunks) != EXR_ERR_SUCCESS ||
-        exr_get_scanlines_per_chunk(context, 0, &linesPerChunk) != EXR_ERR_SUCCESS ||
-        chunks < 1 || linesPerChunk < 1) {
-        return std::nullopt;
+    if (exr_get_compression(context, 0, &compression) != EXR_ERR_SUCCESS ||
+        exr_get_data_window(context, 0, &window) != EXR_ERR_SUCCESS ||
+        exr_get_channels(context, 0, &channels) != EXR_ERR_SUCCESS || channels == nullptr) {
+        throw ImageError(path, "cannot read OpenEXR file: the first part has no compression, "
+                               "data window or channel list");
     }
     Frame frame = frameFor(Imath::Box2i({window.min.x, window.min.y}, {window.max.x, window.max.y}),
                            path);
-    // The chunks must tile the window, every row in exactly one (see decode).
-    if (chunks != (std::int64_t{frame.height()} + linesPerChunk - 1) / linesPerChunk) {
-        return std::nullopt;
-    }
+    // For every file, before either reader allocates: InputFile's compressors size their
+    // buffers from the header too (a PIZ one asked for 369 MB from an 836-byte file).
     std::uint64_t bytesPerPixel = 0;
     for (int c = 0; c < channels->num_channels; ++c) {
         bytesPerPixel += channels->entries[c].pixel_type == EXR_PIXEL_HALF ? 2 : 4;
     }
     checkPixelDataFits(path, static_cast<int>(compression), storedPixelBytes(frame, bytesPerPixel));
+    if (!coreTakes(context, compression)) return std::nullopt;
+
+    std::int32_t chunks = 0;
+    std::int32_t linesPerChunk = 0;
+    if (exr_get_chunk_count(context, 0, &chunks) != EXR_ERR_SUCCESS ||
+        exr_get_scanlines_per_chunk(context, 0, &linesPerChunk) != EXR_ERR_SUCCESS ||
+        chunks < 1 || linesPerChunk < 1) {
+        return std::nullopt;
+    }
+    // The chunks must tile the window, every row in exactly one (see decode).
+    if (chunks != (std::int64_t{frame.height()} + linesPerChunk - 1) / linesPerChunk) {
+        return std::nullopt;
+    }
     // Channels in the file's order, which is Core's decoding order too.
     std::vector<float*> planes;
     for (int c = 0; c < channels->num_channels; ++c) {

@@ -21,10 +21,10 @@
 // seen at the pixel) and Phong's shading point.
 smooth INTERFACE vec3 eyePosition;
 
-// Eye-space normal. Phong and Gouraud: normalMatrix * N, not yet normalized, because
-// the tracer's "interpolate, transform, normalize" equals "transform, interpolate,
-// normalize" (the transform is linear); the fragment normalizes. Flat: the provoking
-// vertex's unit normal, the one its color was shaded with.
+// Eye-space normal. Phong and Gouraud: normalMatrix * N, not yet normalized: under a
+// non-uniform scale its length varies, which weights the interpolation, and the tracer
+// interpolates the same vectors (raytrace/surface.cpp); the fragment normalizes. Flat:
+// the provoking vertex's unit normal, the one its color was shaded with.
 VERTEX_RESULT INTERFACE vec3 eyeNormal;
 
 #if !SHADING_PHONG
