@@ -423,9 +423,15 @@ std::vector<char> withDataWindowSide(const fs::path& path, std::int32_t side) {
 // many channels, made the reader allocate gigabytes before it noticed that the pixel
 // data was not there. 5792^2 pixels is just under Frame's limit of 2^25.
 TEST_F(ExrIo, AHeaderClaimingMorePixelsThanTheFileHoldsIsRefused) {
-    for (ExrCompression compression : {ExrCompression::none, ExrCompression::zip}) {
+    // Ours (read through OpenEXRCore) and a tiled B44 file (through InputFile, whose
+    // compressors size their buffers from the header as soon as it opens the file).
+    for (int kind = 0; kind < 3; ++kind) {
         fs::path small = dir / "small.exr";
-        writeExr(patternFrame(), small, compression);
+        if (kind < 2) {
+            writeExr(patternFrame(), small, kind == 0 ? ExrCompression::none : ExrCompression::zip);
+        } else {
+            writeForeign(small, ForeignLayout{Imf::B44_COMPRESSION, Imf::INCREASING_Y, true});
+        }
         fs::path liar = dir / "liar.exr";
         writeBytes(liar, withDataWindowSide(small, 5792));
         expectNamesPath(imageErrorOf([&] { readExr(liar); }), liar, "the header claims");
