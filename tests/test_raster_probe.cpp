@@ -2,7 +2,8 @@
 // arrays of inputs (raster/formula_probe.h), against the C++ compile (shading/shading.h)
 // and a double-precision reference written here from the formula. The measured errors
 // and the reasons for these bounds are in docs/PRECISION.md, section "GLSL on llvmpipe
-// against C++ and double"; the `[ measured ]` lines printed here are its numbers.
+// against C++ and double" (random inputs) and section 7.5 (the adversarial grids); the
+// `[ measured ]` lines printed here are their numbers.
 #include "raster/formula_probe.h"
 
 #include <gtest/gtest.h>
@@ -13,11 +14,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <numbers>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "raster/program.h"
+#include "raytrace/fp_mode.h"
 #include "shading/shading.h"
 
 namespace {
@@ -33,14 +37,23 @@ constexpr double kEps = 0x1p-24;  // float's unit roundoff
 
 // ---------------------------------------------------------------------------------
 // The double reference: the formula of shared/SCENE_LANGUAGE.md, with the conventions
-// of docs/PRECISION.md section 2, evaluated in double on the float inputs (widened).
+// of docs/PRECISION.md sections 2 and 7.1, evaluated in double on the float inputs
+// (widened). The guards of 7.1 (a cosine above 1 counts as 1, no pole in the
+// attenuation, a light at the surface point adds nothing, radiance limited to 1e30) are
+// never reached by the random inputs; the adversarial grids below go through them.
 namespace ref {
+
+constexpr double largestRadiance = 1e30;
 
 double power(double c, double e) {
     if (e == 0.0) return 1.0;
-    return c <= 0.0 ? 0.0 : std::pow(c, e);
+    return c <= 0.0 ? 0.0 : std::pow(std::min(c, 1.0), e);
 }
-double attenuation(dvec3 k, double d) { return 1.0 / (k.x + k.y * d + k.z * d * d); }
+double attenuation(dvec3 k, double d) {
+    const double denominator = k.x + k.y * d + k.z * d * d;
+    return denominator < 1e-30 ? largestRadiance : 1.0 / denominator;
+}
+dvec3 limit(dvec3 radiance) { return glm::min(radiance, dvec3(largestRadiance)); }
 dvec3 unit(dvec3 v) { return v / std::sqrt(glm::dot(v, v)); }
 double spot(dvec3 direction, dvec3 toLight, double cosCutoff, double e) {
     const double c = glm::dot(-toLight, direction);
@@ -52,11 +65,13 @@ struct Sample {
     dvec3 intensity{0.0};
 };
 Sample point(dvec3 lightPosition, dvec3 color, dvec3 surface) {
-    return {unit(lightPosition - surface), color};
+    const dvec3 offset = lightPosition - surface;
+    if (glm::dot(offset, offset) < 1e-36) return {};  // at the surface point: no light
+    return {unit(offset), color};
 }
 Sample attenuatedPoint(dvec3 lightPosition, dvec3 color, dvec3 k, dvec3 surface) {
     Sample s = point(lightPosition, color, surface);
-    s.intensity *= attenuation(k, glm::length(lightPosition - surface));
+    s.intensity = limit(s.intensity * attenuation(k, glm::length(lightPosition - surface)));
     return s;
 }
 Sample spotLight(dvec3 position, dvec3 direction, double cosCutoff, double e, dvec3 color, dvec3 k,
@@ -73,11 +88,11 @@ struct Terms {
 };
 Terms blinnPhong(Sample light, dvec3 n, dvec3 toEye, dvec3 kd, dvec3 ks, double s) {
     Terms t;
-    t.diffuse = light.intensity * kd * std::max(glm::dot(n, light.toLight), 0.0);
+    t.diffuse = limit(light.intensity * kd) * std::max(glm::dot(n, light.toLight), 0.0);
     const dvec3 sum = light.toLight + toEye;
     t.halfSquared = glm::dot(sum, sum);
     if (t.halfSquared < 1e-12) return t;
-    t.specular = light.intensity * ks * power(glm::dot(n, unit(sum)), s);
+    t.specular = limit(light.intensity * ks) * power(glm::dot(n, unit(sum)), s);
     return t;
 }
 
@@ -117,8 +132,9 @@ constexpr Band kBands[] = {{"[1,10)", 1.0, 10.0}, {"[10,100)", 10.0, 100.0}, {"[
 // ---------------------------------------------------------------------------------
 // Error measures.
 
-// The spacing of floats at |x| (x a normal float value).
+// The spacing of floats at |x| (2^-149 below the normal floats).
 double ulpAt(double x) {
+    if (x == 0.0) return 0x1p-149;  // the smallest denormal's spacing
     int exponent = 0;
     std::frexp(std::abs(x), &exponent);  // |x| = m 2^exponent, m in [0.5, 1)
     return std::ldexp(1.0, std::max(exponent, -125) - 24);
@@ -178,10 +194,15 @@ double powBoundUlps(double exponent, double result) {
     return kPowUlpsBase + kPowUlpsPerUnit * std::max(exponent, std::abs(std::log2(result)));
 }
 
+// One record (c, e): outputs (cosinePower(c, e), specularLobe(c, e)).
+ProbeKernel powerKernel() {
+    return kernel("cosinePower", 1, 1,
+                  "outputs[0] = vec4(cosinePower(inputs[0].x, inputs[0].y),\n"
+                  "                  specularLobe(inputs[0].x, inputs[0].y), 0.0f, 0.0f);");
+}
+
 TEST(RasterProbe, PowerMatchesReference) {
-    const ProbeKernel k = kernel("cosinePower", 1, 1,
-                                 "outputs[0] = vec4(cosinePower(inputs[0].x, inputs[0].y),\n"
-                                 "                  specularLobe(inputs[0].x, inputs[0].y), 0.0f, 0.0f);");
+    const ProbeKernel k = powerKernel();
     Draw draw(167);
     std::vector<vec4> inputs;
     std::vector<int> bandOf;
@@ -232,9 +253,7 @@ TEST(RasterProbe, PowerMatchesReference) {
 
 // The conventions of docs/PRECISION.md section 2 hold exactly in GLSL, as in C++.
 TEST(RasterProbe, PowerEdgeCasesAreExact) {
-    const ProbeKernel k = kernel("cosinePower", 1, 1,
-                                 "outputs[0] = vec4(cosinePower(inputs[0].x, inputs[0].y),\n"
-                                 "                  specularLobe(inputs[0].x, inputs[0].y), 0.0f, 0.0f);");
+    const ProbeKernel k = powerKernel();
     const float cosines[] = {-1.0f, -0.5f, -FLT_MIN, -0.0f, 0.0f, FLT_MIN, 1e-30f, 1e-10f, 1e-3f, 0.5f, 1.0f};
     const float exponents[] = {0.0f, 0.5f, 1.0f, 2.0f, 10.0f, 100.0f, 128.0f, 256.0f, 1000.0f};
     std::vector<vec4> inputs;
@@ -298,15 +317,22 @@ double vectorError(vec3 result, dvec3 exact) { return vectorError(v4(result), ex
 constexpr double kDirectionEps = 8.0;     // toLight, component error / ε
 constexpr double kAttenuationEps = 16.0;  // 1 / (c0 + c1 d + c2 d^2), relative / ε
 
+// One record (light position, d), color, surface point, attenuation: outputs
+// pointLight's toLight with quadraticAttenuation(attenuation, d), its intensity with
+// lightDistance, and attenuatedPointLight's toLight and intensity.
+ProbeKernel lightSampleKernel() {
+    return kernel("lightSamples", 4, 4,
+                  "LightSample p = pointLight(inputs[0].xyz, inputs[1].xyz, inputs[2].xyz);\n"
+                  "LightSample a = attenuatedPointLight(inputs[0].xyz, inputs[1].xyz, inputs[3].xyz,\n"
+                  "                                     inputs[2].xyz);\n"
+                  "outputs[0] = vec4(p.toLight, quadraticAttenuation(inputs[3].xyz, inputs[0].w));\n"
+                  "outputs[1] = vec4(p.intensity, lightDistance(inputs[0].xyz, inputs[2].xyz));\n"
+                  "outputs[2] = vec4(a.toLight, 0.0f);\n"
+                  "outputs[3] = vec4(a.intensity, 0.0f);");
+}
+
 TEST(RasterProbe, LightSamplesMatchReference) {
-    const ProbeKernel k = kernel("lightSamples", 4, 4,
-                                 "LightSample p = pointLight(inputs[0].xyz, inputs[1].xyz, inputs[2].xyz);\n"
-                                 "LightSample a = attenuatedPointLight(inputs[0].xyz, inputs[1].xyz, inputs[3].xyz,\n"
-                                 "                                     inputs[2].xyz);\n"
-                                 "outputs[0] = vec4(p.toLight, quadraticAttenuation(inputs[3].xyz, inputs[0].w));\n"
-                                 "outputs[1] = vec4(p.intensity, 0.0f);\n"
-                                 "outputs[2] = vec4(a.toLight, 0.0f);\n"
-                                 "outputs[3] = vec4(a.intensity, 0.0f);");
+    const ProbeKernel k = lightSampleKernel();
     Draw draw(3);
     std::vector<LightInput> cases;
     std::vector<vec4> inputs;
@@ -850,6 +876,735 @@ TEST(RasterProbe, SpotCutoffIsInclusive) {
         }
     }
     EXPECT_GT(onEdgeLit, 300);
+}
+
+// ---------------------------------------------------------------------------------
+// Adversarial inputs: systematic grids at the edges of float and of the formula, not
+// random draws. Cosines near 0 (normal, denormal, signed zeros, tiny negatives), near 1
+// (1 - k ulp) and rounded above 1; exponents up to 1e9; denormal colors, attenuation
+// coefficients and distances; vectors far from unit length where the formula normalizes
+// them; L and E opposite or nearly so. Each family runs in GLSL, in the C++ compile and
+// in the double reference above. The measured table and the reasons for the bounds:
+// docs/PRECISION.md, section 7.5.
+
+// Denormals. llvmpipe's arithmetic reads denormal operands as 0 and flushes denormal
+// results to 0 (DAZ and FTZ); a value it only copies keeps its bits. The C++ compile
+// keeps denormals as this test runs it (IEEE), but the tracer runs it under FTZ/DAZ
+// (raytrace/fp_mode.h). So every grid checks that each engine gives the same bits on the
+// inputs as on the inputs with each denormal replaced by a zero of its sign; GLSL is then
+// measured against the reference on those flushed inputs, C++ on the inputs as given.
+float flushed(float x) { return std::abs(x) < FLT_MIN ? std::copysign(0.0f, x) : x; }
+vec3 flushed(vec3 v) { return vec3(flushed(v.x), flushed(v.y), flushed(v.z)); }
+vec4 flushed(vec4 v) { return vec4(flushed(v.x), flushed(v.y), flushed(v.z), flushed(v.w)); }
+
+// A kernel's C++ twin: one record's input vec4s in, its output vec4s out, computed with
+// the same formula functions in the same order.
+using CxxKernel = void (*)(const vec4* inputs, vec4* outputs);
+
+std::vector<vec4> evaluateInCxx(const ProbeKernel& k, const std::vector<vec4>& inputs, CxxKernel cxx) {
+    const std::size_t in = static_cast<std::size_t>(k.inputVec4s), out = static_cast<std::size_t>(k.outputVec4s);
+    std::vector<vec4> outputs(inputs.size() / in * out);
+    for (std::size_t r = 0; r < inputs.size() / in; ++r) cxx(&inputs[r * in], &outputs[r * out]);
+    return outputs;
+}
+
+struct GridResults {
+    std::vector<vec4> gl;   // GLSL on llvmpipe
+    std::vector<vec4> cxx;  // the C++ compile, denormals kept
+};
+
+// Runs a grid in both compilers, and checks that both engines read denormal inputs as 0:
+// GLSL, and C++ under the tracer's FTZ/DAZ mode, each with the same bits on the grid and
+// on its flushed copy. copiedOutput (or -1) is an output vec4 that copies an input
+// without arithmetic, so keeps a denormal in both; its family checks it.
+GridResults runGrid(const ProbeKernel& k, const std::vector<vec4>& inputs, CxxKernel cxx, int copiedOutput = -1) {
+    std::vector<vec4> flushedInputs;
+    for (const vec4& v : inputs) flushedInputs.push_back(flushed(v));
+    GridResults results{probe().evaluate(k, inputs), evaluateInCxx(k, inputs, cxx)};
+    const std::vector<vec4> glFlushed = probe().evaluate(k, flushedInputs);
+    std::vector<vec4> tracer, tracerFlushed;
+    {
+        const shadecheck::raytrace::ScopedFlushDenormals tracerMode;
+        tracer = evaluateInCxx(k, inputs, cxx);
+        tracerFlushed = evaluateInCxx(k, flushedInputs, cxx);
+    }
+    int glDiffering = 0, tracerDiffering = 0;
+    std::string first;
+    for (std::size_t i = 0; i < results.gl.size(); ++i) {
+        const int output = static_cast<int>(i % static_cast<std::size_t>(k.outputVec4s));
+        if (output == copiedOutput) continue;
+        for (int ch = 0; ch < 4; ++ch) {
+            const bool glSame = sameBits(results.gl[i][ch], glFlushed[i][ch]);
+            const bool tracerSame = sameBits(tracer[i][ch], tracerFlushed[i][ch]);
+            glDiffering += !glSame;
+            tracerDiffering += !tracerSame;
+            if ((!glSame || !tracerSame) && first.empty()) {
+                first = fmt("record %g, output %g.%g: GLSL %a", static_cast<double>(i / static_cast<std::size_t>(k.outputVec4s)),
+                            output, ch, results.gl[i][ch]) +
+                        fmt(" / %a, C++ (FTZ/DAZ) %a / %a", glFlushed[i][ch], tracer[i][ch], tracerFlushed[i][ch]);
+            }
+        }
+    }
+    EXPECT_EQ(glDiffering, 0) << k.name << ": GLSL reads a denormal input as non-zero, first " << first;
+    EXPECT_EQ(tracerDiffering, 0) << k.name << ": C++ under FTZ/DAZ reads a denormal as non-zero, first " << first;
+    return results;
+}
+
+// Powers, and the terms they scale, are compared by the log2 of their ratio to the exact
+// value, in units of ε. llvmpipe's pow(x, y) = exp2(y log2 x) gets log2 x near 1 only to
+// about ε absolutely (exponent plus a polynomial of the mantissa, which cancel for x just
+// below 1: log2(1 - 2^-24) comes out as -1.49e-7 for -8.6e-8), so t = y log2 x is off by
+// about y ε and the result by a factor 2^(y ε): an error in ulps only while y ε is small.
+// The bound a + b max(y, |t|), t the exact result's log2, is the ulps bound of
+// PowerMatchesReference to first order; beyond y = 1e6 only this form holds (measured on
+// the grid: at most 3.6 + 2.45 max(y, |t|); the constants are about twice that).
+constexpr double kPowLog2Base = 8.0;
+constexpr double kPowLog2PerUnit = 5.0;
+
+double powLog2BoundEps(double exponent, double exactLog2) {
+    return kPowLog2Base + kPowLog2PerUnit * std::max(exponent, std::abs(exactLog2));
+}
+
+// C++'s std::pow(float, float) is within an ulp of double (0.5 measured): at most 2ε of
+// the result, 2ε / ln 2 of its log2. And the one or two products that scale a power in a
+// term (limit(I ks) * lobe, color * spot) round by ε each: 4ε of log2 with room.
+constexpr double kCxxPowUlps = 1.0;
+constexpr double kCxxPowLog2Eps = 2.0 * kCxxPowUlps / std::numbers::ln2;
+constexpr double kProductLog2Eps = 4.0;
+
+// How far value is from exp2(exactLog2), in ε of log2. A value the bound lets fall below
+// the normal floats is only required to be at most FLT_MIN: llvmpipe flushes it to 0,
+// C++ keeps a denormal with fewer bits; both are within FLT_MIN of exact (not measured).
+struct Log2Error {
+    bool within = true;
+    double eps = 0.0;
+    bool measured = false;
+};
+Log2Error log2Error(float value, double exactLog2, double boundEps) {
+    if (!(value >= 0.0f) || !std::isfinite(value)) return {false, HUGE_VAL, true};
+    if (exactLog2 - boundEps * kEps < -126.0 && value <= FLT_MIN) return {};
+    const double eps = value > 0.0f ? std::abs(std::log2(static_cast<double>(value)) - exactLog2) / kEps : HUGE_VAL;
+    return {eps <= boundEps, eps, true};
+}
+
+// A rounded dot product of float vectors, one of them normalized by the formula, is
+// within kCosineEps ε sum |a_i b_i| of exact (the usual bound of a sum of products, plus
+// normalize's relative rounding of each component): absolute for generic unit vectors,
+// relative where one of them lies on an axis (N = (0, 0, 1) below).
+double cosineRounding(dvec3 a, dvec3 b) {
+    return kCosineEps * kEps * (std::abs(a.x * b.x) + std::abs(a.y * b.y) + std::abs(a.z * b.z));
+}
+
+// What an absolute error δ of the cosine c does to log2 c^e: e δ / (c ln 2), in ε.
+double conditioningLog2Eps(double e, double c, double delta) { return e * delta / (c * std::numbers::ln2) / kEps; }
+
+// A vector's largest component error in ε of scale; a component the reference puts
+// below the normal floats must only be within FLT_MIN of it (infinite error otherwise).
+double flushAwareError(vec3 result, dvec3 exact, double scale) {
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        const double d = std::abs(static_cast<double>(result[i]) - exact[i]);
+        if (std::abs(exact[i]) < FLT_MIN) {
+            if (d > FLT_MIN) return HUGE_VAL;
+            continue;
+        }
+        worst = std::max(worst, d / (scale * kEps));
+    }
+    return worst;
+}
+double largestComponent(dvec3 v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+
+// The cosines of the grids.
+enum class CosineKind { nearZero, denormal, nearOne, aboveOne };
+constexpr const char* kCosineKindNames[] = {"c near 0", "c denormal", "c near 1", "c above 1"};
+struct EdgeCosine {
+    float value;
+    CosineKind kind;
+};
+std::vector<EdgeCosine> edgeCosines() {
+    std::vector<EdgeCosine> cosines;
+    for (float c : {1e-7f, 1e-20f, 1e-30f, FLT_MIN, 0.0f, -0.0f, -FLT_MIN, -1e-20f, -1e-7f})
+        cosines.push_back({c, CosineKind::nearZero});
+    for (float c : {1e-40f, 0x1p-149f, -0x1p-149f, -1e-40f}) cosines.push_back({c, CosineKind::denormal});
+    // 1 - k ulp: below 1 the floats are 2^-24 apart, so these are exact.
+    for (int k = 0; k <= 64; ++k) cosines.push_back({1.0f - static_cast<float>(k) * 0x1p-24f, CosineKind::nearOne});
+    // What N.H of vectors a few ulp longer than 1 rounds to (above 1 the floats are
+    // 2^-23 apart), and far beyond.
+    for (int k = 1; k <= 4; ++k) cosines.push_back({1.0f + static_cast<float>(k) * 0x1p-23f, CosineKind::aboveOne});
+    for (float c : {1.0001f, 2.0f, FLT_MAX}) cosines.push_back({c, CosineKind::aboveOne});
+    return cosines;
+}
+
+// Exponents: 0 and a denormal (x^0 = 1, and llvmpipe reads 1e-40 as 0), small and
+// ordinary ones, and every decade from 1e3 to 1e9 ("huge": shininess or a spot exponent
+// as a user may write it).
+constexpr float kEdgeExponents[] = {0.0f, 1e-40f, 1e-7f, 0.5f, 1.0f, 10.0f, 100.0f,
+                                    1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f};
+bool isHuge(float exponent) { return exponent >= 1e3f; }
+constexpr const char* kExponentClassNames[] = {"e < 1e3", "e in [1e3, 1e9]"};
+
+// max(c, 0)^e where the formula takes a convention instead of calling pow (sections 2
+// and 7.1): e = 0 gives 1, c <= 0 gives +0, c >= 1 gives 1 (1^e = 1 in both compilers).
+std::optional<float> powerConvention(float c, float e) {
+    if (e == 0.0f) return 1.0f;
+    if (c <= 0.0f) return 0.0f;
+    if (c >= 1.0f) return 1.0f;
+    return std::nullopt;
+}
+
+// The worst GLSL and C++ errors of one input class.
+struct ClassWorst {
+    Worst gl, cxx;
+    int records = 0;
+};
+void reportClass(const std::string& what, const ClassWorst& worst, const char* unit) {
+    if (worst.records == 0) return;
+    report(what + " GLSL vs double", worst.gl, unit);
+    report(what + " C++ vs double", worst.cxx, unit);
+}
+
+TEST(RasterProbe, AdversarialPowerStaysWithinItsBounds) {
+    std::vector<vec4> inputs;
+    std::vector<CosineKind> kinds;
+    for (const EdgeCosine& c : edgeCosines()) {
+        for (const float e : kEdgeExponents) {
+            inputs.push_back(vec4(c.value, e, 0.0f, 0.0f));
+            kinds.push_back(c.kind);
+        }
+    }
+    const GridResults out = runGrid(powerKernel(), inputs, [](const vec4* in, vec4* o) {
+        o[0] = vec4(sh::cosinePower(in[0].x, in[0].y), sh::specularLobe(in[0].x, in[0].y), 0.0f, 0.0f);
+    });
+    ClassWorst log2Errors[4][2], ulps[4][2];
+    Worst share, linearShare, linearShareBeyond, flushEffect;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const float c = inputs[i].x, e = inputs[i].y, gl = out.gl[i].x, cxx = out.cxx[i].x;
+        const int kind = static_cast<int>(kinds[i]), huge = isHuge(e);
+        const std::string at = fmt("c = %.9g, e = %g", c, e);
+        for (const float v : {gl, out.gl[i].y, cxx}) {
+            EXPECT_TRUE(v >= 0.0f && v <= 1.0f && !std::signbit(v)) << "outside [+0, 1] at " << at << ": " << v;
+        }
+        EXPECT_TRUE(sameBits(gl, out.gl[i].y)) << "specularLobe differs from cosinePower at " << at;
+
+        // GLSL on the inputs as its arithmetic reads them (a denormal c or e is 0).
+        const float glC = flushed(c), glE = flushed(e);
+        if (const std::optional<float> convention = powerConvention(glC, glE)) {
+            EXPECT_TRUE(sameBits(gl, *convention)) << "GLSL convention at " << at << ": " << gl;
+        } else {
+            const double t = glE * std::log2(static_cast<double>(glC));  // log2 of the exact power
+            const double bound = powLog2BoundEps(glE, t);
+            const Log2Error error = log2Error(gl, t, bound);
+            EXPECT_TRUE(error.within) << "GLSL cosinePower at " << at << ": " << gl << ", exact 2^" << t << ", "
+                                      << error.eps << " eps of log2, bound " << bound;
+            if (error.measured) {
+                log2Errors[kind][huge].gl.update(error.eps, at);
+                ++log2Errors[kind][huge].records;
+                share.update(error.eps / bound, at);
+            }
+            const double exact = std::exp2(t);
+            if (exact >= FLT_MIN) {
+                // The ulps bound of PowerMatchesReference holds while the error is a small
+                // factor (up to e = 1e6 here); beyond, only the log2 form does.
+                const double glUlps = std::abs(gl - exact) / ulpAt(exact);
+                ulps[kind][huge].gl.update(glUlps, at);
+                ++ulps[kind][huge].records;
+                const double linear = glUlps / powBoundUlps(e, exact);
+                (e <= 1e6f ? linearShare : linearShareBeyond).update(linear, at);
+                if (e <= 1e6f) {
+                    EXPECT_LE(linear, 1.0) << "GLSL cosinePower, ulps, at " << at << ": " << gl;
+                }
+            }
+        }
+        // C++ on the inputs as given: pow within an ulp of double, denormal results too.
+        if (const std::optional<float> convention = powerConvention(c, e)) {
+            EXPECT_TRUE(sameBits(cxx, *convention)) << "C++ convention at " << at << ": " << cxx;
+        } else {
+            const double exact = ref::power(c, e);
+            const double cxxUlps = std::abs(cxx - exact) / ulpAt(exact);
+            ulps[kind][huge].cxx.update(cxxUlps, at);
+            ++ulps[kind][huge].records;
+            if (exact >= FLT_MIN) {
+                log2Errors[kind][huge].cxx.update(std::abs(std::log2(cxx / exact)) / kEps, at);
+                ++log2Errors[kind][huge].records;
+            }
+            EXPECT_LE(cxxUlps, kCxxPowUlps) << "C++ cosinePower at " << at << ": " << cxx << " vs " << exact;
+        }
+        if (c != flushed(c) || e != flushed(e)) {
+            flushEffect.update(std::abs(ref::power(c, e) - ref::power(flushed(c), flushed(e))), at);
+        }
+    }
+    for (int kind = 0; kind < 4; ++kind) {
+        for (int huge = 0; huge < 2; ++huge) {
+            const std::string what = std::string("cosinePower, ") + kCosineKindNames[kind] + ", " + kExponentClassNames[huge] + ",";
+            reportClass(what + " log2", log2Errors[kind][huge], "eps");
+            reportClass(what, ulps[kind][huge], "ulp");
+        }
+    }
+    report("cosinePower share of the GLSL log2 bound used", share, "");
+    report("cosinePower share of the ulps bound used, e <= 1e6", linearShare, "");
+    report("cosinePower share of the ulps bound used, e > 1e6", linearShareBeyond, "");
+    report("cosinePower: what flushing a denormal input changes", flushEffect, "absolute");
+}
+
+// pointLight, attenuatedPointLight, quadraticAttenuation and lightDistance: light offsets
+// from 0 to 1e38 through both guards (nothing below 1e-18, the scaled path beyond 1e18),
+// in directions on and off the axes (one with a denormal component), denormal colors and
+// attenuation coefficients, distances whose squares are denormal or overflow.
+// lightDistance, relative error / ε: the roundings of the scaled path (offset * 1e-20,
+// the dot product, sqrt, * 1e20) add up to about 2.25ε; 0.96ε measured.
+constexpr double kDistanceEps = 3.0;
+
+TEST(RasterProbe, AdversarialLightSamplesStayWithinTheirBounds) {
+    const vec3 surfaces[] = {vec3(0.0f), vec3(0.25f, -0.5f, -3.0f)};
+    const vec3 directions[] = {vec3(0.0f, 0.0f, 1.0f), vec3(0.6f, 0.0f, 0.8f), vec3(0.57735026f),
+                               vec3(-0.26726124f, 0.53452248f, 0.80178373f), vec3(1e-39f, 0.0f, 1.0f)};
+    const float lengths[] = {0.0f, 1e-40f, 1e-30f, 5e-19f, 2e-18f, 1e-17f, 1e-10f, 1e-3f,
+                             1.0f, 1e3f, 3e9f,   5e17f,  2e18f,  1e30f,  1e38f};
+    const vec3 colors[] = {vec3(1.0f, 0.5f, 2.0f), vec3(1e-40f, FLT_MIN, 0.5f), vec3(FLT_MAX, 1.0f, 0.0f)};
+    // Plain, inverse-square, inverse-linear, a mix; then denormal coefficients: alone (the
+    // denominator is below the guard's 1e-30 in both), or c2 or c1 alone, which llvmpipe
+    // reads as 0 where C++ keeps them.
+    const vec3 attenuations[] = {vec3(1.0f, 0.0f, 0.0f),    vec3(0.0f, 0.0f, 1.0f),  vec3(0.0f, 1.0f, 0.0f),
+                                 vec3(0.5f, 0.25f, 0.125f), vec3(1e-40f, 0.0f, 0.0f), vec3(0.0f, 0.0f, 1e-40f),
+                                 vec3(1.0f, 1e-40f, 1e-40f), vec3(0.0f, 1e-40f, 0.0f)};
+    // quadraticAttenuation's own distances: denormal, with denormal squares (3e-20,
+    // 1e-20) or just normal ones (1e-19 squared is 1e-38, below FLT_MIN too), squares
+    // overflowing float (2e19).
+    const float distances[] = {0.0f, 1e-40f, 1e-20f, 3e-20f, 1e-19f, 2e-15f, 1.0f, 3e5f, 1e19f, 2e19f};
+    std::vector<vec4> inputs;
+    for (const vec3 surface : surfaces)
+        for (const vec3 direction : directions)
+            for (const float length : lengths)
+                for (const vec3 color : colors)
+                    for (const vec3 k : attenuations)
+                        inputs.insert(inputs.end(), {v4(surface + length * direction, 1.0f), v4(color), v4(surface), v4(k)});
+    for (const float d : distances)
+        for (const vec3 color : colors)
+            for (const vec3 k : attenuations)
+                inputs.insert(inputs.end(), {v4(vec3(0.0f, 0.0f, 1.0f), d), v4(color), v4(vec3(0.0f)), v4(k)});
+    const GridResults out = runGrid(
+        lightSampleKernel(), inputs,
+        [](const vec4* in, vec4* o) {
+            const sh::LightSample p = sh::pointLight(in[0], in[1], in[2]);
+            const sh::LightSample a = sh::attenuatedPointLight(in[0], in[1], in[3], in[2]);
+            o[0] = vec4(p.toLight, sh::quadraticAttenuation(in[3], in[0].w));
+            o[1] = vec4(p.intensity, sh::lightDistance(in[0], in[2]));
+            o[2] = vec4(a.toLight, 0.0f);
+            o[3] = vec4(a.intensity, 0.0f);
+        },
+        1);  // pointLight's intensity is the color, copied
+
+    // Classes by the light's distance.
+    constexpr const char* kClassNames[] = {"at the point (< 1e-18)", "1e-18 to 1e-3", "1e-3 to 1e18", "beyond 1e18"};
+    ClassWorst direction[4], distance[4], intensity[4], attenuation;
+    Worst flushEffect;
+    int atThePoint = 0, underflowingAttenuation = 0;
+    auto denominator = [](dvec3 k, double d) { return k.x + k.y * d + k.z * d * d; };
+    auto nearGuard = [](double denominator) { return denominator >= 0.5e-30 && denominator <= 2e-30; };
+    for (std::size_t r = 0; r < inputs.size() / 4; ++r) {
+        const vec4* in = &inputs[4 * r];
+        const vec3 color = in[1];
+        const float d = in[0].w;
+        const std::string at = fmt("light - surface = (%g, %g, %g)", in[0].x - in[2].x, in[0].y - in[2].y, in[0].z - in[2].z) +
+                               fmt(", color.x %g, k = (%g, %g, %g)", color.x, in[3].x, in[3].y, in[3].z) + fmt(", d = %g", d);
+        // Each compiler against the reference on the inputs as its arithmetic reads them.
+        for (const bool isGl : {true, false}) {
+            const vec4* o = &(isGl ? out.gl : out.cxx)[4 * r];
+            const char* compiler = isGl ? "GLSL" : "C++";
+            const dvec3 light = wide(isGl ? flushed(in[0]) : in[0]), surface = wide(isGl ? flushed(in[2]) : in[2]);
+            const dvec3 k = wide(isGl ? flushed(in[3]) : in[3]), c = wide(isGl ? flushed(color) : color);
+            const double glOrCxxD = isGl ? flushed(d) : d;
+            for (int v = 0; v < 4; ++v) EXPECT_TRUE(finite4(o[v])) << compiler << " output " << v << " at " << at;
+            for (int ch = 0; ch < 3; ++ch) EXPECT_LE(o[3][ch], sh::largestRadiance) << compiler << " at " << at;
+
+            // quadraticAttenuation: the guard's value exactly, or a few roundings.
+            const double qDenominator = denominator(k, glOrCxxD);
+            if (!nearGuard(qDenominator)) {
+                const double exact = ref::attenuation(k, glOrCxxD);
+                if (qDenominator < 1e-30) {
+                    EXPECT_TRUE(sameBits(o[0].w, sh::largestRadiance)) << compiler << " attenuation at the guard, " << at;
+                } else if (exact < FLT_MIN) {
+                    EXPECT_LE(o[0].w, FLT_MIN) << compiler << " attenuation below the normal floats, " << at;
+                } else {
+                    const double error = std::abs(o[0].w - exact) / (exact * kEps);
+                    (isGl ? attenuation.gl : attenuation.cxx).update(error, at);
+                    ++attenuation.records;
+                    EXPECT_LE(error, kAttenuationEps) << compiler << " quadraticAttenuation at " << at << ": " << o[0].w;
+                }
+            }
+
+            const dvec3 offset = light - surface;
+            const double squared = glm::dot(offset, offset), length = std::sqrt(squared);
+            const int cls = squared < 0.5e-36 ? 0 : length <= 1e-3 ? 1 : length <= 1e18 ? 2 : 3;
+            ASSERT_FALSE(squared >= 0.5e-36 && squared <= 2e-36) << "a light at the guard's edge: " << at;
+            if (cls == 0) {
+                // At the surface point: L = 0 and no light, in both functions, bit for bit.
+                for (int v = 0; v < 4; ++v) {
+                    EXPECT_TRUE(sameBits(o[v].x, 0.0f) && sameBits(o[v].y, 0.0f) && sameBits(o[v].z, 0.0f))
+                        << compiler << " output " << v << " at the point, " << at;
+                }
+                atThePoint += isGl;
+                continue;
+            }
+            // The color passes through pointLight unchanged, denormals included: a copy.
+            EXPECT_TRUE(sameBits(o[1].x, color.x) && sameBits(o[1].y, color.y) && sameBits(o[1].z, color.z))
+                << compiler << " pointLight intensity at " << at;
+            EXPECT_TRUE(sameBits(o[0].x, o[2].x) && sameBits(o[0].y, o[2].y) && sameBits(o[0].z, o[2].z)) << at;
+            const double directionError = vectorError(o[0], ref::unit(offset));
+            const double distanceError = std::abs(o[1].w - length) / (length * kEps);
+            (isGl ? direction[cls].gl : direction[cls].cxx).update(directionError, at);
+            (isGl ? distance[cls].gl : distance[cls].cxx).update(distanceError, at);
+            ++direction[cls].records;
+            ++distance[cls].records;
+            EXPECT_LE(directionError, kDirectionEps) << compiler << " toLight at " << at;
+            EXPECT_LE(distanceError, kDistanceEps) << compiler << " lightDistance at " << at << ": " << o[1].w;
+            const ref::Sample a = ref::attenuatedPoint(light, c, k, surface);
+            if (ref::attenuation(k, length) < FLT_MIN) {
+                // An attenuation below the normal floats (1e-38 at 1e38 with c1 = 1) is
+                // flushed by llvmpipe, kept with fewer bits by C++, and below 2^-149 (1e-76
+                // at 1e38 with c2 = 1, where c2 d^2 overflows float) 0 in both: the
+                // intensity is then within color * FLT_MIN of exact, not relatively.
+                for (int ch = 0; ch < 3; ++ch) {
+                    EXPECT_LE(std::abs(o[3][ch] - a.intensity[ch]), c[ch] * FLT_MIN) << compiler << " intensity at " << at;
+                }
+                ++underflowingAttenuation;
+            } else if (!nearGuard(denominator(k, length))) {
+                const double error = flushAwareError(o[3], a.intensity, largestComponent(a.intensity));
+                (isGl ? intensity[cls].gl : intensity[cls].cxx).update(error, at);
+                ++intensity[cls].records;
+                EXPECT_LE(error, kAttenuationEps) << compiler << " attenuatedPointLight intensity at " << at << ": ("
+                                                  << o[3].x << ", " << o[3].y << ", " << o[3].z << ")";
+            }
+        }
+        // What llvmpipe's flush changes in the attenuation: a factor.
+        const double raw = ref::attenuation(wide(in[3]), d), flush = ref::attenuation(wide(flushed(in[3])), flushed(d));
+        if (raw > 0.0 && flush > 0.0) flushEffect.update(std::max(raw / flush, flush / raw), at);
+    }
+    for (int cls = 1; cls < 4; ++cls) {
+        const std::string name = std::string(", light ") + kClassNames[cls];
+        reportClass("pointLight toLight" + name, direction[cls], "eps");
+        reportClass("lightDistance" + name, distance[cls], "eps rel");
+        reportClass("attenuatedPointLight intensity" + name, intensity[cls], "eps rel");
+    }
+    reportClass("quadraticAttenuation", attenuation, "eps rel");
+    std::printf("[ measured ] lights at the surface point (all outputs +0): %d of %zu; attenuation below FLT_MIN: %d\n",
+                atThePoint, inputs.size() / 4, underflowingAttenuation / 2);
+    report("quadraticAttenuation: what flushing a denormal input changes", flushEffect, "factor");
+}
+
+// spotFalloff and spotLight. On the axis (D = (0, 0, -1), L = (-s, -0, c)) -L.D is
+// exactly c, so the grid's cosines reach the spot as they are, against cutoffs of 90
+// degrees, 60 degrees, 0.0020 rad and 0; off the axis, L is D turned by angles from 0 to
+// 92 degrees, so -L.D is a rounded dot product. spotLight puts the light at 1e-10, 1 and
+// 1e30 along L (its L is then normalize's), with a plain and a denormal color.
+TEST(RasterProbe, AdversarialSpotStaysWithinItsBounds) {
+    const ProbeKernel k = kernel("edgeSpot", 5, 2,
+                                 "outputs[0] = vec4(spotFalloff(inputs[0].xyz, inputs[1].xyz, inputs[0].w, inputs[1].w),\n"
+                                 "                  cosinePower(inputs[2].w, inputs[1].w), 0.0f, 0.0f);\n"
+                                 "LightSample s = spotLight(inputs[2].xyz, inputs[0].xyz, inputs[0].w, inputs[1].w,\n"
+                                 "                          inputs[3].xyz, inputs[4].xyz, vec3(0.0f));\n"
+                                 "outputs[1] = vec4(s.intensity, 0.0f);");
+    const vec3 attenuation(1.0f, 0.0f, 0.0f);  // exactly 1: the spot factor alone
+    const float lightDistances[] = {1e-10f, 1.0f, 1e30f};
+    const vec3 colors[] = {vec3(1.0f, 0.5f, 2.0f), vec3(1e-40f, FLT_MIN, 1.0f)};
+    std::vector<vec4> inputs;
+    std::vector<bool> onAxis;
+    auto add = [&](vec3 direction, float cosCutoff, vec3 toLight, float exponent, float cosine, bool axis) {
+        for (const float distance : lightDistances) {
+            for (const vec3 color : colors) {
+                // The light along L (along the axis for a cosine above 1, whose L is longer than 1).
+                const vec3 light = distance * vec3(toLight.x, toLight.y, std::min(toLight.z, 1.0f));
+                inputs.insert(inputs.end(), {v4(direction, cosCutoff), v4(toLight, exponent), v4(light, cosine), v4(color),
+                                             v4(attenuation)});
+                onAxis.push_back(axis);
+            }
+        }
+    };
+    const vec3 down(0.0f, 0.0f, -1.0f);
+    for (const EdgeCosine& c : edgeCosines()) {
+        const float side = std::abs(c.value) <= 1.0f
+                               ? static_cast<float>(std::sqrt(1.0 - static_cast<double>(c.value) * c.value))
+                               : 0.0f;
+        const vec3 toLight(-side, -0.0f, c.value);
+        for (const float cutoff : {0.0f, 0.5f, 1.0f - 32.0f * 0x1p-24f, 1.0f})
+            for (const float e : kEdgeExponents) add(down, cutoff, toLight, e, c.value, true);
+    }
+    const dvec3 d = ref::unit(dvec3(0.3, -0.4, -0.866)), across = ref::unit(glm::cross(d, dvec3(1.0, 0.0, 0.0)));
+    for (const double angle : {0.0, 1e-7, 1e-5, 1e-3, 0.1, 1.0, 1.5707963267948966, 1.6}) {
+        const vec3 toLight = vec3(-(std::cos(angle) * d + std::sin(angle) * across));
+        for (const float cutoff : {0.0f, 0.5f})
+            for (const float e : kEdgeExponents) add(vec3(d), cutoff, toLight, e, 0.5f, false);
+    }
+    const GridResults out = runGrid(k, inputs, [](const vec4* in, vec4* o) {
+        o[0] = vec4(sh::spotFalloff(in[0], in[1], in[0].w, in[1].w), sh::cosinePower(in[2].w, in[1].w), 0.0f, 0.0f);
+        o[1] = vec4(sh::spotLight(in[2], in[0], in[0].w, in[1].w, in[3], in[4], vec3(0.0f)).intensity, 0.0f);
+    });
+
+    ClassWorst falloff[2], spot[2];
+    Worst flushEffect, share;
+    int axisRecords = 0, nearCutoff = 0;
+    for (std::size_t r = 0; r < onAxis.size(); ++r) {
+        const vec4* in = &inputs[5 * r];
+        const std::string at = fmt("D = (%.3g, %.3g, %.3g)", in[0].x, in[0].y, in[0].z) +
+                               fmt(", L = (%.9g, %g, %.9g), cutoff %.9g", in[1].x, in[1].y, in[1].z, in[0].w) +
+                               fmt(", e = %g, light at %g", in[1].w, glm::length(wide(in[2])));
+        for (const bool isGl : {true, false}) {
+            const vec4* o = &(isGl ? out.gl : out.cxx)[2 * r];
+            const char* compiler = isGl ? "GLSL" : "C++";
+            auto view = [&](vec4 v) { return isGl ? flushed(v) : v; };
+            const dvec3 direction = wide(view(in[0])), toLight = wide(view(in[1])), light = wide(view(in[2]));
+            const dvec3 color = wide(view(in[3]));
+            const double cutoff = view(in[0]).w, e = view(in[1]).w;
+            const int huge = isHuge(in[1].w);
+            auto powerBound = [&](double t) { return isGl ? powLog2BoundEps(e, t) : kCxxPowLog2Eps; };
+            EXPECT_TRUE(finite4(o[0]) && finite4(o[1])) << compiler << " at " << at;
+            for (const float v : {o[0].x, o[0].y}) {
+                EXPECT_TRUE(v >= 0.0f && v <= 1.0f && !std::signbit(v)) << compiler << " falloff at " << at << ": " << v;
+            }
+            for (int ch = 0; ch < 3; ++ch) {
+                EXPECT_TRUE(o[1][ch] >= 0.0f && o[1][ch] <= in[3][ch]) << compiler << " spotLight at " << at;
+            }
+
+            // spotFalloff. On the axis: -L.D = c exactly, so the falloff is 0 outside
+            // the cone and cosinePower(c, e) inside (cutoff inclusive), bit for bit.
+            const double cosine = glm::dot(-toLight, direction);
+            if (onAxis[r]) {
+                EXPECT_EQ(cosine, static_cast<double>(view(in[2]).w)) << at;
+                const float expected = cosine < cutoff ? 0.0f : o[0].y;
+                EXPECT_TRUE(sameBits(o[0].x, expected)) << compiler << " falloff on the axis at " << at << ": " << o[0].x
+                                                        << " vs " << expected;
+                axisRecords += isGl;
+            } else if (std::abs(cosine - cutoff) > 1e-5) {
+                const double delta = cosineRounding(toLight, direction);
+                if (cosine < cutoff) {
+                    EXPECT_TRUE(sameBits(o[0].x, 0.0f)) << compiler << " outside the cone at " << at;
+                } else if (cosine > 2.0 * delta) {  // else c is its own rounding: any c^e in [0, 1]
+                    const double t = e * std::log2(std::min(cosine, 1.0));
+                    const double bound = powerBound(t) + conditioningLog2Eps(e, cosine, delta);
+                    const Log2Error error = log2Error(o[0].x, t, bound);
+                    EXPECT_TRUE(error.within) << compiler << " spotFalloff at " << at << ": " << o[0].x << ", exact 2^" << t;
+                    if (error.measured) {
+                        (isGl ? falloff[huge].gl : falloff[huge].cxx).update(error.eps, at);
+                        ++falloff[huge].records;
+                        if (isGl) share.update(error.eps / bound, at);
+                    }
+                }
+            }
+
+            // spotLight: L from normalize, so -L.D is rounded on the axis too.
+            const ref::Sample exact = ref::spotLight(light, direction, cutoff, e, color, wide(in[4]), dvec3(0.0));
+            const double spotCosine = glm::dot(-exact.toLight, direction);
+            if (std::abs(spotCosine - cutoff) <= 1e-5) {
+                nearCutoff += isGl;
+                continue;  // either side of the cutoff is right
+            }
+            const double delta = cosineRounding(exact.toLight, direction);
+            for (int ch = 0; ch < 3; ++ch) {
+                if (spotCosine < cutoff) {
+                    EXPECT_TRUE(sameBits(o[1][ch], 0.0f)) << compiler << " spotLight outside the cone at " << at;
+                } else if (spotCosine > 2.0 * delta) {
+                    const double t = e * std::log2(std::min(spotCosine, 1.0));
+                    const double bound = powerBound(t) + conditioningLog2Eps(e, spotCosine, delta) + kProductLog2Eps;
+                    const Log2Error error = log2Error(o[1][ch], std::log2(color[ch]) + t, bound);
+                    EXPECT_TRUE(error.within) << compiler << " spotLight at " << at << ", channel " << ch << ": " << o[1][ch]
+                                              << ", exact " << exact.intensity[ch];
+                    if (error.measured) {
+                        (isGl ? spot[huge].gl : spot[huge].cxx).update(error.eps, at);
+                        ++spot[huge].records;
+                        if (isGl) share.update(error.eps / bound, at);
+                    }
+                }
+            }
+        }
+        const dvec3 l = wide(in[1]), fl = wide(flushed(in[1]));
+        if (in[1] != flushed(in[1])) {
+            flushEffect.update(std::abs(ref::spot(wide(in[0]), l, in[0].w, in[1].w) -
+                                        ref::spot(wide(flushed(in[0])), fl, flushed(in[0].w), flushed(in[1].w))),
+                               at);
+        }
+    }
+    for (int huge = 0; huge < 2; ++huge) {
+        const std::string name = std::string(", ") + kExponentClassNames[huge];
+        reportClass("spotFalloff off the axis, log2" + name, falloff[huge], "eps");
+        reportClass("spotLight intensity, log2" + name, spot[huge], "eps");
+    }
+    report("spotFalloff and spotLight share of the GLSL bound used", share, "");
+    std::printf("[ measured ] spotFalloff on the axis (= cosinePower, bit for bit): %d records; spotLight within "
+                "1e-5 of the cutoff left out: %d of %zu\n",
+                axisRecords, nearCutoff, onAxis.size());
+    report("spotFalloff: what flushing a denormal input changes", flushEffect, "absolute");
+}
+
+// blinnPhong. Cosines of the grid as N.L and N.H at once (N = (0, 0, 1), L = E = (-s,
+// -0, c), so N.L is c exactly and N.H is c to normalize's rounding; above 1 through a
+// normal longer than 1), with every exponent and with denormal colors; normals of length
+// 1e-10 and 1e10 and lights of length 1e-10 and 1e10 (the formula takes N and L as
+// given and normalizes only L + E); and E turned from -L by 0 to 0.1 rad, through the
+// |L + E|^2 < 1e-12 guard. Here L and E are exact inputs, so L + E is exact (its
+// components are sums of nearly opposite floats, Sterbenz) and H is off by normalize's
+// rounding only: the 1/|L+E| of BlinnPhongMatchesReference, which stands for L's own
+// rounding in pointLight, does not apply.
+TEST(RasterProbe, AdversarialBlinnPhongStaysWithinItsBounds) {
+    constexpr int kClasses = 9;
+    constexpr const char* kClassNames[kClasses] = {
+        "N.L, N.H near 0",  "N.L, N.H near 1, s < 1e3",   "N.L, N.H near 1, s >= 1e3",
+        "N.H above 1",      "denormal c or s",            "|N|, |L| 1e-10..1e10, s < 1e3",
+        "|N|, |L| 1e-10..1e10, s >= 1e3", "L, E (nearly) opposite, s < 1e3", "L, E (nearly) opposite, s >= 1e3"};
+    std::vector<ShadingCase> cases;
+    auto add = [&](vec3 toLight, vec3 normal, vec3 toEye, bool denormalColors, float shininess, int cls) {
+        ShadingCase c;
+        c.toLight = toLight;
+        c.normal = normal;
+        c.toEye = toEye;
+        c.shininess = shininess;
+        c.intensity = denormalColors ? vec3(0.9f, 1e-40f, FLT_MIN) : vec3(0.9f, 0.7f, 1.3f);
+        c.kd = denormalColors ? vec3(1e-40f, 0.6f, 0.6f) : vec3(0.6f, 0.35f, 0.8f);
+        c.ks = denormalColors ? vec3(0.45f, 0.75f, 1e-40f) : vec3(0.45f, 0.75f, 0.3f);
+        c.band = flushed(shininess) != shininess ? 4 : cls;  // denormal colors stay in their class
+        cases.push_back(c);
+    };
+    const vec3 up(0.0f, 0.0f, 1.0f);
+    for (const EdgeCosine& c : edgeCosines()) {
+        for (const bool denormalColors : {false, true}) {
+            for (const float s : kEdgeExponents) {
+                if (c.kind == CosineKind::aboveOne) {
+                    // N longer than 1 (up to 2: the formula takes N as given, so a normal of
+                    // length λ scales the diffuse term by λ, and FLT_MAX would overflow it).
+                    if (c.value <= 2.0f) add(up, vec3(0.0f, 0.0f, c.value), up, denormalColors, s, 3);
+                    continue;
+                }
+                const float side = static_cast<float>(std::sqrt(1.0 - static_cast<double>(c.value) * c.value));
+                const vec3 l(-side, -0.0f, c.value);
+                const int cls = c.kind == CosineKind::denormal ? 4 : c.kind == CosineKind::nearZero ? 0 : isHuge(s) ? 2 : 1;
+                add(l, up, l, denormalColors, s, cls);
+            }
+        }
+    }
+    // Unnormalized: n, t orthonormal; L and E symmetric about n, N at n or 0.02 rad off it.
+    const dvec3 n(0.36, 0.48, 0.8), t(0.8, -0.6, 0.0);
+    const vec3 towardsLight = vec3(ref::unit(n + 0.3 * t)), towardsEye = vec3(ref::unit(n - 0.3 * t));
+    for (const vec3 normal : {vec3(n), vec3(ref::unit(n + 0.02 * t))})
+        for (const float normalLength : {1e-10f, 1.0f, 1e10f})
+            for (const float lightLength : {1e-10f, 1.0f, 1e10f})
+                for (const float s : kEdgeExponents)
+                    add(lightLength * towardsLight, normalLength * normal, towardsEye, false, s, isHuge(s) ? 6 : 5);
+    // Nearly opposite: E = -(L turned by angle), with N at H, up, and elsewhere.
+    const vec3 opposite(0.6f, 0.0f, 0.8f);
+    const dvec3 turn(-0.8, 0.0, 0.6);
+    for (const double angle : {0.0, 1e-7, 3e-7, 7e-7, 2e-6, 1e-5, 1e-3, 0.1}) {
+        const vec3 toEye = vec3(-(std::cos(angle) * wide(opposite) + std::sin(angle) * turn));
+        const dvec3 sum = wide(opposite) + wide(toEye);
+        const vec3 atH = angle == 0.0 ? up : vec3(ref::unit(sum));
+        for (const vec3 normal : {atH, up, vec3(0.36f, 0.48f, 0.8f)})
+            for (const float s : kEdgeExponents) add(opposite, normal, toEye, false, s, isHuge(s) ? 8 : 7);
+    }
+    const GridResults out = runGrid(kernel("blinnPhong", 6, 2, kBlinnPhongKernel), shadingInputs(cases),
+                                    [](const vec4* in, vec4* o) {
+                                        sh::LightSample light;
+                                        light.toLight = in[0];
+                                        light.intensity = in[1];
+                                        const sh::LightTerms terms = sh::blinnPhong(light, in[2], in[3], in[4], in[5], in[0].w);
+                                        o[0] = vec4(terms.diffuse, 0.0f);
+                                        o[1] = vec4(terms.specular, 0.0f);
+                                    });
+
+    ClassWorst diffuse[kClasses], specular[kClasses];
+    Worst share, flushEffect;
+    int guarded = 0, zeroSignsDiffer = 0;
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const ShadingCase& raw = cases[i];
+        const std::string at = fmt("L = (%.9g, %g, %.9g)", raw.toLight.x, raw.toLight.y, raw.toLight.z) +
+                               fmt(", N = (%g, %g, %.9g)", raw.normal.x, raw.normal.y, raw.normal.z) +
+                               fmt(", E = (%.9g, %g, %.9g)", raw.toEye.x, raw.toEye.y, raw.toEye.z) +
+                               fmt(", s = %g", raw.shininess);
+        for (const bool isGl : {true, false}) {
+            const vec4* o = &(isGl ? out.gl : out.cxx)[2 * i];
+            const char* compiler = isGl ? "GLSL" : "C++";
+            auto view = [&](vec3 v) { return isGl ? flushed(v) : v; };
+            const dvec3 l = wide(view(raw.toLight)), n = wide(view(raw.normal)), eye = wide(view(raw.toEye));
+            const vec3 intensity = view(raw.intensity), kd = view(raw.kd), ks = view(raw.ks);
+            const float s = isGl ? flushed(raw.shininess) : raw.shininess;
+            const ref::Terms exact = ref::blinnPhong({l, wide(intensity)}, n, eye, wide(kd), wide(ks), s);
+            EXPECT_TRUE(finite4(o[0]) && finite4(o[1])) << compiler << " at " << at;
+            const dvec3 sum = l + eye;
+            const bool guard = exact.halfSquared < 1e-12;
+            ASSERT_FALSE(exact.halfSquared >= 0.5e-12 && exact.halfSquared <= 2e-12) << "at the guard's edge: " << at;
+            const dvec3 h = guard ? dvec3(0.0) : sum / std::sqrt(exact.halfSquared);
+            const double nDotH = glm::dot(n, h), delta = cosineRounding(n, h);
+            guarded += guard && isGl;
+            for (int ch = 0; ch < 3; ++ch) {
+                // Diffuse: a dot product and two products, in ε of A = I kd |N| |L|. I kd
+                // below the normal floats is flushed (GLSL) or denormal (C++): off by up to
+                // FLT_MIN before N.L (up to |N| |L|) multiplies it.
+                const double lengths = glm::length(n) * glm::length(l);
+                const double a = static_cast<double>(intensity[ch]) * kd[ch] * lengths;
+                const double diffuseDifference = std::abs(o[0][ch] - exact.diffuse[ch]);
+                const double diffuseError = std::abs(exact.diffuse[ch]) < FLT_MIN
+                                                ? (std::abs(o[0][ch]) <= FLT_MIN ? 0.0 : HUGE_VAL)
+                                                : std::max(0.0, diffuseDifference - FLT_MIN * lengths) / (a * kEps);
+                (isGl ? diffuse[raw.band].gl : diffuse[raw.band].cxx).update(diffuseError, at);
+                ++diffuse[raw.band].records;
+                EXPECT_LE(diffuseError, kDiffuseEps) << compiler << " diffuse at " << at << ", channel " << ch << ": " << o[0][ch];
+                // max(N.L, 0) for N.L <= 0: +0 in GLSL; in C++ -0 where N.L is -0 (GLM's
+                // max(x, y) is x unless x < y). Equal as values, and the sums that follow
+                // (0 + -0 = +0) erase the sign.
+                if (exact.diffuse[ch] == 0.0 && glm::dot(n, l) <= 0.0) {
+                    EXPECT_EQ(o[0][ch], 0.0f) << compiler << " diffuse, N.L <= 0, at " << at;
+                    if (isGl) {
+                        EXPECT_TRUE(sameBits(o[0][ch], 0.0f)) << "GLSL diffuse, N.L <= 0, at " << at;
+                    } else {
+                        zeroSignsDiffer += std::signbit(o[0][ch]);
+                    }
+                }
+
+                // Specular: +0 at the guard; I ks exactly at s = 0 (the lobe is 1); never
+                // -0 and never above I ks (the lobe is at most 1); else the power's bound
+                // in log2, plus the conditioning of N.H's rounding, plus two products.
+                const float product = isGl ? flushed(intensity[ch] * ks[ch]) : intensity[ch] * ks[ch];
+                const float value = o[1][ch];
+                EXPECT_TRUE(!std::signbit(value) && value <= product) << compiler << " specular at " << at << ": " << value;
+                if (guard) {
+                    EXPECT_TRUE(sameBits(value, 0.0f)) << compiler << " specular at the L = -E guard, " << at;
+                } else if (s == 0.0f || raw.band == 3) {
+                    // The lobe is exactly 1: s = 0, or N.H above 1 (H = (0, 0, 1) exactly).
+                    EXPECT_TRUE(sameBits(value, product)) << compiler << " specular, lobe 1, at " << at << ": " << value;
+                } else if (nDotH < -2.0 * delta) {
+                    EXPECT_TRUE(sameBits(value, 0.0f)) << compiler << " specular, N.H < 0, " << at;
+                } else if (nDotH > 2.0 * delta) {  // else N.H is its own rounding: any lobe in [0, 1]
+                    const double t = s * std::log2(std::min(nDotH, 1.0));
+                    const double bound = (isGl ? powLog2BoundEps(s, t) : kCxxPowLog2Eps) +
+                                         conditioningLog2Eps(s, nDotH, delta) + kProductLog2Eps;
+                    const double exactLog2 = std::log2(static_cast<double>(intensity[ch]) * ks[ch]) + t;
+                    const Log2Error error = log2Error(value, exactLog2, bound);
+                    EXPECT_TRUE(error.within) << compiler << " specular at " << at << ", channel " << ch << ": " << value
+                                              << ", exact " << exact.specular[ch] << ", " << error.eps << " eps of log2, bound "
+                                              << bound;
+                    if (error.measured) {
+                        (isGl ? specular[raw.band].gl : specular[raw.band].cxx).update(error.eps, at);
+                        ++specular[raw.band].records;
+                        if (isGl) share.update(error.eps / bound, at);
+                    }
+                }
+            }
+        }
+        {  // what flushing changes (0 where no input is denormal)
+            const ref::Terms a = ref::blinnPhong({wide(raw.toLight), wide(raw.intensity)}, wide(raw.normal), wide(raw.toEye),
+                                                 wide(raw.kd), wide(raw.ks), raw.shininess);
+            const ref::Terms b = ref::blinnPhong({wide(flushed(raw.toLight)), wide(flushed(raw.intensity))}, wide(flushed(raw.normal)),
+                                                 wide(flushed(raw.toEye)), wide(flushed(raw.kd)), wide(flushed(raw.ks)),
+                                                 flushed(raw.shininess));
+            flushEffect.update(largestComponent(glm::abs(a.specular - b.specular) + glm::abs(a.diffuse - b.diffuse)), at);
+        }
+    }
+    for (int cls = 0; cls < kClasses; ++cls) {
+        reportClass(std::string("blinnPhong diffuse, ") + kClassNames[cls] + ",", diffuse[cls], "eps of A");
+        reportClass(std::string("blinnPhong specular, log2, ") + kClassNames[cls] + ",", specular[cls], "eps");
+    }
+    report("blinnPhong specular share of the GLSL bound used", share, "");
+    std::printf("[ measured ] blinnPhong: %d of %zu records at the L = -E guard; C++ diffuse -0 (GLSL +0) at N.L = -0: %d "
+                "values\n",
+                guarded, cases.size(), zeroSignsDiffer);
+    report("blinnPhong: what flushing a denormal input changes", flushEffect, "absolute");
 }
 
 }  // namespace
