@@ -40,17 +40,31 @@ DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions&
     std::span<const float> primitive = input.test.channel(image::aov::primitiveId);
     std::vector<std::uint8_t> mask(input.test.pixelCount(), 0);
 
-    auto consider = [&](std::size_t p, std::size_t q) {
+    auto sameObject = [&](std::size_t a, std::size_t b) {
+        return input.eligible(b) && object[a] == object[b];
+    };
+    // p and q adjacent, q = p + stride; before and after: whether p - stride and
+    // q + stride exist in the image.
+    auto consider = [&](std::size_t p, std::size_t q, std::size_t stride, bool before, bool after) {
         if (!input.eligible(p) || !input.eligible(q)) return;
         if (object[p] != object[q] || primitive[p] == primitive[q]) return;
+        const double jump = step(tst, p, q);
         // NaN steps compare false and flag nothing; NaN is the verdict's business.
-        if (step(tst, p, q) - step(ref, p, q) > options.facetStep) mask[p] = mask[q] = 1;
+        if (!(jump - step(ref, p, q) > options.facetStep)) return;
+        // The test's own slope on either side: a steep but continuous ramp (Gouraud
+        // across a large triangle, any shading over triangles seen edge-on at the
+        // silhouette) steps as much next to the edge as across it.
+        double slope = 0.0;
+        if (before && sameObject(p, p - stride)) slope = std::max(slope, step(tst, p - stride, p));
+        if (after && sameObject(q, q + stride)) slope = std::max(slope, step(tst, q, q + stride));
+        if (jump - slope > options.facetStep) mask[p] = mask[q] = 1;
     };
+    const auto rowStride = static_cast<std::size_t>(width);
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             std::size_t p = static_cast<std::size_t>(y) * width + x;
-            if (x + 1 < width) consider(p, p + 1);
-            if (y + 1 < height) consider(p, p + static_cast<std::size_t>(width));
+            if (x + 1 < width) consider(p, p + 1, 1, x > 0, x + 2 < width);
+            if (y + 1 < height) consider(p, p + rowStride, rowStride, y > 0, y + 2 < height);
         }
     }
     return regionsOf(mask, input, options);

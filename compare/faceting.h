@@ -11,11 +11,17 @@ namespace shadecheck::compare {
 // (test objectID equal, test primID different), with
 //     step_test = max over R, G, B of |T(p) - T(q)|
 //     step_ref  = max over R, G, B of |R(p) - R(q)|,
-// both p and q are flagged when step_test - step_ref > facetStep. Flat shading jumps
-// at every triangle edge; Gouraud and Phong are continuous there (Gouraud's Mach bands
-// are a jump in slope, not in value, and stay under the threshold), and a real edge in
-// the reference (a shadow, a texture) cancels out in the subtraction. Only the test's
-// primitives matter: the reference may be an exact surface with no triangles at all.
+// both p and q are flagged when step_test - step_ref > facetStep and also
+// step_test - slope > facetStep, where slope is the larger of the test's steps from p
+// to the pixel before it and from q to the pixel after it (p - (q - p), q + (q - p)),
+// each counted only when that pixel is eligible and on the same object. Flat shading
+// jumps at every triangle edge and is constant inside; Gouraud and Phong are
+// continuous there (Gouraud's Mach bands are a jump in slope, not in value, and a
+// steep ramp, Gouraud over a large triangle or any mode over triangles seen edge-on at
+// the silhouette, steps as much beside the edge as across it: the slope term keeps it
+// out; facets of triangles under 2 pixels across go with it), and a real edge in the reference (a
+// shadow, a texture) cancels out in the subtraction. Only the test's primitives
+// matter: the reference may be an exact surface with no triangles at all.
 DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions& options);
 
 }  // namespace shadecheck::compare

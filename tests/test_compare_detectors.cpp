@@ -253,6 +253,31 @@ TEST(CompareDetectors, StepsTheReferenceHasTooAreNotFaceting) {
     EXPECT_EQ(compare(almost.reference, almost.test, o).artifacts->faceting.count(), 2u);
 }
 
+// Gouraud over a coarse mesh near a silhouette: the color runs steeply (0.05 a pixel)
+// but continuously across the test's primitive boundaries, where the reference is
+// flat. That is a slope, not a facet; a jump of 0.1 on top of the same ramp is one.
+TEST(CompareDetectors, ASteepContinuousRampIsNotFaceting) {
+    for (float jump : {0.0f, 0.1f}) {
+        SCOPED_TRACE("jump " + std::to_string(jump));
+        FacetPair pair([](int) { return 0.5f; });
+        for (int y = 0; y < 10; ++y) {
+            for (int x = 0; x < 30; ++x) {
+                const float ramp = 0.05f * static_cast<float>(x) + (x >= 20 ? jump : 0.0f);
+                for (std::string_view c : image::aov::color) set(pair.test, c, x, y, ramp);
+            }
+        }
+        const Result r = compare(pair.reference, pair.test);
+        const DetectorResult& faceting = r.artifacts->faceting;
+        if (jump == 0.0f) {
+            EXPECT_EQ(faceting.count(), 0u);
+        } else {
+            ASSERT_EQ(faceting.count(), 1u);  // the jump at x = 19 | 20, not the edge at 9 | 10
+            EXPECT_EQ(faceting.regions[0].minX, 19);
+            EXPECT_EQ(faceting.regions[0].maxX, 20);
+        }
+    }
+}
+
 TEST(CompareDetectors, NoSpecularLayerMeansNoDetectors) {
     Frame plain(8, 8);
     for (const char* c : {"R", "G", "B", "A", "objectID", "primID"}) plain.addChannel(c, 0.0f);
