@@ -93,8 +93,11 @@ endforeach()
 # measure; at 160x120 the finely tessellated spheres have none and their budget gate
 # cannot be measured. The sanitizer build runs every mutant too, only slower.
 add_test(NAME "mutate/catalog" COMMAND shadecheck mutate ${gated_catalog_scenes} --size 240x180)
+# COST: the longest test by far (minutes under the sanitizers), so a fresh build's ctest
+# starts it first instead of running it alone after everything else.
 set_tests_properties("mutate/catalog" PROPERTIES
   LABELS "mutate"
+  COST 10000
   TIMEOUT 1800
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/raster/lsan.supp")
 
