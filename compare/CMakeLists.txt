@@ -21,6 +21,7 @@ add_library(compare STATIC
   gate.cpp
   suite.cpp
   suite_report.cpp
+  markup.cpp
   finite_check.cpp
   canvas.cpp
   pixel_font.cpp

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/json_report.h"
+#include "compare/markup.h"
 #include "image/file_access.h"
 
 namespace shadecheck::compare {
@@ -67,28 +68,6 @@ json gateJson(const GateOutcome& o) {
             {"measured", o.measured ? jsonNumber(*o.measured) : json(nullptr)},
             {"verdict", toString(o.verdict)},
             {"text", o.text}};
-}
-
-// XML 1.0 allows tab, newline and carriage return below 0x20 and nothing else; the
-// five markup characters become entities.
-std::string xmlEscape(std::string_view text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
-        default:
-            if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
-                out += '?';
-            } else {
-                out += c;
-            }
-        }
-    }
-    return out;
 }
 
 std::string seconds(double ms) {
@@ -179,10 +158,10 @@ std::string toJunitXml(const SuiteReport& report) {
             suiteFailures += c->verdict() == Verdict::fail;
             suiteMs += totalMs(*c);
         }
-        out << "  <testsuite name=\"" << xmlEscape(suite) << "\" tests=\"" << cases.size() << "\" failures=\""
+        out << "  <testsuite name=\"" << escapeMarkup(suite) << "\" tests=\"" << cases.size() << "\" failures=\""
             << suiteFailures << "\" errors=\"0\" skipped=\"0\" time=\"" << seconds(suiteMs) << "\">\n";
         for (const SuiteCase* c : cases) {
-            out << "    <testcase classname=\"" << xmlEscape(suite) << "\" name=\"" << xmlEscape(c->name)
+            out << "    <testcase classname=\"" << escapeMarkup(suite) << "\" name=\"" << escapeMarkup(c->name)
                 << "\" time=\"" << seconds(totalMs(*c)) << "\">\n";
             std::string failed, warned;
             std::size_t failedCount = 0;
@@ -195,12 +174,12 @@ std::string toJunitXml(const SuiteReport& report) {
             }
             if (failedCount > 0) {
                 out << "      <failure type=\"gate\" message=\"" << failedCount << " gate"
-                    << (failedCount == 1 ? "" : "s") << " failed\">" << xmlEscape(failed) << "</failure>\n";
+                    << (failedCount == 1 ? "" : "s") << " failed\">" << escapeMarkup(failed) << "</failure>\n";
             }
             std::string log = warned;
             for (const NamedComparison& comparison : c->comparisons) log += comparisonLine(comparison) + "\n";
             for (const std::string& note : c->notes) log += "note: " + note + "\n";
-            out << "      <system-out>" << xmlEscape(log) << "</system-out>\n";
+            out << "      <system-out>" << escapeMarkup(log) << "</system-out>\n";
             out << "    </testcase>\n";
         }
         out << "  </testsuite>\n";

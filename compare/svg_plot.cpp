@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "compare/markup.h"
 #include "image/file_access.h"
 
 namespace shadecheck::compare {
@@ -37,18 +38,6 @@ std::string tickText(double v) {
         std::snprintf(buffer, sizeof buffer, "%g", v);
     }
     return buffer;
-}
-
-std::string escape(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        if (c == '&') out += "&amp;";
-        else if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '"') out += "&quot;";
-        else out += c;
-    }
-    return out;
 }
 
 struct Axis {
@@ -139,7 +128,7 @@ std::string svgPlot(const std::vector<PlotSeries>& series, const PlotAxes& axes)
         << "\" viewBox=\"0 0 " << canvasWidth << " " << canvasHeight << "\" font-family=\"sans-serif\" font-size=\"14\">\n";
     svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
     svg << "<text x=\"" << num((left + right) / 2) << "\" y=\"30\" text-anchor=\"middle\" font-size=\"18\">"
-        << escape(axes.title) << "</text>\n";
+        << escapeMarkup(axes.title) << "</text>\n";
     // Grid and ticks.
     for (double v : ticks(x)) {
         double px = x.at(v);
@@ -158,9 +147,9 @@ std::string svgPlot(const std::vector<PlotSeries>& series, const PlotAxes& axes)
     svg << "<rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\"" << num(right - left) << "\" height=\""
         << num(bottom - top) << "\" fill=\"none\" stroke=\"black\"/>\n";
     svg << "<text x=\"" << num((left + right) / 2) << "\" y=\"" << num(bottom + 48) << "\" text-anchor=\"middle\">"
-        << escape(axes.xLabel) << (axes.logX ? " [log]" : "") << "</text>\n";
+        << escapeMarkup(axes.xLabel) << (axes.logX ? " [log]" : "") << "</text>\n";
     svg << "<text transform=\"translate(24," << num((top + bottom) / 2) << ") rotate(-90)\" text-anchor=\"middle\">"
-        << escape(axes.yLabel) << (axes.logY ? " [log]" : "") << "</text>\n";
+        << escapeMarkup(axes.yLabel) << (axes.logY ? " [log]" : "") << "</text>\n";
 
     // Series: line, markers, labels; legend entries at the right.
     double legendY = top + 10;
@@ -188,17 +177,17 @@ std::string svgPlot(const std::vector<PlotSeries>& series, const PlotAxes& axes)
             }
             if (!p.label.empty()) {
                 svg << "<text x=\"" << num(px + 7) << "\" y=\"" << num(py - 7) << "\" font-size=\"12\" fill=\"" << colour
-                    << "\">" << escape(p.label) << "</text>\n";
+                    << "\">" << escapeMarkup(p.label) << "</text>\n";
             }
         }
         svg << "<line x1=\"715\" y1=\"" << num(legendY) << "\" x2=\"745\" y2=\"" << num(legendY) << "\" stroke=\""
             << colour << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"6 4\"" : "") << "/>\n";
-        svg << "<text x=\"752\" y=\"" << num(legendY + 5) << "\">" << escape(s.name) << "</text>\n";
+        svg << "<text x=\"752\" y=\"" << num(legendY + 5) << "\">" << escapeMarkup(s.name) << "</text>\n";
         legendY += 24;
     }
     if (!axes.highlightedMeaning.empty()) {
         svg << "<circle cx=\"730\" cy=\"" << num(legendY) << "\" r=\"8\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
-        svg << "<text x=\"752\" y=\"" << num(legendY + 5) << "\">" << escape(axes.highlightedMeaning) << "</text>\n";
+        svg << "<text x=\"752\" y=\"" << num(legendY + 5) << "\">" << escapeMarkup(axes.highlightedMeaning) << "</text>\n";
     }
     if (unplaced > 0) {
         svg << "<text x=\"" << num(left) << "\" y=\"" << num(canvasHeight - 12) << "\" font-size=\"12\">" << unplaced
