@@ -8,29 +8,18 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
+#include "support/temp_dir.h"
 
 namespace {
 
 using shadecheck::test_support::CommandResult;
 using shadecheck::test_support::runCommand;
+using shadecheck::test_support::TempDir;
 
 const std::string binary = SHADECHECK_BINARY;
 const std::string lectureScene = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/lecture/mytest3.scene";
 
 CommandResult shadecheck(const std::string& arguments) { return runCommand(binary + " " + arguments); }
-
-class TempDir {
-public:
-    TempDir() : path(std::filesystem::temp_directory_path() / ("shadecheck-cli-" + std::to_string(::getpid()))) {
-        std::filesystem::create_directories(path);
-    }
-    ~TempDir() { std::filesystem::remove_all(path); }
-    std::filesystem::path write(const std::string& name, const std::string& text) const {
-        std::ofstream(path / name) << text;
-        return path / name;
-    }
-    std::filesystem::path path;
-};
 
 std::size_t lineCount(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
@@ -99,13 +88,13 @@ TEST(Cli, DialectOptionForcesTheDialect) {
 }
 
 TEST(Cli, MalformedSceneIsOneLocatedLineAndExitFour) {
-    TempDir dir;
+    TempDir dir("cli");
     auto scene = dir.write("bad.scene", "size 64 64\ncamera 0 0 5 0 0 0 0 1 0 45\npoint 1 2 3 1 1\n");
-    CommandResult result = shadecheck("info " + scene.string());
+    CommandResult result = shadecheck("info " + scene);
     EXPECT_EQ(result.exitCode, 4);
     EXPECT_TRUE(result.out.empty()) << result.out;
     EXPECT_EQ(lineCount(result.err), 1u) << result.err;
-    EXPECT_EQ(result.err.rfind(scene.string() + ":3:", 0), 0u) << result.err;
+    EXPECT_EQ(result.err.rfind(scene + ":3:", 0), 0u) << result.err;
     EXPECT_NE(result.err.find("'point' takes 6 numbers (x y z r g b), got 5"), std::string::npos) << result.err;
 }
 
@@ -113,7 +102,7 @@ TEST(Cli, MalformedSceneIsOneLocatedLineAndExitFour) {
 // image with NaN in it or an internal error. Both a line-by-line rule and one checked
 // after the last line (the projection of a tiny fovy).
 TEST(Cli, UnshadeableSceneIsOneLocatedLineAndExitFour) {
-    TempDir dir;
+    TempDir dir("cli");
     const std::string header = "size 64 64\ncamera 0 0 5 0 0 0 0 1 0 45\n";
     const struct {
         std::string text;
@@ -133,17 +122,17 @@ TEST(Cli, UnshadeableSceneIsOneLocatedLineAndExitFour) {
     };
     for (const auto& c : cases) {
         auto scene = dir.write("bad.scene", c.text);
-        CommandResult result = shadecheck("info " + scene.string());
+        CommandResult result = shadecheck("info " + scene);
         EXPECT_EQ(result.exitCode, 4) << c.text << result.err;
         EXPECT_TRUE(result.out.empty()) << result.out;
         EXPECT_EQ(lineCount(result.err), 1u) << result.err;
-        EXPECT_EQ(result.err.rfind(scene.string() + c.location + " ", 0), 0u) << result.err;
+        EXPECT_EQ(result.err.rfind(scene + c.location + " ", 0), 0u) << result.err;
         EXPECT_NE(result.err.find(c.message), std::string::npos) << result.err;
     }
 }
 
 TEST(Cli, MissingOrUnreadableSceneIsExitFour) {
-    TempDir dir;
+    TempDir dir("cli");
     std::string missing = (dir.path / "nope.scene").string();
     CommandResult result = shadecheck("info " + missing);
     EXPECT_EQ(result.exitCode, 4);
@@ -166,7 +155,7 @@ TEST(Cli, BadOptionValuesAreExitFour) {
 
 TEST(Cli, ErrorsWriteNothing) {
     // A failed parse must leave the folder as it was: no partial output of any kind.
-    TempDir dir;
+    TempDir dir("cli");
     auto scene = dir.write("bad.scene", "size 64 64\noutput out.png\nfrobnicate\n");
     CommandResult result = runCommand("cd " + dir.path.string() + " && " + binary + " info bad.scene");
     EXPECT_EQ(result.exitCode, 4);
@@ -182,7 +171,7 @@ namespace {
 const std::string quadScene = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/analytic/quad-directional.scene";
 
 TEST(CliRender, WritesAnExrWithEveryLayerAndAPng) {
-    TempDir dir;
+    TempDir dir("cli");
     for (const char* engine : {"raster", "trace"}) {
         std::string exr = (dir.path / (std::string(engine) + ".exr")).string();
         std::string png = (dir.path / (std::string(engine) + ".png")).string();
@@ -200,22 +189,22 @@ TEST(CliRender, WritesAnExrWithEveryLayerAndAPng) {
 }
 
 TEST(CliRender, BadRequestsWriteNothingAndExitFour) {
-    TempDir dir;
+    TempDir dir("cli");
     std::string exr = (dir.path / "out.exr").string();
     EXPECT_EQ(shadecheck("render " + quadScene + " --engine raster --shading exact -o " + exr).exitCode, 4);
     EXPECT_EQ(shadecheck("render " + quadScene + " --engine trace --effects shadows,glitter -o " + exr).exitCode, 4);
     EXPECT_EQ(shadecheck("render " + quadScene + " -o " + (dir.path / "out.png").string()).exitCode, 4);
     auto bad = dir.write("bad.scene", "size 8 8\ncamera 0 0 5 0 0 0 0 1 0 45\nsphere 0 0 0\n");
-    CommandResult parse = shadecheck("render " + bad.string() + " -o " + exr);
+    CommandResult parse = shadecheck("render " + bad + " -o " + exr);
     EXPECT_EQ(parse.exitCode, 4);
-    EXPECT_EQ(parse.err.rfind(bad.string() + ":3:", 0), 0u) << parse.err;
+    EXPECT_EQ(parse.err.rfind(bad + ":3:", 0), 0u) << parse.err;
     std::size_t files = 0;
     for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path)) ++files;
     EXPECT_EQ(files, 1u);  // only bad.scene
 }
 
 TEST(CliCompare, ExitCodesFollowTheVerdict) {
-    TempDir dir;
+    TempDir dir("cli");
     std::string a = (dir.path / "a.exr").string();
     std::string b = (dir.path / "b.exr").string();
     std::string small = (dir.path / "small.exr").string();

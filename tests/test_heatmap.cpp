@@ -19,9 +19,12 @@
 #include "image/image_error.h"
 #include "image/png_io.h"
 #include "support/run_command.h"
+#include "support/temp_dir.h"
 
 namespace shadecheck::compare {
 namespace {
+
+using shadecheck::test_support::TempDir;
 
 using image::Frame;
 using image::Rgb8;
@@ -47,14 +50,6 @@ Rgb8 expectedColor(double e, const HeatScale& scale) {
     const double t = heatPosition(e, scale);
     return image::colormap(std::round(t * heatmapColorSteps) / heatmapColorSteps);
 }
-
-struct TempDir {
-    TempDir() : path(std::filesystem::temp_directory_path() / ("shadecheck-heatmap-" + std::to_string(::getpid()))) {
-        std::filesystem::create_directories(path);
-    }
-    ~TempDir() { std::filesystem::remove_all(path); }
-    std::filesystem::path path;
-};
 
 const HeatmapOptions fourDecades{1e-4, 1.0};
 
@@ -314,7 +309,7 @@ TEST(Heatmap, FramesThatDoNotMatchTheResultAreRefused) {
 }
 
 TEST(Heatmap, WrittenAsThePngOfItsPixels) {
-    TempDir dir;
+    TempDir dir("heatmap");
     Frame ref = rgb(20, 10, 0.5f);
     Frame test = rgb(20, 10, 0.5f);
     set(test, "G", 3, 3, 0.25f);
@@ -348,7 +343,7 @@ TEST(Heatmap, WrittenAsThePngOfItsPixels) {
 
 // End to end: `shadecheck compare --heatmap --diff` on two render EXRs.
 TEST(Heatmap, CompareCommandWritesHeatmapAndDiff) {
-    TempDir dir;
+    TempDir dir("heatmap");
     Frame ref = halfCovered();
     Frame test = halfCovered();
     set(test, "R", 4, 4, 0.35f);

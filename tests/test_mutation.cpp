@@ -20,6 +20,7 @@
 #include "raster/shader_source.h"
 #include "scenes/parser.h"
 #include "support/run_command.h"
+#include "support/temp_dir.h"
 
 namespace {
 
@@ -28,6 +29,7 @@ namespace scenes = shadecheck::scenes;
 using shadecheck::image::Frame;
 using shadecheck::test_support::readWholeFile;
 using shadecheck::test_support::runCommand;
+using shadecheck::test_support::TempDir;
 
 const std::filesystem::path kSource = SHADECHECK_SOURCE_DIR;
 const std::string kBinary = SHADECHECK_BINARY;
@@ -298,27 +300,13 @@ TEST(MutationPrograms, UploadAndGlSwitchesChangeTheFrame) {
 // ---------------------------------------------------------------------------------
 // `shadecheck mutate`, end to end.
 
-class TempDir {
-public:
-    TempDir() : path(std::filesystem::temp_directory_path() / ("shadecheck-mutate-" + std::to_string(::getpid()))) {
-        std::filesystem::create_directories(path);
-    }
-    ~TempDir() { std::filesystem::remove_all(path); }
-    std::string write(const std::string& name, const std::string& text) const {
-        std::ofstream(path / name) << text;
-        return (path / name).string();
-    }
-    std::string file(const std::string& name) const { return (path / name).string(); }
-    std::filesystem::path path;
-};
-
 const std::string kQuad = (kSource / "scenes/catalog/analytic/quad-directional.scene").string();
 
 // On the flat quad under a directional light, treating the light as a point changes
 // every pixel, but the normal matrix is a rotation, so the modelview transforms the
 // normal as well as its inverse transpose does: one mutant killed, one surviving, exit 2.
 TEST(MutateCommand, PrintsTheKillMatrixAndFailsWhenAMutantSurvives) {
-    TempDir dir;
+    TempDir dir("mutate");
     const std::string json = dir.file("mutate.json");
     const auto result = runCommand(kBinary + " mutate " + kQuad +
                                    " --mutants directional-as-point,normal-by-modelview --size 64x64 --json " + json);
@@ -356,7 +344,7 @@ TEST(MutateCommand, PassesWhenEveryMutantIsKilled) {
 // A gate the unmutated build breaches is a false alarm: the command names it and runs
 // no mutant.
 TEST(MutateCommand, AFailingBaselineIsAFalseAlarm) {
-    TempDir dir;
+    TempDir dir("mutate");
     std::string scene = readWholeFile(kQuad);
     scene += "expect phong interior.max < 0\n";
     const std::string path = dir.write("impossible.scene", scene);

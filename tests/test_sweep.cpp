@@ -13,12 +13,14 @@
 #include "bench/sweep/sweep.h"
 #include "compare/svg_plot.h"
 #include "support/run_command.h"
+#include "support/temp_dir.h"
 
 namespace shadecheck::bench {
 namespace {
 
 using test_support::readWholeFile;
 using test_support::runCommand;
+using test_support::TempDir;
 
 SweepRow row(scenes::ShadingMode mode, int level, double ms, double rms) {
     SweepRow r;
@@ -106,18 +108,8 @@ TEST(HighlightLaw, TheLobeWidthAndTheVertexSpacing) {
 const std::string binary = SHADECHECK_BINARY;
 const std::string missedHighlight = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/artifacts/missed-highlight.scene";
 
-class TempDir {
-public:
-    TempDir() : path(std::filesystem::temp_directory_path() / ("shadecheck-sweep-" + std::to_string(::getpid()))) {
-        std::filesystem::create_directories(path);
-    }
-    ~TempDir() { std::filesystem::remove_all(path); }
-    std::string file(const std::string& name) const { return (path / name).string(); }
-    std::filesystem::path path;
-};
-
 TEST(SweepCommand, WritesTheTableCsvJsonAndPlot) {
-    TempDir dir;
+    TempDir dir("sweep");
     auto r = runCommand(binary + " sweep " + missedHighlight + " --size 64x64 --tessellation 2,8 --repeat 1" +
                         " --target-error 1 --csv " + dir.file("s.csv") + " --json " + dir.file("s.json") +
                         " --plot " + dir.file("s.svg"));
@@ -140,7 +132,7 @@ TEST(SweepCommand, WritesTheTableCsvJsonAndPlot) {
 }
 
 TEST(SweepCommand, TheHighlightLawMissesMoreOnCoarserMeshesAndTighterLobes) {
-    TempDir dir;
+    TempDir dir("sweep");
     auto r = runCommand(binary + " sweep " + missedHighlight +
                         " --size 96x96 --shininess 20,400 --tessellation 3,24 --positions 2 --json " + dir.file("l.json"));
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;

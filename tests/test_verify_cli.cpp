@@ -9,12 +9,14 @@
 
 #include "image/exr_io.h"
 #include "support/run_command.h"
+#include "support/temp_dir.h"
 
 namespace {
 
 using shadecheck::test_support::CommandResult;
 using shadecheck::test_support::readWholeFile;
 using shadecheck::test_support::runCommand;
+using shadecheck::test_support::TempDir;
 
 const std::string binary = SHADECHECK_BINARY;
 const std::string catalog = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/";
@@ -22,21 +24,6 @@ const std::string missedHighlight = catalog + "artifacts/missed-highlight.scene"
 const std::string quad = catalog + "analytic/quad-directional.scene";
 
 CommandResult shadecheck(const std::string& arguments) { return runCommand(binary + " " + arguments); }
-
-class TempDir {
-public:
-    explicit TempDir(const std::string& name)
-        : path(std::filesystem::temp_directory_path() / ("shadecheck-verify-" + name + "-" + std::to_string(::getpid()))) {
-        std::filesystem::create_directories(path);
-    }
-    ~TempDir() { std::filesystem::remove_all(path); }
-    std::string write(const std::string& name, const std::string& text) const {
-        std::ofstream(path / name) << text;
-        return (path / name).string();
-    }
-    std::string file(const std::string& name) const { return (path / name).string(); }
-    std::filesystem::path path;
-};
 
 // A small hw3 scene: a sphere over a floor under a point light. hw3 calls for shadows,
 // which the rasterizer cannot show.
@@ -60,7 +47,7 @@ sphere 0 0 1 0.7
 )";
 
 TEST(CliVerify, TheCatalogArtifactPassesItsGatesInEveryMode) {
-    TempDir dir("catalog");
+    TempDir dir("verify-catalog");
     CommandResult r = shadecheck("verify " + missedHighlight + " --size 200x200 --json " + dir.file("v.json"));
     EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("PASS  " + missedHighlight + " [flat]"), std::string::npos) << r.out;
@@ -102,7 +89,7 @@ TEST(CliVerify, GatesDecideTheExitCode) {
 }
 
 TEST(CliVerify, BadGatesAndScenesAreInputErrorsThatWriteNothing) {
-    TempDir dir("errors");
+    TempDir dir("verify-errors");
     const std::string outputs = " --json " + dir.file("v.json") + " --junit " + dir.file("v.xml");
     CommandResult unknown = shadecheck("verify " + quad + " --gate 'interior.maximum<=1'" + outputs);
     EXPECT_EQ(unknown.exitCode, 4);
@@ -124,7 +111,7 @@ TEST(CliVerify, BadGatesAndScenesAreInputErrorsThatWriteNothing) {
 }
 
 TEST(CliVerify, EffectsTheRasterizerLacksAreLeftOutAndMeasuredApart) {
-    TempDir dir("effects");
+    TempDir dir("verify-effects");
     std::string scene = dir.write("shadow.scene", shadowScene);
     CommandResult r = shadecheck("verify " + scene + " --modes phong --json " + dir.file("v.json"));
     EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
@@ -144,7 +131,7 @@ TEST(CliVerify, EffectsTheRasterizerLacksAreLeftOutAndMeasuredApart) {
 }
 
 TEST(CliVerify, JunitHasOneTestCasePerSceneAndMode) {
-    TempDir dir("junit");
+    TempDir dir("verify-junit");
     CommandResult r = shadecheck("verify " + quad + " " + missedHighlight + " --size 64x64 --modes gouraud,phong " +
                                  "--gate 'model.missed_highlight.count==0' --junit " + dir.file("v.xml"));
     EXPECT_EQ(r.exitCode, 2) << "Gouraud misses the highlight: " << r.out;
@@ -158,7 +145,7 @@ TEST(CliVerify, JunitHasOneTestCasePerSceneAndMode) {
 }
 
 TEST(CliVerify, HeatmapsAndDiffsOfTheModelErrorOnePerCase) {
-    TempDir dir("pictures");
+    TempDir dir("verify-pictures");
     CommandResult r = shadecheck("verify " + missedHighlight + " " + quad + " --size 64x64 --modes gouraud,phong" +
                                  " --heatmap " + dir.file("h.png") + " --diff " + dir.file("d.exr"));
     EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
