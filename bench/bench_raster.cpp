@@ -4,20 +4,24 @@
 // ratio is our overhead over what llvmpipe itself needs for that geometry. A second
 // bare draw also writes gl_PrimitiveID and the object id: reading gl_PrimitiveID
 // costs llvmpipe a primitive-assembly pass of its own, so ratio_ids is the overhead
-// of the shading over a bare draw that produces the same ids.
+// of the shading over a bare draw that produces the same ids. A third also
+// interpolates the eye-space position and normal that Phong's fragment shader reads
+// and writes them out unlit: ratio_inputs is the cost of the shading alone, and
+// bare_inputs_ms / bare_ms what llvmpipe charges for the two interpolated vec3s.
 //
 //   cmake -S . -B build-release -DCMAKE_BUILD_TYPE=Release
 //   cmake --build build-release --target bench_raster
 //   build-release/bench/bench_raster
 //
 // Each iteration renders one frame in the mode (timed: the benchmark's time) and the
-// two bare frames (not timed, reported as counters). Counters, in milliseconds per
-// frame: frame_ms, bare_ms and bare_ids_ms (whole frames: upload, draw, readback),
-// draw_ms, bare_draw_ms and bare_ids_draw_ms (the draw stage alone, finished with
-// glFinish), upload_ms and readback_ms; ratio = frame_ms / bare_ms, ratio_ids =
-// frame_ms / bare_ids_ms, and draw_ratio, draw_ratio_ids the same for the draw stage.
-// cpu_ratio and cpu_ratio_ids are the same ratios of process CPU time (every llvmpipe
-// thread included). On a shared machine the wall times move with the load; the
+// three bare frames (not timed, reported as counters). Counters, in milliseconds per
+// frame: frame_ms, bare_ms, bare_ids_ms and bare_inputs_ms (whole frames: upload,
+// draw, readback), draw_ms, bare_draw_ms, bare_ids_draw_ms and bare_inputs_draw_ms
+// (the draw stage alone, finished with glFinish), upload_ms and readback_ms; ratio =
+// frame_ms / bare_ms, ratio_ids = frame_ms / bare_ids_ms, ratio_inputs = frame_ms /
+// bare_inputs_ms, and draw_ratio, draw_ratio_ids, draw_ratio_inputs the same for the
+// draw stage. cpu_ratio, cpu_ratio_ids and cpu_ratio_inputs are the same ratios of
+// process CPU time (every llvmpipe thread included). On a shared machine the wall times move with the load; the
 // ratios, from interleaved frames, move less, and the CPU-time ratios least.
 #include <benchmark/benchmark.h>
 
@@ -76,21 +80,29 @@ double processCpuMs() {
     return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
+// One bare draw's totals over the iterations (see the counters above).
+struct BareTotals {
+    raster::ProgramKind kind;
+    const char* suffix;  // counter names: bare<suffix>_ms, ratio<suffix>, ...
+    shadecheck::image::Frame frame;
+    double ms = 0, drawMs = 0, cpuMs = 0;
+};
+
 void frameBeside(benchmark::State& state, const scenes::Scene& scene, scenes::ShadingMode mode) {
     raster::RasterRenderer& r = renderer();
-    shadecheck::image::Frame frame = shadecheck::image::aov::makeRenderFrame(scene.width, scene.height);
-    shadecheck::image::Frame bareFrame = shadecheck::image::aov::makeRenderFrame(scene.width, scene.height);
-    shadecheck::image::Frame idsFrame = shadecheck::image::aov::makeRenderFrame(scene.width, scene.height);
-    // Warm up: build both programs, allocate the targets, touch every buffer, and let
+    auto newFrame = [&] { return shadecheck::image::aov::makeRenderFrame(scene.width, scene.height); };
+    shadecheck::image::Frame frame = newFrame();
+    BareTotals bares[] = {{raster::ProgramKind::baseline, "", newFrame()},
+                          {raster::ProgramKind::baselineIds, "_ids", newFrame()},
+                          {raster::ProgramKind::baselinePhongInputs, "_inputs", newFrame()}};
+    // Warm up: build every program, allocate the targets, touch every buffer, and let
     // llvmpipe compile its draw-time variants (the first draw is several times slower).
     for (int i = 0; i < 2; ++i) {
         r.renderInto(scene, mode, frame);
-        r.renderBaseline(scene, bareFrame);
-        r.renderBaseline(scene, idsFrame, nullptr, true);
+        for (BareTotals& bare : bares) r.renderBaseline(scene, bare.frame, nullptr, bare.kind);
     }
 
-    double frameMs = 0, bareMs = 0, idsMs = 0, drawMs = 0, bareDrawMs = 0, idsDrawMs = 0, uploadMs = 0,
-           readbackMs = 0, cpuMs = 0, bareCpuMs = 0, idsCpuMs = 0;
+    double frameMs = 0, drawMs = 0, uploadMs = 0, readbackMs = 0, cpuMs = 0;
     for (auto _ : state) {
         raster::RasterTimings ours;
         double cpu = processCpuMs();
@@ -103,39 +115,30 @@ void frameBeside(benchmark::State& state, const scenes::Scene& scene, scenes::Sh
         drawMs += ours.drawMs;
         uploadMs += ours.uploadMs;
         readbackMs += ours.readbackMs;
-
-        raster::RasterTimings bare;
-        cpu = processCpuMs();
-        start = Clock::now();
-        r.renderBaseline(scene, bareFrame, &bare);
-        bareMs += msSince(start);
-        bareCpuMs += processCpuMs() - cpu;
-        bareDrawMs += bare.drawMs;
-
-        raster::RasterTimings ids;
-        cpu = processCpuMs();
-        start = Clock::now();
-        r.renderBaseline(scene, idsFrame, &ids, true);
-        idsMs += msSince(start);
-        idsCpuMs += processCpuMs() - cpu;
-        idsDrawMs += ids.drawMs;
         benchmark::DoNotOptimize(frame.channel("R").data());
-        benchmark::DoNotOptimize(bareFrame.channel("R").data());
-        benchmark::DoNotOptimize(idsFrame.channel("R").data());
+
+        for (BareTotals& bare : bares) {
+            raster::RasterTimings timings;
+            cpu = processCpuMs();
+            start = Clock::now();
+            r.renderBaseline(scene, bare.frame, &timings, bare.kind);
+            bare.ms += msSince(start);
+            bare.cpuMs += processCpuMs() - cpu;
+            bare.drawMs += timings.drawMs;
+            benchmark::DoNotOptimize(bare.frame.channel("R").data());
+        }
     }
     const double n = static_cast<double>(state.iterations());
     state.counters["frame_ms"] = frameMs / n;
-    state.counters["bare_ms"] = bareMs / n;
-    state.counters["bare_ids_ms"] = idsMs / n;
-    state.counters["ratio"] = frameMs / bareMs;
-    state.counters["ratio_ids"] = frameMs / idsMs;
     state.counters["draw_ms"] = drawMs / n;
-    state.counters["bare_draw_ms"] = bareDrawMs / n;
-    state.counters["bare_ids_draw_ms"] = idsDrawMs / n;
-    state.counters["draw_ratio"] = drawMs / bareDrawMs;
-    state.counters["draw_ratio_ids"] = drawMs / idsDrawMs;
-    state.counters["cpu_ratio"] = cpuMs / bareCpuMs;
-    state.counters["cpu_ratio_ids"] = cpuMs / idsCpuMs;
+    for (const BareTotals& bare : bares) {
+        const std::string suffix = bare.suffix;
+        state.counters["bare" + suffix + "_ms"] = bare.ms / n;
+        state.counters["bare" + suffix + "_draw_ms"] = bare.drawMs / n;
+        state.counters["ratio" + suffix] = frameMs / bare.ms;
+        state.counters["draw_ratio" + suffix] = drawMs / bare.drawMs;
+        state.counters["cpu_ratio" + suffix] = cpuMs / bare.cpuMs;
+    }
     state.counters["upload_ms"] = uploadMs / n;
     state.counters["readback_ms"] = readbackMs / n;
     state.counters["triangles"] = static_cast<double>(scene.triangleCount());

@@ -191,10 +191,11 @@ void RasterRenderer::renderInto(const scenes::Scene& scene, scenes::ShadingMode 
 }
 
 void RasterRenderer::renderBaseline(const scenes::Scene& scene, image::Frame& frame, RasterTimings* timings,
-                                    bool writeIds) {
-    draw(scene, programKeyFor(scene, writeIds ? ProgramKind::baselineIds : ProgramKind::baseline), frame, timings);
+                                    ProgramKind kind) {
+    if (!isBaseline(kind)) throw std::invalid_argument("renderBaseline: not a baseline program kind");
+    draw(scene, programKeyFor(scene, kind), frame, timings);
     frame.metadata()[std::string(image::aov::engineKey)] = "raster";
-    frame.metadata()[std::string(image::aov::shadingKey)] = writeIds ? "baseline-ids" : "baseline";
+    frame.metadata()[std::string(image::aov::shadingKey)] = std::string(toString(kind));
     frame.metadata()[std::string(image::aov::effectsKey)] = scenes::toString(scenes::Effects{});
     frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
 }
@@ -214,7 +215,7 @@ void RasterRenderer::draw(const scenes::Scene& scene, const ProgramKey& key, ima
     if (!context) context = std::make_unique<Context>();
     // The baselines carry no shading: a mutation changes neither their program nor
     // anything they upload or draw.
-    const bool surface = key.kind != ProgramKind::baseline && key.kind != ProgramKind::baselineIds;
+    const bool surface = !isBaseline(key.kind);
     const Mutation* planted = surface ? activeMutation : nullptr;
     const GLuint programName = context->program(key, planted);
     context->targets.resize(scene.width, scene.height);

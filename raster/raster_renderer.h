@@ -4,12 +4,12 @@
 #include <memory>
 
 #include "image/frame.h"
+#include "raster/shader_source.h"
 #include "scenes/scene.h"
 
 namespace shadecheck::raster {
 
 struct Mutation;
-struct ProgramKey;
 
 // Wall-clock milliseconds of each stage of one render.
 struct RasterTimings {
@@ -44,14 +44,17 @@ public:
     void renderInto(const scenes::Scene& scene, scenes::ShadingMode mode, image::Frame& frame,
                     RasterTimings* timings = nullptr);
 
-    // The benchmark's bare draw: the same upload, render targets, depth test, draw calls
-    // and readback as renderInto, but with a trivial program (position transform only,
-    // constant outputs): what llvmpipe itself needs for this mesh and these targets.
-    // With writeIds the program also writes primID (gl_PrimitiveID) and objectID, which
-    // costs llvmpipe a primitive-assembly pass of its own (see baseline.frag). The
-    // frame's contents are meaningless except coverage A and those ids.
+    // The benchmark's bare draws: the same upload, render targets, depth test, draw calls
+    // and readback as renderInto, but with a trivial program (ProgramKind::baseline:
+    // position transform only, constant outputs): what llvmpipe itself needs for this
+    // mesh and these targets. baselineIds also writes primID (gl_PrimitiveID) and
+    // objectID, which costs llvmpipe a primitive-assembly pass of its own (see
+    // baseline.frag); baselinePhongInputs also interpolates what Phong's fragment
+    // shader reads (eye-space position and normal) and writes it out unlit. The
+    // frame's contents are meaningless except coverage A, the ids and, for the last,
+    // P and Z. Throws std::invalid_argument for a kind that is not a baseline.
     void renderBaseline(const scenes::Scene& scene, image::Frame& frame, RasterTimings* timings = nullptr,
-                        bool writeIds = false);
+                        ProgramKind kind = ProgramKind::baseline);
 
     // How many distinct programs this renderer has built (its cache's size).
     std::size_t programCount() const;

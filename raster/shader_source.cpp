@@ -65,6 +65,7 @@ std::string_view toString(ProgramKind kind) {
         case ProgramKind::phong: return "phong";
         case ProgramKind::baseline: return "baseline";
         case ProgramKind::baselineIds: return "baseline with ids";
+        case ProgramKind::baselinePhongInputs: return "baseline with ids and Phong's inputs";
     }
     return "?";
 }
@@ -72,7 +73,7 @@ std::string_view toString(ProgramKind kind) {
 ProgramKey programKeyFor(const scenes::Scene& scene, ProgramKind kind) {
     ProgramKey key;
     key.kind = kind;
-    if (kind == ProgramKind::baseline || kind == ProgramKind::baselineIds) return key;
+    if (isBaseline(kind)) return key;
     for (const scenes::Light& light : scene.lights) {
         switch (light.type) {
             case scenes::LightType::directional: ++key.directionalLights; break;
@@ -109,7 +110,9 @@ std::string preamble(const ProgramKey& key, std::string_view interfaceDirection)
     text += define("POINT_LIGHTS", key.pointLights);
     text += define("SPOT_LIGHTS", key.spotLights);
     text += define("ATTENUATION", key.attenuation);
-    text += define("BASELINE_IDS", key.kind == ProgramKind::baselineIds);
+    text += define("BASELINE_IDS", key.kind == ProgramKind::baselineIds ||
+                                       key.kind == ProgramKind::baselinePhongInputs);
+    text += define("BASELINE_PHONG_INPUTS", key.kind == ProgramKind::baselinePhongInputs);
     text += "#define INTERFACE " + std::string(interfaceDirection) + "\n";
     return text;
 }
@@ -118,10 +121,13 @@ std::string preamble(const ProgramKey& key, std::string_view interfaceDirection)
 
 StageSources surfaceSources(const ProgramKey& key, const Mutation* mutation) {
     StageSources sources{ShaderSource(preamble(key, "out")), ShaderSource(preamble(key, "in"))};
-    if (key.kind == ProgramKind::baseline || key.kind == ProgramKind::baselineIds) {
-        sources.vertex.add(glsl::uniforms);
+    if (isBaseline(key.kind)) {
+        for (ShaderSource* stage : {&sources.vertex, &sources.fragment}) {
+            stage->add(glsl::uniforms);
+            // Phong's interface (all SHADING_* are 0: position and normal, smooth).
+            if (key.kind == ProgramKind::baselinePhongInputs) stage->add(glsl::interface);
+        }
         sources.vertex.add(glsl::baselineVertex);
-        sources.fragment.add(glsl::uniforms);
         sources.fragment.add(glsl::baselineFragment);
         return sources;
     }

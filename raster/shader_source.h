@@ -40,8 +40,15 @@ private:
 };
 
 // What a program is for: a shading mode, or one of the benchmark's bare baselines
-// (position transform and constant outputs; baselineIds also writes the two ids).
-enum class ProgramKind { flat, gouraud, phong, baseline, baselineIds };
+// (position transform and constant outputs; baselineIds also writes the two ids;
+// baselinePhongInputs also interpolates Phong's eye-space position and normal and
+// writes them to the P, Z and N layers, unnormalized and unlit).
+enum class ProgramKind { flat, gouraud, phong, baseline, baselineIds, baselinePhongInputs };
+
+constexpr bool isBaseline(ProgramKind kind) {
+    return kind == ProgramKind::baseline || kind == ProgramKind::baselineIds ||
+           kind == ProgramKind::baselinePhongInputs;
+}
 
 ProgramKind programKindFor(scenes::ShadingMode mode);
 std::string_view toString(ProgramKind kind);

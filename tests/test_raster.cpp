@@ -669,6 +669,52 @@ TEST(RasterIds, PrimitiveAndObjectIdsNameTheFrontTriangleAtThePixelCentre) {
     EXPECT_LT(ambiguous, frame.pixelCount() / 20);
 }
 
+// The benchmark's bare draws (bench/bench_raster.cpp) are only a fair yardstick if they
+// draw what the Phong frame draws: the same pixels covered, the same ids where they
+// write them, and, for the one that interpolates Phong's inputs, the very eye-space
+// position (bit for bit: same vertex expression, same interpolation) and the normal
+// Phong normalizes.
+TEST(RasterBaselines, CoverTheSamePixelsAndCarryWhatTheyClaim) {
+    const scenes::Scene scene = parse(kIdScene);
+    const Frame phong = renderer().render(scene, ShadingMode::phong);
+    const Pixels ours{phong};
+    for (raster::ProgramKind kind : {raster::ProgramKind::baseline, raster::ProgramKind::baselineIds,
+                                     raster::ProgramKind::baselinePhongInputs}) {
+        SCOPED_TRACE(std::string(raster::toString(kind)));
+        Frame bare = aov::makeRenderFrame(scene.width, scene.height);
+        renderer().renderBaseline(scene, bare, nullptr, kind);
+        const Pixels px{bare};
+        const bool ids = kind != raster::ProgramKind::baseline;
+        const bool inputs = kind == raster::ProgramKind::baselinePhongInputs;
+        std::size_t covered = 0;
+        for (int y = 0; y < bare.height(); ++y) {
+            for (int x = 0; x < bare.width(); ++x) {
+                ASSERT_EQ(px.covered(x, y), ours.covered(x, y)) << "pixel " << x << "," << y;
+                if (!ours.covered(x, y)) continue;
+                ++covered;
+                if (ids) {
+                    ASSERT_EQ(px.primitive(x, y), ours.primitive(x, y)) << "pixel " << x << "," << y;
+                    ASSERT_EQ(px.object(x, y), ours.object(x, y)) << "pixel " << x << "," << y;
+                }
+                if (!inputs) continue;
+                for (int c = 0; c < 3; ++c) {
+                    ASSERT_TRUE(sameBits(px.at(aov::position[c], x, y), ours.at(aov::position[c], x, y)))
+                        << aov::position[c] << " at pixel " << x << "," << y;
+                }
+                ASSERT_TRUE(sameBits(px.at(aov::depth, x, y), ours.at(aov::depth, x, y)));
+                // Phong's N is the baseline's N normalized (where it is not zero).
+                const vec3 n = px.at(aov::normal, x, y);
+                ASSERT_GT(glm::length(n), 0.0f);
+                ASSERT_LT(glm::length(glm::normalize(n) - ours.at(aov::normal, x, y)), 1e-6f)
+                    << "pixel " << x << "," << y;
+            }
+        }
+        EXPECT_GT(covered, bare.pixelCount() / 5);  // the id scene covers about 27%
+    }
+    Frame frame = aov::makeRenderFrame(scene.width, scene.height);
+    EXPECT_THROW(renderer().renderBaseline(scene, frame, nullptr, raster::ProgramKind::phong), std::invalid_argument);
+}
+
 // The frame: the channels of image/aov.h, the metadata, and layers that add up.
 TEST(RasterFrame, HasTheAovChannelsAndLayersThatAddUp) {
     const scenes::Scene scene = scenes::parseSceneFile(kSource / "scenes/catalog/analytic/spot-on-quad.scene");

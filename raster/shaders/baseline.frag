@@ -3,7 +3,9 @@
 // also writes gl_PrimitiveID and the object id, as the real program must: on
 // llvmpipe, reading gl_PrimitiveID without a geometry shader sends every triangle
 // through the draw module's primitive assembler, a cost of its own that the
-// benchmark reports separately.
+// benchmark reports separately. BASELINE_PHONG_INPUTS (with the ids) also writes the
+// interpolated eye-space position and normal Phong shades with, as they arrive: the
+// price of interpolating them, without any of the shading.
 
 layout(location = 0) out vec4 colorOut;
 layout(location = 1) out vec4 ambientOut;
@@ -22,6 +24,11 @@ void main() {
     diffuseOut = vec4(0.0f);
     specularOut = vec4(0.0f);
 #endif
+#if BASELINE_PHONG_INPUTS
+    normalOut = vec4(eyeNormal, 0.0f);
+    positionOut = vec4(eyePosition, -eyePosition.z);
+#else
     normalOut = vec4(0.0f);
     positionOut = vec4(0.0f);
+#endif
 }

@@ -3,7 +3,8 @@
 // fragment stage; raster/shader_source.cpp defines it), so their names, types and
 // interpolation qualifiers cannot disagree.
 //
-// SHADING_PHONG, SHADING_GOURAUD, SHADING_FLAT: exactly one is 1.
+// SHADING_PHONG, SHADING_GOURAUD, SHADING_FLAT: exactly one is 1 in a surface program
+// (all are 0 in the benchmark's baseline.vert, which hands on Phong's two values).
 //   Phong:   position and normal are interpolated (smooth: perspective-correct) and
 //            the formula runs per fragment.
 //   Gouraud: the formula runs per vertex; its three parts are interpolated (smooth).
@@ -27,7 +28,7 @@ smooth INTERFACE vec3 eyePosition;
 // the provoking vertex's unit normal, the one its color was shaded with.
 VERTEX_RESULT INTERFACE vec3 eyeNormal;
 
-#if !SHADING_PHONG
+#if SHADING_GOURAUD || SHADING_FLAT
 // The formula's parts at the vertex: ambient + emission, sum of diffuse, sum of
 // specular (interpolated separately so each has its own layer).
 VERTEX_RESULT INTERFACE vec3 vertexAmbient;
