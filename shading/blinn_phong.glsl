@@ -9,6 +9,12 @@
 // - Structs are declared plainly and filled field by field: no constructors, no braces.
 // - GLSL function names only (dot, max, pow, normalize, length); no swizzles (GLM has
 //   them off), no preprocessor lines (no #version, #define or include guards).
+// - Straight-line code: no if, else or loops; a case the formula treats apart is a
+//   selection (c ? a : b) between values both computed. The C++ compile is then one
+//   branch-free body that a compiler vectorizes when the tracer shades 16 rays at a
+//   time (raytrace/packet_shading.cpp); llvmpipe evaluates both sides of a branch
+//   anyway. The side not selected may be NaN or infinite, never trapping: it is
+//   discarded, not used in arithmetic. In C++, pow is shading/float_pow.h's.
 // - Check both compilers after an edit: build and run tests/test_shading.cpp (the C++
 //   compile against an independent double reference, plus a check of these rules),
 //   and run glslangValidator on `#version 330 core`, this file and
@@ -73,13 +79,8 @@ struct LightTerms {
 // both compilers (llvmpipe: exp2(log2(1) * s) = exp2(0)), so the lobe stays in
 // [0, 1]; cosines up to 1 keep their bits.
 float cosinePower(float cosine, float exponent) {
-    if (exponent == 0.0f) {
-        return 1.0f;
-    }
-    if (cosine <= 0.0f) {
-        return 0.0f;
-    }
-    return pow(min(cosine, 1.0f), exponent);
+    float power = pow(min(cosine, 1.0f), exponent);
+    return exponent == 0.0f ? 1.0f : (cosine <= 0.0f ? 0.0f : power);
 }
 
 // The Blinn-Phong lobe max(N.H, 0)^shininess (0^0 = 1, see cosinePower).
@@ -96,10 +97,7 @@ float specularLobe(float nDotH, float shininess) {
 float quadraticAttenuation(vec3 coefficients, float lightDistance) {
     float denominator = coefficients.x + coefficients.y * lightDistance
                         + coefficients.z * lightDistance * lightDistance;
-    if (denominator < 1.0e-30f) {
-        return largestRadiance;
-    }
-    return 1.0f / denominator;
+    return denominator < 1.0e-30f ? largestRadiance : 1.0f / denominator;
 }
 
 // The lecture's (and fixed-function OpenGL's) spot: with c = -L.D, D the unit direction
@@ -109,10 +107,7 @@ float quadraticAttenuation(vec3 coefficients, float lightDistance) {
 // the same float.
 float spotFalloff(vec3 spotDirection, vec3 toLight, float cosCutoff, float exponent) {
     float c = dot(-toLight, spotDirection);
-    if (c < cosCutoff) {
-        return 0.0f;
-    }
-    return cosinePower(c, exponent);
+    return c < cosCutoff ? 0.0f : cosinePower(c, exponent);
 }
 
 // A directional light: towardsLight is the unit direction towards the light, eye space.
@@ -140,17 +135,11 @@ LightSample directionalLight(vec3 towardsLight, vec3 color) {
 LightSample pointLight(vec3 lightPosition, vec3 color, vec3 surfacePosition) {
     vec3 offset = lightPosition - surfacePosition;
     float squaredDistance = dot(offset, offset);
+    vec3 direction = normalize(squaredDistance > 1.0e36f ? offset * 1.0e-20f : offset);
+    bool atSurface = squaredDistance < 1.0e-36f;
     LightSample light;
-    if (squaredDistance < 1.0e-36f) {
-        light.toLight = vec3(0.0f);
-        light.intensity = vec3(0.0f);
-        return light;
-    }
-    if (squaredDistance > 1.0e36f) {
-        offset = offset * 1.0e-20f;
-    }
-    light.toLight = normalize(offset);
-    light.intensity = color;
+    light.toLight = atSurface ? vec3(0.0f) : direction;
+    light.intensity = atSurface ? vec3(0.0f) : color;
     return light;
 }
 
@@ -160,10 +149,8 @@ LightSample pointLight(vec3 lightPosition, vec3 color, vec3 surfacePosition) {
 // can be longer than any float). Nearer, the plain length, bit for bit.
 float lightDistance(vec3 lightPosition, vec3 surfacePosition) {
     vec3 offset = lightPosition - surfacePosition;
-    if (dot(offset, offset) > 1.0e36f) {
-        return min(length(offset * 1.0e-20f) * 1.0e20f, 1.0e38f);
-    }
-    return length(offset);
+    float farDistance = min(length(offset * 1.0e-20f) * 1.0e20f, 1.0e38f);
+    return dot(offset, offset) > 1.0e36f ? farDistance : length(offset);
 }
 
 // A point light attenuated by 1 / (c0 + c1 d + c2 d^2); attenuation = (c0, c1, c2).
@@ -212,13 +199,10 @@ LightTerms blinnPhong(LightSample light, vec3 normal, vec3 toEye, vec3 diffuse,
     // squared length under 1.2e-38 would be a denormal, which llvmpipe flushes to 0
     // (so normalize gives inf and NaN) while C++ keeps it.
     vec3 halfSum = light.toLight + toEye;
-    if (dot(halfSum, halfSum) < 1.0e-12f) {
-        terms.specular = vec3(0.0f);
-        return terms;
-    }
     vec3 halfVector = normalize(halfSum);
-    terms.specular = limitRadiance(light.intensity * specular)
-                     * specularLobe(dot(normal, halfVector), shininess);
+    vec3 lobe = limitRadiance(light.intensity * specular)
+                * specularLobe(dot(normal, halfVector), shininess);
+    terms.specular = dot(halfSum, halfSum) < 1.0e-12f ? vec3(0.0f) : lobe;
     return terms;
 }
 

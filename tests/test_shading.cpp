@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -353,6 +354,58 @@ TEST(ShadingPrecision, RandomInputs) {
     // The margin: the constants are twice what was measured.
     EXPECT_LE(cosineErr, kCosineError / kEps / 2.0);
     EXPECT_LE(productErr, kProductUlps / 2.0);
+}
+
+// ---------------------------------------------------------------------------------
+// shading/float_pow.h, the C++ compile's pow: within half an ulp of x^y (the float
+// nearest the double-precision power), over the cosines the formula raises (uniform in
+// (0, 1], and crowded towards 1 where highlights are, 2^-24 to 1 below it) and
+// exponents from 1e-3 to 1e9, log-uniform; plus the stated special values.
+float ulpDistance(float a, float b) {
+    const auto bits = [](float f) { return static_cast<std::int64_t>(std::bit_cast<std::int32_t>(f)); };
+    return static_cast<float>(std::llabs(bits(a) - bits(b)));
+}
+
+TEST(ShadingPow, IsTheNearestFloatToTheTruePower) {
+    std::mt19937 rng(20261214u);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    long samples = 0, nearest = 0, sameAsStd = 0;
+    float worst = 0.0f;
+    auto check = [&](float x, float y) {
+        const float ours = sh::pow(x, y);
+        const float exact = static_cast<float>(std::pow(static_cast<double>(x), static_cast<double>(y)));
+        const float ulps = ulpDistance(ours, exact);
+        worst = std::max(worst, ulps);
+        ++samples;
+        nearest += ulps == 0.0f;
+        sameAsStd += ours == std::pow(x, y);
+        ASSERT_LE(ulps, 1.0f) << "pow(" << x << ", " << y << ") = " << ours << ", nearest float " << exact;
+    };
+    for (int i = 0; i < 300000; ++i) {
+        const float y = std::exp(std::log(1e-3f) + unit(rng) * (std::log(1e9f) - std::log(1e-3f)));
+        check(unit(rng), y);
+        check(1.0f - std::ldexp(unit(rng), -static_cast<int>(unit(rng) * 24.0f)), y);
+    }
+    std::printf("[ measured ] pow: %ld samples, %ld the nearest float (%.4f%%), worst %.0f ulp; "
+                "std::pow gives the same float for %.4f%%\n", samples, nearest, 100.0 * nearest / samples, worst,
+                100.0 * sameAsStd / samples);
+    // The double method's error is far below half an ulp: rounding to the nearest float
+    // can only go the other way for a power within ~2^-50 of a midpoint.
+    EXPECT_GE(nearest, samples - samples / 100000);
+
+    EXPECT_EQ(sh::pow(0.0f, 0.0f), 1.0f);
+    EXPECT_EQ(sh::pow(0.3f, 0.0f), 1.0f);
+    EXPECT_EQ(sh::pow(0.0f, 2.0f), 0.0f);
+    EXPECT_EQ(sh::pow(1.0f, 1e9f), 1.0f);
+    EXPECT_EQ(sh::pow(1.0f, 3.4e38f), 1.0f);
+    EXPECT_EQ(sh::pow(0.5f, 3.4e38f), 0.0f);          // below float's range
+    EXPECT_EQ(sh::pow(0.5f, 1.0f), 0.5f);
+    EXPECT_EQ(sh::pow(0.5f, 149.0f), 0x1p-149f);      // float's smallest denormal
+    EXPECT_EQ(sh::pow(0x1p-140f, 0.5f), 0x1p-70f);    // a denormal base
+    EXPECT_EQ(sh::pow(4.0f, 0.5f), 2.0f);
+    EXPECT_TRUE(std::isinf(sh::pow(2.0f, 200.0f)));
+    EXPECT_TRUE(std::isnan(sh::pow(std::numeric_limits<float>::quiet_NaN(), 2.0f)));
+    EXPECT_TRUE(std::isnan(sh::pow(-0.5f, 2.0f)));    // outside the domain: no value
 }
 
 // ---------------------------------------------------------------------------------
@@ -789,6 +842,9 @@ TEST(ShadingSource, StaysInCommonSubset) {
                 const std::string word = code.substr(i, j - i);
                 EXPECT_TRUE(word != "auto" && word != "in" && word != "out" && word != "inout")
                     << "'" << word << "' in " << where;
+                // Straight-line code, so the C++ compile vectorizes (the file's rules).
+                EXPECT_TRUE(word != "if" && word != "else" && word != "for" && word != "while")
+                    << "'" << word << "' (a branch or loop) in " << where;
             }
             // A number: digits, maybe a point and digits, maybe an exponent. If it has
             // a point or an exponent it is a floating literal and needs the f.
