@@ -128,11 +128,27 @@ void BlockTracer::trace(const glm::vec3* directions, const bool* active, float t
         if (!any) break;
         if (settings.shadows) castShadows(points.data(), hit, counts);
 
+        // Phong and exact shade at the hit: the whole packet at once. Gouraud and flat
+        // shade a triangle's vertices, lane by lane.
+        const std::uint8_t* visible = settings.shadows ? visibility.data() : nullptr;
+        Shade shades[lanes];
+        bool atHit[lanes];
+        bool anyAtHit = false;
+        for (int i = 0; i < lanes; ++i) {
+            atHit[i] = hit[i] && shadesAtHit(*points[i].object, settings.mode);
+            anyAtHit = anyAtHit || atHit[i];
+        }
+        if (anyAtHit) shadePacketAtHits(points.data(), atHit, lights, visible, shades);
+        for (int i = 0; i < lanes; ++i) {
+            if (!hit[i] || atHit[i]) continue;
+            shades[i] = shade(points[i], lights, visible ? visible + static_cast<std::size_t>(i) * lights.size() : nullptr,
+                              settings.mode);
+        }
+
         for (int i = 0; i < lanes; ++i) {
             if (!hit[i]) continue;
             const SurfacePoint& p = points[i];
-            const std::uint8_t* lit = settings.shadows ? visibility.data() + static_cast<std::size_t>(i) * lights.size() : nullptr;
-            Shade s = shade(p, lights, lit, settings.mode);
+            const Shade& s = shades[i];
             levels[static_cast<std::size_t>(depth) * lanes + i] = {s.color, p.object->material.specular};
             if (depth == 0) {
                 PixelSample& px = out[i];

@@ -9,6 +9,7 @@
 
 #include "raytrace/eye_scene.h"
 #include "raytrace/lights.h"
+#include "raytrace/shade.h"
 #include "raytrace/surface.h"
 #include "raytrace/tracer.h"
 
@@ -47,7 +48,7 @@ struct PixelSample {
 // on which lanes share its packet or which thread runs it.
 class BlockTracer {
 public:
-    static constexpr int lanes = 16;
+    static constexpr int lanes = packetLanes;  // raytrace/shade.h: a packet is shaded at once
 
     BlockTracer(const EyeScene& scene, const std::vector<TraceLight>& lights, const TraceSettings& settings);
 

@@ -56,13 +56,160 @@ Shade shadeAt(const std::vector<TraceLight>& lights, const std::uint8_t* visible
     return s;
 }
 
+
+// ---------------------------------------------------------------------------------
+// A packet's lanes as structures of arrays: GCC vectorizes a loop over the lanes whose
+// body is the formula (inlined, straight-line: shading/blinn_phong.glsl's rules) when
+// this file is compiled with -fno-trapping-math -fno-math-errno (raytrace/
+// CMakeLists.txt): the first lets it evaluate both sides of a selection, the second
+// lets sqrt be an instruction instead of a call. Neither changes a value, and every
+// lane computes the same operations in the same order as the scalar code above.
+
+struct LaneVectors {
+    alignas(64) float x[packetLanes];
+    alignas(64) float y[packetLanes];
+    alignas(64) float z[packetLanes];
+    glm::vec3 at(int i) const { return {x[i], y[i], z[i]}; }
+    void set(int i, glm::vec3 v) {
+        x[i] = v.x;
+        y[i] = v.y;
+        z[i] = v.z;
+    }
+};
+
+struct PacketInputs {
+    LaneVectors position, normal, toEye, ambient, emission, diffuse, specular;
+    alignas(64) float shininess[packetLanes];
+};
+
+struct PacketSums {
+    LaneVectors diffuse, specular;
+};
+
+// c ? a : b, a component at a time: GCC if-converts a selection of floats, not of a
+// whole vec3 (that stays a branch, and the loop does not vectorize).
+glm::vec3 select(bool c, glm::vec3 a, glm::vec3 b) {
+    return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z};
+}
+
+// A yes/no per lane, 32 bits wide like the floats it selects between (bytes would
+// make GCC give up on the loop).
+struct LaneFlags {
+    alignas(64) std::int32_t set[packetLanes];
+};
+
+// after = before plus one light's terms at the lanes it reaches (those in shadow keep
+// their sums), as directLight adds them: the light kind is fixed per call, so the loop
+// has no switch. Two buffers, not one updated in place: GCC turns a store of either
+// the new or the old value into a conditional store, which it will not vectorize.
+// flatten: the formula's functions must be inlined into the loop for it to vectorize.
+template <TraceLight::Kind kind>
+[[gnu::flatten]] void addLightToPacket(const TraceLight& light, const PacketInputs& in, const LaneFlags& reaches,
+                      const PacketSums& before, PacketSums& after) {
+    // The same for every point (and computed outside the loop: copied in from the
+    // light inside it, the sample kept the loop from vectorizing).
+    const sh::LightSample directional = sh::directionalLight(light.direction, light.color);
+    for (int i = 0; i < packetLanes; ++i) {
+        const glm::vec3 position = in.position.at(i);
+        sh::LightSample sample;
+        if constexpr (kind == TraceLight::Kind::directional) {
+            sample = directional;
+        } else if constexpr (kind == TraceLight::Kind::point) {
+            sample = sh::pointLight(light.position, light.color, position);
+        } else if constexpr (kind == TraceLight::Kind::attenuatedPoint) {
+            sample = sh::attenuatedPointLight(light.position, light.color, light.attenuation, position);
+        } else {
+            sample = sh::spotLight(light.position, light.direction, light.cosCutoff, light.spotExponent,
+                                   light.color, light.attenuation, position);
+        }
+        const sh::LightTerms terms = sh::blinnPhong(sample, in.normal.at(i), in.toEye.at(i), in.diffuse.at(i),
+                                                    in.specular.at(i), in.shininess[i]);
+        sh::LightTerms total;
+        total.diffuse = before.diffuse.at(i);
+        total.specular = before.specular.at(i);
+        const sh::LightTerms added = sh::addTerms(total, terms);
+        const bool reached = reaches.set[i] != 0;
+        after.diffuse.set(i, select(reached, added.diffuse, total.diffuse));
+        after.specular.set(i, select(reached, added.specular, total.specular));
+    }
+}
+
 }  // namespace
+
+bool shadesAtHit(const EyeObject& object, TraceShading mode) {
+    return object.ellipsoid || mode == TraceShading::phong || mode == TraceShading::exact;
+}
+
+// Compiled three times, for AVX-512, AVX2 and baseline x86-64 (SSE2), and picked at
+// load time for the machine: wider vectors take more lanes per instruction, and every
+// lane computes the same IEEE operations whichever is picked (no FMA: contraction is
+// off), so the three give the same bits.
+[[gnu::flatten, gnu::target_clones("avx512f", "avx2", "default")]]
+void shadePacketAtHits(const SurfacePoint* points, const bool* hit, const std::vector<TraceLight>& lights,
+                       const std::uint8_t* visibility, Shade* out) {
+    PacketInputs in;
+    PacketSums sums[2];  // the sums before and after each light, in turn
+    for (int i = 0; i < packetLanes; ++i) {
+        // A lane without a hit computes on harmless values (a lit point facing the eye)
+        // and its result is dropped.
+        const SurfacePoint* p = hit[i] ? &points[i] : nullptr;
+        const glm::vec3 position = p ? p->position : glm::vec3(0.0f, 0.0f, -1.0f);
+        const glm::vec3 viewer = p ? p->viewer : glm::vec3(0.0f);
+        in.position.set(i, position);
+        in.normal.set(i, p ? p->normal : glm::vec3(0.0f, 0.0f, 1.0f));
+        in.toEye.set(i, viewer - position);  // normalized below, in a vector loop
+        const scenes::Material m = p ? p->object->material : scenes::Material{};
+        in.ambient.set(i, m.ambient);
+        in.emission.set(i, m.emission);
+        in.diffuse.set(i, m.diffuse);
+        in.specular.set(i, m.specular);
+        in.shininess[i] = m.shininess;
+        sums[0].diffuse.set(i, sh::noLight().diffuse);
+        sums[0].specular.set(i, sh::noLight().specular);
+    }
+    for (int i = 0; i < packetLanes; ++i) in.toEye.set(i, glm::normalize(in.toEye.at(i)));
+
+    LaneFlags reaches;
+    int current = 0;
+    for (std::size_t l = 0; l < lights.size(); ++l) {
+        for (int i = 0; i < packetLanes; ++i) {
+            reaches.set[i] = visibility ? visibility[static_cast<std::size_t>(i) * lights.size() + l] : 1;
+        }
+        const PacketSums& before = sums[current];
+        PacketSums& after = sums[1 - current];
+        using Kind = TraceLight::Kind;
+        switch (lights[l].kind) {
+        case Kind::directional: addLightToPacket<Kind::directional>(lights[l], in, reaches, before, after); break;
+        case Kind::point: addLightToPacket<Kind::point>(lights[l], in, reaches, before, after); break;
+        case Kind::attenuatedPoint: addLightToPacket<Kind::attenuatedPoint>(lights[l], in, reaches, before, after); break;
+        case Kind::spot: addLightToPacket<Kind::spot>(lights[l], in, reaches, before, after); break;
+        }
+        current = 1 - current;
+    }
+
+    const PacketSums& total = sums[current];
+    LaneVectors color, ambient;
+    for (int i = 0; i < packetLanes; ++i) {
+        sh::LightTerms terms;
+        terms.diffuse = total.diffuse.at(i);
+        terms.specular = total.specular.at(i);
+        color.set(i, sh::shadedColor(in.ambient.at(i), in.emission.at(i), terms));
+        ambient.set(i, sh::shadedColor(in.ambient.at(i), in.emission.at(i), sh::noLight()));
+    }
+    for (int i = 0; i < packetLanes; ++i) {
+        if (!hit[i]) continue;
+        out[i].color = color.at(i);
+        out[i].ambient = ambient.at(i);
+        out[i].diffuse = total.diffuse.at(i);
+        out[i].specular = total.specular.at(i);
+    }
+}
 
 Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,
             TraceShading mode) {
     const EyeObject& object = *point.object;
     const scenes::Material& m = object.material;
-    if (object.ellipsoid || mode == TraceShading::phong || mode == TraceShading::exact) {
+    if (shadesAtHit(object, mode)) {
         return shadeAt(lights, visible, m, point.position, point.normal, point.viewer);
     }
     const glm::uvec3 tri = object.triangles[point.primID];

@@ -32,6 +32,19 @@ struct Shade {
 Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,
             TraceShading mode);
 
+// The lanes of one packet at once, for the modes that shade at the hit point (phong,
+// exact; any mode on an ellipsoid): out[i] = shade(points[i], lights, visible_i, mode)
+// bit for bit for each lane with hit[i] (others are left alone), where visible_i is
+// visibility + i * lights.size() (visibility == nullptr: every light reaches every
+// point). The formula runs over the 16 lanes as one vectorized loop per light (the
+// .glsl is straight-line code; see shade.cpp).
+inline constexpr int packetLanes = 16;
+void shadePacketAtHits(const SurfacePoint* points, const bool* hit, const std::vector<TraceLight>& lights,
+                       const std::uint8_t* visibility, Shade* out);
+
+// Whether shadePacketAtHits shades a point of this object in this mode as shade() does.
+bool shadesAtHit(const EyeObject& object, TraceShading mode);
+
 // The shared formula's limit on radiance (shading/blinn_phong.glsl, largestRadiance),
 // for the sums the tracer adds beyond the formula (mirror terms): each component
 // limited to 1e30, so that they cannot overflow to infinity. radiance >= 0, not NaN.
