@@ -1,6 +1,7 @@
 #include "raytrace/aov_strip.h"
 
 #include <cstdint>
+#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -31,16 +32,20 @@ void streamRow(float* to, const float* from, int n) {
 
 AovStrip::AovStrip() : values(channelCount * planePitch) {}
 
-void AovStrip::put(int x, int y, const PixelSample& s) {
-    const std::size_t p = static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x);
-    const glm::vec3 rgb[6] = {s.color, s.ambient, s.diffuse, s.specular, s.normal, s.position};
-    for (int layer = 0; layer < 6; ++layer) {
-        for (int c = 0; c < 3; ++c) plane(layer * 3 + c)[p] = rgb[layer][c];
+void PacketSamples::setBackground(int lane) {
+    for (auto& channel : values) channel[lane] = 0.0f;
+    values[primitiveId][lane] = aov::noId;
+    values[objectId][lane] = aov::noId;
+}
+
+void AovStrip::put(int x, const PacketSamples& samples) {
+    static_assert(PacketSamples::lanes == 4 * height);
+    for (int c = 0; c < channelCount; ++c) {
+        for (int row = 0; row < height; ++row) {
+            std::memcpy(plane(c) + static_cast<std::size_t>(row) * width + static_cast<std::size_t>(x),
+                        &samples.values[c][4 * row], 4 * sizeof(float));
+        }
     }
-    plane(18)[p] = s.covered ? 1.0f : 0.0f;
-    plane(19)[p] = s.depth;
-    plane(20)[p] = s.covered ? static_cast<float>(s.primID) : aov::noId;
-    plane(21)[p] = s.covered ? static_cast<float>(s.objectID) : aov::noId;
 }
 
 AovWriter::AovWriter(image::Frame& frame) : frameWidth(frame.width()) {

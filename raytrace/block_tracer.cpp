@@ -87,7 +87,7 @@ void BlockTracer::castShadows(const SurfacePoint* points, const bool* hit, RayCo
     }
 }
 
-void BlockTracer::trace(const glm::vec3* directions, const bool* active, float tnear, float tfar, PixelSample* out,
+void BlockTracer::trace(const glm::vec3* directions, const bool* active, float tnear, float tfar, PacketSamples& out,
                         RayCounts& counts) {
     // A primary packet is a 4 x 4 block of neighbouring pixels from one eye: telling
     // Embree so (COHERENT) lets it traverse the packet as one frustum. Measured on the
@@ -149,19 +149,18 @@ void BlockTracer::trace(const glm::vec3* directions, const bool* active, float t
             if (!hit[i]) continue;
             const SurfacePoint& p = points[i];
             const Shade& s = shades[i];
-            levels[static_cast<std::size_t>(depth) * lanes + i] = {s.color, p.object->material.specular};
+            if (settings.reflection) levels[static_cast<std::size_t>(depth) * lanes + i] = {s.color, p.object->material.specular};
             if (depth == 0) {
-                PixelSample& px = out[i];
-                px.covered = true;
-                px.color = s.color;
-                px.ambient = s.ambient;
-                px.diffuse = s.diffuse;
-                px.specular = s.specular;
-                px.normal = p.normal;
-                px.position = p.position;
-                px.depth = -p.position.z;
-                px.primID = p.primID;
-                px.objectID = p.object->id;
+                out.set(PacketSamples::color, i, s.color);
+                out.set(PacketSamples::ambient, i, s.ambient);
+                out.set(PacketSamples::diffuse, i, s.diffuse);
+                out.set(PacketSamples::specular, i, s.specular);
+                out.set(PacketSamples::normal, i, p.normal);
+                out.set(PacketSamples::position, i, p.position);
+                out.values[PacketSamples::coverage][i] = 1.0f;
+                out.values[PacketSamples::depth][i] = -p.position.z;
+                out.values[PacketSamples::primitiveId][i] = static_cast<float>(p.primID);
+                out.values[PacketSamples::objectId][i] = static_cast<float>(p.object->id);
             }
         }
 
@@ -190,9 +189,8 @@ void BlockTracer::trace(const glm::vec3* directions, const bool* active, float t
     // own are (limitRadiance): a specular color near float's maximum times a radiance
     // of up to 1e30 would overflow, and the next product with a zero color be NaN.
     for (int i = 0; i < lanes; ++i) {
-        if (!active[i]) continue;
-        if (deepest[i] < 0) {
-            out[i] = PixelSample{};
+        if (deepest[i] < 0) {  // the primary ray missed, or the lane has no pixel
+            out.setBackground(i);
             continue;
         }
         if (deepest[i] == 0) continue;
@@ -202,8 +200,9 @@ void BlockTracer::trace(const glm::vec3* directions, const bool* active, float t
             reflected = limitRadiance(level.color + limitRadiance(level.reflectance * reflected));
         }
         const glm::vec3 mirror = limitRadiance(levels[static_cast<std::size_t>(i)].reflectance * reflected);
-        out[i].color = limitRadiance(out[i].color + mirror);
-        out[i].specular = limitRadiance(out[i].specular + mirror);  // the mirror term is weighted by specular: its layer
+        out.set(PacketSamples::color, i, limitRadiance(out.get(PacketSamples::color, i) + mirror));
+        // The mirror term is weighted by specular: its layer.
+        out.set(PacketSamples::specular, i, limitRadiance(out.get(PacketSamples::specular, i) + mirror));
     }
 }
 

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "raytrace/aov_strip.h"
 #include "raytrace/eye_scene.h"
 #include "raytrace/lights.h"
 #include "raytrace/shade.h"
@@ -29,33 +30,20 @@ struct RayCounts {
     std::uint64_t reflection = 0;
 };
 
-// What one pixel's primary ray found: the values of every AOV layer.
-struct PixelSample {
-    bool covered = false;
-    glm::vec3 color{0.0f};
-    glm::vec3 ambient{0.0f};
-    glm::vec3 diffuse{0.0f};
-    glm::vec3 specular{0.0f};  // direct specular plus the mirror term specular * I_R
-    glm::vec3 normal{0.0f};
-    glm::vec3 position{0.0f};
-    float depth = 0.0f;
-    unsigned primID = 0;
-    int objectID = 0;
-};
-
 // Traces packets with rtcIntersect16 / rtcOccluded16. Holds scratch space, so one
 // instance per thread; the results of a lane depend on that lane's ray alone, never
 // on which lanes share its packet or which thread runs it.
 class BlockTracer {
 public:
     static constexpr int lanes = packetLanes;  // raytrace/shade.h: a packet is shaded at once
+    static_assert(lanes == PacketSamples::lanes);
 
     BlockTracer(const EyeScene& scene, const std::vector<TraceLight>& lights, const TraceSettings& settings);
 
     // Primary rays from the eye along directions[i] (z = -1, so t is depth) for the
-    // lanes with active[i], limited to [tnear, tfar] as GL clips; fills out[i] for
-    // those lanes.
-    void trace(const glm::vec3* directions, const bool* active, float tnear, float tfar, PixelSample* out,
+    // lanes with active[i], limited to [tnear, tfar] as GL clips; fills every lane of
+    // out: what each active lane's ray found (every AOV layer), background elsewhere.
+    void trace(const glm::vec3* directions, const bool* active, float tnear, float tfar, PacketSamples& out,
                RayCounts& counts);
 
 private:

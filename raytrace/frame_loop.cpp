@@ -48,7 +48,7 @@ RayCounts renderFrame(const EyeScene& scene, const CameraRays& camera, const std
         AovStrip strip;
         glm::vec3 directions[BlockTracer::lanes];
         bool active[BlockTracer::lanes];
-        PixelSample samples[BlockTracer::lanes];
+        PacketSamples samples;
         for (int tile = range.begin(); tile != range.end(); ++tile) {
             const int x0 = (tile % tilesX) * AovStrip::width;
             const int y0 = (tile / tilesX) * AovStrip::height;
@@ -63,9 +63,7 @@ RayCounts renderFrame(const EyeScene& scene, const CameraRays& camera, const std
                     if (active[i]) directions[i] = camera.direction(x0 + x, y0 + y);
                 }
                 tracer.trace(directions, active, camera.tnear(), camera.tfar(), samples, counts);
-                for (int i = 0; i < BlockTracer::lanes; ++i) {
-                    if (active[i]) strip.put(px + i % packetSide, i / packetSide, samples[i]);
-                }
+                strip.put(px, samples);
             }
             writer.write(strip, x0, y0, columns, rows);
         }
