@@ -61,7 +61,7 @@ inline double log2Positive(float x) {
     return exponent + lnM * 1.4426950408889634;  // 1 / ln 2
 }
 
-// 2^t for |t| <= 1000, in double.
+// 2^t for -1000 <= t < 128 (or NaN), in double.
 inline double exp2Bounded(double t) {
     // n = t rounded to an integer: adding 1.5 * 2^52 pushes the fraction out of the
     // double, and n sits in the low bits of the sum.
@@ -84,10 +84,11 @@ inline double exp2Bounded(double t) {
     series = 1.0 + r * (1.0 / 3.0) * series;
     series = 1.0 + r * 0.5 * series;
     series = 1.0 + r * series;
-    // 2^n: n + 1023 in the exponent field (n is within +-1000, so it is normal).
-    const std::int64_t integer =
-        std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(shifter);
-    const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(integer + 1023) << 52);
+    // 2^n: n + 1023 in the exponent field (n is within +-1000, so it is normal). In
+    // unsigned arithmetic, which wraps where a NaN's bits would overflow a signed one.
+    const std::uint64_t biased =
+        std::bit_cast<std::uint64_t>(shifted) - std::bit_cast<std::uint64_t>(shifter) + 1023u;
+    const double scale = std::bit_cast<double>(biased << 52);
     return series * scale;
 }
 
@@ -95,14 +96,18 @@ inline double exp2Bounded(double t) {
 
 inline float pow(float base, float exponent) {
     namespace d = float_pow_detail;
-    // t = y log2 x, held to [-1000, 1000]: beyond +-150 the float result is already 0
-    // or infinite, and the clamp keeps 2^n a normal double. A NaN passes through.
+    // t = y log2 x. Below -1000 it is held there (the float result is 0 from -150 on, and
+    // 2^n stays a normal double); from 128 on the result is infinite, given as such: a
+    // double beyond float's range has no float to convert to in C++. A NaN passes.
     const bool positive = base > 0.0f;
     double t = static_cast<double>(exponent) * d::log2Positive(positive ? base : 1.0f);
-    t = t < -1000.0 ? -1000.0 : (t > 1000.0 ? 1000.0 : t);
-    const float power = static_cast<float>(d::exp2Bounded(t));
+    t = t < -1000.0 ? -1000.0 : t;
+    const bool overflows = t >= 128.0;
+    const float power = static_cast<float>(d::exp2Bounded(overflows ? 0.0 : t));
+    const float infinite = std::numeric_limits<float>::infinity();
     const float undefined = std::numeric_limits<float>::quiet_NaN();  // base < 0, or NaN
-    return exponent == 0.0f ? 1.0f : (positive ? power : (base == 0.0f ? 0.0f : undefined));
+    return exponent == 0.0f ? 1.0f
+                            : (positive ? (overflows ? infinite : power) : (base == 0.0f ? 0.0f : undefined));
 }
 
 }  // namespace shadecheck::shading

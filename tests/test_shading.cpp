@@ -403,6 +403,8 @@ TEST(ShadingPow, IsTheNearestFloatToTheTruePower) {
     EXPECT_EQ(sh::pow(0.5f, 149.0f), 0x1p-149f);      // float's smallest denormal
     EXPECT_EQ(sh::pow(0x1p-140f, 0.5f), 0x1p-70f);    // a denormal base
     EXPECT_EQ(sh::pow(4.0f, 0.5f), 2.0f);
+    EXPECT_EQ(sh::pow(2.0f, 127.0f), 0x1p127f);        // the largest power of two
+    EXPECT_TRUE(std::isinf(sh::pow(2.0f, 128.0f)));   // beyond float's range
     EXPECT_TRUE(std::isinf(sh::pow(2.0f, 200.0f)));
     EXPECT_TRUE(std::isnan(sh::pow(std::numeric_limits<float>::quiet_NaN(), 2.0f)));
     EXPECT_TRUE(std::isnan(sh::pow(-0.5f, 2.0f)));    // outside the domain: no value
