@@ -53,10 +53,12 @@ DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions&
         if (!(jump - step(ref, p, q) > options.facetStep)) return;
         // The test's own slope on either side: a steep but continuous ramp (Gouraud
         // across a large triangle, any shading over triangles seen edge-on at the
-        // silhouette) steps as much next to the edge as across it.
-        double slope = 0.0;
-        if (before && sameObject(p, p - stride)) slope = std::max(slope, step(tst, p - stride, p));
-        if (after && sameObject(q, q + stride)) slope = std::max(slope, step(tst, q, q + stride));
+        // silhouette) steps as much next to the edge as across it. Both sides must be
+        // on the surface: next to a silhouette a ramp steepens towards the side that is
+        // missing (N.L falls fastest at grazing angles), so the one step there is to
+        // compare with understates it, and a ramp would pass for a jump.
+        if (!before || !after || !sameObject(p, p - stride) || !sameObject(q, q + stride)) return;
+        const double slope = std::max(step(tst, p - stride, p), step(tst, q, q + stride));
         if (jump - slope > options.facetStep) mask[p] = mask[q] = 1;
     };
     const auto rowStride = static_cast<std::size_t>(width);

@@ -14,7 +14,9 @@ namespace shadecheck::compare {
 // both p and q are flagged when step_test - step_ref > facetStep and also
 // step_test - slope > facetStep, where slope is the larger of the test's steps from p
 // to the pixel before it and from q to the pixel after it (p - (q - p), q + (q - p)),
-// each counted only when that pixel is eligible and on the same object. Flat shading
+// which must both be eligible and on the same object: a pair one pixel from the
+// object's silhouette is not judged (a ramp steepens towards a silhouette, and the one
+// remaining step understates it; flat facets that close to it go too). Flat shading
 // jumps at every triangle edge and is constant inside; Gouraud and Phong are
 // continuous there (Gouraud's Mach bands are a jump in slope, not in value, and a
 // steep ramp, Gouraud over a large triangle or any mode over triangles seen edge-on at

@@ -56,7 +56,6 @@ Shade shadeAt(const std::vector<TraceLight>& lights, const std::uint8_t* visible
     return s;
 }
 
-
 // ---------------------------------------------------------------------------------
 // A packet's lanes as structures of arrays: GCC vectorizes a loop over the lanes whose
 // body is the formula (inlined, straight-line: shading/blinn_phong.glsl's rules) when
@@ -105,7 +104,7 @@ struct LaneFlags {
 // flatten: the formula's functions must be inlined into the loop for it to vectorize.
 template <TraceLight::Kind kind>
 [[gnu::flatten]] void addLightToPacket(const TraceLight& light, const PacketInputs& in, const LaneFlags& reaches,
-                      const PacketSums& before, PacketSums& after) {
+                                       const PacketSums& before, PacketSums& after) {
     // The same for every point (and computed outside the loop: copied in from the
     // light inside it, the sample kept the loop from vectorizing).
     const sh::LightSample directional = sh::directionalLight(light.direction, light.color);

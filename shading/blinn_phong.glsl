@@ -12,7 +12,7 @@
 // - Straight-line code: no if, else or loops; a case the formula treats apart is a
 //   selection (c ? a : b) between values both computed. The C++ compile is then one
 //   branch-free body that a compiler vectorizes when the tracer shades 16 rays at a
-//   time (raytrace/packet_shading.cpp); llvmpipe evaluates both sides of a branch
+//   time (raytrace/shade.cpp); llvmpipe evaluates both sides of a branch
 //   anyway. The side not selected may be NaN or infinite, never trapping: it is
 //   discarded, not used in arithmetic. In C++, pow is shading/float_pow.h's.
 // - Check both compilers after an edit: build and run tests/test_shading.cpp (the C++

@@ -278,6 +278,47 @@ TEST(CompareDetectors, ASteepContinuousRampIsNotFaceting) {
     }
 }
 
+// Next to a silhouette the test's color can rise steeply and ever less steeply, from
+// the background inwards: Phong over a coarse squashed sphere (the stress catalog's
+// non-uniform-scale scene) went 0.13, 0.32, 0.44, 0.49 down a column, across a
+// primitive boundary between the first two, where the exact reference changed by 0.04.
+// The step across (0.19) beats the step after it (0.13) by more than facetStep, but the
+// step before it is off the surface: a continuous ramp, not judged. The same steps with
+// the surface on both sides of the boundary are judged (and here flagged) as before.
+TEST(CompareDetectors, ARampAtTheSilhouetteIsNotJudged) {
+    struct Case {
+        const char* name;
+        float column[8];  // rows 0..7; row 0 is background
+        int boundary;     // the first row of the second primitive
+        std::size_t regions;
+    };
+    const Case cases[] = {
+        {"at the silhouette", {0.0f, 0.1324f, 0.3184f, 0.4442f, 0.4860f, 0.5100f, 0.5250f, 0.5350f}, 2, 0u},
+        {"a pixel inside", {0.0f, 0.0500f, 0.1324f, 0.3184f, 0.4442f, 0.4860f, 0.5100f, 0.5250f}, 3, 1u},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        FacetPair pair([](int) { return 0.0f; });
+        for (int y = 0; y < 10; ++y) {
+            const bool background = y == 0;
+            const float value = y < 8 ? c.column[y] : c.column[7];
+            for (int x = 0; x < 30; ++x) {
+                for (Frame* f : {&pair.reference, &pair.test}) {
+                    set(*f, "A", x, y, background ? 0.0f : 1.0f);
+                    set(*f, "objectID", x, y, background ? -1.0f : 0.0f);
+                    set(*f, "primID", x, y, background ? -1.0f : 0.0f);
+                }
+                if (!background && y >= c.boundary) set(pair.test, "primID", x, y, 1.0f);
+                for (std::string_view channel : image::aov::color) {
+                    set(pair.test, channel, x, y, value);
+                    set(pair.reference, channel, x, y, background ? 0.0f : 0.45f + 0.01f * static_cast<float>(y));
+                }
+            }
+        }
+        EXPECT_EQ(compare(pair.reference, pair.test).artifacts->faceting.count(), c.regions);
+    }
+}
+
 TEST(CompareDetectors, NoSpecularLayerMeansNoDetectors) {
     Frame plain(8, 8);
     for (const char* c : {"R", "G", "B", "A", "objectID", "primID"}) plain.addChannel(c, 0.0f);
