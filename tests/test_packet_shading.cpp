@@ -61,7 +61,7 @@ std::vector<TraceLight> lightsOfEveryKind() {
     lights[4].kind = TraceLight::Kind::point;  // very far: its offset is rescaled
     lights[4].position = glm::vec3(3e20f, -2e20f, 1e20f);
     lights[4].color = glm::vec3(0.3f);
-    lights[5].kind = TraceLight::Kind::directional;  // exactly behind the eye
+    lights[5].kind = TraceLight::Kind::directional;  // towards -z: L = -E for a viewer at +z
     lights[5].direction = glm::vec3(0.0f, 0.0f, -1.0f);
     lights[5].color = glm::vec3(0.4f);
     return lights;
@@ -97,7 +97,7 @@ Case randomCase(std::mt19937& rng, const std::vector<TraceLight>& lights) {
         const float edge = unit(rng);
         if (edge < 0.08f) p.position = lights[1].position;                                // light at the point
         else if (edge < 0.16f) p.position = lights[2].position + 1e-3f * unitVector(rng);  // 1/d huge
-        else if (edge < 0.24f) p.viewer = p.position + glm::vec3(0.0f, 0.0f, -1.0f);       // E = -L of light 5
+        else if (edge < 0.24f) p.viewer = p.position + glm::vec3(0.0f, 0.0f, 1.0f);        // E = -L of light 5
         else if (edge < 0.32f) p.normal = -p.normal;
         c.hit[i] = unit(rng) < 0.75f;
     }
