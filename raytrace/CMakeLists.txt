@@ -19,7 +19,7 @@ target_include_directories(raytrace PUBLIC ${PROJECT_SOURCE_DIR})
 # evaluate both sides of a selection (-fno-trapping-math: no FP exception is ever
 # trapped or read here) and inline sqrt without the errno call (-fno-math-errno).
 # Neither flag changes any value (unlike -ffast-math); see shade.cpp.
-set_source_files_properties(shade.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
+set_source_files_properties(block_tracer.cpp camera_rays.cpp shade.cpp surface.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 # embree and TBB are public: eye_scene.h and ellipsoid.h expose Embree handles, which
 # the benchmark uses to time raw rtcIntersect16 on the tracer's own BVH and rays, over
 # the same TBB tiling as the frame loop.

@@ -30,22 +30,12 @@ void streamRow(float* to, const float* from, int n) {
 
 }  // namespace
 
-AovStrip::AovStrip() : values(channelCount * planePitch) {}
-
-void PacketSamples::setBackground(int lane) {
-    for (auto& channel : values) channel[lane] = 0.0f;
-    values[primitiveId][lane] = aov::noId;
-    values[objectId][lane] = aov::noId;
-}
-
-void AovStrip::put(int x, const PacketSamples& samples) {
-    static_assert(PacketSamples::lanes == 4 * height);
-    for (int c = 0; c < channelCount; ++c) {
-        for (int row = 0; row < height; ++row) {
-            std::memcpy(plane(c) + static_cast<std::size_t>(row) * width + static_cast<std::size_t>(x),
-                        &samples.values[c][4 * row], 4 * sizeof(float));
-        }
+void PacketSamples::setBackground() {
+    for (auto& channel : values) {
+        for (float& value : channel) value = 0.0f;
     }
+    for (float& id : values[primitiveId]) id = aov::noId;
+    for (float& id : values[objectId]) id = aov::noId;
 }
 
 AovWriter::AovWriter(image::Frame& frame) : frameWidth(frame.width()) {
@@ -62,7 +52,12 @@ void AovWriter::write(const AovStrip& strip, int x0, int y0, int columns, int ro
         for (int r = 0; r < rows; ++r) {
             float* to = bases[static_cast<std::size_t>(c)] +
                         static_cast<std::size_t>(y0 + r) * static_cast<std::size_t>(frameWidth) + x0;
-            streamRow(to, strip.row(c, r), columns);
+            // Row r of each packet's block, side by side.
+            alignas(16) float row[AovStrip::width];
+            for (int k = 0; k < AovStrip::packets; ++k) {
+                std::memcpy(row + 4 * k, &strip.packet(k).values[c][4 * r], 4 * sizeof(float));
+            }
+            streamRow(to, row, columns);
         }
     }
 }

@@ -1,7 +1,6 @@
 // A strip of traced pixels gathered per AOV channel, and its copy into the Frame.
 #pragma once
 
-#include <cstddef>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -27,41 +26,35 @@ struct PacketSamples {
     glm::vec3 get(Layer layer, int lane) const {
         return {values[3 * layer][lane], values[3 * layer + 1][lane], values[3 * layer + 2][lane]};
     }
-    // What a pixel that no surface covers holds: 0 everywhere, ids image::aov::noId.
-    void setBackground(int lane);
+    // What pixels that no surface covers hold: 0 everywhere, ids image::aov::noId.
+    void setBackground();
 
     alignas(64) float values[channelCount][lanes];
 };
 
-// Why strips: a 1024-pixel row of one channel is exactly one 4 KiB page, and a frame
-// has 22 channels, so writing each pixel's 22 values straight into the Frame from a
-// 16 x 16 tile touched 352 pages for 64 bytes each; on these VMs every such TLB miss
-// is a nested page walk, and the stores took longer than the rays (perf: 40% of a
-// shaded frame). A strip of pixels is gathered here channel by channel and copied out
-// one contiguous channel row at a time.
+// Sixteen packets side by side, 64 x 4 pixels, gathered here and then copied into the
+// Frame a channel row at a time. Why: a 1024-pixel row of one channel is one 4 KiB
+// page and a frame has 22 channels, so writing each pixel's 22 values straight into
+// the Frame touched 88 cache lines on 88 pages per packet, each line a quarter written
+// (perf: 40% of a shaded frame). Here a row of one channel is 64 floats, four whole
+// lines of the Frame, written with non-temporal stores. The width is measured
+// (1M-triangle sphere, one thread, frames alternated in one process): 16 pixels (the
+// strip in L1, but 64-byte runs in memory) took 20 ms of a 110 ms frame to copy out,
+// 64 pixels 6.5 ms, and 256 (90 KB, in L2) about the same but 1-3 ms more in all.
+// Each packet's samples stay in their 4 x 4 order; the copy puts them side by side.
 class AovStrip {
 public:
-    static constexpr int width = 256;
+    static constexpr int packets = 16;
+    static constexpr int width = 4 * packets;
     static constexpr int height = 4;  // one packet of 4 x 4 rays
     static constexpr int channelCount = PacketSamples::channelCount;
 
-    AovStrip();
-
-    // A packet's 4 x 4 samples at columns x .. x + 3 of the strip (x a multiple of 4).
-    void put(int x, const PacketSamples& samples);
-
-    // Channel c of row y: `width` floats (the channel order is AovWriter's).
-    const float* row(int channel, int y) const {
-        return values.data() + static_cast<std::size_t>(channel) * planePitch + static_cast<std::size_t>(y) * width;
-    }
+    // The samples of the packet at columns 4 k .. 4 k + 3.
+    PacketSamples& packet(int k) { return blocks[k]; }
+    const PacketSamples& packet(int k) const { return blocks[k]; }
 
 private:
-    // Planes 4 KiB + 64 bytes apart: at exactly 4 KiB (1024 floats) the 22 planes
-    // map to one L1 set, and each of a pixel's 22 stores evicted another.
-    static constexpr std::size_t planePitch = static_cast<std::size_t>(width) * height + 16;
-    float* plane(int channel) { return values.data() + static_cast<std::size_t>(channel) * planePitch; }
-
-    std::vector<float> values;
+    PacketSamples blocks[packets];
 };
 
 // The channels of image/aov.h in a frame, found by name once per frame.

@@ -1,7 +1,10 @@
 #include "raytrace/block_tracer.h"
 
+#include <algorithm>
 #include <limits>
+#include <utility>
 
+#include "image/aov.h"
 #include "raytrace/shade.h"
 
 namespace shadecheck::raytrace {
@@ -35,15 +38,53 @@ void setRayHit(RTCRayHit16& packet, int i, glm::vec3 origin, glm::vec3 direction
     packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
 }
 
-glm::vec3 origin(const RTCRayHit16& p, int i) { return {p.ray.org_x[i], p.ray.org_y[i], p.ray.org_z[i]}; }
 glm::vec3 direction(const RTCRayHit16& p, int i) { return {p.ray.dir_x[i], p.ray.dir_y[i], p.ray.dir_z[i]}; }
 
 // Secondary rays leave from just off the surface, on the side they travel to, along
 // the geometric normal (not the interpolated one, which can point into the surface
 // near silhouettes): a tnear epsilon alone left acne in PLATFORM_FACTS.md's probe.
-glm::vec3 offsetOrigin(const SurfacePoint& point, glm::vec3 side, float offset) {
-    glm::vec3 n = glm::normalize(point.geometricNormal);
-    return point.position + offset * (glm::dot(n, side) < 0.0f ? -n : n);
+glm::vec3 offsetOrigin(const SurfacePacket& points, int i, glm::vec3 side, float offset) {
+    glm::vec3 n = glm::normalize(points.geometricNormal.at(i));
+    return points.position.at(i) + offset * (glm::dot(n, side) < 0.0f ? -n : n);
+}
+
+// to[i] = from[i] at the lanes with a hit, background elsewhere: one vector loop (a
+// masked move in the AVX-512 build). Every lane's value is read, hit or not: GCC keeps
+// a conditional load as a branch.
+inline void copyHits(const LaneMask& hit, const float* from, float background, float* to) {
+    for (int i = 0; i < packetLanes; ++i) {
+        const float value = from[i];
+        to[i] = hit.on[i] != 0 ? value : background;
+    }
+}
+
+// The AOV layers of a packet's primary hits, and background where there is none:
+// 0 everywhere, ids image::aov::noId.
+[[gnu::target_clones("avx512f", "avx2", "default")]]
+void recordPrimaryHits(const SurfacePacket& surfaces, const ShadePacket& shades, PacketSamples& out) {
+    const LaneMask& hit = surfaces.hit;
+    const std::pair<PacketSamples::Layer, const LaneVectors*> layers[] = {
+        {PacketSamples::color, &shades.color},       {PacketSamples::ambient, &shades.ambient},
+        {PacketSamples::diffuse, &shades.diffuse},   {PacketSamples::specular, &shades.specular},
+        {PacketSamples::normal, &surfaces.normal},   {PacketSamples::position, &surfaces.position}};
+    for (const auto& [layer, values] : layers) {
+        copyHits(hit, values->x, 0.0f, out.values[3 * layer]);
+        copyHits(hit, values->y, 0.0f, out.values[3 * layer + 1]);
+        copyHits(hit, values->z, 0.0f, out.values[3 * layer + 2]);
+    }
+    float coverage[packetLanes], depth[packetLanes], primID[packetLanes], objectID[packetLanes];
+    for (int i = 0; i < packetLanes; ++i) {
+        coverage[i] = 1.0f;
+        depth[i] = -surfaces.position.z[i];
+        primID[i] = static_cast<float>(surfaces.primID[i]);
+    }
+    for (int i = 0; i < packetLanes; ++i) {  // a miss has no object to read
+        objectID[i] = hit.on[i] != 0 ? static_cast<float>(surfaces.object[i]->id) : image::aov::noId;
+    }
+    copyHits(hit, coverage, 0.0f, out.values[PacketSamples::coverage]);
+    copyHits(hit, depth, 0.0f, out.values[PacketSamples::depth]);
+    copyHits(hit, primID, image::aov::noId, out.values[PacketSamples::primitiveId]);
+    std::copy(objectID, objectID + packetLanes, out.values[PacketSamples::objectId]);
 }
 
 }  // namespace
@@ -53,7 +94,7 @@ BlockTracer::BlockTracer(const EyeScene& scene, const std::vector<TraceLight>& l
       levels(static_cast<std::size_t>(settings.maxDepth < 1 ? 1 : settings.maxDepth) * lanes),
       visibility(lights.size() * lanes, 1) {}
 
-void BlockTracer::castShadows(const SurfacePoint* points, const bool* hit, RayCounts& counts) {
+void BlockTracer::castShadows(const SurfacePacket& points, RayCounts& counts) {
     // Shadow rays of one packet leave neighbouring surface points for the same light:
     // as coherent as the primary packet they come from.
     RTCIntersectContext context;
@@ -64,13 +105,14 @@ void BlockTracer::castShadows(const SurfacePoint* points, const bool* hit, RayCo
         alignas(64) RTCRay16 rays;
         int cast = 0;
         for (int i = 0; i < lanes; ++i) {
-            valid[i] = hit[i] ? -1 : 0;
+            const bool hit = points.hit.on[i] != 0;
+            valid[i] = hit ? -1 : 0;
             glm::vec3 o(0.0f), d(0.0f, 0.0f, -1.0f);
             float tfar = 0.0f;
-            if (hit[i]) {
+            if (hit) {
                 // Leave on the side the shading normal faces: the shading treats the
                 // point as facing that way, so visibility is judged from there too.
-                o = offsetOrigin(points[i], points[i].normal, scene.rayOffset());
+                o = offsetOrigin(points, i, points.normal.at(i), scene.rayOffset());
                 ShadowSegment segment = shadowSegment(lights[l], o);
                 d = segment.direction;
                 tfar = segment.tfar;
@@ -82,85 +124,81 @@ void BlockTracer::castShadows(const SurfacePoint* points, const bool* hit, RayCo
         counts.shadow += static_cast<std::uint64_t>(cast);
         for (int i = 0; i < lanes; ++i) {
             // Embree marks an occluded ray by setting tfar to -inf.
-            if (hit[i]) visibility[static_cast<std::size_t>(i) * lights.size() + l] = rays.tfar[i] != -infinity;
+            if (points.hit.on[i] != 0) {
+                visibility[static_cast<std::size_t>(i) * lights.size() + l] = rays.tfar[i] != -infinity;
+            }
         }
     }
 }
 
-void BlockTracer::trace(const glm::vec3* directions, const bool* active, float tnear, float tfar, PacketSamples& out,
-                        RayCounts& counts) {
+void BlockTracer::castPrimary(const PrimaryRays& rays, float tnear, float tfar, PrimaryHits& hits,
+                              RayCounts& counts) const {
     // A primary packet is a 4 x 4 block of neighbouring pixels from one eye: telling
     // Embree so (COHERENT) lets it traverse the packet as one frustum. Measured on the
     // 1M-triangle sphere: 3x the rate of the default (incoherent) packet traversal.
-    // Mirror rays from curved surfaces scatter, so they go back to the default below.
-    RTCIntersectContext primaryContext;
-    rtcInitIntersectContext(&primaryContext);
-    primaryContext.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    alignas(64) int valid[lanes];
-    alignas(64) RTCRayHit16 packet;
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     int cast = 0;
+    for (int i = 0; i < lanes; ++i) hits.valid[i] = rays.active.on[i] != 0 ? -1 : 0;
+    for (int i = 0; i < lanes; ++i) cast += rays.active.on[i] != 0 ? 1 : 0;
+    // An inactive lane is not traced, but it too holds a ray (CameraRays::block gives it
+    // one): every lane's fields written alike, the loop vectorizes.
     for (int i = 0; i < lanes; ++i) {
-        valid[i] = active[i] ? -1 : 0;
-        cast += active[i] ? 1 : 0;
-        setRayHit(packet, i, glm::vec3(0.0f), active[i] ? directions[i] : glm::vec3(0.0f, 0.0f, -1.0f), tnear, tfar);
+        setRayHit(hits.packet, i, glm::vec3(0.0f), rays.direction.at(i), tnear, tfar);
     }
-    rtcIntersect16(valid, scene.handle(), &primaryContext, &packet);
+    rtcIntersect16(hits.valid, scene.handle(), &context, &hits.packet);
     counts.primary += static_cast<std::uint64_t>(cast);
+    prefetchSurfaces(scene, hits.packet, hits.valid);
+}
 
+void BlockTracer::finish(PrimaryHits& hits, PacketSamples& out, RayCounts& counts) {
+    // Mirror rays from curved surfaces scatter: they take the default (incoherent)
+    // packet traversal.
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit16& packet = hits.packet;
+    int* valid = hits.valid;
     int deepest[lanes];  // the last path level with a surface; -1: the primary ray missed
     for (int& d : deepest) d = -1;
-    bool hit[lanes];
     const int maxDepth = settings.maxDepth < 1 ? 1 : settings.maxDepth;
     for (int depth = 0;; ++depth) {
+        surfacePacket(scene, packet, valid, settings.mode, surfaces);
         bool any = false;
         for (int i = 0; i < lanes; ++i) {
-            hit[i] = valid[i] != 0 && packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-            if (!hit[i]) continue;
+            if (surfaces.hit.on[i] == 0) continue;
             any = true;
             deepest[i] = depth;
-            glm::vec3 ng(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
-            points[i] = surfacePoint(scene.object(packet.hit.geomID[i]), packet.hit.primID[i], packet.hit.u[i],
-                                     packet.hit.v[i], ng, origin(packet, i), direction(packet, i),
-                                     packet.ray.tfar[i], settings.mode);
         }
-        if (!any) break;
-        if (settings.shadows) castShadows(points.data(), hit, counts);
+        if (!any) {
+            if (depth == 0) out.setBackground();
+            break;
+        }
+        if (settings.shadows) castShadows(surfaces, counts);
 
         // Phong and exact shade at the hit: the whole packet at once. Gouraud and flat
         // shade a triangle's vertices, lane by lane.
         const std::uint8_t* visible = settings.shadows ? visibility.data() : nullptr;
-        Shade shades[lanes];
+        const bool allAtHit = settings.mode == TraceShading::phong || settings.mode == TraceShading::exact;
         bool atHit[lanes];
-        bool anyAtHit = false;
-        for (int i = 0; i < lanes; ++i) {
-            atHit[i] = hit[i] && shadesAtHit(*points[i].object, settings.mode);
+        bool anyAtHit = allAtHit;
+        for (int i = 0; i < lanes && !allAtHit; ++i) {
+            atHit[i] = surfaces.hit.on[i] != 0 && shadesAtHit(*surfaces.object[i], settings.mode);
             anyAtHit = anyAtHit || atHit[i];
         }
-        if (anyAtHit) shadePacketAtHits(points.data(), atHit, lights, visible, shades);
-        for (int i = 0; i < lanes; ++i) {
-            if (!hit[i] || atHit[i]) continue;
-            shades[i] = shade(points[i], lights, visible ? visible + static_cast<std::size_t>(i) * lights.size() : nullptr,
-                              settings.mode);
+        if (anyAtHit) shadePacketAtHits(surfaces, lights, visible, shades);
+        for (int i = 0; i < lanes && !allAtHit; ++i) {
+            if (surfaces.hit.on[i] == 0 || atHit[i]) continue;
+            shades.set(i, shade(surfaces.at(i), lights,
+                                visible ? visible + static_cast<std::size_t>(i) * lights.size() : nullptr,
+                                settings.mode));
         }
-
-        for (int i = 0; i < lanes; ++i) {
-            if (!hit[i]) continue;
-            const SurfacePoint& p = points[i];
-            const Shade& s = shades[i];
-            if (settings.reflection) levels[static_cast<std::size_t>(depth) * lanes + i] = {s.color, p.object->material.specular};
-            if (depth == 0) {
-                out.set(PacketSamples::color, i, s.color);
-                out.set(PacketSamples::ambient, i, s.ambient);
-                out.set(PacketSamples::diffuse, i, s.diffuse);
-                out.set(PacketSamples::specular, i, s.specular);
-                out.set(PacketSamples::normal, i, p.normal);
-                out.set(PacketSamples::position, i, p.position);
-                out.values[PacketSamples::coverage][i] = 1.0f;
-                out.values[PacketSamples::depth][i] = -p.position.z;
-                out.values[PacketSamples::primitiveId][i] = static_cast<float>(p.primID);
-                out.values[PacketSamples::objectId][i] = static_cast<float>(p.object->id);
+        if (depth == 0) recordPrimaryHits(surfaces, shades, out);
+        if (settings.reflection) {
+            for (int i = 0; i < lanes; ++i) {
+                if (surfaces.hit.on[i] == 0) continue;
+                levels[static_cast<std::size_t>(depth) * lanes + i] = {shades.color.at(i),
+                                                                       surfaces.object[i]->material.specular};
             }
         }
 
@@ -170,11 +208,11 @@ void BlockTracer::trace(const glm::vec3* directions, const bool* active, float t
         int bounces = 0;
         for (int i = 0; i < lanes; ++i) {
             valid[i] = 0;
-            if (!hit[i] || points[i].object->material.specular == glm::vec3(0.0f)) continue;
+            if (surfaces.hit.on[i] == 0 || surfaces.object[i]->material.specular == glm::vec3(0.0f)) continue;
             glm::vec3 d = glm::normalize(direction(packet, i));
-            glm::vec3 n = points[i].normal;
+            glm::vec3 n = surfaces.normal.at(i);
             glm::vec3 r = d - 2.0f * glm::dot(d, n) * n;
-            setRayHit(packet, i, offsetOrigin(points[i], r, scene.rayOffset()), r, 0.0f, infinity);
+            setRayHit(packet, i, offsetOrigin(surfaces, i, r, scene.rayOffset()), r, 0.0f, infinity);
             valid[i] = -1;
             ++bounces;
         }
@@ -189,11 +227,7 @@ void BlockTracer::trace(const glm::vec3* directions, const bool* active, float t
     // own are (limitRadiance): a specular color near float's maximum times a radiance
     // of up to 1e30 would overflow, and the next product with a zero color be NaN.
     for (int i = 0; i < lanes; ++i) {
-        if (deepest[i] < 0) {  // the primary ray missed, or the lane has no pixel
-            out.setBackground(i);
-            continue;
-        }
-        if (deepest[i] == 0) continue;
+        if (deepest[i] <= 0) continue;  // no mirror term (or no surface: background)
         glm::vec3 reflected(0.0f);
         for (int d = deepest[i]; d >= 1; --d) {
             const Level& level = levels[static_cast<std::size_t>(d) * lanes + i];

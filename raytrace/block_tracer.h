@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "raytrace/aov_strip.h"
+#include "raytrace/camera_rays.h"
 #include "raytrace/eye_scene.h"
 #include "raytrace/lights.h"
 #include "raytrace/shade.h"
@@ -40,15 +41,25 @@ public:
 
     BlockTracer(const EyeScene& scene, const std::vector<TraceLight>& lights, const TraceSettings& settings);
 
-    // Primary rays from the eye along directions[i] (z = -1, so t is depth) for the
-    // lanes with active[i], limited to [tnear, tfar] as GL clips; fills every lane of
+    // A packet of primary rays, cast, whose hits wait to be shaded.
+    struct PrimaryHits {
+        alignas(64) RTCRayHit16 packet;
+        alignas(64) int valid[lanes];
+    };
+
+    // Casts primary rays from the eye (z = -1, so t is depth) for the active lanes,
+    // limited to [tnear, tfar] as GL clips, and starts fetching the surface data that
+    // shading the hits will read (prefetchSurfaces): cast the next packet before
+    // finishing this one, and the fetch overlaps that cast instead of stalling.
+    void castPrimary(const PrimaryRays& rays, float tnear, float tfar, PrimaryHits& hits, RayCounts& counts) const;
+
+    // Shades the hits (casting their shadow and mirror rays) and fills every lane of
     // out: what each active lane's ray found (every AOV layer), background elsewhere.
-    void trace(const glm::vec3* directions, const bool* active, float tnear, float tfar, PacketSamples& out,
-               RayCounts& counts);
+    void finish(PrimaryHits& hits, PacketSamples& out, RayCounts& counts);
 
 private:
     // One binary shadow ray per light for each lane with hit[i]; fills visibility.
-    void castShadows(const SurfacePoint* points, const bool* hit, RayCounts& counts);
+    void castShadows(const SurfacePacket& points, RayCounts& counts);
 
     const EyeScene& scene;
     const std::vector<TraceLight>& lights;
@@ -59,7 +70,8 @@ private:
         glm::vec3 color;
         glm::vec3 reflectance;
     };
-    std::array<SurfacePoint, lanes> points;   // this level's hits (a member: not re-zeroed per packet)
+    SurfacePacket surfaces;                   // this level's hits
+    ShadePacket shades;                       // and their shades
     std::vector<Level> levels;                // maxDepth * lanes
     std::vector<std::uint8_t> visibility;     // lanes * lights, 1 = lit
 };

@@ -20,4 +20,17 @@ CameraRays::CameraRays(const scenes::Camera& camera, int width, int height)
     }
 }
 
+// One loop over the lanes, vectorized in the AVX-512 and AVX2 builds (gathers of the
+// column and row terms, then the same double operations lane by lane).
+[[gnu::target_clones("avx512f", "avx2", "default")]]
+void CameraRays::block(int x0, int y0, PrimaryRays& rays) const {
+    const int w = width(), h = height();
+    for (int i = 0; i < packetLanes; ++i) {
+        const int x = x0 + i % 4, y = y0 + i / 4;
+        const int inside = (x < w) & (y < h);  // no && : a branch would keep the loop scalar
+        rays.active.on[i] = inside;
+        rays.direction.set(i, direction(inside ? x : x0, inside ? y : y0));
+    }
+}
+
 }  // namespace shadecheck::raytrace

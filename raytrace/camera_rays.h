@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "raytrace/lanes.h"
 #include "scenes/scene.h"
 
 namespace shadecheck::raytrace {
@@ -19,6 +20,12 @@ namespace shadecheck::raytrace {
 // line through the near and far points passes through the eye; the direction is
 // scaled to d.z = -1, so the ray parameter t is the eye-space depth and GL's clipping
 // to [zNear, zFar] is the ray interval [tnear, tfar].
+// The primary rays of one packet: a 4 x 4 block of pixels.
+struct PrimaryRays {
+    LaneVectors direction;  // as CameraRays::direction
+    LaneMask active;        // the lane's pixel lies in the image
+};
+
 class CameraRays {
 public:
     CameraRays(const scenes::Camera& camera, int width, int height);
@@ -31,6 +38,9 @@ public:
         double scale = -1.0 / v.z;  // one division: the rounding it adds (1e-16) is lost in the float
         return glm::vec3(static_cast<float>(v.x * scale), static_cast<float>(v.y * scale), -1.0f);
     }
+    // The block whose top-left pixel is (x0, y0): lane i is pixel (x0 + i % 4, y0 + i / 4),
+    // inactive where that lies outside the image.
+    void block(int x0, int y0, PrimaryRays& rays) const;
     float tnear() const { return zNear; }
     float tfar() const { return zFar; }
     int width() const { return static_cast<int>(columnTerm.size()); }

@@ -19,13 +19,16 @@ EyeObject toEyeSpace(const scenes::Object& object, const glm::mat4& view) {
     const glm::mat3 normalMatrix = scenes::normalMatrix(modelView);
     eye.positions.reserve(object.mesh.positions.size());
     for (glm::vec3 p : object.mesh.positions) eye.positions.push_back(glm::vec3(modelView * glm::vec4(p, 1.0f)));
-    eye.transformedNormals.reserve(object.mesh.normals.size());
+    std::vector<glm::vec3> transformed;
+    transformed.reserve(object.mesh.normals.size());
     eye.normals.reserve(object.mesh.normals.size());
     for (glm::vec3 n : object.mesh.normals) {
-        eye.transformedNormals.push_back(normalMatrix * n);
-        eye.normals.push_back(glm::normalize(eye.transformedNormals.back()));
+        transformed.push_back(normalMatrix * n);
+        eye.normals.push_back(glm::normalize(transformed.back()));
     }
     eye.triangles = object.mesh.triangles;
+    eye.cornerNormals.reserve(eye.triangles.size());
+    for (const glm::uvec3& t : eye.triangles) eye.cornerNormals.push_back({transformed[t[0]], transformed[t[1]], transformed[t[2]]});
     return eye;
 }
 

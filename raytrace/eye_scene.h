@@ -1,6 +1,7 @@
 // The scene's objects moved to eye space, and the Embree BVH over them.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -25,9 +26,14 @@ struct EyeObject {
     // which weights the interpolation) and renormalized (what the formula needs at a
     // vertex, for Gouraud and flat).
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> transformedNormals;
     std::vector<glm::vec3> normals;
     std::vector<glm::uvec3> triangles;
+    // The transformed (not renormalized) normals at each triangle's three corners, kept
+    // per triangle: a Phong hit reads one 36-byte record, which can be fetched as soon
+    // as the hit's primID is known, instead of the triangle's indices and then three
+    // vertices elsewhere (two dependent cache misses on a large mesh). 36 MB for 1M
+    // triangles.
+    std::vector<std::array<glm::vec3, 3>> cornerNormals;
     // Set when the analytic surface replaces the tessellation (`exact` mode).
     std::optional<Ellipsoid> ellipsoid;
 };

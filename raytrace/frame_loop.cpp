@@ -16,14 +16,17 @@ namespace shadecheck::raytrace {
 
 namespace {
 
-// Tiles are AovStrips: 256 x 4 pixels, a row of 64 packets of 4 x 4 rays. That is
-// ~1000 rays (~50 us of work), so TBB's per-task cost is noise, and a 1024 x 1024
-// frame still has 1024 tiles to balance across threads. Each tile is independent of
-// the others and of the thread that traces it, so the frame is the same bits for any
-// thread count.
+// A tile, the unit of TBB's work, is 256 x 4 pixels: 16 AovStrips side by side, 64
+// packets of 4 x 4 rays. That is ~1000 rays (~50 us of work), so TBB's per-task cost
+// is noise, and a 1024 x 1024 frame still has 1024 tiles to balance across threads.
+// Each tile is independent of the others and of the thread that traces it, so the
+// frame is the same bits for any thread count.
 constexpr int packetSide = 4;
+constexpr int tileWidth = 256;
+constexpr int tileHeight = AovStrip::height;
 static_assert(packetSide * packetSide == BlockTracer::lanes);
-static_assert(AovStrip::height == packetSide);
+static_assert(AovStrip::height == packetSide && AovStrip::width == AovStrip::packets * packetSide);
+static_assert(tileWidth % AovStrip::width == 0);
 
 }  // namespace
 
@@ -37,8 +40,8 @@ RayCounts renderFrame(const EyeScene& scene, const CameraRays& camera, const std
                                     std::to_string(height));
     }
     const AovWriter writer(frame);
-    const int tilesX = (width + AovStrip::width - 1) / AovStrip::width;
-    const int tilesY = (height + AovStrip::height - 1) / AovStrip::height;
+    const int tilesX = (width + tileWidth - 1) / tileWidth;
+    const int tilesY = (height + tileHeight - 1) / tileHeight;
     std::atomic<std::uint64_t> primary{0}, shadow{0}, reflection{0};
 
     auto renderTiles = [&](const tbb::blocked_range<int>& range) {
@@ -46,26 +49,29 @@ RayCounts renderFrame(const EyeScene& scene, const CameraRays& camera, const std
         BlockTracer tracer(scene, lights, settings);
         RayCounts counts;
         AovStrip strip;
-        glm::vec3 directions[BlockTracer::lanes];
-        bool active[BlockTracer::lanes];
-        PacketSamples samples;
+        PrimaryRays rays;
+        BlockTracer::PrimaryHits hits[2];
         for (int tile = range.begin(); tile != range.end(); ++tile) {
-            const int x0 = (tile % tilesX) * AovStrip::width;
-            const int y0 = (tile / tilesX) * AovStrip::height;
-            const int columns = std::min(AovStrip::width, width - x0);
-            const int rows = std::min(AovStrip::height, height - y0);
-            for (int px = 0; px < columns; px += packetSide) {
-                // Lane i is pixel (x0 + px + i % 4, y0 + i / 4): a 4 x 4 block.
-                for (int i = 0; i < BlockTracer::lanes; ++i) {
-                    const int x = px + i % packetSide;
-                    const int y = i / packetSide;
-                    active[i] = x < columns && y < rows;
-                    if (active[i]) directions[i] = camera.direction(x0 + x, y0 + y);
+            const int tileX = (tile % tilesX) * tileWidth;
+            const int y0 = (tile / tilesX) * tileHeight;
+            const int tileColumns = std::min(tileWidth, width - tileX);
+            const int rows = std::min(tileHeight, height - y0);
+            for (int x0 = tileX; x0 < tileX + tileColumns; x0 += AovStrip::width) {
+                const int columns = std::min(AovStrip::width, tileX + tileColumns - x0);
+                // Each packet is cast before the one before it is finished (see
+                // BlockTracer::castPrimary), alternating between two slots.
+                const int packets = (columns + packetSide - 1) / packetSide;
+                camera.block(x0, y0, rays);
+                tracer.castPrimary(rays, camera.tnear(), camera.tfar(), hits[0], counts);
+                for (int k = 0; k < packets; ++k) {
+                    if (k + 1 < packets) {
+                        camera.block(x0 + (k + 1) * packetSide, y0, rays);
+                        tracer.castPrimary(rays, camera.tnear(), camera.tfar(), hits[(k + 1) % 2], counts);
+                    }
+                    tracer.finish(hits[k % 2], strip.packet(k), counts);
                 }
-                tracer.trace(directions, active, camera.tnear(), camera.tfar(), samples, counts);
-                strip.put(px, samples);
+                writer.write(strip, x0, y0, columns, rows);
             }
-            writer.write(strip, x0, y0, columns, rows);
         }
         AovWriter::fence();  // this task's streamed stores are visible before it ends
         primary += counts.primary;

@@ -64,37 +64,14 @@ Shade shadeAt(const std::vector<TraceLight>& lights, const std::uint8_t* visible
 // lets sqrt be an instruction instead of a call. Neither changes a value, and every
 // lane computes the same operations in the same order as the scalar code above.
 
-struct LaneVectors {
-    alignas(64) float x[packetLanes];
-    alignas(64) float y[packetLanes];
-    alignas(64) float z[packetLanes];
-    glm::vec3 at(int i) const { return {x[i], y[i], z[i]}; }
-    void set(int i, glm::vec3 v) {
-        x[i] = v.x;
-        y[i] = v.y;
-        z[i] = v.z;
-    }
-};
-
+// What the formula needs at each lane besides SurfacePacket's position and normal.
 struct PacketInputs {
-    LaneVectors position, normal, toEye, ambient, emission, diffuse, specular;
+    LaneVectors toEye, ambient, emission, diffuse, specular;
     alignas(64) float shininess[packetLanes];
 };
 
 struct PacketSums {
     LaneVectors diffuse, specular;
-};
-
-// c ? a : b, a component at a time: GCC if-converts a selection of floats, not of a
-// whole vec3 (that stays a branch, and the loop does not vectorize).
-glm::vec3 select(bool c, glm::vec3 a, glm::vec3 b) {
-    return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z};
-}
-
-// A yes/no per lane, 32 bits wide like the floats it selects between (bytes would
-// make GCC give up on the loop).
-struct LaneFlags {
-    alignas(64) std::int32_t set[packetLanes];
 };
 
 // after = before plus one light's terms at the lanes it reaches (those in shadow keep
@@ -103,13 +80,14 @@ struct LaneFlags {
 // the new or the old value into a conditional store, which it will not vectorize.
 // flatten: the formula's functions must be inlined into the loop for it to vectorize.
 template <TraceLight::Kind kind>
-[[gnu::flatten]] void addLightToPacket(const TraceLight& light, const PacketInputs& in, const LaneFlags& reaches,
+[[gnu::flatten]] void addLightToPacket(const TraceLight& light, const SurfacePacket& points, const PacketInputs& in,
+                                       const LaneMask& reaches,
                                        const PacketSums& before, PacketSums& after) {
     // The same for every point (and computed outside the loop: copied in from the
     // light inside it, the sample kept the loop from vectorizing).
     const sh::LightSample directional = sh::directionalLight(light.direction, light.color);
     for (int i = 0; i < packetLanes; ++i) {
-        const glm::vec3 position = in.position.at(i);
+        const glm::vec3 position = points.position.at(i);
         sh::LightSample sample;
         if constexpr (kind == TraceLight::Kind::directional) {
             sample = directional;
@@ -121,13 +99,13 @@ template <TraceLight::Kind kind>
             sample = sh::spotLight(light.position, light.direction, light.cosCutoff, light.spotExponent,
                                    light.color, light.attenuation, position);
         }
-        const sh::LightTerms terms = sh::blinnPhong(sample, in.normal.at(i), in.toEye.at(i), in.diffuse.at(i),
+        const sh::LightTerms terms = sh::blinnPhong(sample, points.normal.at(i), in.toEye.at(i), in.diffuse.at(i),
                                                     in.specular.at(i), in.shininess[i]);
         sh::LightTerms total;
         total.diffuse = before.diffuse.at(i);
         total.specular = before.specular.at(i);
         const sh::LightTerms added = sh::addTerms(total, terms);
-        const bool reached = reaches.set[i] != 0;
+        const bool reached = reaches.on[i] != 0;
         after.diffuse.set(i, select(reached, added.diffuse, total.diffuse));
         after.specular.set(i, select(reached, added.specular, total.specular));
     }
@@ -144,20 +122,14 @@ bool shadesAtHit(const EyeObject& object, TraceShading mode) {
 // lane computes the same IEEE operations whichever is picked (no FMA: contraction is
 // off), so the three give the same bits.
 [[gnu::flatten, gnu::target_clones("avx512f", "avx2", "default")]]
-void shadePacketAtHits(const SurfacePoint* points, const bool* hit, const std::vector<TraceLight>& lights,
-                       const std::uint8_t* visibility, Shade* out) {
+void shadePacketAtHits(const SurfacePacket& points, const std::vector<TraceLight>& lights,
+                       const std::uint8_t* visibility, ShadePacket& out) {
     PacketInputs in;
     PacketSums sums[2];  // the sums before and after each light, in turn
     for (int i = 0; i < packetLanes; ++i) {
-        // A lane without a hit computes on harmless values (a lit point facing the eye)
-        // and its result is dropped.
-        const SurfacePoint* p = hit[i] ? &points[i] : nullptr;
-        const glm::vec3 position = p ? p->position : glm::vec3(0.0f, 0.0f, -1.0f);
-        const glm::vec3 viewer = p ? p->viewer : glm::vec3(0.0f);
-        in.position.set(i, position);
-        in.normal.set(i, p ? p->normal : glm::vec3(0.0f, 0.0f, 1.0f));
-        in.toEye.set(i, viewer - position);  // normalized below, in a vector loop
-        const scenes::Material m = p ? p->object->material : scenes::Material{};
+        // A lane without a hit computes on SurfacePacket's harmless point, with no
+        // material, and its result is dropped.
+        const scenes::Material m = points.object[i] ? points.object[i]->material : scenes::Material{};
         in.ambient.set(i, m.ambient);
         in.emission.set(i, m.emission);
         in.diffuse.set(i, m.diffuse);
@@ -166,42 +138,45 @@ void shadePacketAtHits(const SurfacePoint* points, const bool* hit, const std::v
         sums[0].diffuse.set(i, sh::noLight().diffuse);
         sums[0].specular.set(i, sh::noLight().specular);
     }
-    for (int i = 0; i < packetLanes; ++i) in.toEye.set(i, glm::normalize(in.toEye.at(i)));
+    for (int i = 0; i < packetLanes; ++i) {
+        in.toEye.set(i, glm::normalize(points.viewer.at(i) - points.position.at(i)));
+    }
 
-    LaneFlags reaches;
+    LaneMask reaches;
     int current = 0;
     for (std::size_t l = 0; l < lights.size(); ++l) {
         for (int i = 0; i < packetLanes; ++i) {
-            reaches.set[i] = visibility ? visibility[static_cast<std::size_t>(i) * lights.size() + l] : 1;
+            reaches.on[i] = visibility ? visibility[static_cast<std::size_t>(i) * lights.size() + l] : 1;
         }
         const PacketSums& before = sums[current];
         PacketSums& after = sums[1 - current];
         using Kind = TraceLight::Kind;
         switch (lights[l].kind) {
-        case Kind::directional: addLightToPacket<Kind::directional>(lights[l], in, reaches, before, after); break;
-        case Kind::point: addLightToPacket<Kind::point>(lights[l], in, reaches, before, after); break;
-        case Kind::attenuatedPoint: addLightToPacket<Kind::attenuatedPoint>(lights[l], in, reaches, before, after); break;
-        case Kind::spot: addLightToPacket<Kind::spot>(lights[l], in, reaches, before, after); break;
+        case Kind::directional: addLightToPacket<Kind::directional>(lights[l], points, in, reaches, before, after); break;
+        case Kind::point: addLightToPacket<Kind::point>(lights[l], points, in, reaches, before, after); break;
+        case Kind::attenuatedPoint: addLightToPacket<Kind::attenuatedPoint>(lights[l], points, in, reaches, before, after); break;
+        case Kind::spot: addLightToPacket<Kind::spot>(lights[l], points, in, reaches, before, after); break;
         }
         current = 1 - current;
     }
 
     const PacketSums& total = sums[current];
-    LaneVectors color, ambient;
     for (int i = 0; i < packetLanes; ++i) {
         sh::LightTerms terms;
         terms.diffuse = total.diffuse.at(i);
         terms.specular = total.specular.at(i);
-        color.set(i, sh::shadedColor(in.ambient.at(i), in.emission.at(i), terms));
-        ambient.set(i, sh::shadedColor(in.ambient.at(i), in.emission.at(i), sh::noLight()));
+        out.color.set(i, sh::shadedColor(in.ambient.at(i), in.emission.at(i), terms));
+        out.ambient.set(i, sh::shadedColor(in.ambient.at(i), in.emission.at(i), sh::noLight()));
+        out.diffuse.set(i, terms.diffuse);
+        out.specular.set(i, terms.specular);
     }
-    for (int i = 0; i < packetLanes; ++i) {
-        if (!hit[i]) continue;
-        out[i].color = color.at(i);
-        out[i].ambient = ambient.at(i);
-        out[i].diffuse = total.diffuse.at(i);
-        out[i].specular = total.specular.at(i);
-    }
+}
+
+void ShadePacket::set(int i, const Shade& shade) {
+    color.set(i, shade.color);
+    ambient.set(i, shade.ambient);
+    diffuse.set(i, shade.diffuse);
+    specular.set(i, shade.specular);
 }
 
 Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "raytrace/lanes.h"
 #include "raytrace/lights.h"
 #include "raytrace/surface.h"
 #include "raytrace/tracer.h"
@@ -32,15 +33,21 @@ struct Shade {
 Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,
             TraceShading mode);
 
+// A packet's shades, as structures of arrays.
+struct ShadePacket {
+    LaneVectors color, ambient, diffuse, specular;
+    void set(int i, const Shade& shade);
+};
+
 // The lanes of one packet at once, for the modes that shade at the hit point (phong,
-// exact; any mode on an ellipsoid): out[i] = shade(points[i], lights, visible_i, mode)
-// bit for bit for each lane with hit[i] (others are left alone), where visible_i is
-// visibility + i * lights.size() (visibility == nullptr: every light reaches every
-// point). The formula runs over the 16 lanes as one vectorized loop per light (the
-// .glsl is straight-line code; see shade.cpp).
-inline constexpr int packetLanes = 16;
-void shadePacketAtHits(const SurfacePoint* points, const bool* hit, const std::vector<TraceLight>& lights,
-                       const std::uint8_t* visibility, Shade* out);
+// exact; any mode on an ellipsoid): out lane i = shade(points.at(i), lights, visible_i,
+// mode) bit for bit for each hit lane whose object shadesAtHit in this mode, where
+// visible_i is visibility + i * lights.size() (visibility == nullptr: every light
+// reaches every point). Every other lane gets the formula at whatever point it holds,
+// for the caller to replace or ignore. The formula runs over the 16 lanes as one
+// vectorized loop per light (the .glsl is straight-line code; see shade.cpp).
+void shadePacketAtHits(const SurfacePacket& points, const std::vector<TraceLight>& lights,
+                       const std::uint8_t* visibility, ShadePacket& out);
 
 // Whether shadePacketAtHits shades a point of this object in this mode as shade() does.
 bool shadesAtHit(const EyeObject& object, TraceShading mode);

@@ -1,9 +1,11 @@
-// A ray's hit turned into the surface point that the shading of each mode needs.
+// A packet's ray hits turned into the surface points that the shading of each mode needs.
 #pragma once
 
+#include <embree3/rtcore.h>
 #include <glm/glm.hpp>
 
 #include "raytrace/eye_scene.h"
+#include "raytrace/lanes.h"
 #include "raytrace/tracer.h"
 
 namespace shadecheck::raytrace {
@@ -20,7 +22,24 @@ struct SurfacePoint {
     glm::vec3 geometricNormal{0.0f}; // the surface's own (any length), turned to normal's side
 };
 
-// The normal each mode shades with (the AOV N layer shows it):
+// The surface points of a packet's 16 lanes, as structures of arrays. A lane without a
+// hit holds a harmless point (at z = -1, facing the eye at the origin, object null), so
+// that a vector loop over all lanes computes finite values there and drops them.
+struct SurfacePacket {
+    LaneMask hit;
+    const EyeObject* object[packetLanes];
+    unsigned primID[packetLanes];
+    float u[packetLanes];
+    float v[packetLanes];
+    LaneVectors position, viewer, normal, geometricNormal;
+
+    SurfacePoint at(int i) const;
+    void set(int i, const SurfacePoint& point);  // a hit
+    void setMiss(int i);
+};
+
+// The hits of `packet` (lanes with valid[i] != 0 and a geometry hit) in `out`, with the
+// normal each mode shades with (the AOV N layer shows it):
 // - phong, gouraud, exact on a mesh: (1-u-v) n0 + u n1 + v n2, renormalized, from the
 //   eye-space vertex normals; Embree's u, v are barycentrics of the hit point in eye
 //   space, which is what GL's perspective-correct interpolation computes from the
@@ -29,8 +48,12 @@ struct SurfacePoint {
 // - flat: the provoking (last) vertex's normal, as GL's `flat` qualifier takes it;
 // - an ellipsoid (exact): the analytic normal Embree's user geometry returned as Ng.
 // geometricNormal orients the triangle's or ellipsoid's true normal to the side of the
-// shading normal: secondary rays leave from that side (see frame_loop.cpp).
-SurfacePoint surfacePoint(const EyeObject& object, unsigned primID, float u, float v, glm::vec3 ng,
-                          glm::vec3 origin, glm::vec3 direction, float t, TraceShading mode);
+// shading normal: secondary rays leave from that side (see block_tracer.cpp).
+void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* valid, TraceShading mode,
+                   SurfacePacket& out);
+
+// Asks the cache for what surfacePacket will read for these hits (each hit triangle's
+// corner normals), without waiting for it.
+void prefetchSurfaces(const EyeScene& scene, const RTCRayHit16& packet, const int* valid);
 
 }  // namespace shadecheck::raytrace

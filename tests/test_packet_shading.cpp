@@ -70,7 +70,7 @@ std::vector<TraceLight> lightsOfEveryKind() {
 struct Case {
     std::vector<raytrace::EyeObject> objects;  // one material per lane
     std::vector<raytrace::SurfacePoint> points;
-    bool hit[packetLanes];
+    raytrace::SurfacePacket packet;  // points at the lanes with a hit
 };
 
 // Random points on a random packet, a quarter of the lanes without a hit; some lanes
@@ -99,32 +99,33 @@ Case randomCase(std::mt19937& rng, const std::vector<TraceLight>& lights) {
         else if (edge < 0.16f) p.position = lights[2].position + 1e-3f * unitVector(rng);  // 1/d huge
         else if (edge < 0.24f) p.viewer = p.position + glm::vec3(0.0f, 0.0f, 1.0f);        // E = -L of light 5
         else if (edge < 0.32f) p.normal = -p.normal;
-        c.hit[i] = unit(rng) < 0.75f;
+        if (unit(rng) < 0.75f) {
+            c.packet.set(i, p);
+        } else {
+            c.packet.setMiss(i);
+        }
     }
     return c;
 }
 
 void expectPacketEqualsScalar(const Case& c, const std::vector<TraceLight>& lights, const std::uint8_t* visibility,
                               raytrace::TraceShading mode) {
-    raytrace::Shade packet[packetLanes];
-    const glm::vec3 untouched(-7.0f);
-    for (raytrace::Shade& s : packet) s.color = untouched;
-    raytrace::shadePacketAtHits(c.points.data(), c.hit, lights, visibility, packet);
+    raytrace::ShadePacket shades;
+    raytrace::shadePacketAtHits(c.packet, lights, visibility, shades);
     for (int i = 0; i < packetLanes; ++i) {
-        if (!c.hit[i]) {
-            EXPECT_TRUE(sameBits(packet[i].color, untouched)) << "lane " << i << " has no hit but was written";
-            continue;
-        }
+        if (c.packet.hit.on[i] == 0) continue;  // the packet holds no point to compare there
         const std::uint8_t* visible = visibility ? visibility + static_cast<std::size_t>(i) * lights.size() : nullptr;
         const raytrace::Shade scalar = raytrace::shade(c.points[static_cast<std::size_t>(i)], lights, visible, mode);
-        EXPECT_TRUE(sameBits(packet[i].color, scalar.color)) << "lane " << i << ": color " << show(packet[i].color)
+        const raytrace::Shade lane{shades.color.at(i), shades.ambient.at(i), shades.diffuse.at(i),
+                                   shades.specular.at(i)};
+        EXPECT_TRUE(sameBits(lane.color, scalar.color)) << "lane " << i << ": color " << show(lane.color)
                                                               << " vs " << show(scalar.color);
-        EXPECT_TRUE(sameBits(packet[i].ambient, scalar.ambient)) << "lane " << i;
-        EXPECT_TRUE(sameBits(packet[i].diffuse, scalar.diffuse)) << "lane " << i << ": diffuse "
-                                                                  << show(packet[i].diffuse) << " vs "
+        EXPECT_TRUE(sameBits(lane.ambient, scalar.ambient)) << "lane " << i;
+        EXPECT_TRUE(sameBits(lane.diffuse, scalar.diffuse)) << "lane " << i << ": diffuse "
+                                                                  << show(lane.diffuse) << " vs "
                                                                   << show(scalar.diffuse);
-        EXPECT_TRUE(sameBits(packet[i].specular, scalar.specular)) << "lane " << i << ": specular "
-                                                                    << show(packet[i].specular) << " vs "
+        EXPECT_TRUE(sameBits(lane.specular, scalar.specular)) << "lane " << i << ": specular "
+                                                                    << show(lane.specular) << " vs "
                                                                     << show(scalar.specular);
     }
 }
