@@ -52,6 +52,16 @@ void AovWriter::write(const AovStrip& strip, int x0, int y0, int columns, int ro
         for (int r = 0; r < rows; ++r) {
             float* to = bases[static_cast<std::size_t>(c)] +
                         static_cast<std::size_t>(y0 + r) * static_cast<std::size_t>(frameWidth) + x0;
+#if defined(__SSE2__)
+            // A whole row to an aligned place (any frame whose width is a multiple of 4):
+            // row r of each packet's block streamed straight out.
+            if (columns == AovStrip::width && (reinterpret_cast<std::uintptr_t>(to) & 15u) == 0) {
+                for (int k = 0; k < AovStrip::packets; ++k) {
+                    _mm_stream_ps(to + 4 * k, _mm_load_ps(&strip.packet(k).values[c][4 * r]));
+                }
+                continue;
+            }
+#endif
             // Row r of each packet's block, side by side.
             alignas(16) float row[AovStrip::width];
             for (int k = 0; k < AovStrip::packets; ++k) {

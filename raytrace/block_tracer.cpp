@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <utility>
 
 #include "image/aov.h"
 #include "raytrace/shade.h"
@@ -51,7 +50,8 @@ glm::vec3 offsetOrigin(const SurfacePacket& points, int i, glm::vec3 side, float
 // to[i] = from[i] at the lanes with a hit, background elsewhere: one vector loop (a
 // masked move in the AVX-512 build). Every lane's value is read, hit or not: GCC keeps
 // a conditional load as a branch.
-inline void copyHits(const LaneMask& hit, const float* from, float background, float* to) {
+inline void copyHits(const LaneMask& __restrict hit, const float* __restrict from, float background,
+                     float* __restrict to) {
     for (int i = 0; i < packetLanes; ++i) {
         const float value = from[i];
         to[i] = hit.on[i] != 0 ? value : background;
@@ -63,15 +63,17 @@ inline void copyHits(const LaneMask& hit, const float* from, float background, f
 [[gnu::target_clones("avx512f", "avx2", "default")]]
 void recordPrimaryHits(const SurfacePacket& surfaces, const ShadePacket& shades, PacketSamples& out) {
     const LaneMask& hit = surfaces.hit;
-    const std::pair<PacketSamples::Layer, const LaneVectors*> layers[] = {
-        {PacketSamples::color, &shades.color},       {PacketSamples::ambient, &shades.ambient},
-        {PacketSamples::diffuse, &shades.diffuse},   {PacketSamples::specular, &shades.specular},
-        {PacketSamples::normal, &surfaces.normal},   {PacketSamples::position, &surfaces.position}};
-    for (const auto& [layer, values] : layers) {
-        copyHits(hit, values->x, 0.0f, out.values[3 * layer]);
-        copyHits(hit, values->y, 0.0f, out.values[3 * layer + 1]);
-        copyHits(hit, values->z, 0.0f, out.values[3 * layer + 2]);
-    }
+    auto copyLayer = [&](PacketSamples::Layer layer, const LaneVectors& values) {
+        copyHits(hit, values.x, 0.0f, out.values[3 * layer]);
+        copyHits(hit, values.y, 0.0f, out.values[3 * layer + 1]);
+        copyHits(hit, values.z, 0.0f, out.values[3 * layer + 2]);
+    };
+    copyLayer(PacketSamples::color, shades.color);
+    copyLayer(PacketSamples::ambient, shades.ambient);
+    copyLayer(PacketSamples::diffuse, shades.diffuse);
+    copyLayer(PacketSamples::specular, shades.specular);
+    copyLayer(PacketSamples::normal, surfaces.normal);
+    copyLayer(PacketSamples::position, surfaces.position);
     float coverage[packetLanes], depth[packetLanes], primID[packetLanes], objectID[packetLanes];
     for (int i = 0; i < packetLanes; ++i) {
         coverage[i] = 1.0f;

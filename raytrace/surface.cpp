@@ -47,62 +47,67 @@ void prefetchSurfaces(const EyeScene& scene, const RTCRayHit16& packet, const in
     }
 }
 
-// Two passes: a lane at a time, what each hit's object holds (the triangle's vertex
-// normals: scattered loads); then one vector loop over the lanes for the arithmetic,
-// lane by lane the same IEEE operations a scalar loop would do (see CMakeLists.txt).
+// Three passes: what comes from the packet itself, in a vector loop; a lane at a time,
+// what each hit's object holds (scattered loads); then one vector loop for the normal.
+// Each lane computes the same IEEE operations as scalar code would (see CMakeLists.txt).
 [[gnu::target_clones("avx512f", "avx2", "default")]]
 void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* valid, TraceShading mode,
                    SurfacePacket& out) {
-    LaneVectors shading;   // the shading normal before normalization
-    LaneVectors face;      // Embree's Ng: the triangle's or the ellipsoid's true normal
-    LaneMask unitAlready;  // flat: the provoking vertex's normal is unit length already
-    LaneMask analytic;     // an ellipsoid: its normal is Ng
+    LaneVectors face;  // Embree's Ng: the triangle's or the ellipsoid's true normal
+    LaneVectors hitPoint;
     for (int i = 0; i < packetLanes; ++i) {
-        const bool hit = valid[i] != 0 && packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-        out.hit.on[i] = hit ? 1 : 0;
-        unitAlready.on[i] = 0;
-        analytic.on[i] = 0;
-        if (!hit) {  // SurfacePacket's harmless point, as setMiss writes it
-            out.object[i] = nullptr;
-            out.primID[i] = 0;
-            out.u[i] = out.v[i] = 0.0f;
-            out.position.set(i, glm::vec3(0.0f, 0.0f, -1.0f));
-            out.viewer.set(i, glm::vec3(0.0f));
-            shading.set(i, glm::vec3(0.0f, 0.0f, 1.0f));
-            face.set(i, glm::vec3(0.0f, 0.0f, 1.0f));
-            continue;
-        }
-        const EyeObject& object = scene.object(packet.hit.geomID[i]);
-        const unsigned primID = packet.hit.primID[i];
-        out.object[i] = &object;
-        out.primID[i] = primID;
-        out.u[i] = packet.hit.u[i];
-        out.v[i] = packet.hit.v[i];
         const glm::vec3 origin(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
         const glm::vec3 direction(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
-        out.position.set(i, origin + packet.ray.tfar[i] * direction);
-        out.viewer.set(i, origin);
+        hitPoint.set(i, origin + packet.ray.tfar[i] * direction);
+        out.hit.on[i] = (valid[i] != 0) & (packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID);
+    }
+    // A miss gets SurfacePacket's harmless point, as setMiss writes it. (Apart from the
+    // loop above: GCC would make its loads conditional and then not vectorize it.)
+    for (int i = 0; i < packetLanes; ++i) {
+        const bool hit = out.hit.on[i] != 0;
+        const glm::vec3 origin(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
         const glm::vec3 ng(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
-        face.set(i, ng);
+        out.position.set(i, select(hit, hitPoint.at(i), glm::vec3(0.0f, 0.0f, -1.0f)));
+        out.viewer.set(i, select(hit, origin, glm::vec3(0.0f)));
+        face.set(i, select(hit, ng, glm::vec3(0.0f, 0.0f, 1.0f)));
+        out.u[i] = hit ? packet.hit.u[i] : 0.0f;
+        out.v[i] = hit ? packet.hit.v[i] : 0.0f;
+        out.primID[i] = hit ? packet.hit.primID[i] : 0u;
+    }
+
+    LaneVectors corner[3];  // the three corner normals a mesh hit interpolates
+    LaneMask unitAlready;   // flat: the provoking vertex's normal, unit length already
+    LaneMask analytic;      // an ellipsoid: its normal is Ng
+    for (int i = 0; i < packetLanes; ++i) {
+        unitAlready.on[i] = 0;
+        analytic.on[i] = 0;
+        out.object[i] = nullptr;
+        // A miss (and an ellipsoid, whose corners are not used): weights (1, 0, 0) on
+        // these give exactly (0, 0, 1).
+        corner[0].set(i, glm::vec3(0.0f, 0.0f, 1.0f));
+        corner[1].set(i, glm::vec3(0.0f));
+        corner[2].set(i, glm::vec3(0.0f));
+        if (out.hit.on[i] == 0) continue;
+        const EyeObject& object = scene.object(packet.hit.geomID[i]);
+        out.object[i] = &object;
         if (object.ellipsoid) {
             analytic.on[i] = 1;
-            shading.set(i, ng);
-            continue;
-        }
-        if (mode == TraceShading::flat) {
+        } else if (mode == TraceShading::flat) {
             unitAlready.on[i] = 1;
-            shading.set(i, object.normals[object.triangles[primID][2]]);
-            continue;
+            corner[2].set(i, object.normals[object.triangles[out.primID[i]][2]]);
+        } else {
+            // As GL interpolates eyeNormal (raster/shaders/surface.vert): the
+            // transformed normals, not yet unit length.
+            const std::array<glm::vec3, 3>& n = object.cornerNormals[out.primID[i]];
+            for (int k = 0; k < 3; ++k) corner[k].set(i, n[k]);
         }
-        // As GL interpolates eyeNormal (raster/shaders/surface.vert): the transformed
-        // normals, not yet unit length.
-        const std::array<glm::vec3, 3>& n = object.cornerNormals[primID];
-        const float u = out.u[i], v = out.v[i];
-        shading.set(i, (1.0f - u - v) * n[0] + u * n[1] + v * n[2]);
     }
+
     for (int i = 0; i < packetLanes; ++i) {
-        const glm::vec3 sum = shading.at(i);
+        const float u = out.u[i], v = out.v[i];
+        const glm::vec3 interpolated = (1.0f - u - v) * corner[0].at(i) + u * corner[1].at(i) + v * corner[2].at(i);
         const glm::vec3 ng = face.at(i);
+        const glm::vec3 sum = select(analytic.on[i] != 0, ng, select(unitAlready.on[i] != 0, corner[2].at(i), interpolated));
         // Vertex normals that cancel (a mesh folded onto itself) leave no direction:
         // fall back to the face's rather than shade with NaN.
         const glm::vec3 unit = select(glm::dot(sum, sum) > 0.0f, glm::normalize(sum), glm::normalize(ng));
