@@ -126,10 +126,14 @@ void shadePacketAtHits(const SurfacePacket& points, const std::vector<TraceLight
                        const std::uint8_t* visibility, ShadePacket& out) {
     PacketInputs in;
     PacketSums sums[2];  // the sums before and after each light, in turn
+    static const scenes::Material noMaterial;
     for (int i = 0; i < packetLanes; ++i) {
-        // A lane without a hit computes on SurfacePacket's harmless point, with no
-        // material, and its result is dropped.
-        const scenes::Material m = points.object[i] ? points.object[i]->material : scenes::Material{};
+        // A lane without a hit computes on SurfacePacket's harmless point, and its
+        // result is dropped: with the material of the packet's one object where it has
+        // one (the usual case, and then no lane needs a load of its own), else none. (The
+        // material is chosen by pointer: a conditional copy would be a branch per lane.)
+        const EyeObject* object = points.sole ? points.sole : points.object[i];
+        const scenes::Material& m = *(object ? &object->material : &noMaterial);
         in.ambient.set(i, m.ambient);
         in.emission.set(i, m.emission);
         in.diffuse.set(i, m.diffuse);

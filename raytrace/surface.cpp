@@ -75,31 +75,51 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
         out.primID[i] = hit ? packet.hit.primID[i] : 0u;
     }
 
+    // Which object each lane hit.
+    const EyeObject* sole = nullptr;
+    bool mixed = false;
+    for (int i = 0; i < packetLanes; ++i) {
+        out.object[i] = out.hit.on[i] != 0 ? &scene.object(packet.hit.geomID[i]) : nullptr;
+        if (!out.object[i]) continue;
+        mixed = mixed || (sole && sole != out.object[i]);
+        sole = out.object[i];
+    }
+    out.sole = mixed ? nullptr : sole;
+
+    // A miss (and an ellipsoid, whose corners are not used) gets corners that weights
+    // (1, 0, 0) turn into exactly (0, 0, 1).
+    const glm::vec3 missCorner[3] = {glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(0.0f), glm::vec3(0.0f)};
     LaneVectors corner[3];  // the three corner normals a mesh hit interpolates
     LaneMask unitAlready;   // flat: the provoking vertex's normal, unit length already
     LaneMask analytic;      // an ellipsoid: its normal is Ng
-    for (int i = 0; i < packetLanes; ++i) {
-        unitAlready.on[i] = 0;
-        analytic.on[i] = 0;
-        out.object[i] = nullptr;
-        // A miss (and an ellipsoid, whose corners are not used): weights (1, 0, 0) on
-        // these give exactly (0, 0, 1).
-        corner[0].set(i, glm::vec3(0.0f, 0.0f, 1.0f));
-        corner[1].set(i, glm::vec3(0.0f));
-        corner[2].set(i, glm::vec3(0.0f));
-        if (out.hit.on[i] == 0) continue;
-        const EyeObject& object = scene.object(packet.hit.geomID[i]);
-        out.object[i] = &object;
-        if (object.ellipsoid) {
-            analytic.on[i] = 1;
-        } else if (mode == TraceShading::flat) {
-            unitAlready.on[i] = 1;
-            corner[2].set(i, object.normals[object.triangles[out.primID[i]][2]]);
-        } else {
-            // As GL interpolates eyeNormal (raster/shaders/surface.vert): the
-            // transformed normals, not yet unit length.
-            const std::array<glm::vec3, 3>& n = object.cornerNormals[out.primID[i]];
-            for (int k = 0; k < 3; ++k) corner[k].set(i, n[k]);
+    if (out.sole && !out.sole->ellipsoid && mode != TraceShading::flat) {
+        // One mesh under the whole packet: its records read without a branch per lane
+        // (a miss has primID 0 here and reads a record it then drops).
+        const std::array<glm::vec3, 3>* records = out.sole->cornerNormals.data();
+        for (int i = 0; i < packetLanes; ++i) {
+            const std::array<glm::vec3, 3>& n = records[out.primID[i]];
+            for (int k = 0; k < 3; ++k) corner[k].set(i, select(out.hit.on[i] != 0, n[k], missCorner[k]));
+            unitAlready.on[i] = 0;
+            analytic.on[i] = 0;
+        }
+    } else {
+        for (int i = 0; i < packetLanes; ++i) {
+            unitAlready.on[i] = 0;
+            analytic.on[i] = 0;
+            for (int k = 0; k < 3; ++k) corner[k].set(i, missCorner[k]);
+            if (!out.object[i]) continue;
+            const EyeObject& object = *out.object[i];
+            if (object.ellipsoid) {
+                analytic.on[i] = 1;
+            } else if (mode == TraceShading::flat) {
+                unitAlready.on[i] = 1;
+                corner[2].set(i, object.normals[object.triangles[out.primID[i]][2]]);
+            } else {
+                // As GL interpolates eyeNormal (raster/shaders/surface.vert): the
+                // transformed normals, not yet unit length.
+                const std::array<glm::vec3, 3>& n = object.cornerNormals[out.primID[i]];
+                for (int k = 0; k < 3; ++k) corner[k].set(i, n[k]);
+            }
         }
     }
 

@@ -32,6 +32,9 @@ struct SurfacePacket {
     float u[packetLanes];
     float v[packetLanes];
     LaneVectors position, viewer, normal, geometricNormal;
+    // The object that every hit lane hit, when they all hit the same one (the usual case:
+    // the packet covers 4 x 4 neighbouring pixels); null when they differ or none hit.
+    const EyeObject* sole = nullptr;
 
     SurfacePoint at(int i) const;
     void set(int i, const SurfacePoint& point);  // a hit

@@ -6,15 +6,23 @@
 // operation, with no fused multiply-add (-ffp-contract=off): a lane of a vectorized
 // loop computes exactly the bits the scalar code does.
 //
-// The method, in double precision (53 bits, so float's 24 come out right):
-//   log2 x = e + ln(m) / ln 2 with x = m 2^e, m in [sqrt(1/2), sqrt(2)), and
-//   ln m = 2 atanh(s) = 2 (s + s^3/3 + s^5/5 + ...), s = (m - 1) / (m + 1), |s| <= 0.172;
-//   x^y = 2^t with t = y log2 x, split as t = n + f, n an integer, |f| <= 1/2, and
-//   2^f = exp(f ln 2) by its Taylor series; 2^n is put into the double's exponent.
-// Both series are cut where the next term is below 2^-60 of the sum. The double result
-// is within a few units of 2^-50 of x^y (relative), so rounding it to float gives the
-// correctly rounded x^y unless x^y lies within that of a midpoint between two floats.
-// tests/test_shading.cpp measures it against the double reference.
+// The method, in double precision (53 bits, so float's 24 come out right), with two
+// small tables (the classic table-driven reduction, as in glibc's log and exp) so that
+// each series is short:
+//   log2 x = e + log2(1/c) + ln(1 + r) / ln 2, with x = M 2^e, M in [1, 2), c the table
+//   point 1 + k/128 nearest M, and r = M (1/c) - 1, |r| <= 2^-8: 8 terms of ln(1 + r).
+//   The stored 1/c has at most 29 significant bits, so M (1/c) (24 bits times 29) and r
+//   are exact in double, and the table holds log2 of that stored 1/c itself. Points from
+//   1.41 up are taken as c/2 with e + 1, so that x just below a power of two (the
+//   cosines near 1) is not e + a log2 near 1 that cancels it; c = 1 and c = 2 are exact.
+//   x^y = 2^t with t = y log2 x, split as t = n + j/64 + f, n and j integers, |f| <=
+//   1/128: 2^n goes into the double's exponent, 2^(j/64) is a table entry and 2^f =
+//   exp(f ln 2) takes 7 terms of its Taylor series.
+// Each series is cut below 2^-56 of its sum, and the tables are log2 and exp2 in long
+// double, rounded once to double. The double result is within a few units of 2^-50
+// of x^y (relative), so rounding it to float gives the correctly rounded x^y unless x^y
+// lies within that of a midpoint between two floats. tests/test_shading.cpp measures it
+// against the double reference.
 //
 // Domain: base >= 0 (the formula raises only clamped cosines), any exponent >= 0.
 // pow(x, 0) = 1, pow(0, y > 0) = 0, pow(1, y) = 1 exactly, NaN for a NaN or negative base;
@@ -22,12 +30,34 @@
 #pragma once
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
 namespace shadecheck::shading {
 
 namespace float_pow_detail {
+
+struct Tables {
+    double reciprocal[129];   // 1/c_k rounded to 29 significant bits, c_k = 1 + k/128
+    double log2Point[129];    // log2(1 / reciprocal[k]), minus 1 from k = 53 (c_k >= 1.41)
+    double exp2Fraction[64];  // 2^(j/64)
+};
+
+inline Tables makeTables() {
+    Tables t{};
+    for (int k = 0; k <= 128; ++k) {
+        const long double c = 1.0L + k / 128.0L;
+        // 1/c to 29 bits: 2^28 <= 1/c * 2^29 < 2^29 for c in [1, 2].
+        t.reciprocal[k] = static_cast<double>(std::nearbyint(static_cast<double>(0x1p29L / c))) * 0x1p-29;
+        t.log2Point[k] = static_cast<double>(-std::log2(static_cast<long double>(t.reciprocal[k])) - (k >= 53 ? 1 : 0));
+    }
+    for (int j = 0; j < 64; ++j) t.exp2Fraction[j] = static_cast<double>(std::exp2(j / 64.0L));
+    return t;
+}
+
+// Built once, before main: the shading loops read it, never write it.
+inline const Tables tables = makeTables();
 
 // log2 of a positive finite float (normal or denormal), in double.
 inline double log2Positive(float x) {
@@ -37,59 +67,53 @@ inline double log2Positive(float x) {
     const float normal = denormal ? x * 16777216.0f : x;  // 2^24
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(normal);
     const int biased = static_cast<int>(bits >> 23) - (denormal ? 24 : 0);
-    // m in [1, 2), then into [sqrt(1/2), sqrt(2)) so that |s| is smallest.
-    const double mantissa =
-        static_cast<double>(std::bit_cast<float>((bits & 0x007fffffu) | 0x3f800000u));
-    const bool upper = mantissa > 1.4142135623730951;
-    const double m = upper ? 0.5 * mantissa : mantissa;
-    const double exponent = static_cast<double>(biased - 127) + (upper ? 1.0 : 0.0);
-    const double s = (m - 1.0) / (m + 1.0);
-    const double s2 = s * s;  // <= 0.0295: s2^12 / 25 < 2^-64
-    double series = 1.0 / 23.0;
-    series = 1.0 / 21.0 + s2 * series;
-    series = 1.0 / 19.0 + s2 * series;
-    series = 1.0 / 17.0 + s2 * series;
-    series = 1.0 / 15.0 + s2 * series;
-    series = 1.0 / 13.0 + s2 * series;
-    series = 1.0 / 11.0 + s2 * series;
-    series = 1.0 / 9.0 + s2 * series;
-    series = 1.0 / 7.0 + s2 * series;
-    series = 1.0 / 5.0 + s2 * series;
-    series = 1.0 / 3.0 + s2 * series;
-    series = 1.0 + s2 * series;
-    const double lnM = 2.0 * s * series;
-    return exponent + lnM * 1.4426950408889634;  // 1 / ln 2
+    const std::uint32_t fraction = bits & 0x007fffffu;
+    const double mantissa = static_cast<double>(std::bit_cast<float>(fraction | 0x3f800000u));  // M in [1, 2)
+    // k = round((M - 1) 128): the top 7 fraction bits, rounded by the 8th. 64 bits wide,
+    // as the doubles it indexes: GCC vectorizes a table lookup only so (a gather).
+    const std::uint32_t rounded = fraction + 0x8000u;
+    const std::uint64_t k = rounded >> 16;
+    // c_k >= 1.41 (k >= 53) is taken as c_k / 2 with the exponent one up: (k + 75) / 128
+    // rounded down is 1 exactly then, else 0. (In integers: a selection between doubles
+    // on this condition kept GCC from vectorizing the loop.)
+    const int upper = static_cast<int>((rounded + (75u << 16)) >> 23);
+    const double exponent = static_cast<double>(biased - 127 + upper);
+    const double r = mantissa * tables.reciprocal[k] - 1.0;  // exact, |r| <= 2^-8 (1 + 2^-28)
+    // ln(1 + r) = r (1 - r/2 + r^2/3 - ... - r^7/8), innermost first: r^8/9 < 2^-64 r.
+    double series = -1.0 / 8.0;
+    series = 1.0 / 7.0 + r * series;
+    series = -1.0 / 6.0 + r * series;
+    series = 1.0 / 5.0 + r * series;
+    series = -1.0 / 4.0 + r * series;
+    series = 1.0 / 3.0 + r * series;
+    series = -1.0 / 2.0 + r * series;
+    series = 1.0 + r * series;
+    const double lnOnePlusR = r * series;
+    return (exponent + tables.log2Point[k]) + lnOnePlusR * 1.4426950408889634;  // 1 / ln 2
 }
 
 // 2^t for -1000 <= t < 128 (or NaN), in double.
 inline double exp2Bounded(double t) {
-    // n = t rounded to an integer: adding 1.5 * 2^52 pushes the fraction out of the
-    // double, and n sits in the low bits of the sum.
+    // N = 64 t rounded to an integer: adding 1.5 * 2^52 pushes the fraction out of the
+    // double, and N sits in the low bits of the sum. t = N/64 + f, |f| <= 1/128.
     constexpr double shifter = 6755399441055744.0;  // 1.5 * 2^52
-    const double shifted = t + shifter;
-    const double n = shifted - shifter;
-    const double r = (t - n) * 0.6931471805599453;  // f ln 2, |r| <= 0.347: r^15/15! < 2^-62
-    // exp(r) = 1 + r (1 + r/2 (1 + r/3 (... (1 + r/14)))), innermost first.
-    double series = 1.0 + r * (1.0 / 14.0);
-    series = 1.0 + r * (1.0 / 13.0) * series;
-    series = 1.0 + r * (1.0 / 12.0) * series;
-    series = 1.0 + r * (1.0 / 11.0) * series;
-    series = 1.0 + r * (1.0 / 10.0) * series;
-    series = 1.0 + r * (1.0 / 9.0) * series;
-    series = 1.0 + r * (1.0 / 8.0) * series;
-    series = 1.0 + r * (1.0 / 7.0) * series;
+    const double shifted = t * 64.0 + shifter;
+    const double n64 = shifted - shifter;
+    const double r = (t - n64 * (1.0 / 64.0)) * 0.6931471805599453;  // f ln 2, |r| <= 0.0055: r^8/8! < 2^-68
+    // exp(r) = 1 + r (1 + r/2 (1 + r/3 (... (1 + r/7)))), innermost first.
+    double series = 1.0 + r * (1.0 / 7.0);
     series = 1.0 + r * (1.0 / 6.0) * series;
     series = 1.0 + r * (1.0 / 5.0) * series;
     series = 1.0 + r * (1.0 / 4.0) * series;
     series = 1.0 + r * (1.0 / 3.0) * series;
     series = 1.0 + r * 0.5 * series;
     series = 1.0 + r * series;
-    // 2^n: n + 1023 in the exponent field (n is within +-1000, so it is normal). In
-    // unsigned arithmetic, which wraps where a NaN's bits would overflow a signed one.
-    const std::uint64_t biased =
-        std::bit_cast<std::uint64_t>(shifted) - std::bit_cast<std::uint64_t>(shifter) + 1023u;
-    const double scale = std::bit_cast<double>(biased << 52);
-    return series * scale;
+    // N = 64 n + j, j in [0, 64): 2^n from n + 1023 in the exponent field (n is within
+    // +-1000, so it is normal). In unsigned arithmetic, which wraps where a NaN's bits
+    // would overflow a signed one.
+    const std::uint64_t n = std::bit_cast<std::uint64_t>(shifted) - std::bit_cast<std::uint64_t>(shifter);
+    const double scale = std::bit_cast<double>((static_cast<std::uint64_t>(static_cast<std::int64_t>(n) >> 6) + 1023u) << 52);
+    return series * tables.exp2Fraction[n & 63u] * scale;
 }
 
 }  // namespace float_pow_detail
