@@ -13,12 +13,16 @@
 // scene has two lights (a directional and a point light), so a phong hit evaluates
 // the formula twice, and the shadow variant casts two shadow rays per hit.
 // On a shared 2-vCPU VM, time the one-thread rows: the two-thread rows only scale
-// when nothing else runs.
+// when nothing else runs. BM_ShadedVersusRaw measures the target as a ratio of
+// frames traced in pairs, which the machine's drift between rows does not move.
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <tbb/blocked_range.h>
@@ -65,57 +69,61 @@ RawSetup& rawSetup() {
 
 // The frame loop's packets (4x4 rays in 256x4-pixel strips over TBB, as
 // raytrace/frame_loop.cpp) with nothing after rtcIntersect16 but a count of hits, so
-// the rays cannot be optimized away.
+// the rays cannot be optimized away. Returns the number of hits.
+unsigned long long rawFrame(RawSetup& s, tbb::task_arena& arena) {
+    constexpr int stripWidth = 256, stripHeight = 4;
+    const int stripsX = side / stripWidth, strips = stripsX * (side / stripHeight);
+    std::atomic<unsigned long long> hits{0};
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<int>(0, strips), [&](const tbb::blocked_range<int>& range) {
+            raytrace::ScopedFlushDenormals flush;
+            RTCIntersectContext context;
+            rtcInitIntersectContext(&context);
+            context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // as the tracer's primary packets
+            unsigned long long local = 0;
+            for (int strip = range.begin(); strip != range.end(); ++strip) {
+                const int x0 = (strip % stripsX) * stripWidth, y0 = (strip / stripsX) * stripHeight;
+                for (int px = x0; px < x0 + stripWidth; px += 4) {
+                    alignas(64) int valid[16];
+                    alignas(64) RTCRayHit16 packet;
+                    for (int i = 0; i < 16; ++i) {
+                        glm::vec3 d = s.camera.direction(px + i % 4, y0 + i / 4);
+                        valid[i] = -1;
+                        packet.ray.org_x[i] = packet.ray.org_y[i] = packet.ray.org_z[i] = 0.0f;
+                        packet.ray.dir_x[i] = d.x;
+                        packet.ray.dir_y[i] = d.y;
+                        packet.ray.dir_z[i] = d.z;
+                        packet.ray.tnear[i] = s.camera.tnear();
+                        packet.ray.tfar[i] = s.camera.tfar();
+                        packet.ray.time[i] = 0.0f;
+                        packet.ray.mask[i] = 0xFFFFFFFFu;
+                        packet.ray.id[i] = static_cast<unsigned>(i);
+                        packet.ray.flags[i] = 0;
+                        packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+                        packet.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+                        packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+                    }
+                    rtcIntersect16(valid, s.bvh.handle(), &context, &packet);
+                    for (int i = 0; i < 16; ++i) local += packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+                }
+            }
+            hits += local;
+        });
+    });
+    return hits.load();
+}
+
 void BM_RawIntersect16(benchmark::State& state) {
     const int threads = static_cast<int>(state.range(0));
     RawSetup& s = rawSetup();
     tbb::task_arena arena(threads);
-    constexpr int stripWidth = 256, stripHeight = 4;
-    const int stripsX = side / stripWidth, strips = stripsX * (side / stripHeight);
-    std::atomic<unsigned long long> hits{0};
-    for (auto _ : state) {
-        arena.execute([&] {
-            tbb::parallel_for(tbb::blocked_range<int>(0, strips), [&](const tbb::blocked_range<int>& range) {
-                raytrace::ScopedFlushDenormals flush;
-                RTCIntersectContext context;
-                rtcInitIntersectContext(&context);
-                context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // as the tracer's primary packets
-                unsigned long long local = 0;
-                for (int strip = range.begin(); strip != range.end(); ++strip) {
-                    const int x0 = (strip % stripsX) * stripWidth, y0 = (strip / stripsX) * stripHeight;
-                    for (int px = x0; px < x0 + stripWidth; px += 4) {
-                        alignas(64) int valid[16];
-                        alignas(64) RTCRayHit16 packet;
-                        for (int i = 0; i < 16; ++i) {
-                            glm::vec3 d = s.camera.direction(px + i % 4, y0 + i / 4);
-                            valid[i] = -1;
-                            packet.ray.org_x[i] = packet.ray.org_y[i] = packet.ray.org_z[i] = 0.0f;
-                            packet.ray.dir_x[i] = d.x;
-                            packet.ray.dir_y[i] = d.y;
-                            packet.ray.dir_z[i] = d.z;
-                            packet.ray.tnear[i] = s.camera.tnear();
-                            packet.ray.tfar[i] = s.camera.tfar();
-                            packet.ray.time[i] = 0.0f;
-                            packet.ray.mask[i] = 0xFFFFFFFFu;
-                            packet.ray.id[i] = static_cast<unsigned>(i);
-                            packet.ray.flags[i] = 0;
-                            packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-                            packet.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
-                            packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-                        }
-                        rtcIntersect16(valid, s.bvh.handle(), &context, &packet);
-                        for (int i = 0; i < 16; ++i) local += packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-                    }
-                }
-                hits += local;
-            });
-        });
-    }
-    benchmark::DoNotOptimize(hits.load());
+    unsigned long long hits = 0;
+    for (auto _ : state) hits += rawFrame(s, arena);
+    benchmark::DoNotOptimize(hits);
     const double rays = static_cast<double>(side) * side;
     state.counters["Mrays/s"] = benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
     state.counters["primary_Mrays/s"] = state.counters["Mrays/s"];
-    state.counters["covered"] = static_cast<double>(hits.load()) / static_cast<double>(state.iterations()) / rays;
+    state.counters["covered"] = static_cast<double>(hits) / static_cast<double>(state.iterations()) / rays;
     state.counters["threads"] = threads;
 }
 
@@ -152,6 +160,43 @@ void shaded(benchmark::State& state, raytrace::TraceShading mode, bool shadows) 
     state.counters["build_ms"] = entry->tracer.buildMs();
 }
 
+// The target itself, measured in pairs: each iteration traces a raw frame and then the
+// shaded Phong frame, back to back. This machine's speed drifts by up to 30% over
+// seconds, which moves whole benchmark rows against each other; two frames ~0.1 s apart
+// see the same machine. shaded_rate_vs_raw is the median over the pairs of
+// raw time / shaded time (the shaded frame's ray rate as a fraction of the raw rate);
+// the target is >= 0.70.
+void BM_ShadedVersusRaw(benchmark::State& state) {
+    const int threads = static_cast<int>(state.range(0));
+    RawSetup& raw = rawSetup();
+    tbb::task_arena arena(threads);
+    static std::map<int, std::unique_ptr<Shaded>> cache;
+    auto& entry = cache[threads];
+    if (!entry) entry = std::make_unique<Shaded>(raytrace::TraceShading::phong, false, threads);
+    std::vector<double> rawMs, shadedMs, fractions;
+    unsigned long long hits = 0;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        hits += rawFrame(raw, arena);
+        const auto middle = std::chrono::steady_clock::now();
+        entry->tracer.render(entry->frame, nullptr);
+        const auto end = std::chrono::steady_clock::now();
+        rawMs.push_back(std::chrono::duration<double, std::milli>(middle - start).count());
+        shadedMs.push_back(std::chrono::duration<double, std::milli>(end - middle).count());
+        fractions.push_back(rawMs.back() / shadedMs.back());
+        state.SetIterationTime(std::chrono::duration<double>(end - start).count());
+    }
+    benchmark::DoNotOptimize(hits);
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    state.counters["raw_ms"] = median(rawMs);
+    state.counters["shaded_ms"] = median(shadedMs);
+    state.counters["shaded_rate_vs_raw"] = median(fractions);
+    state.counters["threads"] = threads;
+}
+
 void BM_ShadedPhong(benchmark::State& state) { shaded(state, raytrace::TraceShading::phong, false); }
 void BM_ShadedGouraud(benchmark::State& state) { shaded(state, raytrace::TraceShading::gouraud, false); }
 void BM_ShadedPhongShadows(benchmark::State& state) { shaded(state, raytrace::TraceShading::phong, true); }
@@ -160,6 +205,7 @@ BENCHMARK(BM_RawIntersect16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Use
 BENCHMARK(BM_ShadedPhong)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_ShadedGouraud)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_ShadedPhongShadows)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_ShadedVersusRaw)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime()->MinTime(4.0);
 
 }  // namespace
 

@@ -147,6 +147,24 @@ TEST(PacketShading, EqualsTheScalarShadingBitForBit) {
     }
 }
 
+// A packet whose hits all share one object (the usual case) reads that object's
+// material once for every lane: the same bits as the scalar shading, and as the packet
+// that reads each lane's own.
+TEST(PacketShading, OneObjectUnderThePacketEqualsTheScalarShading) {
+    const std::vector<TraceLight> lights = lightsOfEveryKind();
+    std::mt19937 rng(20261220u);
+    for (int packet = 0; packet < 500; ++packet) {
+        Case c = randomCase(rng, lights);
+        for (int i = 0; i < packetLanes; ++i) {
+            c.points[static_cast<std::size_t>(i)].object = &c.objects[0];
+            if (c.packet.hit.on[i] != 0) c.packet.object[i] = &c.objects[0];
+        }
+        c.packet.sole = &c.objects[0];
+        expectPacketEqualsScalar(c, lights, nullptr, raytrace::TraceShading::phong);
+        if (HasFailure()) return;
+    }
+}
+
 // Which points the packet path takes: those shaded at the hit itself.
 TEST(PacketShading, TakesThePointsShadedAtTheHit) {
     raytrace::EyeObject mesh;

@@ -24,6 +24,7 @@
 
 #include "image/aov.h"
 #include "image/png_io.h"
+#include "raytrace/camera_rays.h"
 #include "raytrace/tracer.h"
 #include "scenes/parser.h"
 
@@ -578,6 +579,61 @@ sphere 0 1 0 0.3
     EXPECT_LT(p.y, 20);
     EXPECT_EQ(f.at(image::aov::coverage, p.x, p.y), 1.0f);
     EXPECT_EQ(f.at(image::aov::coverage, p.x, 39 - p.y), 0.0f);
+}
+
+// A packet's lanes are the pixels of its 4 x 4 block, with the rays direction() gives
+// them, and the lanes past the image's right and bottom edges are inactive: on a frame
+// whose sides are not multiples of 4.
+TEST(TracerCamera, BlockLanesAreTheirPixelsRays) {
+    const scenes::Scene scene = parse(sphereUnderDirectionalLight);
+    const int width = 13, height = 7;
+    const raytrace::CameraRays camera(scene.camera, width, height);
+    raytrace::PrimaryRays rays;
+    for (int y0 = 0; y0 < height; y0 += 4) {
+        for (int x0 = 0; x0 < width; x0 += 4) {
+            camera.block(x0, y0, rays);
+            for (int i = 0; i < raytrace::packetLanes; ++i) {
+                const int x = x0 + i % 4, y = y0 + i / 4;
+                const bool inside = x < width && y < height;
+                ASSERT_EQ(rays.active.on[i] != 0, inside) << "pixel (" << x << ", " << y << ")";
+                if (!inside) continue;
+                const glm::vec3 expected = camera.direction(x, y);
+                EXPECT_EQ(rays.direction.at(i), expected) << "pixel (" << x << ", " << y << ")";
+            }
+        }
+    }
+}
+
+// Each pixel's samples land on that pixel: P lies on the pixel's own ray and Z is its
+// depth, on a frame whose width ends in a partial strip and a partial packet (71 =
+// 64 + 4 + 3 columns) and whose height ends in a partial packet (37 rows).
+TEST(TracerCamera, EveryPixelsSamplesAreItsOwn) {
+    scenes::Scene scene = parse(sphereUnderDirectionalLight);
+    scene.width = 71;
+    scene.height = 37;
+    const raytrace::CameraRays camera(scene.camera, scene.width, scene.height);
+    for (TraceShading mode : {TraceShading::phong, TraceShading::gouraud}) {
+        SCOPED_TRACE(std::string(raytrace::toString(mode)));
+        const image::Frame f = render(scene, mode);
+        std::size_t hits = 0;
+        for (int y = 0; y < scene.height; ++y) {
+            for (int x = 0; x < scene.width; ++x) {
+                const glm::vec3 p(f.at("P.X", x, y), f.at("P.Y", x, y), f.at("P.Z", x, y));
+                if (f.at(image::aov::coverage, x, y) == 0.0f) {
+                    ASSERT_EQ(f.at(image::aov::primitiveId, x, y), image::aov::noId) << x << ", " << y;
+                    continue;
+                }
+                ++hits;
+                // P = t d from the eye, d.z = -1: t = -P.z, and P.x is exactly t d.x.
+                const glm::vec3 d = camera.direction(x, y);
+                ASSERT_EQ(f.at(image::aov::depth, x, y), -p.z) << x << ", " << y;
+                ASSERT_EQ(p.x, -p.z * d.x) << x << ", " << y;
+                ASSERT_EQ(p.y, -p.z * d.y) << x << ", " << y;
+            }
+        }
+        EXPECT_GT(hits, 100u);  // the sphere covers part of the frame, not none of it
+        EXPECT_LT(hits, static_cast<std::size_t>(scene.width * scene.height));
+    }
 }
 
 // ---------------------------------------------------------------------------------
