@@ -58,7 +58,7 @@ public:
     void finish(PrimaryHits& hits, PacketSamples& out, RayCounts& counts);
 
 private:
-    // One binary shadow ray per light for each lane with hit[i]; fills visibility.
+    // One binary shadow ray per light for each hit lane; fills visibility.
     void castShadows(const SurfacePacket& points, RayCounts& counts);
 
     const EyeScene& scene;

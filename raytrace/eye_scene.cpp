@@ -28,7 +28,9 @@ EyeObject toEyeSpace(const scenes::Object& object, const glm::mat4& view) {
     }
     eye.triangles = object.mesh.triangles;
     eye.cornerNormals.reserve(eye.triangles.size());
-    for (const glm::uvec3& t : eye.triangles) eye.cornerNormals.push_back({transformed[t[0]], transformed[t[1]], transformed[t[2]]});
+    for (const glm::uvec3& t : eye.triangles) {
+        eye.cornerNormals.push_back({transformed[t[0]], transformed[t[1]], transformed[t[2]]});
+    }
     return eye;
 }
 

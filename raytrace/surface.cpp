@@ -29,8 +29,8 @@ void SurfacePacket::set(int i, const SurfacePoint& point) {
 
 void SurfacePacket::setMiss(int i) {
     SurfacePoint harmless;
-    harmless.position = glm::vec3(0.0f, 0.0f, -1.0f);
-    harmless.normal = harmless.geometricNormal = glm::vec3(0.0f, 0.0f, 1.0f);
+    harmless.position = missPosition;
+    harmless.normal = harmless.geometricNormal = missNormal;
     set(i, harmless);
     hit.on[i] = 0;
 }
@@ -61,15 +61,15 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
         hitPoint.set(i, origin + packet.ray.tfar[i] * direction);
         out.hit.on[i] = (valid[i] != 0) & (packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID);
     }
-    // A miss gets SurfacePacket's harmless point, as setMiss writes it. (Apart from the
+    // A miss gets SurfacePacket's harmless point. (Apart from the
     // loop above: GCC would make its loads conditional and then not vectorize it.)
     for (int i = 0; i < packetLanes; ++i) {
         const bool hit = out.hit.on[i] != 0;
         const glm::vec3 origin(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
         const glm::vec3 ng(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
-        out.position.set(i, select(hit, hitPoint.at(i), glm::vec3(0.0f, 0.0f, -1.0f)));
+        out.position.set(i, select(hit, hitPoint.at(i), SurfacePacket::missPosition));
         out.viewer.set(i, select(hit, origin, glm::vec3(0.0f)));
-        face.set(i, select(hit, ng, glm::vec3(0.0f, 0.0f, 1.0f)));
+        face.set(i, select(hit, ng, SurfacePacket::missNormal));
         out.u[i] = hit ? packet.hit.u[i] : 0.0f;
         out.v[i] = hit ? packet.hit.v[i] : 0.0f;
         out.primID[i] = hit ? packet.hit.primID[i] : 0u;
@@ -87,8 +87,8 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
     out.sole = mixed ? nullptr : sole;
 
     // A miss (and an ellipsoid, whose corners are not used) gets corners that weights
-    // (1, 0, 0) turn into exactly (0, 0, 1).
-    const glm::vec3 missCorner[3] = {glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(0.0f), glm::vec3(0.0f)};
+    // (1, 0, 0) turn into exactly missNormal.
+    const glm::vec3 missCorner[3] = {SurfacePacket::missNormal, glm::vec3(0.0f), glm::vec3(0.0f)};
     LaneVectors corner[3];  // the three corner normals a mesh hit interpolates
     LaneMask unitAlready;   // flat: the provoking vertex's normal, unit length already
     LaneMask analytic;      // an ellipsoid: its normal is Ng

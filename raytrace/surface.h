@@ -36,6 +36,10 @@ struct SurfacePacket {
     // the packet covers 4 x 4 neighbouring pixels); null when they differ or none hit.
     const EyeObject* sole = nullptr;
 
+    // The harmless point of a lane without a hit: its position and its normals.
+    static constexpr glm::vec3 missPosition{0.0f, 0.0f, -1.0f};
+    static constexpr glm::vec3 missNormal{0.0f, 0.0f, 1.0f};
+
     SurfacePoint at(int i) const;
     void set(int i, const SurfacePoint& point);  // a hit
     void setMiss(int i);
