@@ -30,6 +30,7 @@
 #pragma once
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -43,22 +44,23 @@ struct Tables {
     double exp2Fraction[64];  // 2^(j/64)
 };
 
-// At compile time: GCC evaluates its log2l and exp2l builtins in constant expressions
-// (correctly rounded, through MPFR), so the tables are constants, the same on every
-// machine, and ready before any code runs.
-constexpr Tables makeTables() {
+inline Tables makeTables() {
     Tables t{};
     for (int k = 0; k <= 128; ++k) {
-        // 1/c_k to 29 significant bits: 2^28 <= 2^29 / c_k <= 2^29, rounded to an integer.
-        const long double scaled = 0x1p29L * 128.0L / static_cast<long double>(128 + k);
-        t.reciprocal[k] = static_cast<double>(static_cast<long long>(scaled + 0.5L)) * 0x1p-29;
-        t.log2Point[k] = static_cast<double>(-__builtin_log2l(t.reciprocal[k]) - (k >= 53 ? 1.0L : 0.0L));
+        const long double c = 1.0L + k / 128.0L;
+        // 1/c to 29 significant bits: 2^28 <= 2^29 / c <= 2^29 for c in [1, 2].
+        t.reciprocal[k] = static_cast<double>(std::nearbyint(static_cast<double>(0x1p29L / c))) * 0x1p-29;
+        t.log2Point[k] = static_cast<double>(-std::log2(static_cast<long double>(t.reciprocal[k])) - (k >= 53 ? 1 : 0));
     }
-    for (int j = 0; j < 64; ++j) t.exp2Fraction[j] = static_cast<double>(__builtin_exp2l(j / 64.0L));
+    for (int j = 0; j < 64; ++j) t.exp2Fraction[j] = static_cast<double>(std::exp2(j / 64.0L));
     return t;
 }
 
-inline constexpr Tables tables = makeTables();
+// Built once, before main (nothing computes a power during static initialization);
+// the shading loops read it, never write it. Not constexpr: with the table's values
+// known, GCC turned its lookups into branches and the packet loop of raytrace/shade.cpp
+// stopped vectorizing (the benchmark frame went from 80 to 120 ms).
+inline const Tables tables = makeTables();
 
 // log2 of a positive finite float (normal or denormal), in double.
 inline double log2Positive(float x) {
