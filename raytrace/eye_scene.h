@@ -9,6 +9,7 @@
 #include <embree3/rtcore.h>
 #include <glm/glm.hpp>
 
+#include "image/plane_allocator.h"
 #include "raytrace/ellipsoid.h"
 #include "raytrace/embree_device.h"
 #include "scenes/scene.h"
@@ -32,8 +33,11 @@ struct EyeObject {
     // per triangle: a Phong hit reads one 36-byte record, which can be fetched as soon
     // as the hit's primID is known, instead of the triangle's indices and then three
     // vertices elsewhere (two dependent cache misses on a large mesh). 36 MB for 1M
-    // triangles.
-    std::vector<std::array<glm::vec3, 3>> cornerNormals;
+    // triangles, on huge pages as Frame's planes are: a frame's hits read records all
+    // over it, and on 4 KiB pages most of those fetches first missed the TLB (perf: the
+    // prefetch instruction was 2% of the 1M-triangle frame).
+    using CornerNormals = std::array<glm::vec3, 3>;
+    std::vector<CornerNormals, image::PlaneAllocator<CornerNormals>> cornerNormals;
     // Set when the analytic surface replaces the tessellation (`exact` mode).
     std::optional<Ellipsoid> ellipsoid;
 };

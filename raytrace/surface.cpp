@@ -95,9 +95,9 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
     if (out.sole && !out.sole->ellipsoid && mode != TraceShading::flat) {
         // One mesh under the whole packet: its records read without a branch per lane
         // (a miss has primID 0 here and reads a record it then drops).
-        const std::array<glm::vec3, 3>* records = out.sole->cornerNormals.data();
+        const EyeObject::CornerNormals* records = out.sole->cornerNormals.data();
         for (int i = 0; i < packetLanes; ++i) {
-            const std::array<glm::vec3, 3>& n = records[out.primID[i]];
+            const EyeObject::CornerNormals& n = records[out.primID[i]];
             for (int k = 0; k < 3; ++k) corner[k].set(i, select(out.hit.on[i] != 0, n[k], missCorner[k]));
             unitAlready.on[i] = 0;
             analytic.on[i] = 0;
@@ -117,7 +117,7 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
             } else {
                 // As GL interpolates eyeNormal (raster/shaders/surface.vert): the
                 // transformed normals, not yet unit length.
-                const std::array<glm::vec3, 3>& n = object.cornerNormals[out.primID[i]];
+                const EyeObject::CornerNormals& n = object.cornerNormals[out.primID[i]];
                 for (int k = 0; k < 3; ++k) corner[k].set(i, n[k]);
             }
         }
