@@ -15,11 +15,13 @@ add_library(raytrace STATIC
   tracer.cpp
 )
 target_include_directories(raytrace PUBLIC ${PROJECT_SOURCE_DIR})
-# shade.cpp compiles the shared formulas; its packet loop vectorizes only if GCC may
-# evaluate both sides of a selection (-fno-trapping-math: no FP exception is ever
-# trapped or read here) and inline sqrt without the errno call (-fno-math-errno).
-# Neither flag changes any value (unlike -ffast-math); see shade.cpp.
-set_source_files_properties(block_tracer.cpp camera_rays.cpp shade.cpp surface.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
+# The loops over a packet's lanes (the shared formulas in shade.cpp, the surface
+# points, the camera rays, the AOV samples) vectorize only if GCC may evaluate both
+# sides of a selection (-fno-trapping-math: no FP exception is ever trapped or read
+# here) and inline sqrt without the errno call (-fno-math-errno). Neither flag changes
+# any value (unlike -ffast-math); see shade.cpp.
+set_source_files_properties(block_tracer.cpp camera_rays.cpp shade.cpp surface.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 # embree and TBB are public: eye_scene.h and ellipsoid.h expose Embree handles, which
 # the benchmark uses to time raw rtcIntersect16 on the tracer's own BVH and rays, over
 # the same TBB tiling as the frame loop.

@@ -155,11 +155,14 @@ void shadePacketAtHits(const SurfacePacket& points, const std::vector<TraceLight
         const PacketSums& before = sums[current];
         PacketSums& after = sums[1 - current];
         using Kind = TraceLight::Kind;
-        switch (lights[l].kind) {
-        case Kind::directional: addLightToPacket<Kind::directional>(lights[l], points, in, reaches, before, after); break;
-        case Kind::point: addLightToPacket<Kind::point>(lights[l], points, in, reaches, before, after); break;
-        case Kind::attenuatedPoint: addLightToPacket<Kind::attenuatedPoint>(lights[l], points, in, reaches, before, after); break;
-        case Kind::spot: addLightToPacket<Kind::spot>(lights[l], points, in, reaches, before, after); break;
+        const TraceLight& light = lights[l];
+        switch (light.kind) {
+        case Kind::directional: addLightToPacket<Kind::directional>(light, points, in, reaches, before, after); break;
+        case Kind::point: addLightToPacket<Kind::point>(light, points, in, reaches, before, after); break;
+        case Kind::attenuatedPoint:
+            addLightToPacket<Kind::attenuatedPoint>(light, points, in, reaches, before, after);
+            break;
+        case Kind::spot: addLightToPacket<Kind::spot>(light, points, in, reaches, before, after); break;
         }
         current = 1 - current;
     }

@@ -61,8 +61,8 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
         hitPoint.set(i, origin + packet.ray.tfar[i] * direction);
         out.hit.on[i] = (valid[i] != 0) & (packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID);
     }
-    // A miss gets SurfacePacket's harmless point. (Apart from the
-    // loop above: GCC would make its loads conditional and then not vectorize it.)
+    // A miss gets SurfacePacket's harmless point. (A loop apart from the one above: GCC
+    // would make that one's loads conditional and then not vectorize it.)
     for (int i = 0; i < packetLanes; ++i) {
         const bool hit = out.hit.on[i] != 0;
         const glm::vec3 origin(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
@@ -115,8 +115,6 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
                 unitAlready.on[i] = 1;
                 corner[2].set(i, object.normals[object.triangles[out.primID[i]][2]]);
             } else {
-                // As GL interpolates eyeNormal (raster/shaders/surface.vert): the
-                // transformed normals, not yet unit length.
                 const EyeObject::CornerNormals& n = object.cornerNormals[out.primID[i]];
                 for (int k = 0; k < 3; ++k) corner[k].set(i, n[k]);
             }
@@ -125,9 +123,13 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
 
     for (int i = 0; i < packetLanes; ++i) {
         const float u = out.u[i], v = out.v[i];
-        const glm::vec3 interpolated = (1.0f - u - v) * corner[0].at(i) + u * corner[1].at(i) + v * corner[2].at(i);
+        // As GL interpolates eyeNormal (raster/shaders/surface.vert): the transformed
+        // normals, not yet unit length.
+        const glm::vec3 interpolated =
+            (1.0f - u - v) * corner[0].at(i) + u * corner[1].at(i) + v * corner[2].at(i);
         const glm::vec3 ng = face.at(i);
-        const glm::vec3 sum = select(analytic.on[i] != 0, ng, select(unitAlready.on[i] != 0, corner[2].at(i), interpolated));
+        const glm::vec3 sum =
+            select(analytic.on[i] != 0, ng, select(unitAlready.on[i] != 0, corner[2].at(i), interpolated));
         // Vertex normals that cancel (a mesh folded onto itself) leave no direction:
         // fall back to the face's rather than shade with NaN.
         const glm::vec3 unit = select(glm::dot(sum, sum) > 0.0f, glm::normalize(sum), glm::normalize(ng));

@@ -114,9 +114,10 @@ inline double exp2Bounded(double t) {
     // N = 64 n + j, j in [0, 64): 2^n from n + 1023 in the exponent field (n is within
     // +-1000, so it is normal). In unsigned arithmetic, which wraps where a NaN's bits
     // would overflow a signed one.
-    const std::uint64_t n = std::bit_cast<std::uint64_t>(shifted) - std::bit_cast<std::uint64_t>(shifter);
-    const double scale = std::bit_cast<double>((static_cast<std::uint64_t>(static_cast<std::int64_t>(n) >> 6) + 1023u) << 52);
-    return series * tables.exp2Fraction[n & 63u] * scale;
+    const std::uint64_t sixtyFourths = std::bit_cast<std::uint64_t>(shifted) - std::bit_cast<std::uint64_t>(shifter);
+    const std::uint64_t whole = static_cast<std::uint64_t>(static_cast<std::int64_t>(sixtyFourths) >> 6);  // n
+    const double scale = std::bit_cast<double>((whole + 1023u) << 52);
+    return series * tables.exp2Fraction[sixtyFourths & 63u] * scale;
 }
 
 }  // namespace float_pow_detail
