@@ -67,7 +67,7 @@ RawSetup& rawSetup() {
     return setup;
 }
 
-// The frame loop's packets (4x4 rays in 256x4-pixel strips over TBB, as
+// The frame loop's packets (4x4 rays in 256x4-pixel tiles over TBB, as
 // raytrace/frame_loop.cpp) with nothing after rtcIntersect16 but a count of hits, so
 // the rays cannot be optimized away. Returns the number of hits.
 unsigned long long rawFrame(RawSetup& s, tbb::task_arena& arena) {

@@ -16,7 +16,7 @@ namespace shadecheck::raytrace {
 
 namespace {
 
-// A tile, the unit of TBB's work, is 256 x 4 pixels: 16 AovStrips side by side, 64
+// A tile, the unit of TBB's work, is 256 x 4 pixels: 4 AovStrips side by side, 64
 // packets of 4 x 4 rays. That is ~1000 rays (~50 us of work), so TBB's per-task cost
 // is noise, and a 1024 x 1024 frame still has 1024 tiles to balance across threads.
 // Each tile is independent of the others and of the thread that traces it, so the
