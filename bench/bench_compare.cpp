@@ -28,7 +28,7 @@
 
 #include "compare/compare.h"
 #include "compare/read_pair.h"
-#include "compare/text_report.h"
+#include "report/text_report.h"
 #include "image/exr_io.h"
 #include "image/png_io.h"
 
@@ -113,7 +113,7 @@ compare::CompareOptions statisticsOnly() {
 compare::Result shadecheckCompare(const PairFiles& files) {
     compare::FramePair pair = compare::readPair(files.reference, files.test);
     compare::Result result = compare::compare(pair.reference, pair.test, statisticsOnly());
-    std::string text = compare::formatText(result, files.reference.string(), files.test.string());
+    std::string text = report::formatText(result, files.reference.string(), files.test.string());
     benchmark::DoNotOptimize(text.data());
     return result;
 }
@@ -230,7 +230,7 @@ bool summarize() {
         std::printf("  %-4s  shadecheck %7.0f ms   oiiotool --diff %7.0f ms   speedup %.2fx (median of %zu)\n",
                     name.c_str(), ours * 1e3, theirs * 1e3, theirs / ours, seconds["oiiotool " + name].size());
         PairFiles files = pairFiles(c);
-        auto mine = figures(compare::formatText(ourResult.at(c), files.reference.string(), files.test.string()));
+        auto mine = figures(report::formatText(ourResult.at(c), files.reference.string(), files.test.string()));
         auto theirFigures = figures(oiiotoolOutput[c]);
         for (const auto& [key, value] : theirFigures) {
             bool same = mine.contains(key) && mine[key] == value;

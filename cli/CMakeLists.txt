@@ -7,12 +7,12 @@ add_executable(shadecheck
   effects_option.cpp
   render_command.cpp
   compare_command.cpp
-  verify.cpp
   verify_command.cpp
   mutate_command.cpp
   progress_bar.cpp
   sweep_command.cpp
   report_command.cpp
 )
+shadecheck_include_root(TARGET shadecheck COMPONENT cli)
 target_include_directories(shadecheck PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(shadecheck PRIVATE sweep raster raytrace compare scenes image shading CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(shadecheck PRIVATE verify raster raytrace report compare scenes image CLI11::CLI11 nlohmann_json::nlohmann_json)

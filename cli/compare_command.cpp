@@ -5,12 +5,12 @@
 
 #include "cli/exit_codes.h"
 #include "compare/compare.h"
-#include "compare/diff_frame.h"
-#include "compare/heatmap.h"
-#include "compare/json_report.h"
+#include "report/diff_frame.h"
+#include "report/heatmap.h"
+#include "report/json_report.h"
 #include "compare/not_comparable.h"
 #include "compare/read_pair.h"
-#include "compare/text_report.h"
+#include "report/text_report.h"
 
 namespace shadecheck::cli {
 
@@ -23,7 +23,7 @@ struct CompareCommandOptions {
     std::string json;
     std::string heatmap;
     std::string diff;
-    compare::HeatmapOptions heatmapOptions;
+    report::HeatmapOptions heatmapOptions;
     compare::Thresholds thresholds;
     compare::DetectorOptions detectors;
     bool statisticsOnly = false;
@@ -64,7 +64,7 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
         try {
             compare::validate(options->thresholds);
             compare::validate(options->detectors);
-            compare::validate(options->heatmapOptions);
+            report::validate(options->heatmapOptions);
         } catch (const std::invalid_argument& error) {
             throw CLI::ValidationError(error.what());
         }
@@ -83,12 +83,12 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
             exitCode = exitNotComparable;
             return;
         }
-        std::cout << compare::formatText(result, options->reference, options->test);
-        if (!options->json.empty()) compare::writeJson(result, options->json);
+        std::cout << report::formatText(result, options->reference, options->test);
+        if (!options->json.empty()) report::writeJson(result, options->json);
         if (!options->heatmap.empty()) {
-            compare::writeHeatmap(result, frames.reference, frames.test, options->heatmap, options->heatmapOptions);
+            report::writeHeatmap(result, frames.reference, frames.test, options->heatmap, options->heatmapOptions);
         }
-        if (!options->diff.empty()) compare::writeDiff(result, frames.reference, frames.test, options->diff);
+        if (!options->diff.empty()) report::writeDiff(result, frames.reference, frames.test, options->diff);
         exitCode = compare::exitCode(result.verdict);
     });
 }

@@ -5,8 +5,8 @@
 namespace shadecheck::cli {
 
 scenes::Effects parseEffectsList(std::string_view text) {
-    if (text == "all") return {true, true, true, true};
-    scenes::Effects effects{false, false, false, false};
+    if (text == "all") return scenes::Effects::all();
+    scenes::Effects effects;
     if (text == "none") return effects;
     std::size_t start = 0;
     while (start <= text.size()) {

@@ -11,7 +11,9 @@
 
 #include "cli/exit_codes.h"
 #include "cli/scene_options.h"
+#include "compare/gate.h"
 #include "scenes/parser.h"
+#include "verify/scene_reading.h"
 
 namespace shadecheck::cli {
 
@@ -94,8 +96,8 @@ json sceneJson(const Scene& scene) {
     }
     json expectations = json::array();
     for (const Expectation& e : scene.expectations) {
-        expectations.push_back({{"mode", toString(e.mode)}, {"metric", e.metric}, {"op", toString(e.op)},
-                                {"value", e.value}, {"line", e.location.line}});
+        expectations.push_back({{"mode", toString(e.mode)}, {"metric", e.metric.text}, {"op", e.op.text},
+                                {"value", compare::parseGateBound(e.bound.text)}, {"line", e.location.line}});
     }
     return {{"scene", scene.sourceName},
             {"dialect", toString(scene.dialect)},
@@ -136,7 +138,8 @@ void printText(const Scene& scene, std::ostream& out) {
     }
     row("effects") << effectsLine(scene.effects) << "\n";
     for (const Expectation& e : scene.expectations) {
-        row("expect") << toString(e.mode) << " " << e.metric << " " << toString(e.op) << " " << e.value << " (line "
+        row("expect") << toString(e.mode) << " " << e.metric.text << " " << e.op.text << " "
+                      << compare::parseGateBound(e.bound.text) << " (line "
                       << e.location.line << ")\n";
     }
 }
@@ -150,7 +153,7 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
     options->addTo(*command);
     command->add_flag("--json", *asJson, "Print the same as JSON");
     command->callback([options, asJson, &exitCode] {
-        Scene scene = parseSceneFile(options->path, options->parseOptions());
+        Scene scene = verify::readScene(options->path, options->parseOptions());
         if (*asJson) std::cout << sceneJson(scene).dump(2) << "\n";
         else printText(scene, std::cout);
         exitCode = exitPass;

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
         // file:line:col: message, as compilers print it, so editors can jump there.
         std::cerr << error.what() << "\n";
         return cli::exitInputError;
-    } catch (const image::ImageError& error) {
+    } catch (const image::FileError& error) {  // an image, or any other file, unreadable or unwritable
         std::cerr << error.what() << "\n";
         return cli::exitInputError;
     } catch (const std::exception& error) {

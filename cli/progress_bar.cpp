@@ -22,4 +22,15 @@ void ProgressBar::update(std::size_t done, std::size_t total) {
     drawn = true;
 }
 
+void StagedProgressBar::update(std::string_view next, std::size_t done, std::size_t total) {
+    if (!bar || next != stage) {
+        bar.reset();
+        stage = std::string(next);
+        bar.emplace(stage);
+    }
+    bar->update(done, total);
+}
+
+void StagedProgressBar::finish() { bar.reset(); }
+
 }  // namespace shadecheck::cli

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace shadecheck::cli {
 
@@ -19,6 +21,18 @@ private:
     std::string label;
     bool enabled;
     bool drawn = false;
+};
+
+// One bar per stage of staged work (verify/progress.h): a new stage ends the last bar
+// and starts its own.
+class StagedProgressBar {
+public:
+    void update(std::string_view stage, std::size_t done, std::size_t total);
+    void finish();  // ends the current bar
+
+private:
+    std::string stage;
+    std::optional<ProgressBar> bar;
 };
 
 }  // namespace shadecheck::cli

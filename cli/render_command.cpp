@@ -13,6 +13,7 @@
 #include "raster/raster_renderer.h"
 #include "raytrace/tracer.h"
 #include "scenes/parser.h"
+#include "verify/scene_reading.h"
 
 namespace shadecheck::cli {
 
@@ -98,7 +99,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         if (raster && options->effects != "all") {
             throw CLI::ValidationError("--effects", "applies to --engine trace; the rasterizer simulates attenuation and spot lights only");
         }
-        scenes::Scene scene = scenes::parseSceneFile(options->scene.path, options->scene.parseOptions());
+        scenes::Scene scene = verify::readScene(options->scene.path, options->scene.parseOptions());
         image::Frame frame = raster ? renderRaster(scene, *options) : renderTrace(scene, *options);
         frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
         image::writeExr(frame, options->output,

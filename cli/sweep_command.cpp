@@ -3,12 +3,12 @@
 #include <iostream>
 #include <memory>
 
-#include "bench/sweep/highlight_law.h"
-#include "bench/sweep/sweep.h"
 #include "cli/exit_codes.h"
 #include "cli/progress_bar.h"
 #include "cli/scene_options.h"
-#include "image/file_access.h"
+#include "image/atomic_file.h"
+#include "verify/highlight_law.h"
+#include "verify/sweep.h"
 
 namespace shadecheck::cli {
 
@@ -28,27 +28,23 @@ struct SweepCommandOptions {
     std::string plot;
 };
 
-void writeText(const std::string& text, const std::string& path) {
-    image::detail::writeAtomically(path, [&text](std::ofstream& out, const std::filesystem::path&) { out << text; });
-}
-
 void runLaw(const SweepCommandOptions& options, int& exitCode) {
-    bench::HighlightLawOptions law;
+    verify::HighlightLawOptions law;
     law.shininess = options.shininess;
     law.levels = options.levels;
     law.positionsPerSide = options.positions;
     law.parse = options.scene.parseOptions();
-    std::vector<bench::HighlightLawRow> rows;
+    std::vector<verify::HighlightLawRow> rows;
     {
         ProgressBar bar("highlight law");
-        rows = bench::runHighlightLaw(options.scene.path, law,
+        rows = verify::runHighlightLaw(options.scene.path, law,
                                       [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
     }
-    std::cout << bench::formatLawTable(rows);
-    if (!options.csv.empty()) writeText(bench::lawCsv(rows), options.csv);
-    if (!options.json.empty()) writeText(bench::lawJsonText(rows, options.scene.path), options.json);
+    std::cout << verify::formatLawTable(rows);
+    if (!options.csv.empty()) image::writeTextFileAtomically(options.csv, verify::lawCsv(rows));
+    if (!options.json.empty()) image::writeTextFileAtomically(options.json, verify::lawJsonText(rows, options.scene.path));
     if (!options.plot.empty()) {
-        compare::writeSvgPlot(bench::lawPlotSeries(rows), bench::lawPlotAxes(options.scene.path), options.plot);
+        report::writeSvgPlot(verify::lawPlotSeries(rows), verify::lawPlotAxes(options.scene.path), options.plot);
     }
     exitCode = exitPass;
 }
@@ -83,13 +79,13 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
     command->callback([options, &exitCode] {
         try {
             if (!options->shininess.empty()) {
-                bench::HighlightLawOptions law;
+                verify::HighlightLawOptions law;
                 law.shininess = options->shininess;
                 law.levels = options->levels;
                 law.positionsPerSide = options->positions;
-                bench::validate(law);
+                verify::validate(law);
             }
-            if (!bench::isSweepMetric(options->metric)) bench::errorOf({}, options->metric);
+            if (!verify::isSweepMetric(options->metric)) verify::errorOf({}, options->metric);
         } catch (const std::invalid_argument& error) {
             throw CLI::ValidationError(error.what());
         }
@@ -101,7 +97,7 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
             }
             return;
         }
-        bench::SweepOptions sweepOptions;
+        verify::SweepOptions sweepOptions;
         sweepOptions.modes.clear();
         for (const std::string& word : options->modes) {
             auto mode = scenes::parseShadingMode(word);
@@ -112,33 +108,33 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
         sweepOptions.repeat = options->repeat;
         sweepOptions.parse = options->scene.parseOptions();
         try {
-            bench::validate(sweepOptions);
+            verify::validate(sweepOptions);
         } catch (const std::invalid_argument& error) {
             throw CLI::ValidationError(error.what());
         }
-        bench::Sweep sweep;
+        verify::Sweep sweep;
         {
             ProgressBar bar("sweep");
-            sweep = bench::runSweep(options->scene.path, sweepOptions,
+            sweep = verify::runSweep(options->scene.path, sweepOptions,
                                     [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
         }
-        bench::markParetoFront(sweep, options->metric);
-        std::cout << bench::formatTable(sweep, options->metric);
+        verify::markParetoFront(sweep, options->metric);
+        std::cout << verify::formatTable(sweep, options->metric);
         if (options->targetError) {
-            const bench::SweepRow* best = bench::cheapestWithin(sweep, options->metric, *options->targetError);
+            const verify::SweepRow* best = verify::cheapestWithin(sweep, options->metric, *options->targetError);
             if (best) {
                 std::cout << "cheapest with " << options->metric << " <= " << *options->targetError << ": "
                           << scenes::toString(best->mode) << " at tessellation " << best->level << " ("
                           << best->triangles << " triangles), raster " << best->rasterMs << " ms, "
-                          << options->metric << " " << *bench::errorOf(*best, options->metric) << "\n";
+                          << options->metric << " " << *verify::errorOf(*best, options->metric) << "\n";
             } else {
                 std::cout << "no setting reaches " << options->metric << " <= " << *options->targetError << "\n";
             }
         }
-        if (!options->csv.empty()) writeText(bench::toCsv(sweep), options->csv);
-        if (!options->json.empty()) writeText(bench::toJsonText(sweep, options->metric), options->json);
+        if (!options->csv.empty()) image::writeTextFileAtomically(options->csv, verify::toCsv(sweep));
+        if (!options->json.empty()) image::writeTextFileAtomically(options->json, verify::toJsonText(sweep, options->metric));
         if (!options->plot.empty()) {
-            compare::writeSvgPlot(bench::plotSeries(sweep, options->metric), bench::plotAxes(sweep, options->metric),
+            report::writeSvgPlot(verify::plotSeries(sweep, options->metric), verify::plotAxes(sweep, options->metric),
                                   options->plot);
         }
         exitCode = exitPass;

@@ -1,19 +1,17 @@
 #include "cli/verify_command.h"
 
-#include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/effects_option.h"
 #include "cli/exit_codes.h"
-#include "cli/report_command.h"
 #include "cli/scene_options.h"
-#include "cli/verify.h"
-#include "compare/diff_frame.h"
-#include "compare/heatmap.h"
-#include "compare/suite_report.h"
-#include "scenes/parser.h"
+#include "report/heatmap.h"
+#include "report/suite_report.h"
+#include "verify/gates.h"
+#include "verify/report_page.h"
+#include "verify/scene_reading.h"
+#include "verify/verify_run.h"
 
 namespace shadecheck::cli {
 
@@ -32,51 +30,25 @@ struct VerifyCommandOptions {
     std::string heatmap;
     std::string diff;
     std::string html;
-    compare::HeatmapOptions heatmapOptions;
+    report::HeatmapOptions heatmapOptions;
     bool quiet = false;
 };
-
-// `path` itself when the run has one case; else path's stem, ".SCENE.MODE" and its
-// extension, SCENE the scene file's stem (or its whole path, '/' as '-', when two
-// scenes of the run share a stem).
-std::string caseOutputPath(const std::filesystem::path& path, const std::string& scene, const std::string& mode,
-                           const std::vector<std::string>& allScenes, std::size_t caseCount) {
-    if (caseCount == 1) return path.string();
-    namespace fs = std::filesystem;
-    std::string name = fs::path(scene).stem().string();
-    std::size_t sameStem = 0;
-    for (const std::string& other : allScenes) sameStem += fs::path(other).stem().string() == name;
-    if (sameStem > 1) {
-        name = fs::path(scene).replace_extension().string();
-        std::replace(name.begin(), name.end(), '/', '-');
-    }
-    fs::path out = path;
-    out.replace_filename(path.stem().string() + "." + name + "." + mode + path.extension().string());
-    return out.string();
-}
 
 std::vector<compare::Gate> parseGates(const std::vector<std::string>& texts, compare::Verdict onBreach,
                                       const std::string& option) {
     std::vector<compare::Gate> gates;
     for (const std::string& text : texts) {
-        compare::Gate gate;
         try {
-            gate = resolveComparison(compare::parseGate(text, onBreach, option));
+            gates.push_back(verify::parseCommandLineGate(text, onBreach, option));
         } catch (const compare::GateError& error) {
             throw CLI::ValidationError(option, error.what());
         }
-        const auto known = scenes::gateComparisonNames();
-        if (std::find(known.begin(), known.end(), gate.comparison) == known.end()) {
-            throw CLI::ValidationError(option, "'" + text + "': verify has no comparison '" + gate.comparison +
-                                                   "'; it has implementation, model and effects");
-        }
-        gates.push_back(gate);
     }
     return gates;
 }
 
-VerifySettings settingsOf(const VerifyCommandOptions& options) {
-    VerifySettings settings;
+verify::VerifySettings settingsOf(const VerifyCommandOptions& options) {
+    verify::VerifySettings settings;
     settings.modes.clear();
     for (const std::string& word : options.modes) {
         auto mode = scenes::parseShadingMode(word);
@@ -90,7 +62,7 @@ VerifySettings settingsOf(const VerifyCommandOptions& options) {
     }
     try {
         compare::validate(options.detectors);
-        compare::validate(options.heatmapOptions);
+        report::validate(options.heatmapOptions);
     } catch (const std::invalid_argument& error) {
         throw CLI::ValidationError(error.what());
     }
@@ -136,47 +108,19 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
                         "regions and gates on one self-contained page (shadecheck report)");
     command->add_flag("-q,--quiet", options->quiet, "Print only the closing verdict line");
     command->callback([options, &exitCode] {
-        VerifySettings settings = settingsOf(*options);
-        scenes::ParseOptions parseOptions = options->parse.parseOptions();
-        // Every scene is read before anything is rendered: a typo in the last file
-        // fails the run at once, with no output written.
-        std::vector<scenes::Scene> scenes;
-        for (const std::string& path : options->scenes) scenes.push_back(scenes::parseSceneFile(path, parseOptions));
-
-        compare::SuiteReport report;
-        Verifier verifier;
-        const bool drawn = !options->heatmap.empty() || !options->diff.empty() || !options->html.empty();
-        compare::HtmlReport page("shadecheck verify");
-        const std::size_t caseCount = scenes.size() * settings.modes.size();
-        for (const scenes::Scene& scene : scenes) {
-            std::vector<CaseFrames> frames;
-            for (compare::SuiteCase& c : verifier.verify(scene, settings, drawn ? &frames : nullptr)) {
-                report.cases.push_back(std::move(c));
-            }
-            for (std::size_t i = 0; i < frames.size(); ++i) {
-                const compare::SuiteCase& c = report.cases[report.cases.size() - frames.size() + i];
-                const compare::Result& model = c.find("model")->result;
-                if (!options->heatmap.empty()) {
-                    compare::writeHeatmap(model, frames[i].exact, frames[i].raster,
-                                          caseOutputPath(options->heatmap, c.suite, c.name, options->scenes, caseCount),
-                                          options->heatmapOptions);
-                }
-                if (!options->diff.empty()) {
-                    compare::writeDiff(model, frames[i].exact, frames[i].raster,
-                                       caseOutputPath(options->diff, c.suite, c.name, options->scenes, caseCount));
-                }
-            }
-            if (!options->html.empty()) {
-                addVerifiedCases(page, std::span(report.cases).last(frames.size()), frames);
-            }
-        }
-        std::string text = compare::formatSuiteText(report);
+        const verify::VerifySettings settings = settingsOf(*options);
+        const std::vector<scenes::Scene> scenes = verify::readScenes(options->scenes, options->parse.parseOptions());
+        report::HtmlReport page("shadecheck verify");
+        const verify::CaseDrawings drawings{options->heatmap, options->diff, options->html.empty() ? nullptr : &page,
+                                            options->heatmapOptions};
+        const compare::SuiteReport suite = verify::verifyScenes(scenes, options->scenes, settings, drawings);
+        std::string text = report::formatSuiteText(suite);
         if (options->quiet) text = text.substr(text.rfind('\n', text.size() - 2) + 1);
         std::cout << text;
-        if (!options->json.empty()) compare::writeSuiteJson(report, options->json);
-        if (!options->junit.empty()) compare::writeJunit(report, options->junit);
-        if (!options->html.empty()) std::cout << "report: " << writeReportPage(page, options->html).string() << "\n";
-        exitCode = compare::exitCode(report.verdict());
+        if (!options->json.empty()) report::writeSuiteJson(suite, options->json);
+        if (!options->junit.empty()) report::writeJunit(suite, options->junit);
+        if (!options->html.empty()) std::cout << "report: " << verify::writeReportPage(page, options->html).string() << "\n";
+        exitCode = compare::exitCode(suite.verdict());
     });
 }
 

@@ -1,5 +1,6 @@
 // Gate syntax and evaluation.
 #include "compare/gate.h"
+#include "compare/number_format.h"
 
 #include <cctype>
 #include <charconv>
@@ -31,12 +32,6 @@ bool isClassName(std::string_view word) {
         if (name.substr(0, name.find('.')) == word) return true;
     }
     return false;
-}
-
-std::string g(double value) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.6g", value);
-    return buffer;
 }
 
 }  // namespace
@@ -72,7 +67,7 @@ bool Gate::holdsFor(double measured) const {
 
 std::string toString(const Gate& gate) {
     std::string text = gate.comparison.empty() ? "" : gate.comparison + ".";
-    return text + gate.metric + " " + std::string(toString(gate.op)) + " " + g(gate.value);
+    return text + gate.metric + " " + std::string(toString(gate.op)) + " " + formatNumber(gate.value);
 }
 
 std::ostream& operator<<(std::ostream& out, const Gate& gate) { return out << toString(gate); }
@@ -94,6 +89,21 @@ GateMetric parseGateMetric(std::string_view text) {
     return parsed;
 }
 
+GateOp parseGateOpWord(std::string_view word) {
+    std::optional<GateOp> op = parseGateOp(word);
+    if (!op) throw GateError("'" + std::string(word) + "' is not a comparison; expected one of < <= > >= ==");
+    return *op;
+}
+
+double parseGateBound(std::string_view word) {
+    double value = 0.0;
+    auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (word.empty() || error != std::errc() || end != word.data() + word.size() || !std::isfinite(value)) {
+        throw GateError("the bound '" + std::string(word) + "' is not a finite number");
+    }
+    return value;
+}
+
 Gate parseGate(std::string_view text, Verdict onBreach, std::string origin) {
     std::size_t opStart = text.find_first_of("<>=");
     if (opStart == std::string_view::npos) {
@@ -101,19 +111,17 @@ Gate parseGate(std::string_view text, Verdict onBreach, std::string origin) {
     }
     std::size_t opEnd = text.find_first_not_of("<>=", opStart);
     if (opEnd == std::string_view::npos) opEnd = text.size();
-    std::optional<GateOp> op = parseGateOp(text.substr(opStart, opEnd - opStart));
-    if (!op) {
-        throw GateError("gate '" + std::string(text) + "': '" + std::string(text.substr(opStart, opEnd - opStart)) +
-                        "' is not a comparison; expected one of < <= > >= ==");
-    }
+    auto inGate = [&text](auto parse, std::string_view word) {
+        try {
+            return parse(word);
+        } catch (const GateError& error) {
+            throw GateError("gate '" + std::string(text) + "': " + error.what());
+        }
+    };
+    GateOp op = inGate(parseGateOpWord, text.substr(opStart, opEnd - opStart));
     GateMetric metric = parseGateMetric(trim(text.substr(0, opStart)));
-    std::string_view number = trim(text.substr(opEnd));
-    double value = 0.0;
-    auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), value);
-    if (number.empty() || error != std::errc() || end != number.data() + number.size() || !std::isfinite(value)) {
-        throw GateError("gate '" + std::string(text) + "': the bound '" + std::string(number) + "' is not a finite number");
-    }
-    return Gate{metric.comparison, metric.metric, *op, value, onBreach, std::move(origin)};
+    double value = inGate(parseGateBound, trim(text.substr(opEnd)));
+    return Gate{metric.comparison, metric.metric, op, value, onBreach, std::move(origin)};
 }
 
 GateOutcome evaluate(const Gate& gate, const Result& result) {
@@ -124,9 +132,9 @@ GateOutcome evaluate(const Gate& gate, const Result& result) {
         outcome.text = toString(gate) + ": cannot be measured on these frames (an empty class or a missing layer)" + where;
     } else if (!gate.holdsFor(*outcome.measured)) {
         outcome.verdict = gate.onBreach;
-        outcome.text = toString(gate) + ": measured " + g(*outcome.measured) + where;
+        outcome.text = toString(gate) + ": measured " + formatNumber(*outcome.measured) + where;
     } else {
-        outcome.text = toString(gate) + ": measured " + g(*outcome.measured);
+        outcome.text = toString(gate) + ": measured " + formatNumber(*outcome.measured);
     }
     return outcome;
 }

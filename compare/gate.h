@@ -51,6 +51,11 @@ struct GateMetric {
 };
 GateMetric parseGateMetric(std::string_view text);
 
+// The other two words of a gate: its operator and its bound (a finite number). Each
+// throws GateError quoting the word and saying what was expected.
+GateOp parseGateOpWord(std::string_view word);
+double parseGateBound(std::string_view word);
+
 // Reads "[COMPARISON.]CLASS.METRIC OP VALUE", spaces optional around OP: the form of
 // `--gate interior.max<=1e-3` and `--gate "model.missed_highlight.count >= 1"`.
 // Throws GateError.

@@ -56,6 +56,11 @@ bool isMetricName(std::string_view name) {
     return std::find(std::begin(names), std::end(names), name) != std::end(names);
 }
 
+bool isDetectorMetric(std::string_view name) {
+    return isMetricName(name) && (name.starts_with("missed_highlight.") || name.starts_with("smeared_highlight.") ||
+                                  name.starts_with("faceting."));
+}
+
 std::optional<double> metricValue(const Result& result, std::string_view name) {
     if (!isMetricName(name)) return std::nullopt;
     std::size_t dot = name.find('.');

@@ -9,14 +9,19 @@
 
 namespace shadecheck::compare {
 
-// Every name metricValue knows, in a fixed order (keep in sync with the scene language's
-// list, scenes/expect.cpp, which compare/ may not include; a test checks the two agree):
+// Every name metricValue knows, in a fixed order: the gate vocabulary of `expect` lines,
+// `verify --gate` and `compare` (docs/scene-language.md lists them):
 //   overall|interior|edge|coverage . mean|rms|psnr|max|p99|pixels|fail_percent
 //   interior.diffuse.max, interior.specular.max
 //   missed_highlight|smeared_highlight|faceting . count|pixels|energy_lost|energy_added
 std::span<const std::string_view> metricNames();
 
 bool isMetricName(std::string_view name);
+
+// A metric of an artifact detector (missed_highlight.*, smeared_highlight.*, faceting.*):
+// artifacts exist only against the true surface, so verify reads these on its model
+// comparison unless a gate names another.
+bool isDetectorMetric(std::string_view name);
 
 // The value of a metric, or nullopt when it cannot be computed for this result, which a
 // gate must treat as an error, never as zero:

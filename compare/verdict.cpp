@@ -1,5 +1,6 @@
 // The verdict rules of verdict.h, each with the line that explains it.
 #include "compare/verdict.h"
+#include "compare/number_format.h"
 
 #include <cstdio>
 
@@ -7,14 +8,8 @@ namespace shadecheck::compare {
 
 namespace {
 
-std::string g(double value, int precision = 6) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    return buffer;
-}
-
 std::string countText(std::size_t count, double percent) {
-    return std::to_string(count) + " pixels (" + g(percent, 3) + "%)";
+    return std::to_string(count) + " pixels (" + formatNumber(percent, 3) + "%)";
 }
 
 }  // namespace
@@ -53,28 +48,28 @@ Decision decide(const ErrorStats& s, const Thresholds& t) {
     }
     double maxError = s.max ? s.max->error : 0.0;
     if (s.max && maxError > t.hardFail) {
-        fail("max error " + g(maxError) + " over --hardfail " + g(t.hardFail));
+        fail("max error " + formatNumber(maxError) + " over --hardfail " + formatNumber(t.hardFail));
     }
     double failPercent = s.failPercent.value_or(0.0);
     if (s.failPixels > 0) {
-        std::string over = countText(s.failPixels, failPercent) + " over --fail " + g(t.fail) +
-                           (t.failRelative > 0 ? " and --failrelative " + g(t.failRelative) : "");
+        std::string over = countText(s.failPixels, failPercent) + " over --fail " + formatNumber(t.fail) +
+                           (t.failRelative > 0 ? " and --failrelative " + formatNumber(t.failRelative) : "");
         if (s.failPixels <= t.allowFailures || failPercent <= t.failPercent) {
             warn(over + ", tolerated by --allowfailures " + std::to_string(t.allowFailures) +
-                 " / --failpercent " + g(t.failPercent));
+                 " / --failpercent " + formatNumber(t.failPercent));
         } else {
             fail(over + " (allowed: " + std::to_string(t.allowFailures) + " pixels or " +
-                 g(t.failPercent) + "%)");
+                 formatNumber(t.failPercent) + "%)");
         }
     }
     if (s.max && maxError > t.hardWarn) {
-        warn("max error " + g(maxError) + " over --hardwarn " + g(t.hardWarn));
+        warn("max error " + formatNumber(maxError) + " over --hardwarn " + formatNumber(t.hardWarn));
     }
     double warnPercent = s.warnPercent.value_or(0.0);
     if (s.warnPixels > 0 && warnPercent > t.warnPercent) {
-        warn(countText(s.warnPixels, warnPercent) + " over --warn " + g(t.warn) +
-             (t.warnRelative > 0 ? " and --warnrelative " + g(t.warnRelative) : "") +
-             " (allowed: " + g(t.warnPercent) + "%)");
+        warn(countText(s.warnPixels, warnPercent) + " over --warn " + formatNumber(t.warn) +
+             (t.warnRelative > 0 ? " and --warnrelative " + formatNumber(t.warnRelative) : "") +
+             " (allowed: " + formatNumber(t.warnPercent) + "%)");
     }
 
     Decision d;

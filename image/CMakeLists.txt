@@ -8,6 +8,7 @@ add_library(image STATIC
   aov.cpp
   colormap.cpp
 )
-target_include_directories(image PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(image PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
+shadecheck_include_root(TARGET image COMPONENT image)
+# stb is header-only: it is needed to build image, never to link it.
+target_link_libraries(image PRIVATE OpenEXR::OpenEXR $<BUILD_INTERFACE:PkgConfig::STB>)
 target_link_libraries(image PRIVATE OpenEXR::OpenEXRCore ZLIB::ZLIB)  # exr_io.cpp: scanline files through OpenEXRCore

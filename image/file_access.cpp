@@ -10,6 +10,7 @@
 
 #include <unistd.h>
 
+#include "image/atomic_file.h"
 #include "image/image_error.h"
 
 namespace shadecheck::image::detail {
@@ -69,11 +70,32 @@ std::vector<unsigned char> readFileBytes(const fs::path& path, std::size_t maxBy
 void writeAtomically(
     const fs::path& destination,
     const std::function<void(std::ofstream& out, const fs::path& tempPath)>& write) {
-    if (!destination.has_filename()) throw ImageError(destination, "cannot write: not a file name");
+    try {
+        writeFileAtomically(destination, write);
+    } catch (const ImageError&) {
+        throw;
+    } catch (const FileError& error) {
+        throw ImageError(error.path(), error.reason());
+    }
+}
+
+}  // namespace shadecheck::image::detail
+
+namespace shadecheck::image {
+
+namespace fs = std::filesystem;
+using detail::errnoText;
+using detail::removeQuietly;
+using detail::temporaryFor;
+
+void writeFileAtomically(
+    const fs::path& destination,
+    const std::function<void(std::ofstream& out, const fs::path& tempPath)>& write) {
+    if (!destination.has_filename()) throw FileError(destination, "cannot write: not a file name");
     fs::path directory = destination.parent_path();
     std::error_code error;
     if (!directory.empty() && !fs::is_directory(directory, error)) {
-        throw ImageError(destination, "cannot write: " + directory.string() +
+        throw FileError(destination, "cannot write: " + directory.string() +
                                           (fs::exists(directory, error) ? " is not a directory"
                                                                         : " does not exist"));
     }
@@ -84,29 +106,33 @@ void writeAtomically(
             errno = 0;
             std::ofstream out(temp, std::ios::binary | std::ios::trunc);
             if (!out) {
-                throw ImageError(destination, "cannot create temporary file " +
+                throw FileError(destination, "cannot create temporary file " +
                                                   temp.filename().string() + ": " + errnoText());
             }
             write(out, temp);
             // Closing flushes the last buffer; a full disk often shows only here.
             out.close();
-            if (out.fail()) throw ImageError(destination, "cannot write: " + errnoText());
+            if (out.fail()) throw FileError(destination, "cannot write: " + errnoText());
         }
         fs::rename(temp, destination, error);
         if (error) {
-            throw ImageError(destination,
+            throw FileError(destination,
                              "cannot move temporary file into place: " + error.message());
         }
-    } catch (const ImageError&) {
+    } catch (const FileError&) {
         removeQuietly(temp);
         throw;
     } catch (const std::exception& failure) {
         removeQuietly(temp);
-        throw ImageError(destination, std::string("cannot write: ") + failure.what());
+        throw FileError(destination, std::string("cannot write: ") + failure.what());
     } catch (...) {
         removeQuietly(temp);
         throw;
     }
 }
 
-}  // namespace shadecheck::image::detail
+void writeTextFileAtomically(const fs::path& destination, std::string_view text) {
+    writeFileAtomically(destination, [text](std::ofstream& out, const fs::path&) { out << text; });
+}
+
+}  // namespace shadecheck::image

@@ -20,11 +20,8 @@ std::vector<unsigned char> readFileBytes(
     const std::filesystem::path& path,
     std::size_t maxBytes = std::numeric_limits<std::size_t>::max());
 
-// Calls write with a stream open on a temporary file beside destination, then renames
-// the temporary onto destination. On any failure (write throws, the stream goes bad,
-// the rename fails) it removes the temporary and throws ImageError naming destination,
-// so a reader never sees a partial file. tempPath is the temporary's name, for
-// libraries that want one in their messages.
+// image::writeFileAtomically (atomic_file.h) for the image writers: ImageError instead
+// of FileError.
 void writeAtomically(
     const std::filesystem::path& destination,
     const std::function<void(std::ofstream& out, const std::filesystem::path& tempPath)>& write);

@@ -36,6 +36,7 @@ shadecheck_embed_text(TARGET raster
   NAMESPACE shadecheck::raster::glsl DELIMITER glsl
   INCLUDE raster/embedded_source.h SOURCE_STRUCT EmbeddedSource
   FILES ${RASTER_GLSL_FILES})
-target_include_directories(raster PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+shadecheck_include_root(TARGET raster COMPONENT raster)
+target_include_directories(raster PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # OSMesa only: linking the system libGL as well turns every gl* call into a no-op.
 target_link_libraries(raster PUBLIC scenes image PRIVATE shading PkgConfig::OSMESA)

@@ -31,6 +31,10 @@ public:
     RasterRenderer(const RasterRenderer&) = delete;
     RasterRenderer& operator=(const RasterRenderer&) = delete;
 
+    // The effects this pipeline renders when a scene calls for them: attenuation and
+    // spot lights are per-fragment terms; shadows and reflection need rays it has not.
+    static constexpr scenes::Effects renderedEffects() { return {.attenuation = true, .spotLights = true}; }
+
     // Renders the scene at scene.width x scene.height in the given mode into a frame
     // with the channels of image/aov.h. Throws std::runtime_error with the driver's log
     // if a shader fails to compile or link, or on a GL error.

@@ -1,6 +1,4 @@
 # The Embree ray tracer.
-find_package(embree 3 CONFIG REQUIRED)
-find_package(TBB CONFIG REQUIRED)
 add_library(raytrace STATIC
   aov_strip.cpp
   block_tracer.cpp
@@ -14,7 +12,7 @@ add_library(raytrace STATIC
   surface.cpp
   tracer.cpp
 )
-target_include_directories(raytrace PUBLIC ${PROJECT_SOURCE_DIR})
+shadecheck_include_root(TARGET raytrace COMPONENT raytrace)
 # The loops over a packet's lanes (the shared formulas in shade.cpp, the surface
 # points, the camera rays, the AOV samples) vectorize only if GCC may evaluate both
 # sides of a selection (-fno-trapping-math: no FP exception is ever trapped or read
@@ -22,7 +20,7 @@ target_include_directories(raytrace PUBLIC ${PROJECT_SOURCE_DIR})
 # any value (unlike -ffast-math); see shade.cpp.
 set_source_files_properties(block_tracer.cpp camera_rays.cpp shade.cpp surface.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
-# embree and TBB are public: eye_scene.h and ellipsoid.h expose Embree handles, which
-# the benchmark uses to time raw rtcIntersect16 on the tracer's own BVH and rays, over
-# the same TBB tiling as the frame loop.
-target_link_libraries(raytrace PUBLIC scenes image embree TBB::tbb PRIVATE shading)
+# The public header (tracer.h) needs scenes and image only. Embree and TBB stay private:
+# the programs that reach into the tracer's internals (bench_tracer times raw
+# rtcIntersect16 on its BVH; the packet tests) link them themselves.
+target_link_libraries(raytrace PUBLIC scenes image PRIVATE embree TBB::tbb shading)

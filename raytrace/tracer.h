@@ -23,7 +23,7 @@ TraceShading traceShadingFor(scenes::ShadingMode mode);
 struct TraceOptions {
     TraceShading shading = TraceShading::phong;
     // The effects to simulate: those the scene calls for, intersected with these.
-    scenes::Effects allowedEffects{true, true, true, true};
+    scenes::Effects allowedEffects = scenes::Effects::all();
     // Threads that trace; 0: all cores. The BVH build always uses all cores: Embree's
     // only build-thread setting is process-wide (see embree_device.h).
     int threads = 0;

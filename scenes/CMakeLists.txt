@@ -12,5 +12,5 @@ add_library(scenes STATIC
   teapot.cpp
   obj_loader.cpp
 )
-target_include_directories(scenes PUBLIC ${PROJECT_SOURCE_DIR})
+shadecheck_include_root(TARGET scenes COMPONENT scenes)
 target_link_libraries(scenes PUBLIC glm::glm PRIVATE tinyobjloader::tinyobjloader)

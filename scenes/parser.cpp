@@ -560,21 +560,12 @@ private:
 
     void readExpect(CommandReader& reader) {
         reader.expectArguments({"MODE", "METRIC", "OP", "VALUE"}, false);
-        Expectation expectation;
         auto mode = parseShadingMode(reader.word(0));
         if (!mode) reader.failAt(0, "'expect' MODE must be flat, gouraud or phong, got " + reader.quotedWord(0));
-        if (!isGateMetric(reader.word(1))) {
-            reader.failAt(1, "'expect': unknown metric " + reader.quotedWord(1) +
-                                 " (CLASS.METRIC, e.g. interior.max or missed_highlight.count)");
-        }
-        auto op = parseCompareOp(reader.word(2));
-        if (!op) reader.failAt(2, "'expect' OP must be one of < <= > >= ==, got " + reader.quotedWord(2));
-        expectation.mode = *mode;
-        expectation.metric = std::string(reader.word(1));
-        expectation.op = *op;
-        expectation.value = reader.decimal(3);
-        expectation.location = reader.at(-1);
-        scene.expectations.push_back(std::move(expectation));
+        // The gate's words are kept as written; verify reads them with compare's gate
+        // grammar (scenes/expect.h).
+        auto located = [&reader](int index) { return LocatedWord{std::string(reader.word(index)), reader.at(index)}; };
+        scene.expectations.push_back({*mode, located(1), located(2), located(3), reader.at(-1)});
     }
 
     void readOutput(CommandReader& reader) {

@@ -79,17 +79,33 @@ struct Object {
     SourceLocation location;  // the line that declared it (the first, for a run of `tri`)
 };
 
-// The effects a scene calls for (SCENE_LANGUAGE.md, "Effects").
+// A set of effects: those a scene calls for (SCENE_LANGUAGE.md, "Effects"), those an
+// engine can show, those a trace simulates. Build one by name:
+// `Effects{.attenuation = true, .spotLights = true}`.
 struct Effects {
     bool attenuation = false;
     bool shadows = false;
     bool reflection = false;
     bool spotLights = false;
 
-    Effects restrictedTo(const Effects& allowed) const {
-        return {attenuation && allowed.attenuation, shadows && allowed.shadows, reflection && allowed.reflection,
-                spotLights && allowed.spotLights};
+    static constexpr Effects all() {
+        return {.attenuation = true, .shadows = true, .reflection = true, .spotLights = true};
     }
+    // Those of this set that are also in `allowed`.
+    constexpr Effects restrictedTo(const Effects& allowed) const {
+        return {.attenuation = attenuation && allowed.attenuation,
+                .shadows = shadows && allowed.shadows,
+                .reflection = reflection && allowed.reflection,
+                .spotLights = spotLights && allowed.spotLights};
+    }
+    // Those of this set that are not in `other`.
+    constexpr Effects without(const Effects& other) const {
+        return {.attenuation = attenuation && !other.attenuation,
+                .shadows = shadows && !other.shadows,
+                .reflection = reflection && !other.reflection,
+                .spotLights = spotLights && !other.spotLights};
+    }
+    friend constexpr bool operator==(const Effects&, const Effects&) = default;
 };
 
 // How the dialect was decided, for `info` and for error messages.

@@ -1,4 +1,4 @@
 # The shading formulas: one file, legal GLSL 3.30 and C++ with GLM (see blinn_phong.glsl).
 add_library(shading INTERFACE)
-target_include_directories(shading INTERFACE ${PROJECT_SOURCE_DIR})
+shadecheck_include_root(TARGET shading COMPONENT shading INTERFACE)
 target_link_libraries(shading INTERFACE glm::glm)

@@ -13,8 +13,12 @@ namespace shadecheck::shading {
 //      2.8e-5, 2.1e-4 measured at s = 10, 100, 1000, inside this with a 2x margin).
 //   A: the radiance the lit terms can reach (scenes::Scene::lightingScale): every
 //      error above is relative to it. Scenes dimmer than 1 keep the budget of 1.
+inline constexpr double budgetFloor = 1e-5;         // linear radiance
+inline constexpr double budgetPerShininess = 5e-7;  // per unit of s
 inline double implementationErrorBudget(double maxShininess, double lightingScale) {
-    return (1e-5 + 5e-7 * maxShininess) * std::max(lightingScale, 1.0);
+    return (budgetFloor + budgetPerShininess * maxShininess) * std::max(lightingScale, 1.0);
 }
+// The formula as reports quote it (the constants above; a test holds them together).
+inline constexpr const char* implementationErrorBudgetFormula = "budget (1e-5 + 5e-7 s) max(A, 1)";
 
 }  // namespace shadecheck::shading

@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/compare.h"
-#include "compare/json_report.h"
+#include "report/json_report.h"
 #include "compare/metrics.h"
 #include "compare/pixel_classes.h"
-#include "compare/text_report.h"
+#include "report/text_report.h"
 #include "image/aov.h"
 
 namespace shadecheck::compare {

@@ -8,9 +8,9 @@
 
 #include "compare/compare.h"
 #include "compare/components.h"
-#include "compare/json_report.h"
+#include "report/json_report.h"
 #include "compare/metrics.h"
-#include "compare/text_report.h"
+#include "report/text_report.h"
 #include "image/aov.h"
 
 namespace shadecheck::compare {

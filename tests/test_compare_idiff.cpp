@@ -16,7 +16,7 @@
 
 #include "compare/compare.h"
 #include "compare/not_comparable.h"
-#include "compare/text_report.h"
+#include "report/text_report.h"
 #include "image/exr_io.h"
 #include "image/png_io.h"
 #include "support/run_command.h"

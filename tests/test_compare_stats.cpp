@@ -18,12 +18,12 @@
 #include <unistd.h>
 
 #include "compare/compare.h"
-#include "compare/json_report.h"
+#include "report/json_report.h"
 #include "compare/metrics.h"
 #include "compare/not_comparable.h"
 #include "compare/rank_histogram.h"
 #include "compare/read_pair.h"
-#include "compare/text_report.h"
+#include "report/text_report.h"
 #include "image/aov.h"
 #include "image/exr_io.h"
 #include "image/image_error.h"

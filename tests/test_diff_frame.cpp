@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "compare/compare.h"
-#include "compare/diff_frame.h"
+#include "report/diff_frame.h"
 #include "image/aov.h"
 #include "image/exr_io.h"
 

@@ -13,7 +13,7 @@
 #include "compare/finite_check.h"
 #include "compare/gate.h"
 #include "compare/suite.h"
-#include "compare/suite_report.h"
+#include "report/suite_report.h"
 #include "image/aov.h"
 #include "image/image_error.h"
 

@@ -11,9 +11,9 @@
 #include <unistd.h>
 
 #include "compare/compare.h"
-#include "compare/heatmap.h"
-#include "compare/heatmap_legend.h"
-#include "compare/pixel_font.h"
+#include "report/heatmap.h"
+#include "report/heatmap_legend.h"
+#include "report/pixel_font.h"
 #include "image/aov.h"
 #include "image/exr_io.h"
 #include "image/image_error.h"

@@ -14,7 +14,7 @@
 #include <zlib.h>
 
 #include "compare/compare.h"
-#include "compare/html_report.h"
+#include "report/html_report.h"
 #include "compare/suite.h"
 #include "image/aov.h"
 

@@ -7,7 +7,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
-#include "bench/sweep/light_orbit.h"
+#include "verify/light_orbit.h"
 #include "scenes/parser.h"
 
 namespace shadecheck::bench {

@@ -1,5 +1,5 @@
 // Tests of escapeMarkup: text that stays valid in XML (JUnit, SVG) and in HTML.
-#include "compare/markup.h"
+#include "report/markup.h"
 
 #include <string>
 

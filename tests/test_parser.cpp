@@ -78,13 +78,16 @@ TEST(Parser, ShadecheckCommandsAreRead) {
     EXPECT_EQ(scene.outputName, "image.png");
     ASSERT_EQ(scene.expectations.size(), 2u);
     EXPECT_EQ(scene.expectations[0].mode, ShadingMode::gouraud);
-    EXPECT_EQ(scene.expectations[0].metric, "missed_highlight.count");
-    EXPECT_EQ(scene.expectations[0].op, CompareOp::greaterEqual);
-    EXPECT_EQ(scene.expectations[0].value, 1.0);
+    // Kept as written, each word where it stands: verify reads them with compare's
+    // gate grammar (tests/test_verify.cpp).
+    EXPECT_EQ(scene.expectations[0].metric.text, "missed_highlight.count");
+    EXPECT_EQ(scene.expectations[0].metric.location.column, 16);
+    EXPECT_EQ(scene.expectations[0].op.text, ">=");
+    EXPECT_EQ(scene.expectations[0].bound.text, "1");
     EXPECT_EQ(scene.expectations[0].location.line, 9);
-    EXPECT_TRUE(scene.expectations[0].holdsFor(1.0));
-    EXPECT_FALSE(scene.expectations[0].holdsFor(0.0));
-    EXPECT_EQ(scene.expectations[1].value, 1e-4);
+    EXPECT_EQ(scene.expectations[0].gateText(), "missed_highlight.count >= 1");
+    EXPECT_EQ(scene.expectations[1].bound.text, "1e-4");
+    EXPECT_EQ(scene.expectations[1].bound.location.column, 30);
     const Light& spot = scene.lights.at(0);
     EXPECT_EQ(spot.type, LightType::spot);
     EXPECT_EQ(spot.spotCutoffDegrees, 30.0f);

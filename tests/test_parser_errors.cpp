@@ -223,8 +223,8 @@ const std::vector<ErrorCase> errorCases = {
     {"ShadingUnknownMode", header + "shading wobbly\n", 3, 9, {"'wobbly'", "phong"}},
     {"TessellationZero", header + "tessellation 0\n", 3, 14, {"'tessellation'", "'0'"}},
     {"MaxdepthZero", header + "maxdepth 0\n", 3, 10, {"'maxdepth'", "'0'"}},
-    {"ExpectUnknownMetric", header + "expect phong no_such.metric <= 1\n", 3, 14, {"metric", "'no_such.metric'"}},
-    {"ExpectBadOperator", header + "expect phong interior.max =< 1\n", 3, 27, {"'=<'", "<="}},
+    // A bad metric, operator or bound is verify's error at its word (tests/test_verify.cpp).
+    {"ExpectMissingBound", header + "expect phong interior.max <=\n", 3, 30, {"'expect' takes 4 arguments (MODE METRIC OP VALUE), got 3"}},
     {"ExpectBadMode", header + "expect shiny interior.max <= 1\n", 3, 8, {"'shiny'", "gouraud"}},
     {"ShadowsMaybe", header + "shadows maybe\n", 3, 9, {"'maybe'", "on or off"}},
     {"EmptyFile", "", 1, 1, {"'size"}},

@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "bench/sweep/highlight_law.h"
-#include "bench/sweep/sweep.h"
-#include "compare/svg_plot.h"
+#include "verify/highlight_law.h"
+#include "verify/sweep.h"
+#include "report/svg_plot.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 
@@ -85,18 +85,18 @@ TEST(Sweep, CsvHasAHeaderAndARowPerSetting) {
 }
 
 TEST(SvgPlot, LogAxesPlaceEveryPositivePointAndCountTheRest) {
-    std::vector<compare::PlotSeries> series{
+    std::vector<report::PlotSeries> series{
         {"a", {{1, 1e-3, "2", false}, {10, 1e-4, "8", true}, {0, 1, "", false}}, false, true}};
-    compare::PlotAxes axes{"t", "time (ms)", "error", true, true, "front"};
-    std::string svg = compare::svgPlot(series, axes);
+    report::PlotAxes axes{"t", "time (ms)", "error", true, true, "front"};
+    std::string svg = report::svgPlot(series, axes);
     EXPECT_TRUE(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\"")) << svg;
     EXPECT_NE(svg.find(">1e-4</text>"), std::string::npos) << svg;
     EXPECT_NE(svg.find(">1e-3</text>"), std::string::npos);
     EXPECT_NE(svg.find("time (ms) [log]"), std::string::npos);
     EXPECT_NE(svg.find("1 point not shown"), std::string::npos) << "x = 0 cannot sit on a log axis";
     EXPECT_NE(svg.find("r=\"8\""), std::string::npos) << "the highlighted point is ringed";
-    std::vector<compare::PlotSeries> none{{"b", {{0, 0, "", false}}, false, true}};
-    EXPECT_THROW(compare::svgPlot(none, axes), std::invalid_argument);
+    std::vector<report::PlotSeries> none{{"b", {{0, 0, "", false}}, false, true}};
+    EXPECT_THROW(report::svgPlot(none, axes), std::invalid_argument);
 }
 
 TEST(HighlightLaw, TheLobeWidthAndTheVertexSpacing) {

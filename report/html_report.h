@@ -1,0 +1,147 @@
+// A gated run (suite.h) as one self-contained HTML page for a browser, offline: per case
+// the two compared frames and their heat map, with pixel values under the cursor.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <array>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compare/suite.h"
+#include "image/frame.h"
+
+namespace shadecheck::report {
+
+// The page (report/assets/report.html, .css, .js, embedded at build time) holds
+// everything it shows: pictures as base64 PNG, per-pixel values as zlib-compressed
+// IEEE half floats (decoded by the page with the browser's DecompressionStream), SVG
+// figures inline. No network, no external script, style sheet or font: it works from
+// disk (file://). For each case it draws one of its comparisons (`shown`, default
+// "model"): test and reference side by side, a control that swaps or flickers them in
+// place, the heat map of renderHeatmap (heatmap.h) beside them, pixel zoom
+// (nearest-neighbour) shared by the three, the values of both frames and of their
+// terms (ambient, diffuse, specular) under the cursor, the artifact regions outlined
+// and listed, the statistics of every comparison and the gates with their verdicts.
+// Each suite (verify: one scene) can carry SVG figures and animations.
+//
+// Encoded size per case of W x H pixels: each frame's R, G, B and present terms as
+// half floats (2 bytes each), the error and pixel class planes, the heat map's PNG;
+// planes are delta-coded along rows and split into low and high bytes before zlib, so
+// that smooth shading and empty background cost little. A frame repeated across cases
+// (verify's trace exact, the reference of every mode) is stored once.
+// One track of an animation: its pictures are drawn from a layer's R, G, B channels
+// ("" for the color itself, "specular" for specular.R/G/B, ...).
+struct AnimationTrack {
+    std::string name;
+    std::string layer;
+};
+
+class HtmlReport {
+public:
+    explicit HtmlReport(std::string title);
+
+    // Adds a case with the frames its comparison `shown` measured. They are encoded at
+    // once, so they need not outlive the call. Throws std::invalid_argument when the
+    // case has no comparison named `shown`, or the frames do not match its result
+    // (size, compared channels).
+    void addCase(const compare::SuiteCase& suiteCase, const image::Frame& reference, const image::Frame& test,
+                 std::string_view shown = "model");
+    // A case without frames: its statistics and gates only.
+    void addCase(const compare::SuiteCase& suiteCase);
+
+    // An SVG document (svgPlot's text, svg_plot.h) shown with a suite's cases, under a
+    // title. Throws std::invalid_argument unless svg starts with "<svg".
+    void addFigure(const std::string& suite, std::string title, std::string svg);
+
+    // An animation shown with a suite's cases: one picture per track for each frame,
+    // the tracks side by side (two to a row from four tracks on), stepped together by
+    // play/pause and a frame slider, zoomed together by clicking. Returns its index for
+    // addAnimationFrame. Throws std::invalid_argument for no tracks.
+    std::size_t addAnimation(const std::string& suite, std::string title, std::string caption,
+                             std::vector<AnimationTrack> tracks);
+    // Appends a frame: pictures[t] is track t's picture, its track's layer drawn as
+    // 8-bit levels as image::writePng draws R, G, B; caption is a line shown under it.
+    // Throws std::invalid_argument for a bad index, a picture count unlike the track
+    // count, a picture without its track's channels or of another size than the
+    // animation's first.
+    void addAnimationFrame(std::size_t animation, std::span<const image::Frame* const> pictures,
+                           std::string caption);
+
+    // Where the animation's pictures show what matters (x0, y0, x1, y1, inclusive, in
+    // picture pixels): the page opens it zoomed to frame that box (at most 4x). Throws
+    // std::invalid_argument for a bad index or an empty box.
+    void setAnimationFocus(std::size_t animation, int x0, int y0, int x1, int y1);
+
+    std::size_t caseCount() const { return cases.size(); }
+
+    // The page.
+    std::string html() const;
+    // html() written atomically; throws image::ImageError naming the path.
+    void write(const std::filesystem::path& path) const;
+
+private:
+    struct Blob {
+        std::string description;  // JSON text: how to decode it
+        std::string base64;
+    };
+    struct Animation {
+        std::string title;
+        std::string caption;
+        std::vector<AnimationTrack> tracks;
+        int width = 0;  // of every picture; 0 before the first frame
+        int height = 0;
+        std::optional<std::array<int, 4>> focus;
+        std::vector<std::vector<std::size_t>> frames;  // blob per track, per frame
+        std::vector<std::string> captions;
+    };
+    struct Suite {
+        std::string name;
+        std::vector<std::size_t> cases;
+        std::vector<std::pair<std::string, std::string>> figures;  // title, SVG
+        std::vector<Animation> animations;
+    };
+
+    Suite& suiteNamed(const std::string& name);
+    // Stores a blob once: an identical one added before is reused. Returns its index.
+    std::size_t addBlob(std::string description, std::string base64);
+    std::size_t addPlanesBlob(const image::Frame& frame, const std::vector<std::string>& channels);
+
+    std::string title;
+    std::vector<std::string> cases;  // each case's JSON text
+    std::vector<compare::Verdict> verdicts;
+    std::vector<Suite> suites;
+    std::vector<Blob> blobs;
+    std::map<std::string, std::size_t> blobIndex;  // description + payload -> index
+    std::vector<std::pair<std::size_t, std::size_t>> animationIndex;  // (suite, animation)
+};
+
+// The encodings the page decodes, exposed for tests.
+namespace html_detail {
+
+// IEEE 754 binary16 bits of v, rounded to nearest, ties to even; beyond the largest
+// half (65504) +-infinity; NaN stays NaN (quiet); below the smallest subnormal, +-0.
+std::uint16_t halfBits(float v);
+// The value those bits stand for (exact: every half is a float).
+float halfValue(std::uint16_t bits);
+
+// Planes of width x height halves, row-major, each transformed for compression: along
+// each row d[x] = h[x] - h[x - 1] (mod 2^16, h[-1] = 0), then all the low bytes of the
+// plane, then all its high bytes. Returned concatenated in the given order.
+std::vector<std::uint8_t> packHalfPlanes(int width, int height, std::span<const std::vector<std::uint16_t>> planes);
+
+// RFC 4648 base64 with padding, no line breaks.
+std::string base64(std::span<const std::uint8_t> bytes);
+
+// A zlib (RFC 1950) stream of bytes: what DecompressionStream("deflate") reads.
+// Throws std::runtime_error if zlib fails.
+std::vector<std::uint8_t> zlibCompress(std::span<const std::uint8_t> bytes);
+
+}  // namespace html_detail
+
+}  // namespace shadecheck::report

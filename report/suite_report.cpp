@@ -1,0 +1,184 @@
+// Text, JSON and JUnit renderings of a SuiteReport.
+#include "report/suite_report.h"
+
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "report/json_report.h"
+#include "report/markup.h"
+#include "compare/number_format.h"
+#include "image/atomic_file.h"
+
+namespace shadecheck::report {
+
+namespace {
+
+using nlohmann::json;
+
+std::string statsLine(const compare::ErrorStats& s) {
+    if (s.size() == 0) return "no pixels";
+    std::string line = std::to_string(s.size()) + " px";
+    if (!s.max) return line + ", nothing measured";
+    line += ", max " + compare::formatNumber(s.max->error, 3) + " @ (" + std::to_string(s.max->x) + ", " + std::to_string(s.max->y) + ")";
+    if (s.rms) line += ", rms " + compare::formatNumber(*s.rms, 3);
+    if (s.nonFinitePixels > 0) line += ", " + std::to_string(s.nonFinitePixels) + " NaN/Inf";
+    return line;
+}
+
+std::string comparisonLine(const compare::NamedComparison& c) {
+    const compare::Result& r = c.result;
+    std::string line = "  " + c.name + " (" + c.testName + " vs " + c.referenceName + "): ";
+    if (r.classes) {
+        line += "interior " + statsLine(r.classes->interior) + "; edge " + statsLine(r.classes->edge) +
+                "; coverage " + std::to_string(r.classes->coverage.size()) + " px";
+    } else {
+        line += "overall " + statsLine(r.overall);
+    }
+    if (r.artifacts) {
+        const compare::Artifacts& a = *r.artifacts;
+        line += "; missed highlights " + std::to_string(a.missedHighlight.count()) + ", smeared " +
+                std::to_string(a.smearedHighlight.count()) + ", faceting " + std::to_string(a.faceting.count());
+    }
+    return line;
+}
+
+std::string upper(compare::Verdict v) { return v == compare::Verdict::pass ? "PASS" : v == compare::Verdict::warn ? "WARN" : "FAIL"; }
+
+double totalMs(const compare::SuiteCase& c) {
+    double total = 0.0;
+    for (const auto& [stage, ms] : c.timingsMs) total += ms;
+    return total;
+}
+
+json gateJson(const compare::GateOutcome& o) {
+    return {{"comparison", o.gate.comparison},
+            {"metric", o.gate.metric},
+            {"op", toString(o.gate.op)},
+            {"value", jsonNumber(o.gate.value)},
+            {"on_breach", toString(o.gate.onBreach)},
+            {"origin", o.gate.origin},
+            {"measured", o.measured ? jsonNumber(*o.measured) : json(nullptr)},
+            {"verdict", toString(o.verdict)},
+            {"text", o.text}};
+}
+
+std::string seconds(double ms) { return compare::formatFixed(ms / 1000.0, 3); }
+
+}  // namespace
+
+std::string formatSuiteText(const compare::SuiteReport& report) {
+    std::ostringstream out;
+    std::map<compare::Verdict, int> counts;
+    for (const compare::SuiteCase& c : report.cases) {
+        compare::Verdict verdict = c.verdict();
+        ++counts[verdict];
+        out << upper(verdict) << "  " << c.suite << " [" << c.name << "]\n";
+        for (const compare::NamedComparison& comparison : c.comparisons) out << comparisonLine(comparison) << "\n";
+        for (const compare::GateOutcome& gate : c.gates) {
+            out << "  " << (gate.verdict == compare::Verdict::pass ? "ok  " : upper(gate.verdict)) << " " << gate.text << "\n";
+        }
+        for (const std::string& note : c.notes) out << "  note: " << note << "\n";
+        if (!c.timingsMs.empty()) {
+            out << "  time:";
+            for (const auto& [stage, ms] : c.timingsMs) out << " " << stage << " " << compare::formatNumber(ms, 3) << " ms";
+            out << "\n";
+        }
+    }
+    out << upper(report.verdict()) << ": " << report.cases.size() << " cases, " << counts[compare::Verdict::pass]
+        << " passed, " << counts[compare::Verdict::warn] << " warned, " << counts[compare::Verdict::fail] << " failed\n";
+    return out.str();
+}
+
+nlohmann::json toJson(const compare::SuiteReport& report) {
+    json cases = json::array();
+    for (const compare::SuiteCase& c : report.cases) {
+        json comparisons = json::object();
+        for (const compare::NamedComparison& comparison : c.comparisons) {
+            comparisons[comparison.name] = {{"reference", comparison.referenceName},
+                                            {"test", comparison.testName},
+                                            {"result", toJson(comparison.result)}};
+        }
+        json gates = json::array();
+        for (const compare::GateOutcome& gate : c.gates) gates.push_back(gateJson(gate));
+        json timings = json::object();
+        for (const auto& [stage, ms] : c.timingsMs) timings[stage] = jsonNumber(ms);
+        cases.push_back({{"suite", c.suite},
+                         {"name", c.name},
+                         {"verdict", toString(c.verdict())},
+                         {"comparisons", comparisons},
+                         {"gates", gates},
+                         {"timings_ms", timings},
+                         {"notes", c.notes}});
+    }
+    return {{"schema", suiteSchemaName},
+            {"version", suiteSchemaVersion},
+            {"verdict", toString(report.verdict())},
+            {"cases", cases}};
+}
+
+std::string toJunitXml(const compare::SuiteReport& report) {
+    // Suites in order of first appearance, each with its cases.
+    std::vector<std::string> suites;
+    std::map<std::string, std::vector<const compare::SuiteCase*>> casesOf;
+    for (const compare::SuiteCase& c : report.cases) {
+        if (!casesOf.count(c.suite)) suites.push_back(c.suite);
+        casesOf[c.suite].push_back(&c);
+    }
+    std::size_t failures = 0;
+    double allMs = 0.0;
+    for (const compare::SuiteCase& c : report.cases) {
+        failures += c.verdict() == compare::Verdict::fail;
+        allMs += totalMs(c);
+    }
+    std::ostringstream out;
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    out << "<testsuites name=\"shadecheck verify\" tests=\"" << report.cases.size() << "\" failures=\"" << failures
+        << "\" errors=\"0\" time=\"" << seconds(allMs) << "\">\n";
+    for (const std::string& suite : suites) {
+        const std::vector<const compare::SuiteCase*>& cases = casesOf[suite];
+        std::size_t suiteFailures = 0;
+        double suiteMs = 0.0;
+        for (const compare::SuiteCase* c : cases) {
+            suiteFailures += c->verdict() == compare::Verdict::fail;
+            suiteMs += totalMs(*c);
+        }
+        out << "  <testsuite name=\"" << escapeMarkup(suite) << "\" tests=\"" << cases.size() << "\" failures=\""
+            << suiteFailures << "\" errors=\"0\" skipped=\"0\" time=\"" << seconds(suiteMs) << "\">\n";
+        for (const compare::SuiteCase* c : cases) {
+            out << "    <testcase classname=\"" << escapeMarkup(suite) << "\" name=\"" << escapeMarkup(c->name)
+                << "\" time=\"" << seconds(totalMs(*c)) << "\">\n";
+            std::string failed, warned;
+            std::size_t failedCount = 0;
+            for (const compare::GateOutcome& gate : c->gates) {
+                if (gate.verdict == compare::Verdict::fail) {
+                    failed += gate.text + "\n";
+                    ++failedCount;
+                }
+                if (gate.verdict == compare::Verdict::warn) warned += "WARNING: " + gate.text + "\n";
+            }
+            if (failedCount > 0) {
+                out << "      <failure type=\"gate\" message=\"" << failedCount << " gate"
+                    << (failedCount == 1 ? "" : "s") << " failed\">" << escapeMarkup(failed) << "</failure>\n";
+            }
+            std::string log = warned;
+            for (const compare::NamedComparison& comparison : c->comparisons) log += comparisonLine(comparison) + "\n";
+            for (const std::string& note : c->notes) log += "note: " + note + "\n";
+            out << "      <system-out>" << escapeMarkup(log) << "</system-out>\n";
+            out << "    </testcase>\n";
+        }
+        out << "  </testsuite>\n";
+    }
+    out << "</testsuites>\n";
+    return out.str();
+}
+
+void writeSuiteJson(const compare::SuiteReport& report, const std::filesystem::path& path) {
+    image::writeTextFileAtomically(path, toJson(report).dump(2) + "\n");
+}
+
+void writeJunit(const compare::SuiteReport& report, const std::filesystem::path& path) { image::writeTextFileAtomically(path, toJunitXml(report)); }
+
+}  // namespace shadecheck::report

@@ -1,0 +1,137 @@
+// The verify library without the command: gates read from expect lines with compare's
+// grammar (errors at the word), the comparisons gates resolve to, the budget gate, the
+// effects the rasterizer shows, and a case's comparisons and gates on a small scene.
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "compare/metrics.h"
+#include "compare/number_format.h"
+#include "raster/raster_renderer.h"
+#include "scenes/parser.h"
+#include "scenes/scene_error.h"
+#include "shading/precision_budget.h"
+#include "verify/gates.h"
+#include "verify/scene_reading.h"
+#include "verify/verifier.h"
+
+namespace {
+
+using namespace shadecheck;
+
+const std::string header =
+    "size 32 24\ncamera 0 0 4 0 0 0 0 1 0 45\n"
+    "directional 0 0 1 1 1 1\ndiffuse 0.5 0.5 0.5\nspecular 0.3 0.3 0.3\nshininess 20\nsphere 0 0 0 1\n";
+
+scenes::Scene parse(const std::string& text) { return scenes::parseSceneText(text, "t.scene", "."); }
+
+TEST(VerifyGates, ExpectLinesReadWithCompareGrammar) {
+    const scenes::Scene scene = parse(header +
+                                      "expect gouraud missed_highlight.count >= 1\n"
+                                      "expect phong model.interior.max <= 1e-4\n"
+                                      "expect phong interior.max < 2e-5\n");
+    const std::vector<compare::Gate> phong = verify::expectedGates(scene, scenes::ShadingMode::phong);
+    ASSERT_EQ(phong.size(), 2u);
+    EXPECT_EQ(phong[0].comparison, "model");
+    EXPECT_EQ(phong[0].metric, "interior.max");
+    EXPECT_EQ(phong[0].op, compare::GateOp::lessEqual);
+    EXPECT_EQ(phong[0].value, 1e-4);
+    EXPECT_EQ(phong[0].origin, "t.scene:9:1");
+    EXPECT_EQ(phong[1].comparison, "implementation");  // error statistics default to the implementation
+    EXPECT_EQ(phong[1].op, compare::GateOp::less);
+    const std::vector<compare::Gate> gouraud = verify::expectedGates(scene, scenes::ShadingMode::gouraud);
+    ASSERT_EQ(gouraud.size(), 1u);
+    EXPECT_EQ(gouraud[0].comparison, "model");  // detectors default to the model comparison
+    EXPECT_TRUE(verify::expectedGates(scene, scenes::ShadingMode::flat).empty());
+}
+
+struct BadExpect {
+    const char* name;
+    std::string line;
+    int column;
+    std::vector<std::string> mentions;
+};
+
+class VerifyBadExpect : public ::testing::TestWithParam<BadExpect> {};
+
+TEST_P(VerifyBadExpect, IsAnErrorAtItsWord) {
+    const BadExpect& bad = GetParam();
+    const scenes::Scene scene = parse(header + bad.line + "\n");  // the parser keeps the words as written
+    try {
+        verify::checkExpectations(scene);
+        FAIL() << "no error for " << bad.line;
+    } catch (const scenes::SceneError& error) {
+        EXPECT_EQ(error.location.line, 8);
+        EXPECT_EQ(error.location.column, bad.column) << error.what();
+        for (const std::string& word : bad.mentions) EXPECT_NE(std::string(error.what()).find(word), std::string::npos) << error.what();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Words, VerifyBadExpect,
+    ::testing::Values(BadExpect{"UnknownMetric", "expect phong no_such.metric <= 1", 14, {"metric", "'no_such.metric'"}},
+                      BadExpect{"BadOperator", "expect phong interior.max =< 1", 27, {"'=<'", "<="}},
+                      BadExpect{"BoundNotANumber", "expect phong interior.max <= x1", 30, {"'x1'", "finite"}},
+                      BadExpect{"UnknownComparison", "expect phong shading.interior.max <= 1", 14, {"'shading'", "model"}}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(VerifyGates, CommandLineGatesNameAComparisonVerifyHas) {
+    EXPECT_EQ(verify::parseCommandLineGate("faceting.count==0", compare::Verdict::fail, "--gate").comparison, "model");
+    EXPECT_EQ(verify::parseCommandLineGate("effects.overall.max<1", compare::Verdict::warn, "--warn-gate").comparison,
+              "effects");
+    EXPECT_THROW(verify::parseCommandLineGate("other.overall.max<1", compare::Verdict::fail, "--gate"), compare::GateError);
+}
+
+TEST(VerifyGates, BudgetGateQuotesTheFormulaItEvaluates) {
+    const scenes::Scene scene = parse(header);
+    const compare::Gate gate = verify::budgetGate(scene);
+    EXPECT_EQ(gate.value, shading::implementationErrorBudget(20.0, scene.lightingScale()));
+    // The quoted text and the constants are one formula.
+    const std::string formula = shading::implementationErrorBudgetFormula;
+    EXPECT_NE(formula.find(compare::formatNumber(shading::budgetFloor)), std::string::npos) << formula;
+    EXPECT_NE(formula.find(compare::formatNumber(shading::budgetPerShininess)), std::string::npos) << formula;
+    EXPECT_EQ(gate.origin.rfind(formula, 0), 0u) << gate.origin;
+}
+
+TEST(VerifyEffects, TheRasterizerShowsAttenuationAndSpotsOnly) {
+    constexpr scenes::Effects shown = raster::RasterRenderer::renderedEffects();
+    EXPECT_TRUE(shown.attenuation);
+    EXPECT_TRUE(shown.spotLights);
+    EXPECT_FALSE(shown.shadows);
+    EXPECT_FALSE(shown.reflection);
+    EXPECT_EQ(scenes::Effects::all().without(shown), (scenes::Effects{.shadows = true, .reflection = true}));
+    EXPECT_EQ(verify::VerifySettings{}.tracedEffects, shown);
+}
+
+TEST(Verifier, ACaseHasItsComparisonsAndGatesInOrder) {
+    // hw3 calls for shadows, which the rasterizer cannot show: a third comparison.
+    const scenes::Scene scene = parse(header + "expect phong interior.max <= 1\n");
+    verify::VerifySettings settings;
+    settings.modes = {scenes::ShadingMode::gouraud, scenes::ShadingMode::phong};
+    settings.gates = {verify::parseCommandLineGate("overall.max <= 10", compare::Verdict::warn, "--warn-gate")};
+    verify::Verifier verifier;
+    std::vector<verify::CaseFrames> frames;
+    const std::vector<compare::SuiteCase> cases = verifier.verify(scene, settings, &frames);
+    ASSERT_EQ(cases.size(), 2u);
+    ASSERT_EQ(frames.size(), 2u);
+    for (const compare::SuiteCase& c : cases) {
+        ASSERT_EQ(c.comparisons.size(), 3u);
+        EXPECT_EQ(c.comparisons[0].name, "implementation");
+        EXPECT_EQ(c.comparisons[1].name, "model");
+        EXPECT_EQ(c.comparisons[2].name, "effects");
+        EXPECT_EQ(c.gates.front().gate.metric, "interior.max");  // the budget first
+        EXPECT_EQ(c.gates[1].gate.metric, "non_finite_values");
+        EXPECT_EQ(c.gates.back().gate.origin, "--warn-gate");
+        EXPECT_EQ(c.verdict(), compare::Verdict::pass) << c.gates.front().text;
+    }
+    EXPECT_EQ(cases[0].gates.size(), 3u);  // gouraud: no expect line of its own
+    EXPECT_EQ(cases[1].gates.size(), 4u);
+    // One mode's case alone is the same case as in the run of all modes.
+    const verify::SceneReferences references = verify::traceReferences(scene, settings);
+    const compare::SuiteCase phong = verifier.verifyMode(scene, references, 1, settings);
+    EXPECT_EQ(phong.name, "phong");
+    EXPECT_EQ(compare::metricValue(phong.comparisons[0].result, "interior.max"),
+              compare::metricValue(cases[1].comparisons[0].result, "interior.max"));
+}
+
+}  // namespace

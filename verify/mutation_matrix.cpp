@@ -1,0 +1,228 @@
+#include "verify/mutation_matrix.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "compare/number_format.h"
+#include "report/json_report.h"
+#include "verify/verifier.h"
+
+namespace shadecheck::verify {
+
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+const compare::GateOutcome* firstBreach(const compare::SuiteCase& c) {
+    for (const compare::GateOutcome& gate : c.gates) {
+        if (gate.verdict != compare::Verdict::pass) return &gate;
+    }
+    return nullptr;
+}
+
+std::string matrixTable(const KillMatrix& matrix) {
+    const auto& scenes = matrix.scenes;
+    std::size_t nameWidth = 6;
+    for (const MutantRow& row : matrix.rows) nameWidth = std::max(nameWidth, row.mutant->name.size());
+    std::ostringstream out;
+    out << "kill matrix: X killed, . survived; columns are the scenes numbered below\n";
+    out << std::string(nameWidth, ' ');
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+        const std::string number = std::to_string(s + 1);
+        out << std::string(number.size() < 3 ? 3 - number.size() : 1, ' ') << number;
+    }
+    out << "   kills\n";
+    for (const MutantRow& row : matrix.rows) {
+        out << row.mutant->name << std::string(nameWidth - row.mutant->name.size(), ' ');
+        for (const auto& cell : row.cells) out << "  " << (cell ? 'X' : '.');
+        out << "   " << row.kills() << "/" << scenes.size() << "\n";
+    }
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+        const std::string number = std::to_string(s + 1);
+        out << std::string(number.size() < 3 ? 3 - number.size() : 0, ' ') << number << "  " << scenes[s].label << "\n";
+    }
+    return out.str();
+}
+
+}  // namespace
+
+std::size_t MutantRow::kills() const {
+    return static_cast<std::size_t>(std::count_if(cells.begin(), cells.end(), [](const auto& c) { return c.has_value(); }));
+}
+
+std::size_t KillMatrix::killed() const {
+    return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const MutantRow& r) { return r.kills() > 0; }));
+}
+
+std::vector<std::string> sceneLabels(const std::vector<std::string>& paths) {
+    namespace fs = std::filesystem;
+    std::vector<std::string> labels;
+    for (const std::string& path : paths) {
+        const fs::path p(path);
+        const std::string folder = p.parent_path().filename().string();
+        labels.push_back(folder.empty() ? p.stem().string() : folder + "/" + p.stem().string());
+    }
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        for (std::size_t j = 0; j < labels.size(); ++j) {
+            if (i != j && labels[i] == labels[j]) labels[i] = paths[i];
+        }
+    }
+    return labels;
+}
+
+std::vector<const raster::Mutation*> selectMutants(const std::vector<std::string>& names) {
+    std::vector<const raster::Mutation*> selected;
+    if (names.empty()) {
+        for (const raster::Mutation& m : raster::shadingMutants()) selected.push_back(&m);
+        return selected;
+    }
+    for (const std::string& name : names) {
+        const raster::Mutation* m = raster::findMutant(name);
+        if (!m) {
+            std::string known;
+            for (const raster::Mutation& k : raster::shadingMutants()) known += (known.empty() ? "" : ", ") + k.name;
+            throw std::invalid_argument("no mutant '" + name + "'; the catalog has " + known);
+        }
+        selected.push_back(m);
+    }
+    return selected;
+}
+
+KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::vector<std::string>& labels,
+                         const std::vector<const raster::Mutation*>& mutants, const StagedProgress& progress) {
+    const Clock::time_point start = Clock::now();
+    auto report = [&progress](std::string_view stage, std::size_t done, std::size_t total) {
+        if (progress) progress(stage, done, total);
+    };
+    const VerifySettings settings;  // verify's defaults: every mode, its effects and detectors
+    KillMatrix matrix;
+    matrix.modes = settings.modes.size();
+    for (std::size_t i = 0; i < scenes.size(); ++i) matrix.scenes.push_back({labels.at(i), scenes[i].sourceName});
+
+    std::vector<SceneReferences> references;
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        report("mutate: tracing", i, scenes.size());
+        references.push_back(traceReferences(scenes[i], settings));
+    }
+    report("mutate: tracing", scenes.size(), scenes.size());
+
+    Verifier verifier;
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        report("mutate: baseline", i, scenes.size());
+        for (const compare::SuiteCase& c : verifier.verify(scenes[i], references[i], settings)) {
+            ++matrix.baselineCases;
+            if (const compare::GateOutcome* breach = firstBreach(c)) {
+                matrix.falseAlarms.push_back(labels[i] + " [" + c.name + "] " + describeBreach(*breach));
+            }
+        }
+    }
+    report("mutate: baseline", scenes.size(), scenes.size());
+
+    if (matrix.falseAlarms.empty()) {
+        const std::size_t cellCount = mutants.size() * scenes.size();
+        for (std::size_t k = 0; k < mutants.size(); ++k) {
+            verifier.rasterizer().setMutation(mutants[k]);
+            MutantRow row{mutants[k], {}};
+            for (std::size_t s = 0; s < scenes.size(); ++s) {
+                report("mutate: mutant x scene", k * scenes.size() + s, cellCount);
+                std::optional<Kill> kill;
+                // A cell is killed by its first mode that does not pass; the rest of its
+                // modes cannot change that, so they are not rendered.
+                for (std::size_t m = 0; m < references[s].byMode.size() && !kill; ++m) {
+                    compare::SuiteCase c = verifier.verifyMode(scenes[s], references[s], m, settings);
+                    if (const compare::GateOutcome* breach = firstBreach(c)) kill = Kill{c.name, *breach};
+                }
+                row.cells.push_back(std::move(kill));
+            }
+            matrix.rows.push_back(std::move(row));
+        }
+        verifier.rasterizer().setMutation(nullptr);
+        report("mutate: mutant x scene", cellCount, cellCount);
+    }
+    matrix.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return matrix;
+}
+
+std::string describeBreach(const compare::GateOutcome& outcome) {
+    std::string text = compare::toString(outcome.gate);
+    text += outcome.measured ? ": measured " + compare::formatNumber(*outcome.measured, 3) : ": cannot be measured";
+    const std::string& origin = outcome.gate.origin;
+    if (origin.starts_with("budget")) {
+        text += " (the implementation budget)";
+    } else if (!origin.empty()) {
+        text += " (" + origin + ")";
+    }
+    return text;
+}
+
+std::string formatKillMatrix(const KillMatrix& matrix) {
+    std::ostringstream out;
+    if (!matrix.falseAlarms.empty()) {
+        out << "FALSE ALARM: the unmutated build fails " << matrix.falseAlarms.size() << " of " << matrix.baselineCases
+            << " cases, so a kill would prove nothing; no mutant was run\n";
+        for (const std::string& line : matrix.falseAlarms) out << "  " << line << "\n";
+        return out.str();
+    }
+    out << "baseline: the unmutated build passes all " << matrix.baselineCases << " cases (" << matrix.scenes.size()
+        << " scenes x " << matrix.modes << " modes)\n";
+    out << matrixTable(matrix);
+    out << "killed by (each scene that kills the mutant, the first mode that fails and its first gate):\n";
+    for (const MutantRow& row : matrix.rows) {
+        out << "  " << row.mutant->name << ": " << row.mutant->description << "\n";
+        if (row.kills() == 0) out << "    SURVIVED: no scene kills it; the catalog lacks a scene\n";
+        for (std::size_t s = 0; s < row.cells.size(); ++s) {
+            if (const auto& kill = row.cells[s]) {
+                out << "    " << matrix.scenes[s].label << " [" << kill->mode << "] " << describeBreach(kill->gate)
+                    << "\n";
+            }
+        }
+    }
+    const std::size_t total = matrix.rows.size();
+    const double percent = total == 0 ? 0.0 : 100.0 * static_cast<double>(matrix.killed()) / static_cast<double>(total);
+    out << "kill rate: " << matrix.killed() << "/" << total << " mutants killed (" << compare::formatFixed(percent, 0)
+        << "%) on " << matrix.scenes.size() << " scenes, in " << compare::formatNumber(matrix.seconds, 3) << " s\n";
+    return out.str();
+}
+
+json killMatrixJson(const KillMatrix& matrix, const std::string& size) {
+    json j;
+    j["schema"] = "shadecheck.mutate";
+    j["version"] = 1;
+    j["size"] = size.empty() ? json(nullptr) : json(size);
+    j["scenes"] = json::array();
+    for (const MatrixScene& s : matrix.scenes) j["scenes"].push_back({{"label", s.label}, {"file", s.file}});
+    j["baseline"] = {{"cases", matrix.baselineCases},
+                     {"passed", matrix.falseAlarms.empty()},
+                     {"falseAlarms", matrix.falseAlarms}};
+    j["mutants"] = json::array();
+    for (const MutantRow& row : matrix.rows) {
+        json m;
+        m["name"] = row.mutant->name;
+        m["description"] = row.mutant->description;
+        m["killed"] = row.kills() > 0;
+        m["kills"] = row.kills();
+        m["cells"] = json::array();
+        for (std::size_t s = 0; s < row.cells.size(); ++s) {
+            json cell{{"scene", matrix.scenes[s].label}, {"killed", row.cells[s].has_value()}};
+            if (const auto& kill = row.cells[s]) {
+                cell["mode"] = kill->mode;
+                cell["gate"] = compare::toString(kill->gate.gate);
+                cell["origin"] = kill->gate.gate.origin;
+                cell["measured"] = kill->gate.measured ? report::jsonNumber(*kill->gate.measured) : json(nullptr);
+            }
+            m["cells"].push_back(cell);
+        }
+        j["mutants"].push_back(m);
+    }
+    j["killed"] = matrix.killed();
+    j["total"] = matrix.rows.size();
+    j["killRate"] = matrix.rows.empty() ? 0.0 : static_cast<double>(matrix.killed()) / static_cast<double>(matrix.rows.size());
+    j["seconds"] = matrix.seconds;
+    return j;
+}
+
+}  // namespace shadecheck::verify

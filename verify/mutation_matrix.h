@@ -1,0 +1,77 @@
+// Mutation testing of verify's gates: each catalog shading bug planted in the
+// rasterizer, every scene verified against references traced once, and the kill
+// matrix (mutant x scene) with the first gate that caught each (`shadecheck mutate`).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "compare/gate.h"
+#include "raster/mutation.h"
+#include "scenes/scene.h"
+#include "verify/progress.h"
+
+namespace shadecheck::verify {
+
+// Why one (mutant, scene) cell is killed: the first mode whose case did not pass, and
+// the first gate of that case that did not.
+struct Kill {
+    std::string mode;
+    compare::GateOutcome gate;
+};
+
+struct MutantRow {
+    const raster::Mutation* mutant = nullptr;
+    std::vector<std::optional<Kill>> cells;  // one per scene; nullopt: survived there
+
+    std::size_t kills() const;
+};
+
+struct MatrixScene {
+    std::string label;  // the matrix's name for it, sceneLabels()
+    std::string file;
+};
+
+struct KillMatrix {
+    std::vector<MatrixScene> scenes;
+    std::size_t baselineCases = 0;
+    // Cases the unmutated build fails: a gate that alarms without a bug proves nothing
+    // by alarming with one, so no mutant is run when there is any.
+    std::vector<std::string> falseAlarms;
+    std::vector<MutantRow> rows;
+    std::size_t modes = 0;
+    double seconds = 0.0;
+
+    std::size_t killed() const;  // mutants killed by some scene
+};
+
+// "analytic/quad-directional" for .../scenes/catalog/analytic/quad-directional.scene:
+// the folder and the stem, or the whole path when two scenes of the run share that.
+std::vector<std::string> sceneLabels(const std::vector<std::string>& paths);
+
+// The mutants named (all of raster::shadingMutants() when none is). Throws
+// std::invalid_argument for an unknown name, listing the catalog.
+std::vector<const raster::Mutation*> selectMutants(const std::vector<std::string>& names);
+
+// Runs verify's default cases (every mode, its effects and detectors) on every scene,
+// unmutated and then with each mutant; labels[i] names scenes[i].
+KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::vector<std::string>& labels,
+                         const std::vector<const raster::Mutation*>& mutants, const StagedProgress& progress = {});
+
+// "implementation.interior.max <= 4.2e-05: measured 0.31 (the implementation budget)":
+// the gate and what it measured, the budget's derivation left to docs/PRECISION.md.
+std::string describeBreach(const compare::GateOutcome& outcome);
+
+// The matrix for a terminal: X killed, . survived, the scenes numbered below it, then
+// each mutant's kills and the kill rate.
+std::string formatKillMatrix(const KillMatrix& matrix);
+
+// Schema "shadecheck.mutate" version 1; size is the --size asked for (empty: none).
+nlohmann::json killMatrixJson(const KillMatrix& matrix, const std::string& size);
+
+}  // namespace shadecheck::verify

@@ -1,0 +1,81 @@
+// One scene through both engines in each shading mode, compared and gated: the work of
+// `verify` (DESIGN.md, "Data flow"), which report, mutate and the shader check build on.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "compare/detector.h"
+#include "compare/gate.h"
+#include "compare/suite.h"
+#include "image/frame.h"
+#include "raster/raster_renderer.h"
+#include "scenes/scene.h"
+
+namespace shadecheck::verify {
+
+struct VerifySettings {
+    std::vector<scenes::ShadingMode> modes{scenes::ShadingMode::flat, scenes::ShadingMode::gouraud,
+                                           scenes::ShadingMode::phong};
+    // The effects the traced images simulate, of those the scene calls for. Default:
+    // what the rasterizer can show too, so that both sides compare like with like; the
+    // others are measured apart, as comparison "effects".
+    scenes::Effects tracedEffects = raster::RasterRenderer::renderedEffects();
+    // Gates from the command line, for every mode (resolveComparison has given each
+    // its comparison).
+    std::vector<compare::Gate> gates;
+    compare::DetectorOptions detectors;
+};
+
+// The frames of one case, for the reports that draw them.
+struct CaseFrames {
+    image::Frame raster;  // raster mode M
+    image::Frame trace;   // trace mode M
+    image::Frame exact;   // trace exact
+};
+
+// What the tracer renders for one scene: the references each raster render is compared
+// with. They do not depend on the rasterizer, so a caller that rasterizes one scene many
+// times (mutation testing) traces it once.
+struct TracedFrame {
+    image::Frame frame;
+    double ms = 0.0;
+};
+struct SceneReferences {
+    scenes::Effects traced;  // the effects simulated in every frame below
+    TracedFrame exact;
+    std::optional<TracedFrame> exactWithEffects;  // when the scene calls for effects left out
+    std::vector<std::pair<scenes::ShadingMode, TracedFrame>> byMode;  // in settings.modes order
+};
+SceneReferences traceReferences(const scenes::Scene& scene, const VerifySettings& settings);
+
+class Verifier {
+public:
+    // One case per mode, in the order of settings.modes. Each case carries the
+    // comparisons "implementation" (reference trace M, test raster M), "model"
+    // (reference trace exact, test raster M) and, when the scene calls for effects
+    // that were left out, "effects" (reference trace exact with every effect, test
+    // trace exact as compared); its gates are, in order: the implementation budget
+    // (shading/precision_budget.h) on interior.max, a check that no rendered frame
+    // holds NaN or Inf in any layer, the scene's expect lines, settings.gates.
+    // With frames, also the rendered frames of each case.
+    std::vector<compare::SuiteCase> verify(const scenes::Scene& scene, const VerifySettings& settings,
+                                           std::vector<CaseFrames>* frames = nullptr);
+
+    // As above, against references traced earlier with the same settings.
+    std::vector<compare::SuiteCase> verify(const scenes::Scene& scene, const SceneReferences& references,
+                                           const VerifySettings& settings, std::vector<CaseFrames>* frames = nullptr);
+
+    // One mode's case, against references that hold that mode (references.byMode[modeIndex]).
+    compare::SuiteCase verifyMode(const scenes::Scene& scene, const SceneReferences& references,
+                                  std::size_t modeIndex, const VerifySettings& settings,
+                                  std::optional<CaseFrames>* frames = nullptr);
+
+    // The rasterizer every case renders with, for callers that configure it.
+    raster::RasterRenderer& rasterizer() { return raster; }
+
+private:
+    raster::RasterRenderer raster;
+};
+
+}  // namespace shadecheck::verify

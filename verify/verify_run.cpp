@@ -1,0 +1,57 @@
+#include "verify/verify_run.h"
+
+#include <algorithm>
+#include <span>
+
+#include "report/diff_frame.h"
+#include "verify/report_page.h"
+
+namespace shadecheck::verify {
+
+std::string caseOutputPath(const std::filesystem::path& path, const std::string& scene, const std::string& mode,
+                           const std::vector<std::string>& allScenes, std::size_t caseCount) {
+    if (caseCount == 1) return path.string();
+    namespace fs = std::filesystem;
+    std::string name = fs::path(scene).stem().string();
+    std::size_t sameStem = 0;
+    for (const std::string& other : allScenes) sameStem += fs::path(other).stem().string() == name;
+    if (sameStem > 1) {
+        name = fs::path(scene).replace_extension().string();
+        std::replace(name.begin(), name.end(), '/', '-');
+    }
+    fs::path out = path;
+    out.replace_filename(path.stem().string() + "." + name + "." + mode + path.extension().string());
+    return out.string();
+}
+
+compare::SuiteReport verifyScenes(const std::vector<scenes::Scene>& scenes, const std::vector<std::string>& paths,
+                                  const VerifySettings& settings, const CaseDrawings& drawings) {
+    compare::SuiteReport suite;
+    Verifier verifier;
+    const bool drawn = !drawings.heatmap.empty() || !drawings.diff.empty() || drawings.page;
+    const std::size_t caseCount = scenes.size() * settings.modes.size();
+    for (const scenes::Scene& scene : scenes) {
+        std::vector<CaseFrames> frames;
+        for (compare::SuiteCase& c : verifier.verify(scene, settings, drawn ? &frames : nullptr)) {
+            suite.cases.push_back(std::move(c));
+        }
+        const std::span<const compare::SuiteCase> cases = std::span(suite.cases).last(frames.size());
+        for (std::size_t i = 0; i < frames.size(); ++i) {
+            const compare::SuiteCase& c = cases[i];
+            const compare::Result& model = c.find("model")->result;
+            if (!drawings.heatmap.empty()) {
+                report::writeHeatmap(model, frames[i].exact, frames[i].raster,
+                                     caseOutputPath(drawings.heatmap, c.suite, c.name, paths, caseCount),
+                                     drawings.heatmapOptions);
+            }
+            if (!drawings.diff.empty()) {
+                report::writeDiff(model, frames[i].exact, frames[i].raster,
+                                  caseOutputPath(drawings.diff, c.suite, c.name, paths, caseCount));
+            }
+        }
+        if (drawings.page) addVerifiedCases(*drawings.page, cases, frames);
+    }
+    return suite;
+}
+
+}  // namespace shadecheck::verify
