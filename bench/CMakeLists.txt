@@ -9,4 +9,4 @@ add_executable(bench_tracer bench_tracer.cpp)
 # links Embree and TBB itself.
 target_link_libraries(bench_tracer PRIVATE raytrace shading embree TBB::tbb benchmark::benchmark)
 add_executable(bench_compare bench_compare.cpp)
-target_link_libraries(bench_compare PRIVATE compare benchmark::benchmark)
+target_link_libraries(bench_compare PRIVATE compare report benchmark::benchmark)

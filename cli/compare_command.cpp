@@ -5,11 +5,11 @@
 
 #include "cli/exit_codes.h"
 #include "compare/compare.h"
+#include "compare/not_comparable.h"
+#include "compare/read_pair.h"
 #include "report/diff_frame.h"
 #include "report/heatmap.h"
 #include "report/json_report.h"
-#include "compare/not_comparable.h"
-#include "compare/read_pair.h"
 #include "report/text_report.h"
 
 namespace shadecheck::cli {

@@ -4,8 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/exit_codes.h"
 #include "cli/compare_command.h"
+#include "cli/exit_codes.h"
 #include "cli/info_command.h"
 #include "cli/mutate_command.h"
 #include "cli/render_command.h"

@@ -4,9 +4,9 @@
 #include <memory>
 
 #include "cli/exit_codes.h"
-#include "image/atomic_file.h"
 #include "cli/progress_bar.h"
 #include "cli/scene_options.h"
+#include "image/atomic_file.h"
 #include "verify/mutation_matrix.h"
 #include "verify/scene_reading.h"
 

@@ -23,8 +23,8 @@ bool hasLayer(const image::Frame& frame, const std::array<std::string_view, 3>& 
 
 ClassBreakdown measureClasses(const image::Frame& reference, const image::Frame& test,
                               const ChannelPlanes& planes, const Thresholds& thresholds,
-                              const std::vector<PixelClass>& classes) {
-    std::array<ErrorStats, pixelClassCount> byClass = measureByClass(planes, thresholds, classes);
+                              const std::vector<PixelClass>& classes, unsigned threads) {
+    std::array<ErrorStats, pixelClassCount> byClass = measureByClass(planes, thresholds, classes, threads);
     ClassBreakdown b;
     b.interior = byClass[static_cast<std::size_t>(PixelClass::interior)];
     b.edge = byClass[static_cast<std::size_t>(PixelClass::edge)];
@@ -41,8 +41,8 @@ ClassBreakdown measureClasses(const image::Frame& reference, const image::Frame&
         ChannelPlanes termPlanes = planesOf(reference, test, names);
         // Measuring every class and keeping interior costs a little time but no code.
         b.interiorTerms.emplace(
-            name, measureByClass(termPlanes, thresholds,
-                                 classes)[static_cast<std::size_t>(PixelClass::interior)]);
+            name, measureByClass(termPlanes, thresholds, classes,
+                                 threads)[static_cast<std::size_t>(PixelClass::interior)]);
     }
     return b;
 }
@@ -69,12 +69,12 @@ Result compare(const image::Frame& reference, const image::Frame& test,
     result.detectorOptions = options.detectors;
 
     ChannelPlanes planes = planesOf(reference, test, result.channels);
-    result.overall = measure(planes, options.thresholds);
+    result.overall = measure(planes, options.thresholds, options.threads);
 
     if (options.explain && canClassify(reference, test)) {
         result.pixelClasses = classifyPixels(reference, test);
         result.classes =
-            measureClasses(reference, test, planes, options.thresholds, result.pixelClasses);
+            measureClasses(reference, test, planes, options.thresholds, result.pixelClasses, options.threads);
         if (canDetect(reference, test)) {
             DetectorInput input = makeDetectorInput(reference, test, result.pixelClasses);
             result.artifacts = Artifacts{detectMissedHighlights(input, options.detectors),

@@ -20,6 +20,9 @@ struct CompareOptions {
     // false: statistics and verdict only, no pixel classes or detectors even when the
     // frames carry the layers for them.
     bool explain = true;
+    // Threads the statistics may use (0: one per core on frames of 2^18 pixels or more).
+    // The Result does not depend on it (error_stats.h); the tests hold it to that.
+    unsigned threads = 0;
 };
 
 // The reference is the image believed right (idiff's first image), the test the one

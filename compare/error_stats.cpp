@@ -68,7 +68,8 @@ void runTasks(std::size_t tasks, unsigned threads, const std::function<void(std:
     if (failure) std::rethrow_exception(failure);
 }
 
-unsigned threadsFor(std::size_t pixels) {
+unsigned threadsFor(std::size_t pixels, unsigned asked) {
+    if (asked != 0) return asked;
     return pixels < parallelPixels ? 1u : std::max(std::thread::hardware_concurrency(), 1u);
 }
 
@@ -372,11 +373,11 @@ ErrorStats finish(const Tally& tally, const Sums& sums, const ChannelPlanes& p) 
 // in block order; the selected rank does not depend on that order anyway.
 template <std::size_t Fixed, typename LabelOf>
 std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresholds& t,
-                                        std::size_t labels, LabelOf labelOf) {
+                                        std::size_t labels, LabelOf labelOf, unsigned askedThreads) {
     const Planes<Fixed> p(named);
     const std::size_t n = static_cast<std::size_t>(named.width) * named.height;
     const std::size_t blocks = (n + blockPixels - 1) / blockPixels;
-    const unsigned threads = threadsFor(n);
+    const unsigned threads = threadsFor(n, askedThreads);
     auto blockBegin = [n](std::size_t b) { return std::min(n, b * blockPixels); };
 
     const bool relative = t.warnRelative != 0.0 || t.failRelative != 0.0;
@@ -463,13 +464,13 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
 // measureLabelled with the channel count fixed at compile time for 1 to 4 channels.
 template <typename LabelOf>
 std::vector<ErrorStats> measureAny(const ChannelPlanes& named, const Thresholds& t,
-                                   std::size_t labels, LabelOf labelOf) {
+                                   std::size_t labels, LabelOf labelOf, unsigned threads) {
     switch (named.names.size()) {
-    case 1: return measureLabelled<1>(named, t, labels, labelOf);
-    case 2: return measureLabelled<2>(named, t, labels, labelOf);
-    case 3: return measureLabelled<3>(named, t, labels, labelOf);
-    case 4: return measureLabelled<4>(named, t, labels, labelOf);
-    default: return measureLabelled<0>(named, t, labels, labelOf);
+    case 1: return measureLabelled<1>(named, t, labels, labelOf, threads);
+    case 2: return measureLabelled<2>(named, t, labels, labelOf, threads);
+    case 3: return measureLabelled<3>(named, t, labels, labelOf, threads);
+    case 4: return measureLabelled<4>(named, t, labels, labelOf, threads);
+    default: return measureLabelled<0>(named, t, labels, labelOf, threads);
     }
 }
 
@@ -510,20 +511,21 @@ ChannelPlanes planesOf(const image::Frame& reference, const image::Frame& test,
     return p;
 }
 
-ErrorStats measure(const ChannelPlanes& planes, const Thresholds& thresholds) {
-    return measureAny(planes, thresholds, 1, [](std::size_t) { return std::size_t{0}; })[0];
+ErrorStats measure(const ChannelPlanes& planes, const Thresholds& thresholds, unsigned threads) {
+    return measureAny(planes, thresholds, 1, [](std::size_t) { return std::size_t{0}; }, threads)[0];
 }
 
 std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& planes,
                                                        const Thresholds& thresholds,
-                                                       std::span<const PixelClass> classes) {
+                                                       std::span<const PixelClass> classes,
+                                                       unsigned threads) {
     std::size_t n = static_cast<std::size_t>(planes.width) * planes.height;
     if (classes.size() != n) {
         throw std::invalid_argument("measureByClass: one class per pixel expected");
     }
     std::vector<ErrorStats> stats =
         measureAny(planes, thresholds, pixelClassCount,
-                        [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); });
+                        [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); }, threads);
     std::array<ErrorStats, pixelClassCount> result;
     std::move(stats.begin(), stats.end(), result.begin());
     return result;

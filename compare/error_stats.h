@@ -92,13 +92,16 @@ struct ChannelPlanes {
 ChannelPlanes planesOf(const image::Frame& reference, const image::Frame& test,
                        const std::vector<std::string>& names);
 
-// Statistics over every pixel.
-ErrorStats measure(const ChannelPlanes& planes, const Thresholds& thresholds);
+// Statistics over every pixel. threads: how many threads may share the work (0: one per
+// core for frames of 2^18 pixels or more, else the calling thread alone); the result is
+// the same, bit for bit, for any count.
+ErrorStats measure(const ChannelPlanes& planes, const Thresholds& thresholds, unsigned threads = 0);
 
 // Statistics per pixel class in one pass: result[c] covers the pixels with
 // classes[i] == c. classes is row-major and has one entry per pixel.
 std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& planes,
                                                        const Thresholds& thresholds,
-                                                       std::span<const PixelClass> classes);
+                                                       std::span<const PixelClass> classes,
+                                                       unsigned threads = 0);
 
 }  // namespace shadecheck::compare

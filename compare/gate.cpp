@@ -1,13 +1,12 @@
 // Gate syntax and evaluation.
 #include "compare/gate.h"
-#include "compare/number_format.h"
 
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 #include "compare/metrics.h"
+#include "compare/number_format.h"
 
 namespace shadecheck::compare {
 

@@ -1,8 +1,7 @@
 // The verdict rules of verdict.h, each with the line that explains it.
 #include "compare/verdict.h"
-#include "compare/number_format.h"
 
-#include <cstdio>
+#include "compare/number_format.h"
 
 namespace shadecheck::compare {
 

@@ -9,6 +9,5 @@ add_library(image STATIC
   colormap.cpp
 )
 shadecheck_include_root(TARGET image COMPONENT image)
-# stb is header-only: it is needed to build image, never to link it.
-target_link_libraries(image PRIVATE OpenEXR::OpenEXR $<BUILD_INTERFACE:PkgConfig::STB>)
+target_link_libraries(image PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
 target_link_libraries(image PRIVATE OpenEXR::OpenEXRCore ZLIB::ZLIB)  # exr_io.cpp: scanline files through OpenEXRCore

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "image/aov.h"
+#include "image/png_io.h"
 #include "report/diff_frame.h"
 #include "report/heatmap_legend.h"
 #include "report/pixel_font.h"
-#include "image/aov.h"
-#include "image/png_io.h"
 
 namespace shadecheck::report {
 

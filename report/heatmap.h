@@ -4,10 +4,10 @@
 
 #include <filesystem>
 
-#include "report/canvas.h"
-#include "report/heat_scale.h"
 #include "compare/result.h"
 #include "image/frame.h"
+#include "report/canvas.h"
+#include "report/heat_scale.h"
 
 namespace shadecheck::report {
 

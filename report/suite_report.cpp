@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/json_report.h"
-#include "report/markup.h"
 #include "compare/number_format.h"
 #include "image/atomic_file.h"
+#include "report/json_report.h"
+#include "report/markup.h"
 
 namespace shadecheck::report {
 

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "report/markup.h"
 #include "image/atomic_file.h"
+#include "report/markup.h"
 
 namespace shadecheck::report {
 

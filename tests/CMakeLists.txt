@@ -104,7 +104,7 @@ set_tests_properties("mutate/catalog" PROPERTIES
   TIMEOUT 1800
   ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/raster/lsan.supp")
 
-# The HTML report (compare/html_report.h, `shadecheck report`, `verify --html`): its
+# The HTML report (report/html_report.h, `shadecheck report`, `verify --html`): its
 # encodings and data, the light orbit, the command end to end; and the page itself in
 # a real browser, labelled "browser" (skipped where Chromium is not installed).
 shadecheck_add_test(test_html_report report)
@@ -132,3 +132,14 @@ target_link_libraries(test_stress_catalog PRIVATE raster raytrace scenes shading
 target_compile_definitions(test_stress_catalog PRIVATE SHADECHECK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_stress_catalog DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS stress ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/raster/lsan.supp")
+
+# The installed package (scripts/install.cmake): a project outside the tree finds it
+# with find_package(shadecheck), links shadecheck::compare and gates two EXRs it wrote.
+set(consumer_options)
+if(SHADECHECK_SANITIZE)
+  set(consumer_options "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+endif()
+add_test(NAME InstalledPackage
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/consumer/check-installed-package
+                 ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/installed-package ${consumer_options})
+set_tests_properties(InstalledPackage PROPERTIES LABELS "install")

@@ -1,5 +1,7 @@
 // Tests of the error colormap: monotone lightness, its ends, clamping, the NaN color.
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 
@@ -68,13 +70,15 @@ TEST(Colormap, ClampsOutsideZeroToOne) {
     EXPECT_EQ(colormap(inf), colormap(1.0));
 }
 
-TEST(Colormap, NanIsMagentaAndMagentaIsNoValue) {
-    EXPECT_EQ(colormap(std::numeric_limits<double>::quiet_NaN()), (Rgb8{255, 0, 255}));
-    EXPECT_EQ(colormapNanColor, (Rgb8{255, 0, 255}));
+TEST(Colormap, NanHasAColorNoValueHas) {
+    const Rgb8 nan = colormap(std::numeric_limits<double>::quiet_NaN());
+    EXPECT_EQ(nan, colormapNanColor);  // the color the legend's key shows for NaN
     for (int i = 0; i <= 4096; ++i) {
         const Rgb8 c = colormap(i / 4096.0);
-        // Far from magenta: more than 100 levels away in some channel.
-        EXPECT_TRUE(c[1] > 100 || c[0] < 155 || c[2] < 155) << "t = " << i / 4096.0;
+        // Far from the NaN color: more than 100 levels away in some channel.
+        int farthest = 0;
+        for (int k = 0; k < 3; ++k) farthest = std::max(farthest, std::abs(int(c[k]) - int(nan[k])));
+        EXPECT_GT(farthest, 100) << "t = " << i / 4096.0;
     }
 }
 

@@ -8,13 +8,15 @@
 
 #include "compare/compare.h"
 #include "compare/components.h"
-#include "report/json_report.h"
 #include "compare/metrics.h"
-#include "report/text_report.h"
 #include "image/aov.h"
+#include "report/json_report.h"
+#include "report/text_report.h"
 
 namespace shadecheck::compare {
 namespace {
+
+using namespace shadecheck::report;  // the writers of the results under test
 
 using image::Frame;
 

@@ -16,13 +16,15 @@
 
 #include "compare/compare.h"
 #include "compare/not_comparable.h"
-#include "report/text_report.h"
 #include "image/exr_io.h"
 #include "image/png_io.h"
+#include "report/text_report.h"
 #include "support/run_command.h"
 
 namespace shadecheck::compare {
 namespace {
+
+using namespace shadecheck::report;  // the writers of the results under test
 
 namespace fs = std::filesystem;
 using image::Frame;

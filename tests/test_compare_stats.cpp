@@ -18,18 +18,20 @@
 #include <unistd.h>
 
 #include "compare/compare.h"
-#include "report/json_report.h"
 #include "compare/metrics.h"
 #include "compare/not_comparable.h"
 #include "compare/rank_histogram.h"
 #include "compare/read_pair.h"
-#include "report/text_report.h"
 #include "image/aov.h"
 #include "image/exr_io.h"
 #include "image/image_error.h"
+#include "report/json_report.h"
+#include "report/text_report.h"
 
 namespace shadecheck::compare {
 namespace {
+
+using namespace shadecheck::report;  // the writers of the results under test
 
 using image::Frame;
 using Names = std::vector<std::string>;
@@ -724,18 +726,27 @@ TEST(CompareReadPair, ReadsBothAndReportsTheReferencesErrorFirst) {
     std::filesystem::remove(b);
 }
 
-TEST(CompareReports, DeterministicResults) {
-    Frame ref(64, 64);
-    Frame test(64, 64);
+TEST(CompareReports, DeterministicResultsForAnyThreadCount) {
+    // 1024 x 512 is past the 2^18 pixels where the statistics go parallel, and errors
+    // spread over eight decades make every float sum depend on its order: a merge in the
+    // order threads finish, or blocks sized by the thread count, changes the figures.
+    Frame ref(1024, 512);
+    Frame test(1024, 512);
     for (const char* c : {"R", "G", "B"}) {
         std::span<float> a = ref.addChannel(c);
         std::span<float> b = test.addChannel(c);
         for (std::size_t i = 0; i < a.size(); ++i) {
             a[i] = static_cast<float>((i * 7919) % 1000) / 1000.0f;
-            b[i] = a[i] + static_cast<float>((i * 104729) % 17) * 1e-4f;
+            b[i] = a[i] + static_cast<float>((i * 104729) % 17) * std::pow(10.0f, -static_cast<float>(i % 8));
         }
     }
-    EXPECT_EQ(toJson(compare(ref, test)).dump(), toJson(compare(ref, test)).dump());
+    CompareOptions options;
+    options.threads = 1;
+    const std::string alone = toJson(compare(ref, test, options)).dump();
+    for (unsigned threads : {2u, 3u, 8u, 0u}) {
+        options.threads = threads;
+        EXPECT_EQ(toJson(compare(ref, test, options)).dump(), alone) << threads << " threads";
+    }
 }
 
 }  // namespace

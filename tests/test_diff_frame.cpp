@@ -10,12 +10,14 @@
 #include <unistd.h>
 
 #include "compare/compare.h"
-#include "report/diff_frame.h"
 #include "image/aov.h"
 #include "image/exr_io.h"
+#include "report/diff_frame.h"
 
-namespace shadecheck::compare {
+namespace shadecheck::report {
 namespace {
+
+using namespace shadecheck::compare;  // the comparisons these writers draw
 
 using image::Frame;
 
@@ -35,7 +37,7 @@ TEST(DiffFrame, SignedDifferencesAndTheirMagnitude) {
     set(test, "R", 1, 2, 0.75f);   // +0.25
     set(test, "G", 1, 2, 0.375f);  // -0.125
     set(test, "B", 3, 0, 0.0f);    // -0.5
-    Result r = compare(ref, test);
+    Result r = compare::compare(ref, test);
     Frame diff = diffFrame(r, ref, test);
 
     EXPECT_EQ(diff.width(), 4);
@@ -58,7 +60,7 @@ TEST(DiffFrame, ErrorsAreExactInDoubleAndRoundedOnceInTheFrame) {
     Frame test = rgb(1, 1, 1.0f + std::ldexp(1.0f, -23));
     set(ref, "G", 0, 0, std::ldexp(1.0f, -30));
     set(test, "G", 0, 0, 1.0f);
-    Result r = compare(ref, test);
+    Result r = compare::compare(ref, test);
     std::vector<double> e = pixelErrors(r, ref, test);
     EXPECT_EQ(e[0], 1.0 - std::ldexp(1.0, -30));
     Frame diff = diffFrame(r, ref, test);
@@ -73,7 +75,7 @@ TEST(DiffFrame, NonFinitePixelsHaveNanError) {
     set(test, "G", 0, 0, std::numeric_limits<float>::quiet_NaN());
     set(ref, "B", 1, 0, std::numeric_limits<float>::infinity());
     set(test, "R", 1, 0, 0.25f);
-    Result r = compare(ref, test);
+    Result r = compare::compare(ref, test);
     Frame diff = diffFrame(r, ref, test);
     EXPECT_TRUE(std::isnan(diff.at("error", 0, 0)));
     EXPECT_TRUE(std::isnan(diff.at("G", 0, 0)));
@@ -91,7 +93,7 @@ TEST(DiffFrame, OnlyTheComparedChannels) {
     set(test, "G", 1, 1, 0.25f);
     CompareOptions options;
     options.channels = {"G"};
-    Result r = compare(ref, test, options);
+    Result r = compare::compare(ref, test, options);
     Frame diff = diffFrame(r, ref, test);
     EXPECT_EQ(diff.channelNames(), (std::vector<std::string>{"G", "error"}));
     EXPECT_EQ(diff.at("error", 0, 0), 0.0f);
@@ -113,7 +115,7 @@ TEST(DiffFrame, ClassChannelHoldsThePixelClasses) {
     };
     Frame ref = frame();
     Frame test = frame();
-    Result r = compare(ref, test);
+    Result r = compare::compare(ref, test);
     ASSERT_EQ(r.pixelClasses.size(), 32u);
     Frame diff = diffFrame(r, ref, test);
     ASSERT_TRUE(diff.hasChannel(diffClassChannel));
@@ -126,13 +128,13 @@ TEST(DiffFrame, ClassChannelHoldsThePixelClasses) {
     EXPECT_EQ(diff.at(diffClassChannel, 7, 0), 3.0f);  // background
     EXPECT_EQ(diff.at(diffClassChannel, 0, 0), 0.0f);  // interior
     EXPECT_EQ(diff.at(diffClassChannel, 2, 0), 1.0f);  // edge between the triangles
-    EXPECT_FALSE(diffFrame(compare(rgb(2, 2, 0), rgb(2, 2, 0)), rgb(2, 2, 0), rgb(2, 2, 0))
+    EXPECT_FALSE(diffFrame(compare::compare(rgb(2, 2, 0), rgb(2, 2, 0)), rgb(2, 2, 0), rgb(2, 2, 0))
                      .hasChannel(diffClassChannel));
 }
 
 TEST(DiffFrame, FramesThatDoNotMatchTheResultAreRefused) {
     Frame ref = rgb(4, 4, 0.5f);
-    Result r = compare(ref, ref);
+    Result r = compare::compare(ref, ref);
     EXPECT_THROW(diffFrame(r, rgb(4, 5, 0.5f), ref), std::invalid_argument);
     Frame noBlue(4, 4);
     noBlue.addChannel("R");
@@ -143,7 +145,7 @@ TEST(DiffFrame, FramesThatDoNotMatchTheResultAreRefused) {
 TEST(DiffFrame, AComparedChannelNamedErrorIsRefused) {
     Frame ref(2, 2);
     ref.addChannel("error", 1.0f);
-    Result r = compare(ref, ref);
+    Result r = compare::compare(ref, ref);
     EXPECT_THROW(diffFrame(r, ref, ref), std::invalid_argument);
 }
 
@@ -152,7 +154,7 @@ TEST(DiffFrame, SurvivesAnExrRoundTripBitForBit) {
     Frame test = rgb(5, 4, 0.5f);
     set(test, "B", 4, 3, 0.1f);
     set(test, "R", 2, 1, std::numeric_limits<float>::quiet_NaN());
-    Result r = compare(ref, test);
+    Result r = compare::compare(ref, test);
     Frame diff = diffFrame(r, ref, test);
     const auto path = std::filesystem::temp_directory_path() /
                       ("shadecheck-diff-" + std::to_string(::getpid()) + ".exr");
@@ -172,4 +174,4 @@ TEST(DiffFrame, SurvivesAnExrRoundTripBitForBit) {
 }
 
 }  // namespace
-}  // namespace shadecheck::compare
+}  // namespace shadecheck::report

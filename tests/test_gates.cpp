@@ -1,5 +1,5 @@
 // Tests of gates (compare/gate.h), their aggregation over a run (compare/suite.h) and
-// the run's reports (compare/suite_report.h: text, JSON, JUnit XML).
+// the run's reports (report/suite_report.h: text, JSON, JUnit XML).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,12 +13,14 @@
 #include "compare/finite_check.h"
 #include "compare/gate.h"
 #include "compare/suite.h"
-#include "report/suite_report.h"
 #include "image/aov.h"
 #include "image/image_error.h"
+#include "report/suite_report.h"
 
 namespace shadecheck::compare {
 namespace {
+
+using namespace shadecheck::report;  // the writers of the results under test
 
 using image::Frame;
 
@@ -261,7 +263,7 @@ TEST(SuiteReport, WritesAreAtomicAndNameThePath) {
     try {
         writeJunit(sampleReport(), dir / "missing" / "r.xml");
         FAIL() << "wrote into a missing folder";
-    } catch (const image::ImageError& e) {
+    } catch (const image::FileError& e) {
         EXPECT_NE(std::string(e.what()).find("missing/r.xml"), std::string::npos) << e.what();
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "missing"));

@@ -11,18 +11,20 @@
 #include <unistd.h>
 
 #include "compare/compare.h"
-#include "report/heatmap.h"
-#include "report/heatmap_legend.h"
-#include "report/pixel_font.h"
 #include "image/aov.h"
 #include "image/exr_io.h"
 #include "image/image_error.h"
 #include "image/png_io.h"
+#include "report/heatmap.h"
+#include "report/heatmap_legend.h"
+#include "report/pixel_font.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 
-namespace shadecheck::compare {
+namespace shadecheck::report {
 namespace {
+
+using namespace shadecheck::compare;  // the comparisons these writers draw
 
 using shadecheck::test_support::TempDir;
 
@@ -122,7 +124,7 @@ TEST(Heatmap, KnownErrorsGetTheColormapsColors) {
     set(test, "R", 3, 4, 0.5001f);  // smaller: the max over channels is G's
     set(test, "B", 10, 2, 0.499f);  // ~1e-3: a quarter
     set(test, "R", 12, 12, 1.5f);   // 1: the top
-    Result r = compare(ref, test);
+    Result r = compare::compare(ref, test);
     Heatmap h = renderHeatmap(r, ref, test, fourDecades);
     EXPECT_EQ(h.layout.zoom, 20);  // 16 pixels enlarged to 320
     EXPECT_EQ(heatAt(h, 3, 4), expectedColor(0.51f - 0.5, h.layout.scale));
@@ -144,7 +146,7 @@ TEST(Heatmap, NanAndInfinityAreFlagged) {
     Frame test = rgb(16, 16, 0.5f);
     set(test, "B", 5, 5, std::numeric_limits<float>::quiet_NaN());
     set(ref, "R", 6, 5, std::numeric_limits<float>::infinity());
-    Result r = compare(ref, test);
+    Result r = compare::compare(ref, test);
     Heatmap h = renderHeatmap(r, ref, test);
     EXPECT_EQ(heatAt(h, 5, 5), image::colormapNanColor);
     EXPECT_EQ(heatAt(h, 6, 5), image::colormapNanColor);
@@ -169,7 +171,7 @@ TEST(Heatmap, BackgroundIsGreyAndAPerfectSurfaceIsNot) {
     Frame ref = halfCovered();
     Frame test = halfCovered();
     set(test, "R", 4, 4, 0.35f);
-    Result r = compare(ref, test, {});
+    Result r = compare::compare(ref, test, {});
     ASSERT_FALSE(r.pixelClasses.empty());
     ASSERT_EQ(r.pixelClasses[20 * 24 + 20], PixelClass::background);
     Heatmap h = renderHeatmap(r, ref, test);
@@ -185,7 +187,7 @@ TEST(Heatmap, BackgroundIsGreyAndAPerfectSurfaceIsNot) {
 
 // A result with one hand-made region per detector, at known boxes.
 Result withRegions(const Frame& ref, const Frame& test) {
-    Result r = compare(ref, test);
+    Result r = compare::compare(ref, test);
     auto region = [](int minX, int minY, int maxX, int maxY) {
         Region g;
         g.minX = minX;
@@ -254,7 +256,7 @@ TEST(Heatmap, LegendBelowTheImage) {
     Frame ref = rgb(40, 30, 0.5f);
     Frame test = rgb(40, 30, 0.5f);
     set(test, "G", 1, 1, 0.6f);
-    Heatmap h = renderHeatmap(compare(ref, test), ref, test);
+    Heatmap h = renderHeatmap(compare::compare(ref, test), ref, test);
     const HeatmapLayout& l = h.layout;
     EXPECT_EQ(l.image.width, 320);
     EXPECT_EQ(l.image.height, 240);
@@ -292,7 +294,7 @@ TEST(Heatmap, SizesFromOnePixelTo4K) {
         Frame ref = rgb(c.width, c.height, 0.5f);
         Frame test = rgb(c.width, c.height, 0.5f);
         set(test, "R", c.width - 1, c.height - 1, 1.5f);  // error 1: the auto scale's top
-        Heatmap h = renderHeatmap(compare(ref, test), ref, test);
+        Heatmap h = renderHeatmap(compare::compare(ref, test), ref, test);
         EXPECT_EQ(h.layout.zoom, c.zoom) << c.width << "x" << c.height;
         EXPECT_EQ(h.layout.textScale, c.textScale) << c.width << "x" << c.height;
         EXPECT_EQ(h.picture.width(), c.canvasWidth) << c.width << "x" << c.height;
@@ -303,7 +305,7 @@ TEST(Heatmap, SizesFromOnePixelTo4K) {
 
 TEST(Heatmap, FramesThatDoNotMatchTheResultAreRefused) {
     Frame ref = rgb(8, 8, 0.5f);
-    Result r = compare(ref, ref);
+    Result r = compare::compare(ref, ref);
     EXPECT_THROW(renderHeatmap(r, rgb(8, 9, 0.5f), ref), std::invalid_argument);
     EXPECT_THROW(renderHeatmap(r, ref, ref, HeatmapOptions{1.0, 0.5}), std::invalid_argument);
 }
@@ -313,7 +315,7 @@ TEST(Heatmap, WrittenAsThePngOfItsPixels) {
     Frame ref = rgb(20, 10, 0.5f);
     Frame test = rgb(20, 10, 0.5f);
     set(test, "G", 3, 3, 0.25f);
-    Result r = compare(ref, test);
+    Result r = compare::compare(ref, test);
     const auto png = dir.path / "h.png";
     writeHeatmap(r, ref, test, png);
     const Heatmap h = renderHeatmap(r, ref, test);
@@ -391,4 +393,4 @@ TEST(Heatmap, CompareCommandWritesHeatmapAndDiff) {
 }
 
 }  // namespace
-}  // namespace shadecheck::compare
+}  // namespace shadecheck::report

@@ -1,4 +1,4 @@
-// Tests of the HTML report (compare/html_report.h): the encodings the page decodes
+// Tests of the HTML report (report/html_report.h): the encodings the page decodes
 // (half floats, delta-coded byte planes, zlib, base64), the page's data decoded back
 // as the page's script decodes it, self-containment, and escaping.
 #include <cmath>
@@ -14,12 +14,14 @@
 #include <zlib.h>
 
 #include "compare/compare.h"
-#include "report/html_report.h"
 #include "compare/suite.h"
 #include "image/aov.h"
+#include "report/html_report.h"
 
-namespace shadecheck::compare {
+namespace shadecheck::report {
 namespace {
+
+using namespace shadecheck::compare;  // the comparisons these writers draw
 
 using namespace html_detail;
 using image::Frame;
@@ -417,4 +419,4 @@ TEST(HtmlReport, RefusesWhatItCannotDraw) {
 }
 
 }  // namespace
-}  // namespace shadecheck::compare
+}  // namespace shadecheck::report

@@ -1,16 +1,17 @@
-// Tests of the light orbit (bench/sweep/light_orbit.h): the arc's angles, what each
+// Tests of the light orbit (verify/light_orbit.h): the arc's angles, what each
 // kind of light keeps and what turns, and the renders along it.
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
-#include "verify/light_orbit.h"
 #include "scenes/parser.h"
+#include "verify/light_orbit.h"
 
-namespace shadecheck::bench {
+namespace shadecheck::verify {
 namespace {
 
 using scenes::Light;
@@ -85,10 +86,15 @@ TEST(LightOrbit, SpotLightsBeamTurnsWithIt) {
     expectNear({0.0f, 0.0f, -1.0f}, turned.direction);  // still aimed at it
 }
 
-TEST(LightOrbit, LightOnTheAxisStaysPut) {
+TEST(LightOrbit, ALightOffTheAxisTurnsToTheAzimuthALightOnItStaysPut) {
+    // A light just off the vertical axis still turns: from azimuth 0 (towards the eye,
+    // +z) to 60 degrees, keeping its elevation; one exactly on the axis has no azimuth.
+    const Light nearAxis = directional(glm::normalize(glm::vec3{0.0f, 1.0f, 1e-3f}));
+    const Light turned = orbitLight(nearAxis, {0.0f, 0.0f, -5.0f}, 60.0);
+    EXPECT_NEAR(std::atan2(turned.direction.x, turned.direction.z), std::numbers::pi / 3.0, 1e-5);
+    EXPECT_NEAR(turned.direction.y, nearAxis.direction.y, 1e-6);
     const Light above = directional({0.0f, 1.0f, 0.0f});
-    const Light turned = orbitLight(above, {0.0f, 0.0f, -5.0f}, 60.0);
-    EXPECT_EQ(above.direction, turned.direction);
+    EXPECT_EQ(orbitLight(above, {0.0f, 0.0f, -5.0f}, 60.0).direction, above.direction);
 }
 
 TEST(LightOrbit, RendersEveryFrameInEveryModeAndTheHighlightMoves) {
@@ -146,4 +152,4 @@ TEST(LightOrbit, SceneWithoutLightsIsRefused) {
 }
 
 }  // namespace
-}  // namespace shadecheck::bench
+}  // namespace shadecheck::verify

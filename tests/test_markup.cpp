@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-namespace shadecheck::compare {
+namespace shadecheck::report {
 namespace {
 
 TEST(Markup, TheFiveMarkupCharactersBecomeEntities) {
@@ -27,4 +27,4 @@ TEST(Markup, OtherBytesPassThrough) {
 }
 
 }  // namespace
-}  // namespace shadecheck::compare
+}  // namespace shadecheck::report

@@ -632,35 +632,22 @@ TEST(Tessellation, DefaultGivesAUnitSphereAboutTwoThousandTriangles) {
     EXPECT_LE(scene.triangleCount(), 2500u);
 }
 
-TEST(Expect, StoredWithModeMetricOpAndValue) {
-    Scene scene = parseBody("expect gouraud missed_highlight.count >= 1\nexpect phong interior.max <= 1e-4\n");
+TEST(Expect, StoredWithModeAndTheGateAsWritten) {
+    Scene scene = parseBody("expect gouraud missed_highlight.count >= 1\nexpect phong  interior.max\t<=  1e-4\n");
     ASSERT_EQ(scene.expectations.size(), 2u);
     const Expectation& first = scene.expectations[0];
     EXPECT_EQ(first.mode, ShadingMode::gouraud);
-    EXPECT_EQ(first.metric, "missed_highlight.count");
-    EXPECT_EQ(first.op, CompareOp::greaterEqual);
-    EXPECT_EQ(first.value, 1.0);
+    EXPECT_EQ(first.gateText(), "missed_highlight.count >= 1");
     EXPECT_EQ(first.location.line, 3);
-    EXPECT_TRUE(first.holdsFor(1.0));
-    EXPECT_FALSE(first.holdsFor(0.0));
     const Expectation& second = scene.expectations[1];
     EXPECT_EQ(second.mode, ShadingMode::phong);
-    EXPECT_EQ(second.metric, "interior.max");
-    EXPECT_EQ(second.op, CompareOp::lessEqual);
-    EXPECT_NEAR(second.value, 1e-4, 1e-9);
+    // Each word where it stands, whatever the spacing: errors point at it.
+    EXPECT_EQ(second.metric.text, "interior.max");
+    EXPECT_EQ(second.metric.location.column, 15);
+    EXPECT_EQ(second.op.location.column, 28);
+    EXPECT_EQ(second.bound.text, "1e-4");
+    EXPECT_EQ(second.bound.location.column, 32);
     EXPECT_EQ(second.location.line, 4);
-}
-
-TEST(Expect, ThresholdIsTheNumberWrittenNotItsFloat) {
-    // Expectation::value is a double and the gate compares doubles: a measured 1e-4
-    // must pass `<= 1e-4`, and a PSNR of 40.099999 must fail `>= 40.1`. Rounding the
-    // threshold through a float (1e-4 -> 9.99999975e-05, 40.1 -> 40.0999985) breaks both.
-    Scene scene = parseBody("expect phong interior.max <= 1e-4\nexpect phong overall.psnr >= 40.1\n");
-    ASSERT_EQ(scene.expectations.size(), 2u);
-    EXPECT_DOUBLE_EQ(scene.expectations[0].value, 1e-4);
-    EXPECT_TRUE(scene.expectations[0].holdsFor(1e-4));
-    EXPECT_DOUBLE_EQ(scene.expectations[1].value, 40.1);
-    EXPECT_FALSE(scene.expectations[1].holdsFor(40.099999));
 }
 
 TEST(SceneCommands, OutputShadingAndMaxdepthAreStored) {

@@ -1,4 +1,4 @@
-// Tests of the accuracy-vs-time sweep (bench/sweep/): its Pareto front, its target
+// Tests of the accuracy-vs-time sweep (verify/sweep.h): its Pareto front, its target
 // query, its reports and plots, end to end through `shadecheck sweep`, and the
 // highlight law's direction.
 #include <cmath>
@@ -9,13 +9,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "verify/highlight_law.h"
-#include "verify/sweep.h"
 #include "report/svg_plot.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
+#include "verify/highlight_law.h"
+#include "verify/sweep.h"
 
-namespace shadecheck::bench {
+namespace shadecheck::verify {
 namespace {
 
 using test_support::readWholeFile;
@@ -152,4 +152,4 @@ TEST(SweepCommand, TheHighlightLawMissesMoreOnCoarserMeshesAndTighterLobes) {
 }
 
 }  // namespace
-}  // namespace shadecheck::bench
+}  // namespace shadecheck::verify

@@ -1,12 +1,12 @@
 // The verify library without the command: gates read from expect lines with compare's
 // grammar (errors at the word), the comparisons gates resolve to, the budget gate, the
 // effects the rasterizer shows, and a case's comparisons and gates on a small scene.
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "compare/metrics.h"
-#include "compare/number_format.h"
 #include "raster/raster_renderer.h"
 #include "scenes/parser.h"
 #include "scenes/scene_error.h"
@@ -20,8 +20,9 @@ namespace {
 using namespace shadecheck;
 
 const std::string header =
-    "size 32 24\ncamera 0 0 4 0 0 0 0 1 0 45\n"
-    "directional 0 0 1 1 1 1\ndiffuse 0.5 0.5 0.5\nspecular 0.3 0.3 0.3\nshininess 20\nsphere 0 0 0 1\n";
+    "size 64 48\ncamera 0 0 4 0 0 0 0 1 0 45\n"
+    "directional 0 0 1 1 1 1\ndiffuse 0.5 0.5 0.5\nspecular 0.3 0.3 0.3\nshininess 20\n"
+    "vertex -1 -1 0\nvertex 1 -1 0\nvertex 1 1 0\nvertex -1 1 0\ntri 0 1 2\ntri 0 2 3\n";  // a quad: two big triangles
 
 scenes::Scene parse(const std::string& text) { return scenes::parseSceneText(text, "t.scene", "."); }
 
@@ -36,13 +37,26 @@ TEST(VerifyGates, ExpectLinesReadWithCompareGrammar) {
     EXPECT_EQ(phong[0].metric, "interior.max");
     EXPECT_EQ(phong[0].op, compare::GateOp::lessEqual);
     EXPECT_EQ(phong[0].value, 1e-4);
-    EXPECT_EQ(phong[0].origin, "t.scene:9:1");
+    EXPECT_EQ(phong[0].origin, "t.scene:14:1");
     EXPECT_EQ(phong[1].comparison, "implementation");  // error statistics default to the implementation
     EXPECT_EQ(phong[1].op, compare::GateOp::less);
     const std::vector<compare::Gate> gouraud = verify::expectedGates(scene, scenes::ShadingMode::gouraud);
     ASSERT_EQ(gouraud.size(), 1u);
     EXPECT_EQ(gouraud[0].comparison, "model");  // detectors default to the model comparison
     EXPECT_TRUE(verify::expectedGates(scene, scenes::ShadingMode::flat).empty());
+}
+
+TEST(VerifyGates, TheBoundIsTheNumberWrittenNotItsFloat) {
+    // The gate compares doubles: a measured 1e-4 must pass `<= 1e-4`, and a PSNR of
+    // 40.099999 must fail `>= 40.1`. Rounding the bound through a float (1e-4 ->
+    // 9.99999975e-05, 40.1 -> 40.0999985) breaks both.
+    const scenes::Scene scene = parse(header + "expect phong interior.max <= 1e-4\nexpect phong overall.psnr >= 40.1\n");
+    const std::vector<compare::Gate> gates = verify::expectedGates(scene, scenes::ShadingMode::phong);
+    ASSERT_EQ(gates.size(), 2u);
+    EXPECT_EQ(gates[0].value, 1e-4);
+    EXPECT_TRUE(gates[0].holdsFor(1e-4));
+    EXPECT_EQ(gates[1].value, 40.1);
+    EXPECT_FALSE(gates[1].holdsFor(40.099999));
 }
 
 struct BadExpect {
@@ -61,7 +75,7 @@ TEST_P(VerifyBadExpect, IsAnErrorAtItsWord) {
         verify::checkExpectations(scene);
         FAIL() << "no error for " << bad.line;
     } catch (const scenes::SceneError& error) {
-        EXPECT_EQ(error.location.line, 8);
+        EXPECT_EQ(error.location.line, 13);  // the line after the header's twelve
         EXPECT_EQ(error.location.column, bad.column) << error.what();
         for (const std::string& word : bad.mentions) EXPECT_NE(std::string(error.what()).find(word), std::string::npos) << error.what();
     }
@@ -88,8 +102,10 @@ TEST(VerifyGates, BudgetGateQuotesTheFormulaItEvaluates) {
     EXPECT_EQ(gate.value, shading::implementationErrorBudget(20.0, scene.lightingScale()));
     // The quoted text and the constants are one formula.
     const std::string formula = shading::implementationErrorBudgetFormula;
-    EXPECT_NE(formula.find(compare::formatNumber(shading::budgetFloor)), std::string::npos) << formula;
-    EXPECT_NE(formula.find(compare::formatNumber(shading::budgetPerShininess)), std::string::npos) << formula;
+    double floor = 0.0, perShininess = 0.0;
+    ASSERT_EQ(std::sscanf(formula.c_str(), "budget (%lf + %lf s) max(A, 1)", &floor, &perShininess), 2) << formula;
+    EXPECT_EQ(floor, shading::budgetFloor);
+    EXPECT_EQ(perShininess, shading::budgetPerShininess);
     EXPECT_EQ(gate.origin.rfind(formula, 0), 0u) << gate.origin;
 }
 
@@ -122,7 +138,7 @@ TEST(Verifier, ACaseHasItsComparisonsAndGatesInOrder) {
         EXPECT_EQ(c.gates.front().gate.metric, "interior.max");  // the budget first
         EXPECT_EQ(c.gates[1].gate.metric, "non_finite_values");
         EXPECT_EQ(c.gates.back().gate.origin, "--warn-gate");
-        EXPECT_EQ(c.verdict(), compare::Verdict::pass) << c.gates.front().text;
+        for (const compare::GateOutcome& gate : c.gates) EXPECT_EQ(gate.verdict, compare::Verdict::pass) << gate.text;
     }
     EXPECT_EQ(cases[0].gates.size(), 3u);  // gouraud: no expect line of its own
     EXPECT_EQ(cases[1].gates.size(), 4u);

@@ -1,13 +1,13 @@
 #include "verify/mutation_matrix.h"
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
 #include "compare/number_format.h"
 #include "report/json_report.h"
+#include "verify/clock.h"
 #include "verify/verifier.h"
 
 namespace shadecheck::verify {
@@ -15,7 +15,6 @@ namespace shadecheck::verify {
 namespace {
 
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
 const compare::GateOutcome* firstBreach(const compare::SuiteCase& c) {
     for (const compare::GateOutcome& gate : c.gates) {

@@ -2,7 +2,6 @@
 #include "verify/sweep.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -11,22 +10,18 @@
 
 #include "compare/compare.h"
 #include "compare/number_format.h"
-#include "report/json_report.h"
 #include "image/aov.h"
 #include "raster/raster_renderer.h"
 #include "raytrace/tracer.h"
+#include "report/json_report.h"
 #include "scenes/tessellation.h"
+#include "verify/clock.h"
 
 namespace shadecheck::verify {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using scenes::ShadingMode;
-
-double msSince(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // The median of the samples (the mean of the middle two for an even count): robust to
 // the one slow frame a noisy VM throws in.

@@ -1,21 +1,16 @@
 #include "verify/verifier.h"
 
-#include <chrono>
 
 #include "compare/compare.h"
 #include "raytrace/tracer.h"
+#include "verify/clock.h"
 #include "verify/gates.h"
 
 namespace shadecheck::verify {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using scenes::ShadingMode;
-
-double msSince(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 TracedFrame traceTimed(const scenes::Scene& scene, raytrace::TraceShading shading, const scenes::Effects& effects) {
     raytrace::TraceOptions options;

@@ -1,5 +1,5 @@
 // shadecheck report viewer. Reads the JSON in #report-data (written by
-// compare/html_report.cpp) and the base64 blobs in #blob-N; draws one case at a time.
+// report/html_report.cpp) and the base64 blobs in #blob-N; draws one case at a time.
 // Blob encodings ("encoding" in data.blobs[N]):
 //   png    - a PNG file, used as a data: URI;
 //   planes - a zlib stream (DecompressionStream "deflate") of planes in the listed
@@ -35,7 +35,7 @@
   function verdictBadge(verdict, text) {
     return element('span', { class: 'verdict ' + verdict }, text || verdict);
   }
-  // JSON numbers, or "inf" / "-inf" / "nan" (compare/json_schema.md), or null.
+  // JSON numbers, or "inf" / "-inf" / "nan" (report/json_schema.md), or null.
   function num(v) {
     if (v === null || v === undefined) return null;
     if (typeof v === 'number') return v;
