@@ -728,16 +728,21 @@ TEST(CompareReadPair, ReadsBothAndReportsTheReferencesErrorFirst) {
 
 TEST(CompareReports, DeterministicResultsForAnyThreadCount) {
     // 1024 x 512 is past the 2^18 pixels where the statistics go parallel, and errors
-    // spread over eight decades make every float sum depend on its order: a merge in the
-    // order threads finish, or blocks sized by the thread count, changes the figures.
+    // spread over eight decades make every double sum depend on its grouping: a merge in
+    // the order threads finish, or an accumulator per thread, changes the figures.
     Frame ref(1024, 512);
     Frame test(1024, 512);
     for (const char* c : {"R", "G", "B"}) {
         std::span<float> a = ref.addChannel(c);
         std::span<float> b = test.addChannel(c);
+        std::uint32_t state = 12345u;
+        auto next = [&state] {  // a small LCG: values in [0, 1) with every mantissa bit used
+            state = state * 1664525u + 1013904223u;
+            return static_cast<float>(state >> 8) / 16777216.0f;
+        };
         for (std::size_t i = 0; i < a.size(); ++i) {
-            a[i] = static_cast<float>((i * 7919) % 1000) / 1000.0f;
-            b[i] = a[i] + static_cast<float>((i * 104729) % 17) * std::pow(10.0f, -static_cast<float>(i % 8));
+            a[i] = next() * std::pow(10.0f, -static_cast<float>(i % 5));
+            b[i] = a[i] + next() * std::pow(10.0f, -static_cast<float>(i % 8));
         }
     }
     CompareOptions options;
