@@ -10,6 +10,7 @@ add_library(raytrace STATIC
   eye_scene.cpp
   frame_loop.cpp
   lights.cpp
+  ray_check.cpp
   shade.cpp
   surface.cpp
   tracer.cpp
@@ -26,3 +27,9 @@ set_source_files_properties(block_tracer.cpp camera_rays.cpp shade.cpp surface.c
 # the benchmark uses to time raw rtcIntersect16 on the tracer's own BVH and rays, over
 # the same TBB tiling as the frame loop.
 target_link_libraries(raytrace PUBLIC scenes image embree TBB::tbb PRIVATE shading)
+# Every ray is checked before each Embree call in Debug builds (no NDEBUG) and in the
+# sanitizer build, which is RelWithDebInfo (NDEBUG set): raytrace/ray_check.h. Public,
+# so that tests of the check see it as the library does.
+if(SHADECHECK_SANITIZE)
+  target_compile_definitions(raytrace PUBLIC SHADECHECK_CHECK_RAYS)
+endif()

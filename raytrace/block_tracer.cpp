@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "image/aov.h"
+#include "raytrace/ray_check.h"
 #include "raytrace/shade.h"
 
 namespace shadecheck::raytrace {
@@ -122,6 +123,7 @@ void BlockTracer::castShadows(const SurfacePacket& points, RayCounts& counts) {
             }
             setRay(rays, i, o, d, 0.0f, tfar);
         }
+        RAYTRACE_CHECK_RAYS16(valid, rays, "rtcOccluded16");
         rtcOccluded16(valid, scene.handle(), &context, &rays);
         counts.shadow += static_cast<std::uint64_t>(cast);
         for (int i = 0; i < lanes; ++i) {
@@ -149,6 +151,7 @@ void BlockTracer::castPrimary(const PrimaryRays& rays, float tnear, float tfar, 
     for (int i = 0; i < lanes; ++i) {
         setRayHit(hits.packet, i, glm::vec3(0.0f), rays.direction.at(i), tnear, tfar);
     }
+    RAYTRACE_CHECK_RAYS16(hits.valid, hits.packet.ray, "rtcIntersect16 (primary)");
     rtcIntersect16(hits.valid, scene.handle(), &context, &hits.packet);
     counts.primary += static_cast<std::uint64_t>(cast);
     prefetchSurfaces(scene, hits.packet, hits.valid);
@@ -219,6 +222,7 @@ void BlockTracer::finish(PrimaryHits& hits, PacketSamples& out, RayCounts& count
             ++bounces;
         }
         if (bounces == 0) break;
+        RAYTRACE_CHECK_RAYS16(valid, packet.ray, "rtcIntersect16 (mirror)");
         rtcIntersect16(valid, scene.handle(), &context, &packet);
         counts.reflection += static_cast<std::uint64_t>(bounces);
     }
