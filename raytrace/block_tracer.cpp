@@ -43,9 +43,11 @@ glm::vec3 direction(const RTCRayHit16& p, int i) { return {p.ray.dir_x[i], p.ray
 // Secondary rays leave from just off the surface, on the side they travel to, along
 // the geometric normal (not the interpolated one, which can point into the surface
 // near silhouettes): a tnear epsilon alone left acne in PLATFORM_FACTS.md's probe.
+// Kept within Embree's range (ray_check.h): a hit on its edge would step past it.
 glm::vec3 offsetOrigin(const SurfacePacket& points, int i, glm::vec3 side, float offset) {
     glm::vec3 n = glm::normalize(points.geometricNormal.at(i));
-    return points.position.at(i) + offset * (glm::dot(n, side) < 0.0f ? -n : n);
+    const glm::vec3 origin = points.position.at(i) + offset * (glm::dot(n, side) < 0.0f ? -n : n);
+    return glm::clamp(origin, glm::vec3(-largestRayCoordinate), glm::vec3(largestRayCoordinate));
 }
 
 // to[i] = from[i] at the lanes with a hit, background elsewhere: one vector loop (a

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <initializer_list>
 
+#include "raytrace/ray_check.h"
 #include "scenes/camera.h"
 
 namespace shadecheck::raytrace {
@@ -54,7 +56,15 @@ RTCGeometry newTriangleGeometry(RTCDevice device, const EyeObject& object) {
 EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool analyticSpheres) {
     const glm::mat4& view = scene.camera.view;
     objects.reserve(scene.objects.size());
+    // The extent of what Embree can hit: it leaves out triangles with a vertex beyond
+    // its range (ray_check.h), so such a vertex is not counted, or one at 1e30 would
+    // start every secondary ray 1e26 off its surface (and outside Embree's range).
     float extent = 0.0f;
+    auto include = [&extent](std::initializer_list<float> coordinates) {
+        float largest = 0.0f;
+        for (float c : coordinates) largest = std::max(largest, std::abs(c));
+        if (largest <= largestRayCoordinate) extent = std::max(extent, largest);
+    };
     for (const scenes::Object& object : scene.objects) {
         if (analyticSpheres && object.sphere) {
             EyeObject eye;
@@ -62,15 +72,11 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
             eye.material = object.material;
             eye.ellipsoid = makeEllipsoid(glm::dmat4(view) * glm::dmat4(object.model), *object.sphere);
             const RTCBounds& b = eye.ellipsoid->eyeBounds;
-            for (float c : {b.lower_x, b.lower_y, b.lower_z, b.upper_x, b.upper_y, b.upper_z}) {
-                extent = std::max(extent, std::abs(c));
-            }
+            include({b.lower_x, b.lower_y, b.lower_z, b.upper_x, b.upper_y, b.upper_z});
             objects.push_back(std::move(eye));
         } else {
             objects.push_back(toEyeSpace(object, view));
-            for (glm::vec3 p : objects.back().positions) {
-                extent = std::max({extent, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-            }
+            for (glm::vec3 p : objects.back().positions) include({p.x, p.y, p.z});
         }
     }
     if (extent > 0.0f) offset = 1e-4f * extent;

@@ -60,9 +60,9 @@ public:
     // How far secondary rays start off the surface, along the geometric normal.
     // A fixed epsilon is wrong for both a tiny and a huge scene: the rounding error of
     // a hit point grows with its coordinates, so the offset is 1e-4 times the largest
-    // eye-space coordinate of the geometry (PLATFORM_FACTS.md: 1e-4 on a unit-sized
-    // scene gave no acne where a tnear epsilon did). That is ~1000x float's relative
-    // precision and far below any feature of the course scenes.
+    // eye-space coordinate of the geometry Embree can hit (PLATFORM_FACTS.md: 1e-4 on a
+    // unit-sized scene gave no acne where a tnear epsilon did). That is ~1000x float's
+    // relative precision and far below any feature of the course scenes.
     float rayOffset() const { return offset; }
 
 private:

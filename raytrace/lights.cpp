@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "raytrace/ray_check.h"
+
 namespace shadecheck::raytrace {
 
 std::vector<TraceLight> prepareLights(const std::vector<scenes::Light>& lights, const scenes::Effects& simulated) {
@@ -32,10 +34,19 @@ std::vector<TraceLight> prepareLights(const std::vector<scenes::Light>& lights, 
 }
 
 ShadowSegment shadowSegment(const TraceLight& light, glm::vec3 origin) {
-    if (light.kind == TraceLight::Kind::directional) {
-        return {light.direction, std::numeric_limits<float>::infinity()};
-    }
-    return {light.position - origin, 1.0f};
+    constexpr float infinity = std::numeric_limits<float>::infinity();
+    if (light.kind == TraceLight::Kind::directional) return {light.direction, infinity};
+    const glm::vec3 offset = light.position - origin;
+    const bool inRange = std::abs(offset.x) <= largestRayCoordinate && std::abs(offset.y) <= largestRayCoordinate &&
+                         std::abs(offset.z) <= largestRayCoordinate;  // false for an overflowed offset
+    if (inRange) return {offset, 1.0f};
+    // Farther than 1.8e18 on some axis: in double, where neither the offset (up to
+    // 2 FLT_MAX) nor its squared length overflows; distance > 1.8e18, so no division by 0.
+    const glm::dvec3 far = glm::dvec3(light.position) - glm::dvec3(origin);
+    const double distance = glm::length(far);
+    const glm::vec3 direction(far / distance);
+    constexpr double largestFloat = std::numeric_limits<float>::max();
+    return {direction, distance <= largestFloat ? static_cast<float>(distance) : infinity};
 }
 
 }  // namespace shadecheck::raytrace

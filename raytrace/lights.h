@@ -31,10 +31,14 @@ struct TraceLight {
 // same float").
 std::vector<TraceLight> prepareLights(const std::vector<scenes::Light>& lights, const scenes::Effects& simulated);
 
-// The shadow ray from origin towards a light: origin + t * direction, 0 < t < tfar.
-// A point or spot light is only hidden by surfaces closer than itself: direction is
-// the unnormalized offset to the light and tfar = 1, so t = 1 is the light. A
-// directional light is at infinity.
+// The shadow ray from origin towards a light: origin + t * direction, 0 < t < tfar,
+// a ray Embree takes (raytrace/ray_check.h) for any finite origin within its range and
+// any finite light. A point or spot light is only hidden by surfaces closer than
+// itself: direction is the unnormalized offset to the light and tfar = 1, so t = 1 is
+// the light; where the offset has a coordinate beyond Embree's range (a light farther
+// than about 1e18), the unit direction (in double) and tfar = the distance. A light
+// whose distance is beyond float's range, and a directional light, are at infinity:
+// the unit direction and tfar = infinity (docs/PRECISION.md, section 8).
 struct ShadowSegment {
     glm::vec3 direction;
     float tfar;
