@@ -4,6 +4,7 @@
 #include <string>
 
 #include "scenes/camera.h"
+#include "scenes/light_order.h"
 #include "raster/check.h"
 #include "raster/gl.h"
 #include "raster/gl_check.h"
@@ -30,7 +31,9 @@ ObjectUniforms objectUniforms(const scenes::Camera& camera, const scenes::Object
 
 LightUniforms lightUniforms(const scenes::Scene& scene) {
     LightUniforms lights;
-    for (const scenes::Light& light : scene.lights) {
+    // Each kind's array in the order the shader's loop over it sums (scenes/light_order.h).
+    for (std::size_t index : scenes::lightSumOrder(scene.lights)) {
+        const scenes::Light& light = scene.lights[index];
         switch (light.type) {
             case scenes::LightType::directional: {
                 DirectionalLightUniforms u{};

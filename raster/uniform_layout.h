@@ -104,8 +104,9 @@ static_assert(sizeof(SpotLightUniforms) == 80);
 // transform is singular.
 ObjectUniforms objectUniforms(const scenes::Camera& camera, const scenes::Object& object);
 
-// The scene's lights split by kind, each kind in scene order: the order the shader
-// sums them in (raster/shaders/lighting.glsl).
+// The scene's lights split by kind, each kind in the order the shader sums it
+// (raster/shaders/lighting.glsl: the kinds one after another), which is
+// scenes/light_order.h's: lightSumOrder is directional, then point, then spot.
 struct LightUniforms {
     std::vector<DirectionalLightUniforms> directional;
     std::vector<PointLightUniforms> point;

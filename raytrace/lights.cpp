@@ -4,13 +4,15 @@
 #include <limits>
 
 #include "raytrace/ray_check.h"
+#include "scenes/light_order.h"
 
 namespace shadecheck::raytrace {
 
 std::vector<TraceLight> prepareLights(const std::vector<scenes::Light>& lights, const scenes::Effects& simulated) {
     std::vector<TraceLight> prepared;
     prepared.reserve(lights.size());
-    for (const scenes::Light& light : lights) {
+    for (std::size_t index : scenes::lightSumOrder(lights)) {
+        const scenes::Light& light = lights[index];
         TraceLight t;
         t.position = light.position;
         t.direction = light.direction;

@@ -29,6 +29,8 @@ struct TraceLight {
 // nearest the true cosine: the rasterizer must pass the same float (shading/
 // blinn_phong.glsl: "compute it once on the CPU, so both engines test against the
 // same float").
+// In the order both engines sum the lights (scenes/light_order.h: directional, point,
+// spot, each kind in scene order), which the shading follows light by light.
 std::vector<TraceLight> prepareLights(const std::vector<scenes::Light>& lights, const scenes::Effects& simulated);
 
 // The shadow ray from origin towards a light: origin + t * direction, 0 < t < tfar,

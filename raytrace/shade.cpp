@@ -24,7 +24,8 @@ sh::LightSample sampleLight(const TraceLight& light, glm::vec3 surface) {
     return sh::directionalLight(light.direction, glm::vec3(0.0f));
 }
 
-// Sum over the visible lights, in scene order (as the shader's loop adds them).
+// Sum over the visible lights in the order prepareLights gave them, which is the
+// shader's: directional, point, spot, each kind in scene order (scenes/light_order.h).
 sh::LightTerms directLight(const std::vector<TraceLight>& lights, const std::uint8_t* visible,
                            const scenes::Material& m, glm::vec3 position, glm::vec3 normal, glm::vec3 toEye) {
     sh::LightTerms total = sh::noLight();

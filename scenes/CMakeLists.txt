@@ -7,6 +7,7 @@ add_library(scenes STATIC
   command_reader.cpp
   camera.cpp
   float_checks.cpp
+  light_order.cpp
   expect.cpp
   tessellation.cpp
   teapot.cpp
