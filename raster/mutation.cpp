@@ -107,7 +107,7 @@ std::vector<Mutation> makeCatalog() {
     all.push_back(edited("spot-direction-reversed", "spot cosine taken with L instead of -L (the cone points backwards)",
                          {{formulas, "dot(-toLight, spotDirection)", "dot(toLight, spotDirection)"}}));
     all.push_back(edited("lights-overwritten", "each light's terms replace the running sum instead of adding to it",
-                         {{lighting, "total = addTerms(total, ", "total = ("}}));
+                         {{formulas, "return addTerms(total, ", "return ("}}));
     {
         Mutation m;
         m.name = "provoking-vertex-first";

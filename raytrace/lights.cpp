@@ -20,10 +20,10 @@ std::vector<TraceLight> prepareLights(const std::vector<scenes::Light>& lights, 
         if (light.type == scenes::LightType::directional) {
             t.kind = TraceLight::Kind::directional;
         } else {
-            bool attenuated = simulated.attenuation && light.isAttenuated();
+            const bool attenuated = simulated.attenuation;
             if (attenuated) t.attenuation = light.attenuation;
             if (light.type == scenes::LightType::spot && simulated.spotLights) {
-                t.kind = TraceLight::Kind::spot;
+                t.kind = attenuated ? TraceLight::Kind::attenuatedSpot : TraceLight::Kind::spot;
                 t.cosCutoff = light.spotCosCutoff();
                 t.spotExponent = light.spotExponent;
             } else {

@@ -11,9 +11,12 @@ namespace shadecheck::raytrace {
 
 // One light with the effects decided: a term the trace does not simulate is not
 // computed at all (SCENE_LANGUAGE.md, "Effects"), so the shading picks the formula
-// (directional, point, attenuated point, spot) once here instead of per pixel.
+// once here instead of per pixel. The kinds are the formula's light samples, one each
+// (shading/blinn_phong.glsl), chosen as the shader chooses them (raster/shaders/
+// lighting.glsl): attenuation is the scene's effect, so with it every point and spot
+// light is attenuated by its own coefficients ((1, 0, 0) for a light declared without).
 struct TraceLight {
-    enum class Kind { directional, point, attenuatedPoint, spot };
+    enum class Kind { directional, point, attenuatedPoint, spot, attenuatedSpot };
     Kind kind = Kind::point;
     glm::vec3 position{0.0f};     // eye space (point and spot)
     glm::vec3 direction{0.0f};    // unit: towards the light (directional), along the beam (spot)

@@ -18,6 +18,9 @@ sh::LightSample sampleLight(const TraceLight& light, glm::vec3 surface) {
     case TraceLight::Kind::attenuatedPoint:
         return sh::attenuatedPointLight(light.position, light.color, light.attenuation, surface);
     case TraceLight::Kind::spot:
+        return sh::unattenuatedSpotLight(light.position, light.direction, light.cosCutoff, light.spotExponent,
+                                         light.color, surface);
+    case TraceLight::Kind::attenuatedSpot:
         return sh::spotLight(light.position, light.direction, light.cosCutoff, light.spotExponent, light.color,
                              light.attenuation, surface);
     }
@@ -31,8 +34,8 @@ sh::LightTerms directLight(const std::vector<TraceLight>& lights, const std::uin
     sh::LightTerms total = sh::noLight();
     for (std::size_t i = 0; i < lights.size(); ++i) {
         if (visible && !visible[i]) continue;
-        sh::LightSample light = sampleLight(lights[i], position);
-        total = sh::addTerms(total, sh::blinnPhong(light, normal, toEye, m.diffuse, m.specular, m.shininess));
+        total = sh::addLight(total, sampleLight(lights[i], position), normal, toEye, m.diffuse, m.specular,
+                             m.shininess);
     }
     return total;
 }
@@ -96,16 +99,18 @@ template <TraceLight::Kind kind>
             sample = sh::pointLight(light.position, light.color, position);
         } else if constexpr (kind == TraceLight::Kind::attenuatedPoint) {
             sample = sh::attenuatedPointLight(light.position, light.color, light.attenuation, position);
+        } else if constexpr (kind == TraceLight::Kind::spot) {
+            sample = sh::unattenuatedSpotLight(light.position, light.direction, light.cosCutoff, light.spotExponent,
+                                               light.color, position);
         } else {
             sample = sh::spotLight(light.position, light.direction, light.cosCutoff, light.spotExponent,
                                    light.color, light.attenuation, position);
         }
-        const sh::LightTerms terms = sh::blinnPhong(sample, points.normal.at(i), in.toEye.at(i), in.diffuse.at(i),
-                                                    in.specular.at(i), in.shininess[i]);
         sh::LightTerms total;
         total.diffuse = before.diffuse.at(i);
         total.specular = before.specular.at(i);
-        const sh::LightTerms added = sh::addTerms(total, terms);
+        const sh::LightTerms added = sh::addLight(total, sample, points.normal.at(i), in.toEye.at(i),
+                                                  in.diffuse.at(i), in.specular.at(i), in.shininess[i]);
         const bool reached = reaches.on[i] != 0;
         after.diffuse.set(i, select(reached, added.diffuse, total.diffuse));
         after.specular.set(i, select(reached, added.specular, total.specular));
@@ -164,6 +169,9 @@ void shadePacketAtHits(const SurfacePacket& points, const std::vector<TraceLight
             addLightToPacket<Kind::attenuatedPoint>(light, points, in, reaches, before, after);
             break;
         case Kind::spot: addLightToPacket<Kind::spot>(light, points, in, reaches, before, after); break;
+        case Kind::attenuatedSpot:
+            addLightToPacket<Kind::attenuatedSpot>(light, points, in, reaches, before, after);
+            break;
         }
         current = 1 - current;
     }

@@ -165,9 +165,20 @@ LightSample attenuatedPointLight(vec3 lightPosition, vec3 color, vec3 attenuatio
     return light;
 }
 
+// A spot light without attenuation (the scene did not ask for it): the point light's
+// sample times the spot falloff. spotLight() with attenuation (1, 0, 0) is the same
+// while the color is below largestRadiance, but limits a brighter one to it first.
+LightSample unattenuatedSpotLight(vec3 lightPosition, vec3 spotDirection, float cosCutoff,
+                                  float exponent, vec3 color, vec3 surfacePosition) {
+    LightSample light = pointLight(lightPosition, color, surfacePosition);
+    light.intensity = light.intensity
+                      * spotFalloff(spotDirection, light.toLight, cosCutoff, exponent);
+    return light;
+}
+
 // A spot light, attenuated like a point light: color * atten * spotFalloff.
-// spotDirection is unit length; pass attenuation (1, 0, 0) for none (atten is then
-// exactly 1).
+// spotDirection is unit length; attenuation (1, 0, 0) gives atten exactly 1 (a scene
+// without attenuation takes unattenuatedSpotLight instead, as the shader does).
 LightSample spotLight(vec3 lightPosition, vec3 spotDirection, float cosCutoff,
                       float exponent, vec3 color, vec3 attenuation,
                       vec3 surfacePosition) {
@@ -221,6 +232,17 @@ LightTerms addTerms(LightTerms a, LightTerms b) {
     terms.diffuse = limitRadiance(a.diffuse + b.diffuse);
     terms.specular = limitRadiance(a.specular + b.specular);
     return terms;
+}
+
+// One step of the sum over the lights: the running sum plus this light's terms at the
+// point. Both engines' loops take it, over the lights in scenes/light_order.h's order
+// (directional, point, spot, each kind in scene order): float addition is not
+// associative, so the order is part of the result. The loops themselves are written
+// per engine (this file has none; GLSL loops over each kind with a compile-time count,
+// C++ over a vector): raster/shaders/lighting.glsl, raytrace/shade.cpp.
+LightTerms addLight(LightTerms total, LightSample light, vec3 normal, vec3 toEye,
+                    vec3 diffuse, vec3 specular, float shininess) {
+    return addTerms(total, blinnPhong(light, normal, toEye, diffuse, specular, shininess));
 }
 
 // The pixel's color: emission + ambient + all lights' diffuse + all lights' specular.

@@ -15,5 +15,6 @@ void main() {
     total = addTerms(total, blinnPhong(pointLight(v, v, v), v, v, v, v, s));
     total = addTerms(total, blinnPhong(attenuatedPointLight(v, v, v, v), v, v, v, v, s));
     total = addTerms(total, blinnPhong(spotLight(v, v, s, s, v, v, v), v, v, v, v, s));
+    total = addLight(total, unattenuatedSpotLight(v, v, s, s, v, v), v, v, v, v, s);
     fragColor = vec4(limitRadiance(shadedColor(v, v, total)) * scalars, 1.0f);
 }

@@ -40,7 +40,7 @@ glm::vec3 unitVector(std::mt19937& rng) {
 }
 
 std::vector<TraceLight> lightsOfEveryKind() {
-    std::vector<TraceLight> lights(6);
+    std::vector<TraceLight> lights(7);
     lights[0].kind = TraceLight::Kind::directional;
     lights[0].direction = glm::normalize(glm::vec3(0.3f, 0.5f, 0.8f));
     lights[0].color = glm::vec3(0.8f, 0.7f, 0.6f);
@@ -51,7 +51,7 @@ std::vector<TraceLight> lightsOfEveryKind() {
     lights[2].position = glm::vec3(0.5f, -0.5f, -2.0f);
     lights[2].color = glm::vec3(1.0f, 0.2f, 0.3f);
     lights[2].attenuation = glm::vec3(0.0f, 0.3f, 0.7f);  // c0 = 0: 1/d grows without bound near it
-    lights[3].kind = TraceLight::Kind::spot;
+    lights[3].kind = TraceLight::Kind::attenuatedSpot;
     lights[3].position = glm::vec3(0.0f, 3.0f, -3.0f);
     lights[3].direction = glm::normalize(glm::vec3(0.0f, -1.0f, 0.0f));
     lights[3].color = glm::vec3(0.9f);
@@ -64,6 +64,12 @@ std::vector<TraceLight> lightsOfEveryKind() {
     lights[5].kind = TraceLight::Kind::directional;  // towards -z: L = -E for a viewer at +z
     lights[5].direction = glm::vec3(0.0f, 0.0f, -1.0f);
     lights[5].color = glm::vec3(0.4f);
+    lights[6].kind = TraceLight::Kind::spot;  // without attenuation
+    lights[6].position = glm::vec3(1.0f, 1.0f, 1.0f);
+    lights[6].direction = glm::normalize(glm::vec3(-0.3f, -0.3f, -1.0f));
+    lights[6].color = glm::vec3(0.7f, 0.6f, 0.5f);
+    lights[6].cosCutoff = 0.5f;
+    lights[6].spotExponent = 3.0f;
     return lights;
 }
 

@@ -31,6 +31,7 @@
 #include "raster/program.h"
 #include "raster/shader_source.h"
 #include "raster/uniform_layout.h"
+#include "scenes/light_order.h"
 #include "scenes/parser.h"
 #include "shading/shading.h"
 
@@ -83,36 +84,34 @@ bool sameBits(float a, float b) { return std::bit_cast<std::uint32_t>(a) == std:
 double maxAbs(vec3 v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 
 // ---------------------------------------------------------------------------------
-// The C++ side: the same formula at a point, summed over the lights in the order the
-// shader sums them (directional, point, spot; each in scene order: see
-// raster/shaders/lighting.glsl), composed here from shading/shading.h.
+// The C++ side: the same formula at a point, summed over the lights in the order both
+// engines sum them (scenes/light_order.h), each light's sample as the shader picks it
+// (raster/shaders/lighting.glsl), composed here from shading/shading.h.
 struct Shaded {
     vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f}, color{0.0f};
 };
 
 Shaded shade(const scenes::Scene& scene, const scenes::Material& m, vec3 position, vec3 normal) {
     const vec3 toEye = glm::normalize(-position);
+    const bool attenuated = scene.effects.attenuation;
     sh::LightTerms total = sh::noLight();
-    for (scenes::LightType kind : {scenes::LightType::directional, scenes::LightType::point, scenes::LightType::spot}) {
-        for (const scenes::Light& light : scene.lights) {
-            if (light.type != kind) continue;
-            sh::LightSample sample;
-            switch (kind) {
-                case scenes::LightType::directional: sample = sh::directionalLight(light.direction, light.color); break;
-                case scenes::LightType::point:
-                    sample = scene.effects.attenuation
-                                 ? sh::attenuatedPointLight(light.position, light.color, light.attenuation, position)
-                                 : sh::pointLight(light.position, light.color, position);
-                    break;
-                case scenes::LightType::spot:
-                    sample = sh::spotLight(light.position, light.direction,
-                                           light.spotCosCutoff(), light.spotExponent,
-                                           light.color, scene.effects.attenuation ? light.attenuation : vec3(1, 0, 0),
-                                           position);
-                    break;
-            }
-            total = sh::addTerms(total, sh::blinnPhong(sample, normal, toEye, m.diffuse, m.specular, m.shininess));
+    for (std::size_t index : scenes::lightSumOrder(scene.lights)) {
+        const scenes::Light& light = scene.lights[index];
+        sh::LightSample sample;
+        switch (light.type) {
+            case scenes::LightType::directional: sample = sh::directionalLight(light.direction, light.color); break;
+            case scenes::LightType::point:
+                sample = attenuated ? sh::attenuatedPointLight(light.position, light.color, light.attenuation, position)
+                                    : sh::pointLight(light.position, light.color, position);
+                break;
+            case scenes::LightType::spot:
+                sample = attenuated ? sh::spotLight(light.position, light.direction, light.spotCosCutoff(),
+                                                    light.spotExponent, light.color, light.attenuation, position)
+                                    : sh::unattenuatedSpotLight(light.position, light.direction, light.spotCosCutoff(),
+                                                                light.spotExponent, light.color, position);
+                break;
         }
+        total = sh::addLight(total, sample, normal, toEye, m.diffuse, m.specular, m.shininess);
     }
     Shaded s;
     s.ambient = sh::shadedColor(m.ambient, m.emission, sh::noLight());

@@ -574,6 +574,45 @@ TEST(ShadingEdges, UnitAttenuationChangesNothing) {
     EXPECT_EQ(sun.intensity, color);
 }
 
+// A spot without attenuation is the point light's sample times the falloff: the same
+// bits as spotLight with attenuation (1, 0, 0) while the color is below the radiance
+// limit, and a brighter color is not limited before the falloff scales it (the shader's
+// unattenuated spot always took it so; the tracer took spotLight, which limits first).
+TEST(ShadingEdges, UnattenuatedSpotIsThePointLightTimesTheFalloff) {
+    const vec3 position(0.3f, -0.2f, 5.0f), surface(1.0f, 1.0f, 0.0f), down(0.0f, 0.0f, -1.0f);
+    const float cosCutoff = 0.9f, exponent = 20.0f;
+    const vec3 huge(3e38f);  // a legal color, above the radiance limit of 1e30
+    for (const vec3 color : {vec3(0.5f, 0.25f, 0.9f), huge}) {
+        const sh::LightSample point = sh::pointLight(position, color, surface);
+        const sh::LightSample spot = sh::unattenuatedSpotLight(position, down, cosCutoff, exponent, color, surface);
+        const float falloff = sh::spotFalloff(down, point.toLight, cosCutoff, exponent);
+        ASSERT_GT(falloff, 0.0f);
+        ASSERT_LT(falloff, 1.0f);
+        EXPECT_EQ(spot.toLight, point.toLight);
+        EXPECT_EQ(spot.intensity, color * falloff);
+        const sh::LightSample withUnit = sh::spotLight(position, down, cosCutoff, exponent, color,
+                                                       vec3(1.0f, 0.0f, 0.0f), surface);
+        if (color == huge) {
+            EXPECT_EQ(withUnit.intensity, vec3(1e30f) * falloff);  // limited, then scaled
+        } else {
+            EXPECT_EQ(withUnit.intensity, spot.intensity);
+        }
+    }
+}
+
+// One light's step of the sum: the running sum plus the light's Blinn-Phong terms.
+TEST(ShadingFormula, AddLightIsTheSumPlusTheLightsTerms) {
+    sh::LightTerms total;
+    total.diffuse = vec3(0.1f, 0.2f, 0.3f);
+    total.specular = vec3(0.05f);
+    const sh::LightSample light = sh::directionalLight(glm::normalize(vec3(0.2f, 0.3f, 1.0f)), vec3(0.8f));
+    const vec3 normal = glm::normalize(vec3(0.1f, -0.1f, 1.0f)), toEye(0.0f, 0.0f, 1.0f);
+    const sh::LightTerms terms = sh::blinnPhong(light, normal, toEye, vec3(0.5f), vec3(0.4f), 30.0f);
+    const sh::LightTerms step = sh::addLight(total, light, normal, toEye, vec3(0.5f), vec3(0.4f), 30.0f);
+    EXPECT_EQ(step.diffuse, total.diffuse + terms.diffuse);
+    EXPECT_EQ(step.specular, total.specular + terms.specular);
+}
+
 // The spot: c = -L.D against the cutoff. A point exactly on the cutoff is inside;
 // the next float up is outside. Exponent 0 gives 1 inside, including at c = 0 with a
 // 90 degree cutoff, where pow(0, 0) would be undefined.
@@ -896,6 +935,6 @@ TEST(ShadingSource, GlslCheckCallsEveryFunction) {
             EXPECT_NE(main.find(name + "("), std::string::npos) << name;
         }
     }
-    EXPECT_EQ(functions, 14);  // so that the scan cannot silently find nothing
+    EXPECT_EQ(functions, 16);  // so that the scan cannot silently find nothing
 }
 }  // namespace

@@ -6,8 +6,9 @@
 // one loop per light kind with a compile-time count, and the attenuation term only
 // when the scene asks for it (ATTENUATION = 1), so no work is done for effects the
 // scene lacks. The sum runs over the directional lights, then the point lights, then
-// the spot lights, each kind in scene order; raster/uniform_layout.cpp packs them in
-// that order.
+// the spot lights, each kind in scene order: scenes/light_order.h's order, in which the
+// tracer sums too (keep the loops in it); raster/uniform_layout.cpp packs each kind's
+// array in it. Each light is one addLight() step (shading/blinn_phong.glsl).
 
 // position: eye-space surface point (the eye is at the origin); normal: unit.
 LightTerms sumOfLights(vec3 position, vec3 normal) {
@@ -17,8 +18,7 @@ LightTerms sumOfLights(vec3 position, vec3 normal) {
     for (int i = 0; i < DIRECTIONAL_LIGHTS; ++i) {
         LightSample light = directionalLight(directionalLights[i].direction,
                                              directionalLights[i].color);
-        total = addTerms(total, blinnPhong(light, normal, toEye, materialDiffuse,
-                                           materialSpecular, shininess));
+        total = addLight(total, light, normal, toEye, materialDiffuse, materialSpecular, shininess);
     }
 #endif
 #if POINT_LIGHTS > 0
@@ -29,8 +29,7 @@ LightTerms sumOfLights(vec3 position, vec3 normal) {
 #else
         LightSample light = pointLight(pointLights[i].position, pointLights[i].color, position);
 #endif
-        total = addTerms(total, blinnPhong(light, normal, toEye, materialDiffuse,
-                                           materialSpecular, shininess));
+        total = addLight(total, light, normal, toEye, materialDiffuse, materialSpecular, shininess);
     }
 #endif
 #if SPOT_LIGHTS > 0
@@ -40,16 +39,11 @@ LightTerms sumOfLights(vec3 position, vec3 normal) {
                                       spotLights[i].cosCutoff, spotLights[i].exponent,
                                       spotLights[i].color, spotLights[i].attenuation, position);
 #else
-        // spotLight() with attenuation (1, 0, 0) multiplies the intensity by
-        // 1 / (1 + 0 d + 0 d^2) = 1 exactly, so leaving the attenuation out gives the
-        // same bits for less work: the point light's sample times the spot falloff.
-        LightSample light = pointLight(spotLights[i].position, spotLights[i].color, position);
-        light.intensity = light.intensity
-                          * spotFalloff(spotLights[i].direction, light.toLight,
-                                        spotLights[i].cosCutoff, spotLights[i].exponent);
+        LightSample light = unattenuatedSpotLight(spotLights[i].position, spotLights[i].direction,
+                                                  spotLights[i].cosCutoff, spotLights[i].exponent,
+                                                  spotLights[i].color, position);
 #endif
-        total = addTerms(total, blinnPhong(light, normal, toEye, materialDiffuse,
-                                           materialSpecular, shininess));
+        total = addLight(total, light, normal, toEye, materialDiffuse, materialSpecular, shininess);
     }
 #endif
     return total;
