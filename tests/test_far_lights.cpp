@@ -149,9 +149,10 @@ TEST(ShadowSegment, ADirectionalLightIsAtInfinity) {
 // ---------------------------------------------------------------------------------
 // Whole scenes: a wall (the plane x + z = 0, facing the camera at 45 degrees) and a
 // ball in front of it that shadows it, lit by one light, with shadows on and (hw3)
-// mirror rays; the light at distance m from the wall's point at the origin, in front of
-// the wall, behind it, or in its plane. At 1e-30 it is 1e-30 from a surface point in
-// eye space too: the camera's translation leaves x and y alone.
+// mirror rays; the light about m from the wall's point at the origin (m its largest
+// coordinate), in front of the wall, behind it, or in its plane. At m = 1e-30 it is
+// that close to a surface point in eye space too: the camera's translation leaves x
+// and y alone.
 
 enum class Kind { point, attenuatedPoint, spot, directional, homogeneous };
 
@@ -166,7 +167,7 @@ struct FarLight {
 
 const glm::vec3 kSides[] = {{1.0f, 0.5f, 1.0f}, {-1.0f, -0.5f, -1.0f}, {1.0f, 0.5f, -1.0f}};  // |u| = 1.5
 
-// The wall's objectID (declared first) and the ball's.
+// The wall's objectID: it is declared first.
 constexpr float kWall = 0.0f;
 
 std::string lightLine(const FarLight& c) {
