@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "image/aov.h"
+#include "raytrace/ray_check.h"
 #include "raytrace/shade.h"
 
 namespace shadecheck::raytrace {
@@ -42,9 +43,11 @@ glm::vec3 direction(const RTCRayHit16& p, int i) { return {p.ray.dir_x[i], p.ray
 // Secondary rays leave from just off the surface, on the side they travel to, along
 // the geometric normal (not the interpolated one, which can point into the surface
 // near silhouettes): a tnear epsilon alone left acne in PLATFORM_FACTS.md's probe.
+// Kept within Embree's range (ray_check.h): a hit on its edge would step past it.
 glm::vec3 offsetOrigin(const SurfacePacket& points, int i, glm::vec3 side, float offset) {
     glm::vec3 n = glm::normalize(points.geometricNormal.at(i));
-    return points.position.at(i) + offset * (glm::dot(n, side) < 0.0f ? -n : n);
+    const glm::vec3 origin = points.position.at(i) + offset * (glm::dot(n, side) < 0.0f ? -n : n);
+    return glm::clamp(origin, glm::vec3(-largestRayCoordinate), glm::vec3(largestRayCoordinate));
 }
 
 // to[i] = from[i] at the lanes with a hit, background elsewhere: one vector loop (a
@@ -122,6 +125,7 @@ void BlockTracer::castShadows(const SurfacePacket& points, RayCounts& counts) {
             }
             setRay(rays, i, o, d, 0.0f, tfar);
         }
+        RAYTRACE_CHECK_RAYS16(valid, rays, "rtcOccluded16");
         rtcOccluded16(valid, scene.handle(), &context, &rays);
         counts.shadow += static_cast<std::uint64_t>(cast);
         for (int i = 0; i < lanes; ++i) {
@@ -149,6 +153,7 @@ void BlockTracer::castPrimary(const PrimaryRays& rays, float tnear, float tfar, 
     for (int i = 0; i < lanes; ++i) {
         setRayHit(hits.packet, i, glm::vec3(0.0f), rays.direction.at(i), tnear, tfar);
     }
+    RAYTRACE_CHECK_RAYS16(hits.valid, hits.packet.ray, "rtcIntersect16 (primary)");
     rtcIntersect16(hits.valid, scene.handle(), &context, &hits.packet);
     counts.primary += static_cast<std::uint64_t>(cast);
     prefetchSurfaces(scene, hits.packet, hits.valid);
@@ -219,6 +224,7 @@ void BlockTracer::finish(PrimaryHits& hits, PacketSamples& out, RayCounts& count
             ++bounces;
         }
         if (bounces == 0) break;
+        RAYTRACE_CHECK_RAYS16(valid, packet.ray, "rtcIntersect16 (mirror)");
         rtcIntersect16(valid, scene.handle(), &context, &packet);
         counts.reflection += static_cast<std::uint64_t>(bounces);
     }

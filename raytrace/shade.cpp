@@ -18,20 +18,24 @@ sh::LightSample sampleLight(const TraceLight& light, glm::vec3 surface) {
     case TraceLight::Kind::attenuatedPoint:
         return sh::attenuatedPointLight(light.position, light.color, light.attenuation, surface);
     case TraceLight::Kind::spot:
+        return sh::unattenuatedSpotLight(light.position, light.direction, light.cosCutoff, light.spotExponent,
+                                         light.color, surface);
+    case TraceLight::Kind::attenuatedSpot:
         return sh::spotLight(light.position, light.direction, light.cosCutoff, light.spotExponent, light.color,
                              light.attenuation, surface);
     }
     return sh::directionalLight(light.direction, glm::vec3(0.0f));
 }
 
-// Sum over the visible lights, in scene order (as the shader's loop adds them).
+// Sum over the visible lights in the order prepareLights gave them, which is the
+// shader's: directional, point, spot, each kind in scene order (scenes/light_order.h).
 sh::LightTerms directLight(const std::vector<TraceLight>& lights, const std::uint8_t* visible,
                            const scenes::Material& m, glm::vec3 position, glm::vec3 normal, glm::vec3 toEye) {
     sh::LightTerms total = sh::noLight();
     for (std::size_t i = 0; i < lights.size(); ++i) {
         if (visible && !visible[i]) continue;
-        sh::LightSample light = sampleLight(lights[i], position);
-        total = sh::addTerms(total, sh::blinnPhong(light, normal, toEye, m.diffuse, m.specular, m.shininess));
+        total = sh::addLight(total, sampleLight(lights[i], position), normal, toEye, m.diffuse, m.specular,
+                             m.shininess);
     }
     return total;
 }
@@ -95,16 +99,18 @@ template <TraceLight::Kind kind>
             sample = sh::pointLight(light.position, light.color, position);
         } else if constexpr (kind == TraceLight::Kind::attenuatedPoint) {
             sample = sh::attenuatedPointLight(light.position, light.color, light.attenuation, position);
+        } else if constexpr (kind == TraceLight::Kind::spot) {
+            sample = sh::unattenuatedSpotLight(light.position, light.direction, light.cosCutoff, light.spotExponent,
+                                               light.color, position);
         } else {
             sample = sh::spotLight(light.position, light.direction, light.cosCutoff, light.spotExponent,
                                    light.color, light.attenuation, position);
         }
-        const sh::LightTerms terms = sh::blinnPhong(sample, points.normal.at(i), in.toEye.at(i), in.diffuse.at(i),
-                                                    in.specular.at(i), in.shininess[i]);
         sh::LightTerms total;
         total.diffuse = before.diffuse.at(i);
         total.specular = before.specular.at(i);
-        const sh::LightTerms added = sh::addTerms(total, terms);
+        const sh::LightTerms added = sh::addLight(total, sample, points.normal.at(i), in.toEye.at(i),
+                                                  in.diffuse.at(i), in.specular.at(i), in.shininess[i]);
         const bool reached = reaches.on[i] != 0;
         after.diffuse.set(i, select(reached, added.diffuse, total.diffuse));
         after.specular.set(i, select(reached, added.specular, total.specular));
@@ -163,6 +169,9 @@ void shadePacketAtHits(const SurfacePacket& points, const std::vector<TraceLight
             addLightToPacket<Kind::attenuatedPoint>(light, points, in, reaches, before, after);
             break;
         case Kind::spot: addLightToPacket<Kind::spot>(light, points, in, reaches, before, after); break;
+        case Kind::attenuatedSpot:
+            addLightToPacket<Kind::attenuatedSpot>(light, points, in, reaches, before, after);
+            break;
         }
         current = 1 - current;
     }
