@@ -28,8 +28,9 @@ void addMutateCommand(CLI::App& app, int& exitCode) {
     CLI::App* command = app.add_subcommand(
         "mutate",
         "Mutation testing of the gate: plant each catalog shading bug in the rasterizer (the tracer stays the "
-        "oracle), run verify's cases on the scenes, print the kill matrix (mutant x scene) and the kill rate; exit 0 "
-        "when the unmutated build passes every case and every mutant is killed by some scene, else 2");
+        "oracle), run verify's cases on the scenes, print the kill matrix (mutant x scene) and the kill rate over "
+        "the live mutants (a mutant that changes no raster frame of a scene is equivalent there); exit 0 when the "
+        "unmutated build passes every case and every live mutant is killed by some scene, else 2");
     command->add_option("scenes", options->scenes, "Scene files (with their expect lines)")->required();
     options->parse.addParseOptionsTo(*command);
     command->add_option("--mutants", options->mutants, "Only these mutants, by name (default: the whole catalog)")
@@ -53,7 +54,7 @@ void addMutateCommand(CLI::App& app, int& exitCode) {
 
         std::cout << verify::formatKillMatrix(matrix);
         if (!options->json.empty()) image::writeTextFileAtomically(options->json, verify::killMatrixJson(matrix, options->parse.size).dump(2) + "\n");
-        exitCode = matrix.falseAlarms.empty() && matrix.killed() == matrix.rows.size() ? exitPass : exitFail;
+        exitCode = matrix.complete() ? exitPass : exitFail;
     });
 }
 

@@ -13,9 +13,11 @@ add_library(compare STATIC
   detector.cpp
   highlights.cpp
   faceting.cpp
+  light_pools.cpp
   result.cpp
   compare.cpp
   metrics.cpp
+  gradient_excess.cpp
   read_pair.cpp
   gate.cpp
   suite.cpp

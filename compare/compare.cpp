@@ -6,6 +6,8 @@
 
 #include "compare/channel_selection.h"
 #include "compare/faceting.h"
+#include "compare/gradient_excess.h"
+#include "compare/light_pools.h"
 #include "compare/highlights.h"
 #include "compare/not_comparable.h"
 #include "image/aov.h"
@@ -30,6 +32,10 @@ ClassBreakdown measureClasses(const image::Frame& reference, const image::Frame&
     b.edge = byClass[static_cast<std::size_t>(PixelClass::edge)];
     b.coverage = byClass[static_cast<std::size_t>(PixelClass::coverage)];
     b.background = byClass[static_cast<std::size_t>(PixelClass::background)];
+    b.seam = byClass[static_cast<std::size_t>(PixelClass::seam)];
+    b.interiorExcess = largestExcess(planes, classes, PixelClass::interior);
+    const std::vector<std::uint8_t> continuous = continuousSeams(reference, test, classes);
+    b.seamExcess = continuous.empty() ? std::nullopt : largestExcess(planes, classes, PixelClass::seam, continuous);
     const std::array<std::pair<std::string_view, std::array<std::string_view, 3>>, 3> terms = {{
         {"ambient", image::aov::ambient},
         {"diffuse", image::aov::diffuse},
@@ -72,14 +78,22 @@ Result compare(const image::Frame& reference, const image::Frame& test,
     result.overall = measure(planes, options.thresholds, options.threads);
 
     if (options.explain && canClassify(reference, test)) {
-        result.pixelClasses = classifyPixels(reference, test);
+        result.surfaces = options.surfaces.value_or(surfaceMatchOf(reference, test));
+        result.pixelClasses = classifyPixels(reference, test, *result.surfaces);
         result.classes =
             measureClasses(reference, test, planes, options.thresholds, result.pixelClasses, options.threads);
         if (canDetect(reference, test)) {
             DetectorInput input = makeDetectorInput(reference, test, result.pixelClasses);
-            result.artifacts = Artifacts{detectMissedHighlights(input, options.detectors),
-                                         detectSmearedHighlights(input, options.detectors),
-                                         detectFaceting(input, options.detectors)};
+            if (options.detect == DetectorSet::effects) {
+                result.effectChanges = EffectChanges{detectShadows(input, options.detectors),
+                                                     detectReflections(input, options.detectors)};
+            } else {
+                result.artifacts = Artifacts{detectMissedHighlights(input, options.detectors),
+                                             detectSmearedHighlights(input, options.detectors),
+                                             detectFaceting(input, options.detectors),
+                                             detectMissedLightPools(input, options.detectors),
+                                             detectSmearedLightPools(input, options.detectors)};
+            }
         }
     }
 

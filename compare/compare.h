@@ -1,6 +1,7 @@
 // Compares a test frame against a reference: statistics, error by cause, artifacts, verdict.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,8 @@
 #include "image/frame.h"
 
 namespace shadecheck::compare {
+
+enum class DetectorSet { shading, effects };
 
 struct CompareOptions {
     // Channels to compare; empty: the default of channel_selection.h (R, G, B for render
@@ -23,6 +26,11 @@ struct CompareOptions {
     // Threads the statistics may use (0: one per core on frames of 2^18 pixels or more).
     // The Result does not depend on it (error_stats.h); the tests hold it to that.
     unsigned threads = 0;
+    // Which regions to look for: shading artifacts (a renderer against a reference), or
+    // what traced effects change (trace with effects against trace without).
+    DetectorSet detect = DetectorSet::shading;
+    // How the frames' primitive ids relate (pixel_classes.h); nullopt: surfaceMatchOf.
+    std::optional<SurfaceMatch> surfaces;
 };
 
 // The reference is the image believed right (idiff's first image), the test the one

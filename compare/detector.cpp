@@ -2,6 +2,7 @@
 #include "compare/detector.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,10 +14,12 @@ namespace shadecheck::compare {
 
 namespace {
 
-std::vector<double> luminanceOf(const image::Frame& frame) {
-    std::span<const float> r = frame.channel(image::aov::specular[0]);
-    std::span<const float> g = frame.channel(image::aov::specular[1]);
-    std::span<const float> b = frame.channel(image::aov::specular[2]);
+std::vector<double> luminanceOf(const image::Frame& frame,
+                                const std::array<std::string_view, 3>& layer = image::aov::specular) {
+    if (!frame.hasChannel(layer[0]) || !frame.hasChannel(layer[1]) || !frame.hasChannel(layer[2])) return {};
+    std::span<const float> r = frame.channel(layer[0]);
+    std::span<const float> g = frame.channel(layer[1]);
+    std::span<const float> b = frame.channel(layer[2]);
     std::vector<double> y(r.size());
     for (std::size_t i = 0; i < r.size(); ++i) y[i] = specularLuminance(r[i], g[i], b[i]);
     return y;
@@ -48,6 +51,8 @@ void validate(const DetectorOptions& o) {
     };
     positive(o.highlightThreshold, "highlight threshold");
     positive(o.facetStep, "facet step");
+    positive(o.poolThreshold, "light pool threshold");
+    positive(o.effectThreshold, "effect threshold");
     if (!(o.highlightRatio > 0.0 && o.highlightRatio < 1.0)) {
         throw std::invalid_argument("highlight ratio must be in (0, 1), got " +
                                     std::to_string(o.highlightRatio));
@@ -105,11 +110,24 @@ DetectorInput makeDetectorInput(const image::Frame& reference, const image::Fram
     if (classes.size() != reference.pixelCount()) {
         throw std::invalid_argument("detectors: one pixel class per pixel expected");
     }
-    return DetectorInput{reference, test, classes, luminanceOf(reference), luminanceOf(test)};
+    DetectorInput input{reference, test, classes, luminanceOf(reference), luminanceOf(test), {}, {}};
+    input.referenceDiffuse = luminanceOf(reference, image::aov::diffuse);
+    input.testDiffuse = luminanceOf(test, image::aov::diffuse);
+    if (input.referenceDiffuse.empty() || input.testDiffuse.empty()) {  // both or neither
+        input.referenceDiffuse.clear();
+        input.testDiffuse.clear();
+    }
+    return input;
 }
 
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
                          const DetectorOptions& options) {
+    return regionsOf(mask, input, options, input.referenceSpecular, input.testSpecular);
+}
+
+DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
+                         const DetectorOptions& options, std::span<const double> reference,
+                         std::span<const double> test) {
     const int width = input.reference.width();
     const int height = input.reference.height();
     Components components = connectedComponents(mask, width, height);
@@ -127,16 +145,16 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
             started[static_cast<std::size_t>(label)] = true;
             r.minX = r.maxX = x;
             r.minY = r.maxY = y;
-            r.peakReferenceSpecular = input.referenceSpecular[i];
-            r.peakTestSpecular = input.testSpecular[i];
+            r.peakReferenceSpecular = reference[i];
+            r.peakTestSpecular = test[i];
         }
         r.minX = std::min(r.minX, x);
         r.maxX = std::max(r.maxX, x);
         r.minY = std::min(r.minY, y);
         r.maxY = std::max(r.maxY, y);
         ++r.pixels;
-        double yr = input.referenceSpecular[i];
-        double yt = input.testSpecular[i];
+        double yr = reference[i];
+        double yt = test[i];
         r.peakReferenceSpecular = std::max(r.peakReferenceSpecular, yr);
         r.peakTestSpecular = std::max(r.peakTestSpecular, yt);
         r.energyLost += std::max(0.0, yr - yt);

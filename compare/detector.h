@@ -29,6 +29,14 @@ struct DetectorOptions {
     // max over R, G, B): 0.02, about 5 levels of 8 bits, well above Gouraud's and Phong's
     // smooth per-pixel change on our catalog's spheres, well below flat shading's jumps.
     double facetStep = 0.02;
+    // A light pool is lost (or added) where the diffuse luminance differs by at least
+    // this: 0.05, as highlightThreshold; Gouraud's interpolation of a smooth N.L on our
+    // catalog's spheres stays below it, a pool between far-apart vertices (the lecture
+    // floor, a Cornell wall) is 5 to 15 times above it. "Missed" uses highlightRatio.
+    double poolThreshold = 0.05;
+    // What a traced effect must change (color luminance, linear) to be a region of the
+    // effects comparison: two 8-bit levels, so that rounding never makes one.
+    double effectThreshold = 2.0 / 255.0;
     // Regions with fewer pixels are dropped (single-pixel noise along silhouettes).
     std::size_t minRegionPixels = 4;
 };
@@ -37,7 +45,8 @@ struct DetectorOptions {
 // value: thresholds must be > 0, the ratio in (0, 1), minRegionPixels >= 1.
 void validate(const DetectorOptions& options);
 
-// Rec. 709 luminance of the specular layer, linear: Y = 0.2126 R + 0.7152 G + 0.0722 B.
+// Rec. 709 luminance of the specular layer, linear: Y = 0.2126 R + 0.7152 G + 0.0722 B
+// (the same weights serve the diffuse layer).
 double specularLuminance(double r, double g, double b);
 
 // The largest specular luminance over the frame's covered pixels (A >= 0.5): the peak
@@ -53,8 +62,10 @@ struct PrimitiveId {
 // A connected set of flagged pixels (8-connected, components.h).
 //   energyLost  = sum over the region of max(0, Yr - Yt)
 //   energyAdded = sum over the region of max(0, Yt - Yr)
-// with Yr, Yt the reference's and test's specular luminance: radiance summed over
-// pixels, i.e. the highlight's brightness the test failed to show or showed extra.
+// with Yr, Yt the reference's and test's luminance of the detector's term (specular for
+// highlights and faceting, diffuse for light pools, the color for effects): radiance
+// summed over pixels, i.e. the brightness the test failed to show or showed extra. The
+// peaks are of the same term (their names date from the highlight detectors).
 struct Region {
     int minX = 0, minY = 0, maxX = 0, maxY = 0;  // bounding box, inclusive
     std::size_t pixels = 0;
@@ -89,11 +100,13 @@ struct DetectorInput {
     std::span<const PixelClass> classes;
     std::vector<double> referenceSpecular;  // Yr per pixel
     std::vector<double> testSpecular;       // Yt per pixel
+    std::vector<double> referenceDiffuse;   // diffuse luminance per pixel; empty without the layer
+    std::vector<double> testDiffuse;
 
     // Interior or edge: covered by the same object in both frames. Detectors look only
     // there; coverage differences are the coverage class's business.
     bool eligible(std::size_t i) const {
-        return classes[i] == PixelClass::interior || classes[i] == PixelClass::edge;
+        return classes[i] == PixelClass::interior || classes[i] == PixelClass::edge || classes[i] == PixelClass::seam;
     }
 };
 
@@ -105,8 +118,12 @@ bool canDetect(const image::Frame& reference, const image::Frame& test);
 DetectorInput makeDetectorInput(const image::Frame& reference, const image::Frame& test,
                                 std::span<const PixelClass> classes);
 
-// The regions of a row-major mask of flagged pixels.
+// The regions of a row-major mask of flagged pixels, their peaks and energies measured
+// on `reference` and `test` (one luminance per pixel; the specular planes by default).
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
                          const DetectorOptions& options);
+DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
+                         const DetectorOptions& options, std::span<const double> reference,
+                         std::span<const double> test);
 
 }  // namespace shadecheck::compare

@@ -120,15 +120,16 @@ Gate parseGate(std::string_view text, Verdict onBreach, std::string origin) {
     GateOp op = inGate(parseGateOpWord, text.substr(opStart, opEnd - opStart));
     GateMetric metric = parseGateMetric(trim(text.substr(0, opStart)));
     double value = inGate(parseGateBound, trim(text.substr(opEnd)));
-    return Gate{metric.comparison, metric.metric, op, value, onBreach, std::move(origin)};
+    return Gate{metric.comparison, metric.metric, op, value, onBreach, std::nullopt, std::move(origin)};
 }
 
 GateOutcome evaluate(const Gate& gate, const Result& result) {
     GateOutcome outcome{gate, metricValue(result, gate.metric), Verdict::pass, ""};
     std::string where = gate.origin.empty() ? "" : " (" + gate.origin + ")";
     if (!outcome.measured) {
-        outcome.verdict = gate.onBreach;
-        outcome.text = toString(gate) + ": cannot be measured on these frames (an empty class or a missing layer)" + where;
+        outcome.verdict = gate.onUnmeasured.value_or(gate.onBreach);
+        outcome.text = toString(gate) + ": cannot be measured on these frames (an empty class or a missing layer)" +
+                       (outcome.verdict == Verdict::pass ? ", so there is nothing to judge" : where);
     } else if (!gate.holdsFor(*outcome.measured)) {
         outcome.verdict = gate.onBreach;
         outcome.text = toString(gate) + ": measured " + formatNumber(*outcome.measured) + where;

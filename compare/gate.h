@@ -27,6 +27,10 @@ struct Gate {
     GateOp op = GateOp::lessEqual;
     double value = 0.0;
     Verdict onBreach = Verdict::fail;  // fail, or warn for a warning gate
+    // The verdict when the metric cannot be measured (an empty class); nullopt: as a
+    // breach. A gate a user wrote stays a breach; verify's built-in budget gate warns,
+    // since a frame with nothing to judge is no evidence of a bug.
+    std::optional<Verdict> onUnmeasured;
     std::string origin;                // where it was stated: "--gate", "scene.test:12:1"
 
     bool holdsFor(double measured) const;
@@ -70,8 +74,8 @@ struct GateOutcome {
 };
 
 // A metric that cannot be computed for this result (metrics.h: an empty class, missing
-// layers) breaches the gate: a gate must never pass on a figure it does not have. So
-// does a NaN measurement (no comparison holds for it).
+// layers) breaches the gate (or gets onUnmeasured): a gate must never pass on a figure
+// it does not have. A NaN measurement breaches it (no comparison holds for it).
 GateOutcome evaluate(const Gate& gate, const Result& result);
 
 }  // namespace shadecheck::compare

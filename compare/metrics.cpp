@@ -17,13 +17,22 @@ constexpr std::string_view names[] = {
     "edge.pixels", "edge.fail_percent",
     "coverage.mean", "coverage.rms", "coverage.psnr", "coverage.max", "coverage.p99",
     "coverage.pixels", "coverage.fail_percent",
+    "seam.mean", "seam.rms", "seam.psnr", "seam.max", "seam.p99",
+    "seam.pixels", "seam.fail_percent",
     "missed_highlight.count", "missed_highlight.pixels",
     "missed_highlight.energy_lost", "missed_highlight.energy_added",
     "smeared_highlight.count", "smeared_highlight.pixels",
     "smeared_highlight.energy_lost", "smeared_highlight.energy_added",
     "faceting.count", "faceting.pixels",
     "faceting.energy_lost", "faceting.energy_added",
+    "missed_light_pool.count", "missed_light_pool.pixels",
+    "missed_light_pool.energy_lost", "missed_light_pool.energy_added",
+    "smeared_light_pool.count", "smeared_light_pool.pixels",
+    "smeared_light_pool.energy_lost", "smeared_light_pool.energy_added",
+    "shadow.count", "shadow.pixels", "shadow.energy_lost", "shadow.energy_added",
+    "reflection.count", "reflection.pixels", "reflection.energy_lost", "reflection.energy_added",
     "interior.specular.max", "interior.diffuse.max",
+    "interior.excess", "seam.excess",
 };
 
 std::optional<double> statistic(const ErrorStats& s, std::string_view metric) {
@@ -58,7 +67,12 @@ bool isMetricName(std::string_view name) {
 
 bool isDetectorMetric(std::string_view name) {
     return isMetricName(name) && (name.starts_with("missed_highlight.") || name.starts_with("smeared_highlight.") ||
-                                  name.starts_with("faceting."));
+                                  name.starts_with("faceting.") || name.starts_with("missed_light_pool.") ||
+                                  name.starts_with("smeared_light_pool."));
+}
+
+bool isEffectMetric(std::string_view name) {
+    return isMetricName(name) && (name.starts_with("shadow.") || name.starts_with("reflection."));
 }
 
 std::optional<double> metricValue(const Result& result, std::string_view name) {
@@ -68,9 +82,10 @@ std::optional<double> metricValue(const Result& result, std::string_view name) {
     std::string_view metric = name.substr(dot + 1);
 
     if (subject == "overall") return statistic(result.overall, metric);
-    if (subject == "interior" || subject == "edge" || subject == "coverage") {
+    if (subject == "interior" || subject == "edge" || subject == "coverage" || subject == "seam") {
         if (!result.classes) return std::nullopt;
         const ClassBreakdown& c = *result.classes;
+        if (metric == "excess") return subject == "interior" ? c.interiorExcess : subject == "seam" ? c.seamExcess : std::nullopt;
         if (subject == "interior" && (metric == "diffuse.max" || metric == "specular.max")) {
             auto term = c.interiorTerms.find(std::string(metric.substr(0, metric.find('.'))));
             if (term == c.interiorTerms.end()) return std::nullopt;
@@ -78,14 +93,21 @@ std::optional<double> metricValue(const Result& result, std::string_view name) {
         }
         const ErrorStats& s = subject == "interior" ? c.interior
                               : subject == "edge"   ? c.edge
+                              : subject == "seam"   ? c.seam
                                                     : c.coverage;
         return statistic(s, metric);
     }
+    if (subject == "shadow" || subject == "reflection") {
+        if (!result.effectChanges) return std::nullopt;
+        return detector(subject == "shadow" ? result.effectChanges->shadow : result.effectChanges->reflection, metric);
+    }
     if (!result.artifacts) return std::nullopt;
     const Artifacts& a = *result.artifacts;
-    const DetectorResult& d = subject == "missed_highlight"    ? a.missedHighlight
-                              : subject == "smeared_highlight" ? a.smearedHighlight
-                                                               : a.faceting;
+    const DetectorResult& d = subject == "missed_highlight"     ? a.missedHighlight
+                              : subject == "smeared_highlight"  ? a.smearedHighlight
+                              : subject == "missed_light_pool"  ? a.missedLightPool
+                              : subject == "smeared_light_pool" ? a.smearedLightPool
+                                                                : a.faceting;
     return detector(d, metric);
 }
 

@@ -11,17 +11,22 @@ namespace shadecheck::compare {
 
 // Every name metricValue knows, in a fixed order: the gate vocabulary of `expect` lines,
 // `verify --gate` and `compare` (docs/scene-language.md lists them):
-//   overall|interior|edge|coverage . mean|rms|psnr|max|p99|pixels|fail_percent
+//   overall|interior|edge|coverage|seam . mean|rms|psnr|max|p99|pixels|fail_percent
 //   interior.diffuse.max, interior.specular.max
-//   missed_highlight|smeared_highlight|faceting . count|pixels|energy_lost|energy_added
+//   interior.excess, seam.excess: the error beyond the local slope (gradient_excess.h)
+//   missed_highlight|smeared_highlight|faceting|missed_light_pool|smeared_light_pool|
+//   shadow|reflection . count|pixels|energy_lost|energy_added
 std::span<const std::string_view> metricNames();
 
 bool isMetricName(std::string_view name);
 
-// A metric of an artifact detector (missed_highlight.*, smeared_highlight.*, faceting.*):
-// artifacts exist only against the true surface, so verify reads these on its model
-// comparison unless a gate names another.
+// A metric of an artifact detector (missed_highlight.*, smeared_highlight.*, faceting.*,
+// missed_light_pool.*, smeared_light_pool.*): artifacts exist only against the true
+// surface, so verify reads these on its model comparison unless a gate names another.
 bool isDetectorMetric(std::string_view name);
+
+// A metric of the effects' regions (shadow.*, reflection.*): verify's effects comparison.
+bool isEffectMetric(std::string_view name);
 
 // The value of a metric, or nullopt when it cannot be computed for this result, which a
 // gate must treat as an error, never as zero:

@@ -1,7 +1,10 @@
 // Pixel classification from coverage, object ids and primitive ids.
 #include "compare/pixel_classes.h"
 
+#include <algorithm>
+#include <cmath>
 #include <span>
+#include <string>
 #include <stdexcept>
 
 #include "image/aov.h"
@@ -16,9 +19,14 @@ struct Surfaces {
     std::vector<std::uint8_t> covered;
     std::vector<float> object;
     std::vector<float> primitive;
+    std::span<const float> depth;  // empty: the frame has no Z
 
-    bool same(std::size_t a, std::size_t b) const {
-        return covered[a] == covered[b] && object[a] == object[b] && primitive[a] == primitive[b];
+    // The same object's surface, continuous in depth, at both pixels.
+    bool sameSurface(std::size_t a, std::size_t b) const {
+        if (covered[a] != covered[b] || object[a] != object[b]) return false;
+        if (!covered[a] || depth.empty()) return true;
+        const float near = std::min(depth[a], depth[b]);
+        return !(std::fabs(depth[a] - depth[b]) > depthJump * near);
     }
 };
 
@@ -27,6 +35,7 @@ Surfaces surfacesOf(const image::Frame& frame) {
     std::span<const float> object = frame.channel(image::aov::objectId);
     std::span<const float> primitive = frame.channel(image::aov::primitiveId);
     Surfaces s;
+    if (frame.hasChannel(image::aov::depth)) s.depth = frame.channel(image::aov::depth);
     s.covered.resize(a.size());
     s.object.resize(a.size());
     s.primitive.resize(a.size());
@@ -39,7 +48,8 @@ Surfaces surfacesOf(const image::Frame& frame) {
     return s;
 }
 
-// Some in-image 8-neighbour of (x, y) shows another surface.
+// Some in-image 8-neighbour of (x, y) shows another surface (object, coverage or a
+// depth discontinuity).
 bool onBoundary(const Surfaces& s, int x, int y, int width, int height) {
     std::size_t i = static_cast<std::size_t>(y) * width + x;
     for (int dy = -1; dy <= 1; ++dy) {
@@ -48,7 +58,7 @@ bool onBoundary(const Surfaces& s, int x, int y, int width, int height) {
         for (int dx = -1; dx <= 1; ++dx) {
             int nx = x + dx;
             if ((dx == 0 && dy == 0) || nx < 0 || nx >= width) continue;
-            if (!s.same(i, static_cast<std::size_t>(ny) * width + nx)) return true;
+            if (!s.sameSurface(i, static_cast<std::size_t>(ny) * width + nx)) return true;
         }
     }
     return false;
@@ -62,6 +72,7 @@ std::string_view toString(PixelClass pixelClass) {
     case PixelClass::edge: return "edge";
     case PixelClass::coverage: return "coverage";
     case PixelClass::background: return "background";
+    case PixelClass::seam: return "seam";
     }
     return "?";
 }
@@ -76,7 +87,15 @@ bool canClassify(const image::Frame& reference, const image::Frame& test) {
     return true;
 }
 
-std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test) {
+SurfaceMatch surfaceMatchOf(const image::Frame& reference, const image::Frame& test) {
+    auto isExact = [](const image::Frame& frame) {
+        auto found = frame.metadata().find(std::string(image::aov::shadingKey));
+        return found != frame.metadata().end() && found->second == "exact";
+    };
+    return isExact(reference) != isExact(test) ? SurfaceMatch::trueSurface : SurfaceMatch::sameMesh;
+}
+
+std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match) {
     if (reference.width() != test.width() || reference.height() != test.height()) {
         throw std::invalid_argument("classifyPixels: frames differ in size");
     }
@@ -92,12 +111,14 @@ std::vector<PixelClass> classifyPixels(const image::Frame& reference, const imag
         for (int x = 0; x < width; ++x) {
             std::size_t i = static_cast<std::size_t>(y) * width + x;
             PixelClass c;
-            if (ref.covered[i] != tst.covered[i] || (ref.covered[i] && ref.object[i] != tst.object[i])) {
+            if (!ref.covered[i] && !tst.covered[i]) {
+                c = PixelClass::background;
+            } else if (ref.covered[i] != tst.covered[i] || ref.object[i] != tst.object[i]) {
                 c = PixelClass::coverage;
+            } else if (match == SurfaceMatch::sameMesh) {
+                c = ref.primitive[i] == tst.primitive[i] ? PixelClass::interior : PixelClass::seam;
             } else if (onBoundary(ref, x, y, width, height) || onBoundary(tst, x, y, width, height)) {
                 c = PixelClass::edge;
-            } else if (!ref.covered[i]) {
-                c = PixelClass::background;
             } else {
                 c = PixelClass::interior;
             }

@@ -13,32 +13,51 @@ namespace shadecheck::compare {
 // A pixel's surface in one frame: covered when A >= 0.5 (the pixel centre is on a
 // surface; our engines write A = 0 or 1, and a half-covered antialiased pixel counts as
 // covered), then identified by (objectID, primID); uncovered pixels are all "background".
+// Every class is decided by what each frame shows at the pixel centre (and, for edge,
+// its 8 neighbours), never by a whole neighbourhood agreeing: on a dense mesh nearly
+// every pixel has another triangle next to it, and it still can be judged.
 //
-// Classes, first match wins:
-//   coverage   - covered in one frame and not the other, or covered in both by
-//                different objects;
-//   edge       - within one pixel of a primitive or coverage boundary in either frame:
-//                some 8-neighbour (inside the image) has another surface than the pixel
-//                in that frame. A straight boundary between two columns therefore gives
-//                an edge band two pixels wide, one on each side: rasterization and ray
-//                hits legitimately disagree about which triangle owns those pixels;
-//   background - covered in neither frame (and not edge): no shading happens there, so
-//                it is kept out of interior, whose statistics would otherwise be diluted
-//                by zero-error pixels (half a frame of background would halve its mean
-//                and turn its p99 into a p98 of the surface);
-//   interior   - covered in both by the same object, same triangle in the whole 3x3
-//                neighbourhood in both frames: where a shading bug shows.
-enum class PixelClass : std::uint8_t { interior = 0, edge = 1, coverage = 2, background = 3 };
-inline constexpr std::size_t pixelClassCount = 4;
+// Two frames of the same mesh (SurfaceMatch::sameMesh: raster M against trace M),
+// first match wins:
+//   background - covered in neither frame;
+//   coverage   - covered in one frame and not the other, or by different objects;
+//   interior   - the same object and the same triangle in both: the two engines
+//                evaluated the same formula on the same triangle, so they must agree to
+//                the implementation budget (docs/PRECISION.md, section 6);
+//   seam       - the same object, different triangles: the pixel centre lies on or
+//                next to a shared edge and each engine gave it to another side.
+// A mesh against the true surface (SurfaceMatch::trueSurface: raster M against trace
+// exact), where primitive ids name unrelated things and a mesh's inner edges are not
+// edges of the surface:
+//   background, coverage as above;
+//   edge       - an object or coverage boundary, or a depth discontinuity (a spout in
+//                front of a body: Z jumps by more than depthJump of the nearer depth),
+//                within one pixel in either frame;
+//   interior   - otherwise: the same object's surface in both.
+enum class PixelClass : std::uint8_t { interior = 0, edge = 1, coverage = 2, background = 3, seam = 4 };
+inline constexpr std::size_t pixelClassCount = 5;
 
-// "interior", "edge", "coverage", "background".
+enum class SurfaceMatch { sameMesh, trueSurface };
+
+// Neighbouring pixels of one continuous surface differ in depth by z * a * tan(theta)
+// for a pixel angle a (~0.0016 rad at 640x480, fovy 45) and incidence theta: 5% takes
+// theta beyond 88 degrees, the last pixel before a silhouette.
+inline constexpr float depthJump = 0.05f;
+
+// trueSurface when exactly one frame says it is the true surface (metadata
+// image::aov::shadingKey "exact"), else sameMesh: frames without that metadata (another
+// renderer's EXRs) are taken to number the same triangles.
+SurfaceMatch surfaceMatchOf(const image::Frame& reference, const image::Frame& test);
+
+// "interior", "edge", "coverage", "background", "seam".
 std::string_view toString(PixelClass pixelClass);
 
 // Both frames carry A, objectID and primID (image/aov.h).
 bool canClassify(const image::Frame& reference, const image::Frame& test);
 
 // Row-major, one class per pixel. Throws std::invalid_argument unless the frames have
-// the same size and canClassify holds.
-std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test);
+// the same size and canClassify holds. Depth discontinuities need Z in a frame; a frame
+// without it has none.
+std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match);
 
 }  // namespace shadecheck::compare

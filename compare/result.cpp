@@ -9,8 +9,21 @@ const ErrorStats& ClassBreakdown::of(PixelClass c) const {
     case PixelClass::edge: return edge;
     case PixelClass::coverage: return coverage;
     case PixelClass::background: return background;
+    case PixelClass::seam: return seam;
     }
     return interior;
+}
+
+std::vector<std::pair<std::string_view, const DetectorResult*>> regionKinds(const Result& result) {
+    if (const auto& a = result.artifacts) {
+        return {{"missed_highlight", &a->missedHighlight},
+                {"smeared_highlight", &a->smearedHighlight},
+                {"faceting", &a->faceting},
+                {"missed_light_pool", &a->missedLightPool},
+                {"smeared_light_pool", &a->smearedLightPool}};
+    }
+    if (const auto& e = result.effectChanges) return {{"shadow", &e->shadow}, {"reflection", &e->reflection}};
+    return {};
 }
 
 std::ostream& operator<<(std::ostream& out, const Result& r) {

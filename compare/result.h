@@ -22,6 +22,11 @@ struct ClassBreakdown {
     ErrorStats edge;
     ErrorStats coverage;
     ErrorStats background;
+    ErrorStats seam;  // same-mesh comparisons only (pixel_classes.h); empty otherwise
+    // The error beyond the reference's local slope (gradient_excess.h): CLASS.excess;
+    // nullopt when no pixel is judged (an empty class; for seams, none continuous).
+    std::optional<double> interiorExcess;
+    std::optional<double> seamExcess;
     // Interior pixels measured on each shading layer's R, G, B instead of the compared
     // channels: keys "ambient", "diffuse", "specular", each present when both frames
     // carry that layer's three channels.
@@ -30,11 +35,21 @@ struct ClassBreakdown {
     const ErrorStats& of(PixelClass c) const;
 };
 
-// The three detectors (highlights.h, faceting.h): present when canDetect holds.
+// The shading-artifact detectors (highlights.h, faceting.h, light_pools.h): present
+// when canDetect holds and the comparison is of shading (CompareOptions::detect).
 struct Artifacts {
     DetectorResult missedHighlight;
     DetectorResult smearedHighlight;
     DetectorResult faceting;
+    DetectorResult missedLightPool;
+    DetectorResult smearedLightPool;
+};
+
+// Where traced effects change the image (light_pools.h): the effects comparison's
+// regions instead of shading artifacts, named for the effect.
+struct EffectChanges {
+    DetectorResult shadow;
+    DetectorResult reflection;
 };
 
 struct Result {
@@ -47,7 +62,9 @@ struct Result {
     ErrorStats overall;                       // every pixel; the verdict is taken from it
     std::optional<ClassBreakdown> classes;    // nullopt: the frames lack the id layers
     std::vector<PixelClass> pixelClasses;     // row-major; empty when classes is nullopt
+    std::optional<SurfaceMatch> surfaces;     // the rule the classes were decided by
     std::optional<Artifacts> artifacts;       // nullopt: the frames lack the needed layers
+    std::optional<EffectChanges> effectChanges;  // for DetectorSet::effects instead of artifacts
 
     // The options this result was measured with, for the reports.
     Thresholds thresholds;
@@ -56,6 +73,10 @@ struct Result {
     Verdict verdict = Verdict::pass;
     std::vector<Reason> reasons;  // decide(): why it is not a pass
 };
+
+// Every kind of region the result carries, by its metric name (metrics.h): the five
+// shading artifacts or the two effects, in that fixed order; empty when neither ran.
+std::vector<std::pair<std::string_view, const DetectorResult*>> regionKinds(const Result& result);
 
 // "Result{640x480 [R G B] fail: mean ... }" for test failure messages.
 std::ostream& operator<<(std::ostream& out, const Result& result);

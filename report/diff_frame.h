@@ -30,7 +30,7 @@ std::vector<double> pixelErrors(const compare::Result& result, const image::Fram
 //     is darker), rounded once to float;
 //   - "error": the largest |difference| of those channels, i.e. pixelErrors rounded to
 //     float; NaN where pixelErrors is NaN (a non-finite value);
-//   - "class": the PixelClass as float (0 interior, 1 edge, 2 coverage, 3 background),
+//   - "class": the PixelClass as float (0 interior, 1 edge, 2 coverage, 3 background, 4 seam),
 //     only when result has pixel classes;
 // and metadata diffMetadataKey describing them. Throws std::invalid_argument as
 // pixelErrors does, and when a compared channel is itself named "error" or "class".

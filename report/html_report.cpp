@@ -129,6 +129,26 @@ std::string hex(image::Rgb8 color) {
 
 json number(const std::optional<double>& value) { return value ? jsonNumber(*value) : json(nullptr); }
 
+// How the page names, letters and colors each kind of region (compare::regionKinds);
+// report.js reads the kind names.
+struct RegionStyle {
+    std::string_view metric;
+    std::string_view kind;
+    char letter;
+};
+const RegionStyle& regionStyle(std::string_view metric) {
+    static constexpr RegionStyle styles[] = {
+        {"missed_highlight", "missed", 'M'},      {"smeared_highlight", "smeared", 'S'},
+        {"faceting", "faceting", 'F'},            {"missed_light_pool", "missed-pool", 'P'},
+        {"smeared_light_pool", "smeared-pool", 'Q'}, {"shadow", "shadow", 'D'},
+        {"reflection", "reflection", 'R'},
+    };
+    for (const RegionStyle& style : styles) {
+        if (style.metric == metric) return style;
+    }
+    throw std::logic_error("html report: no style for region kind " + std::string(metric));
+}
+
 json statsJson(const compare::ErrorStats& s) {
     return {{"pixels", s.size()},
             {"nonFinite", s.nonFinitePixels},
@@ -156,7 +176,8 @@ json comparisonJson(const compare::NamedComparison& c) {
     rows.push_back({"overall", statsJson(r.overall)});
     if (r.classes) {
         rows.push_back({"interior", statsJson(r.classes->interior)});
-        rows.push_back({"edge", statsJson(r.classes->edge)});
+        if (r.surfaces == compare::SurfaceMatch::sameMesh) rows.push_back({"seam", statsJson(r.classes->seam)});
+        else rows.push_back({"edge", statsJson(r.classes->edge)});
         rows.push_back({"coverage", statsJson(r.classes->coverage)});
         for (const char* term : {"ambient", "diffuse", "specular"}) {
             auto found = r.classes->interiorTerms.find(term);
@@ -166,17 +187,11 @@ json comparisonJson(const compare::NamedComparison& c) {
         }
     }
     json artifacts = nullptr;
-    if (r.artifacts) {
-        const compare::Artifacts& a = *r.artifacts;
-        auto summary = [](const compare::DetectorResult& d) {
-            return json{{"count", d.count()},
-                        {"pixels", d.pixels},
-                        {"energyLost", jsonNumber(d.energyLost)},
-                        {"energyAdded", jsonNumber(d.energyAdded)}};
-        };
-        artifacts = {{"missed", summary(a.missedHighlight)},
-                     {"smeared", summary(a.smearedHighlight)},
-                     {"faceting", summary(a.faceting)}};
+    for (const auto& [name, found] : compare::regionKinds(r)) {
+        artifacts[std::string(regionStyle(name).kind)] = json{{"count", found->count()},
+                                                              {"pixels", found->pixels},
+                                                              {"energyLost", jsonNumber(found->energyLost)},
+                                                              {"energyAdded", jsonNumber(found->energyAdded)}};
     }
     return {{"name", c.name}, {"reference", c.referenceName}, {"test", c.testName}, {"channels", r.channels},
             {"rows", rows},   {"artifacts", artifacts}};
@@ -379,16 +394,10 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame
                          {"maxError", jsonNumber(heatmap.layout.scale.maxError)}};
 
     json regions = json::array();
-    if (result.artifacts) {
-        const compare::Artifacts& a = *result.artifacts;
-        for (std::size_t i = 0; i < a.missedHighlight.regions.size(); ++i) {
-            regions.push_back(regionJson(a.missedHighlight.regions[i], "missed", 'M', i));
-        }
-        for (std::size_t i = 0; i < a.smearedHighlight.regions.size(); ++i) {
-            regions.push_back(regionJson(a.smearedHighlight.regions[i], "smeared", 'S', i));
-        }
-        for (std::size_t i = 0; i < a.faceting.regions.size(); ++i) {
-            regions.push_back(regionJson(a.faceting.regions[i], "faceting", 'F', i));
+    for (const auto& [name, found] : compare::regionKinds(result)) {
+        const RegionStyle& style = regionStyle(name);
+        for (std::size_t i = 0; i < found->regions.size(); ++i) {
+            regions.push_back(regionJson(found->regions[i], style.kind, style.letter, i));
         }
     }
     frames["regions"] = regions;
@@ -486,7 +495,11 @@ std::string HtmlReport::html() const {
                           {"nonFinite", hex(image::colormapNanColor)},
                           {"missed", hex(missedHighlightColor)},
                           {"smeared", hex(smearedHighlightColor)},
-                          {"faceting", hex(facetingColor)}};
+                          {"faceting", hex(facetingColor)},
+                          {"missed-pool", hex(missedPoolColor)},
+                          {"smeared-pool", hex(smearedPoolColor)},
+                          {"shadow", hex(shadowColor)},
+                          {"reflection", hex(reflectionColor)}};
 
     std::string caseArray = "[";
     for (std::size_t i = 0; i < cases.size(); ++i) caseArray += (i ? ",\n" : "") + cases[i];

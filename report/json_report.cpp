@@ -88,6 +88,8 @@ json detectorOptions(const compare::DetectorOptions& o) {
     return {{"highlight_threshold", number(o.highlightThreshold)},
             {"highlight_ratio", number(o.highlightRatio)},
             {"facet_step", number(o.facetStep)},
+            {"pool_threshold", number(o.poolThreshold)},
+            {"effect_threshold", number(o.effectThreshold)},
             {"min_region_pixels", o.minRegionPixels}};
 }
 
@@ -118,15 +120,17 @@ json toJson(const compare::Result& r) {
         for (const auto& [name, s] : r.classes->interiorTerms) terms[name] = stats(s);
         j["classes"] = {{"interior", stats(r.classes->interior)},
                         {"edge", stats(r.classes->edge)},
+                        {"seam", stats(r.classes->seam)},
+                        {"interior_excess", r.classes->interiorExcess ? jsonNumber(*r.classes->interiorExcess) : json(nullptr)},
+                        {"seam_excess", r.classes->seamExcess ? jsonNumber(*r.classes->seamExcess) : json(nullptr)},
                         {"coverage", stats(r.classes->coverage)},
                         {"background", stats(r.classes->background)},
                         {"interior_terms", terms}};
     }
     j["detectors"] = nullptr;
-    if (r.artifacts) {
-        j["detectors"] = {{"missed_highlight", detector(r.artifacts->missedHighlight)},
-                          {"smeared_highlight", detector(r.artifacts->smearedHighlight)},
-                          {"faceting", detector(r.artifacts->faceting)}};
+    if (r.artifacts || r.effectChanges) {
+        j["detectors"] = json::object();
+        for (const auto& [name, found] : compare::regionKinds(r)) j["detectors"][std::string(name)] = detector(*found);
     }
     j["verdict"] = toString(r.verdict);
     json reasons = json::array();

@@ -32,15 +32,23 @@ std::string comparisonLine(const compare::NamedComparison& c) {
     const compare::Result& r = c.result;
     std::string line = "  " + c.name + " (" + c.testName + " vs " + c.referenceName + "): ";
     if (r.classes) {
-        line += "interior " + statsLine(r.classes->interior) + "; edge " + statsLine(r.classes->edge) +
-                "; coverage " + std::to_string(r.classes->coverage.size()) + " px";
+        const bool sameMesh = r.surfaces == compare::SurfaceMatch::sameMesh;
+        line += "interior " + statsLine(r.classes->interior) + (sameMesh ? "; seam " : "; edge ") +
+                statsLine(sameMesh ? r.classes->seam : r.classes->edge) + "; coverage " +
+                std::to_string(r.classes->coverage.size()) + " px";
     } else {
         line += "overall " + statsLine(r.overall);
     }
     if (r.artifacts) {
         const compare::Artifacts& a = *r.artifacts;
         line += "; missed highlights " + std::to_string(a.missedHighlight.count()) + ", smeared " +
-                std::to_string(a.smearedHighlight.count()) + ", faceting " + std::to_string(a.faceting.count());
+                std::to_string(a.smearedHighlight.count()) + ", faceting " + std::to_string(a.faceting.count()) +
+                ", light pools missed " + std::to_string(a.missedLightPool.count()) + ", smeared " +
+                std::to_string(a.smearedLightPool.count());
+    }
+    if (r.effectChanges) {
+        line += "; shadow regions " + std::to_string(r.effectChanges->shadow.count()) + ", reflection regions " +
+                std::to_string(r.effectChanges->reflection.count());
     }
     return line;
 }

@@ -89,12 +89,20 @@ void idiffBlock(std::ostream& out, const compare::Result& r) {
     }
 }
 
+// The term a detector's energies and peaks measure (compare/detector.h, Region).
+std::string_view termOf(std::string_view detector) {
+    if (detector.ends_with("light_pool")) return "diffuse";
+    if (detector == "shadow" || detector == "reflection") return "color";
+    return "specular";
+}
+
 void detectorBlock(std::ostream& out, std::string_view name, const compare::DetectorResult& d) {
+    const std::string_view term = termOf(name);
     out << "  " << name << ": ";
     if (d.count() == 0) out << "none";
     else
         out << d.count() << (d.count() == 1 ? " region, " : " regions, ") << d.pixels
-            << " pixels, specular energy lost " << figure(d.energyLost) << ", added "
+            << " pixels, " << term << " energy lost " << figure(d.energyLost) << ", added "
             << figure(d.energyAdded);
     if (d.ignoredRegions > 0) {
         out << " (" << d.ignoredRegions << " smaller regions, " << d.ignoredPixels
@@ -104,7 +112,7 @@ void detectorBlock(std::ostream& out, std::string_view name, const compare::Dete
     for (std::size_t i = 0; i < d.regions.size() && i < regionsShown; ++i) {
         const compare::Region& r = d.regions[i];
         out << "    (" << r.minX << ", " << r.minY << ")-(" << r.maxX << ", " << r.maxY
-            << "): " << r.pixels << " pixels, peak specular reference "
+            << "): " << r.pixels << " pixels, peak " << term << " reference "
             << figure(r.peakReferenceSpecular) << ", test " << figure(r.peakTestSpecular) << ", lost "
             << figure(r.energyLost) << ", added " << figure(r.energyAdded) << ", primitives";
         for (const compare::PrimitiveId& id : r.primitives) out << ' ' << id.object << ':' << id.primitive;
@@ -140,16 +148,14 @@ std::string formatText(const compare::Result& r, std::string_view referenceName,
         const compare::ClassBreakdown& c = *r.classes;
         classLine(out, "  ", "Interior", c.interior);
         for (const auto& [term, stats] : c.interiorTerms) classLine(out, "    ", term, stats);
-        classLine(out, "  ", "Edge", c.edge);
+        // Same mesh: seams (another triangle at the centre); against the true surface: edges.
+        if (r.surfaces == compare::SurfaceMatch::sameMesh) classLine(out, "  ", "Seam", c.seam);
+        else classLine(out, "  ", "Edge", c.edge);
         classLine(out, "  ", "Coverage", c.coverage);
         classLine(out, "  ", "Background", c.background);
     }
     idiffBlock(out, r);
-    if (r.artifacts) {
-        detectorBlock(out, "missed_highlight", r.artifacts->missedHighlight);
-        detectorBlock(out, "smeared_highlight", r.artifacts->smearedHighlight);
-        detectorBlock(out, "faceting", r.artifacts->faceting);
-    }
+    for (const auto& [name, found] : compare::regionKinds(r)) detectorBlock(out, name, *found);
     for (const compare::Reason& reason : r.reasons) {
         out << "  " << toString(reason.level) << ": " << reason.text << '\n';
     }

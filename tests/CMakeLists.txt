@@ -145,3 +145,6 @@ add_test(NAME InstalledPackage
          COMMAND ${PROJECT_SOURCE_DIR}/tests/consumer/check-installed-package
                  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/installed-package ${consumer_options})
 set_tests_properties(InstalledPackage PROPERTIES LABELS "install")
+
+# Pixel classes on rendered frames: dense meshes, small sizes, tessellation 1 to 400.
+shadecheck_add_test(test_rendered_classes raster raytrace compare scenes shading)

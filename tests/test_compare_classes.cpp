@@ -1,4 +1,4 @@
-// Tests of error by cause: coverage, edge, interior and background pixels, per-class and
+// Tests of error by cause: interior, seam, edge, coverage and background pixels, per-class and
 // per-shading-term statistics, on synthetic render frames whose classes are known.
 #include <limits>
 #include <string>
@@ -45,117 +45,152 @@ std::size_t countOf(const std::vector<PixelClass>& classes, PixelClass c) {
     return static_cast<std::size_t>(std::count(classes.begin(), classes.end(), c));
 }
 
-// 20x10, one object covering everything, primitive 0 left of x = 10 and 1 from x = 10.
-Frame twoTriangles() {
+// 20x10, one object covering everything, primitive 0 left of x = split and 1 from there.
+Frame twoTriangles(int split = 10) {
     Frame f = image::aov::makeRenderFrame(20, 10);
-    cover(f, 0, 0, 10, 10, 0, 0);
-    cover(f, 10, 0, 20, 10, 0, 1);
+    cover(f, 0, 0, split, 10, 0, 0);
+    cover(f, split, 0, 20, 10, 0, 1);
     return f;
 }
 
-TEST(CompareClasses, APrimitiveBoundaryMakesAnEdgeBandTwoPixelsWide) {
-    Frame ref = twoTriangles();
-    Frame test = twoTriangles();
-    std::vector<PixelClass> classes = classifyPixels(ref, test);
+// Frames of one mesh (raster M against trace M): the class is what both engines hit at
+// the pixel centre, whatever the neighbours show.
+TEST(SameMeshClasses, TheSameTriangleIsInteriorRightUpToItsEdge) {
+    std::vector<PixelClass> classes = classifyPixels(twoTriangles(), twoTriangles(), SurfaceMatch::sameMesh);
+    EXPECT_EQ(countOf(classes, PixelClass::interior), 200u);  // the boundary at x = 10 too
+}
+
+TEST(SameMeshClasses, AnotherTriangleOfTheObjectIsASeam) {
+    // The engines give column 10 to different sides of the edge.
+    std::vector<PixelClass> classes = classifyPixels(twoTriangles(10), twoTriangles(11), SurfaceMatch::sameMesh);
     for (int y = 0; y < 10; ++y) {
         for (int x = 0; x < 20; ++x) {
-            PixelClass expected = (x == 9 || x == 10) ? PixelClass::edge : PixelClass::interior;
-            EXPECT_EQ(classAt(classes, ref, x, y), expected) << x << ", " << y;
+            EXPECT_EQ(classAt(classes, twoTriangles(), x, y), x == 10 ? PixelClass::seam : PixelClass::interior)
+                << x << ", " << y;
         }
     }
-    EXPECT_EQ(countOf(classes, PixelClass::edge), 20u);
-    EXPECT_EQ(countOf(classes, PixelClass::interior), 180u);
-}
-
-TEST(CompareClasses, BoundariesOfEitherFrameCount) {
-    Frame ref = twoTriangles();
-    Frame test = twoTriangles();
-    cover(test, 5, 0, 6, 10, 0, 7);  // the test alone has a column of another primitive
-    std::vector<PixelClass> classes = classifyPixels(ref, test);
-    // Columns 4, 5, 6 from the test's boundaries, 9 and 10 from both frames'.
-    EXPECT_EQ(countOf(classes, PixelClass::edge), 50u);
-    for (int x : {4, 5, 6, 9, 10}) EXPECT_EQ(classAt(classes, ref, x, 3), PixelClass::edge) << x;
-    EXPECT_EQ(classAt(classes, ref, 3, 3), PixelClass::interior);
-    EXPECT_EQ(classAt(classes, ref, 7, 3), PixelClass::interior);
-}
-
-TEST(CompareClasses, DiagonalNeighboursCount) {
     Frame ref = image::aov::makeRenderFrame(11, 11);
     cover(ref, 0, 0, 11, 11, 0, 0);
     Frame test = ref;
-    cover(test, 5, 5, 6, 6, 0, 1);  // one pixel of another primitive
-    std::vector<PixelClass> classes = classifyPixels(ref, test);
-    EXPECT_EQ(countOf(classes, PixelClass::edge), 9u);  // the pixel and its 8 neighbours
-    EXPECT_EQ(classAt(classes, ref, 4, 4), PixelClass::edge);
-    EXPECT_EQ(classAt(classes, ref, 3, 4), PixelClass::interior);
+    cover(test, 5, 5, 6, 6, 0, 1);  // one pixel of another primitive: its neighbours stay interior
+    classes = classifyPixels(ref, test, SurfaceMatch::sameMesh);
+    EXPECT_EQ(countOf(classes, PixelClass::seam), 1u);
+    EXPECT_EQ(classAt(classes, ref, 4, 4), PixelClass::interior);
 }
 
-TEST(CompareClasses, CoverageDifferencesAndTheirEdges) {
+TEST(SameMeshClasses, CoverageAndObjectsAsBefore) {
     Frame ref = image::aov::makeRenderFrame(20, 10);
     Frame test = image::aov::makeRenderFrame(20, 10);
     cover(ref, 4, 2, 14, 8, 0, 0);   // 10 x 6
     cover(test, 4, 2, 16, 8, 0, 0);  // 12 x 6: columns 14 and 15 are covered by the test only
-    std::vector<PixelClass> classes = classifyPixels(ref, test);
-    EXPECT_EQ(countOf(classes, PixelClass::coverage), 12u);
+    cover(test, 4, 2, 6, 8, 2, 0);   // and columns 4, 5 by another object there
+    std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::sameMesh);
+    EXPECT_EQ(countOf(classes, PixelClass::coverage), 24u);
     EXPECT_EQ(classAt(classes, ref, 14, 4), PixelClass::coverage);
-    EXPECT_EQ(classAt(classes, ref, 15, 4), PixelClass::coverage);
-    EXPECT_EQ(classAt(classes, ref, 13, 4), PixelClass::edge);  // the reference's rim
-    EXPECT_EQ(classAt(classes, ref, 16, 4), PixelClass::edge);  // outside the test's rim
-    EXPECT_EQ(classAt(classes, ref, 3, 4), PixelClass::edge);   // outside both rims
-    EXPECT_EQ(classAt(classes, ref, 4, 4), PixelClass::edge);   // on both rims
-    EXPECT_EQ(classAt(classes, ref, 8, 4), PixelClass::interior);
-    EXPECT_EQ(classAt(classes, ref, 0, 0), PixelClass::background);
-    EXPECT_EQ(classAt(classes, ref, 17, 4), PixelClass::background);
-    // Interior: the reference's rectangle shrunk by one pixel on each side, 8 x 4.
-    EXPECT_EQ(countOf(classes, PixelClass::interior), 32u);
+    EXPECT_EQ(classAt(classes, ref, 5, 4), PixelClass::coverage);
+    EXPECT_EQ(countOf(classes, PixelClass::interior), 48u);  // columns 6..13, rim included
+    EXPECT_EQ(countOf(classes, PixelClass::background), 128u);
+    EXPECT_EQ(countOf(classes, PixelClass::edge), 0u);
 }
 
-TEST(CompareClasses, AnotherObjectIsACoverageDifference) {
-    Frame ref = image::aov::makeRenderFrame(12, 6);
-    cover(ref, 0, 0, 12, 6, 0, 0);
-    Frame test = ref;
-    cover(test, 8, 0, 12, 6, 3, 0);  // same primitive number, other object
-    std::vector<PixelClass> classes = classifyPixels(ref, test);
-    EXPECT_EQ(countOf(classes, PixelClass::coverage), 24u);
-    EXPECT_EQ(classAt(classes, ref, 7, 2), PixelClass::edge);
-    EXPECT_EQ(classAt(classes, ref, 6, 2), PixelClass::interior);
+// A mesh against the true surface (raster M against trace exact): primitive ids name
+// unrelated things, so only objects, coverage and depth make edges.
+TEST(TrueSurfaceClasses, TheMeshInnerEdgesAreNotEdges) {
+    Frame exact = twoTriangles();
+    cover(exact, 0, 0, 20, 10, 0, 0);  // one analytic primitive
+    std::vector<PixelClass> classes = classifyPixels(exact, twoTriangles(), SurfaceMatch::trueSurface);
+    EXPECT_EQ(countOf(classes, PixelClass::interior), 200u);
+    EXPECT_EQ(countOf(classes, PixelClass::seam), 0u);
+}
+
+TEST(TrueSurfaceClasses, CoverageAndObjectBoundariesOfEitherFrameAreEdges) {
+    Frame ref = image::aov::makeRenderFrame(20, 10);
+    Frame test = image::aov::makeRenderFrame(20, 10);
+    cover(ref, 4, 2, 14, 8, 0, 0);
+    cover(test, 4, 2, 16, 8, 0, 0);
+    std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
+    EXPECT_EQ(countOf(classes, PixelClass::coverage), 12u);
+    EXPECT_EQ(classAt(classes, ref, 13, 4), PixelClass::edge);  // the reference's rim
+    EXPECT_EQ(classAt(classes, ref, 4, 4), PixelClass::edge);   // on both rims
+    EXPECT_EQ(classAt(classes, ref, 3, 4), PixelClass::background);  // no surface, nothing to judge
+    EXPECT_EQ(classAt(classes, ref, 8, 4), PixelClass::interior);
+    EXPECT_EQ(countOf(classes, PixelClass::edge), 28u);      // the 10 x 6 rectangle's rim
+    EXPECT_EQ(countOf(classes, PixelClass::interior), 32u);  // and what it encloses, 8 x 4
+    Frame other = ref;
+    cover(other, 9, 2, 14, 8, 3, 0);  // another object from x = 9
+    classes = classifyPixels(ref, other, SurfaceMatch::trueSurface);
+    EXPECT_EQ(classAt(classes, ref, 8, 4), PixelClass::edge);
+    EXPECT_EQ(classAt(classes, ref, 7, 4), PixelClass::interior);
+}
+
+TEST(TrueSurfaceClasses, ADepthJumpIsAnEdgeASlopeIsNot) {
+    Frame ref = image::aov::makeRenderFrame(20, 10);
+    cover(ref, 0, 0, 20, 10, 0, 0);
+    for (int y = 0; y < 10; ++y) {
+        for (int x = 0; x < 20; ++x) {
+            // A steep slope (2% a pixel) on the left, a spout 10% nearer from x = 12.
+            set(ref, "Z", x, y, x < 12 ? 5.0f * (1.0f + 0.02f * static_cast<float>(x)) : 5.0f);
+        }
+    }
+    std::vector<PixelClass> classes = classifyPixels(ref, ref, SurfaceMatch::trueSurface);
+    for (int x = 0; x < 20; ++x) {
+        EXPECT_EQ(classAt(classes, ref, x, 5), x == 11 || x == 12 ? PixelClass::edge : PixelClass::interior) << x;
+    }
+    // Without Z, nothing tells a fold from a slope.
+    Frame flat(20, 10);
+    for (const char* c : {"A", "objectID", "primID"}) flat.addChannel(c, c[0] == 'A' ? 1.0f : 0.0f);
+    EXPECT_EQ(countOf(classifyPixels(flat, flat, SurfaceMatch::trueSurface), PixelClass::interior), 200u);
+}
+
+TEST(SurfaceMatch, TheTrueSurfaceIsWhatOneFrameSaysItIs) {
+    Frame mesh = twoTriangles();
+    Frame exact = twoTriangles();
+    exact.metadata()[std::string(image::aov::shadingKey)] = "exact";
+    EXPECT_EQ(surfaceMatchOf(exact, mesh), SurfaceMatch::trueSurface);
+    EXPECT_EQ(surfaceMatchOf(mesh, exact), SurfaceMatch::trueSurface);
+    EXPECT_EQ(surfaceMatchOf(exact, exact), SurfaceMatch::sameMesh);  // effects: exact against exact
+    EXPECT_EQ(surfaceMatchOf(mesh, mesh), SurfaceMatch::sameMesh);
+    EXPECT_EQ(compare(exact, mesh).surfaces, SurfaceMatch::trueSurface);
 }
 
 TEST(CompareClasses, IdsUnderZeroCoverageAreBackground) {
     Frame ref = image::aov::makeRenderFrame(6, 6);
     Frame test = ref;
     set(test, "primID", 2, 2, 5.0f);  // garbage id where nothing is covered
-    std::vector<PixelClass> classes = classifyPixels(ref, test);
-    EXPECT_EQ(countOf(classes, PixelClass::background), 36u);
+    for (SurfaceMatch match : {SurfaceMatch::sameMesh, SurfaceMatch::trueSurface}) {
+        EXPECT_EQ(countOf(classifyPixels(ref, test, match), PixelClass::background), 36u);
+    }
 }
 
 TEST(CompareClasses, StatisticsPerClassSeparateTheCauses) {
-    Frame ref = twoTriangles();
-    Frame test = twoTriangles();
+    Frame ref = twoTriangles(10);
+    Frame test = twoTriangles(11);            // column 10: a seam
     set(test, "G", 3, 3, 0.5f + 1.0f / 128);  // interior error 2^-7
-    set(test, "R", 9, 5, 0.75f);              // edge error 0.25
+    set(test, "R", 10, 5, 0.75f);             // seam error 0.25
     Result r = compare(ref, test);
     ASSERT_TRUE(r.classes);
+    EXPECT_EQ(r.surfaces, SurfaceMatch::sameMesh);  // no metadata: the same mesh
     const ClassBreakdown& c = *r.classes;
-    EXPECT_EQ(c.interior.size(), 180u);
-    EXPECT_EQ(c.edge.size(), 20u);
+    EXPECT_EQ(c.interior.size(), 190u);
+    EXPECT_EQ(c.seam.size(), 10u);
+    EXPECT_EQ(c.edge.size(), 0u);
     EXPECT_EQ(c.coverage.size(), 0u);
     EXPECT_EQ(c.background.size(), 0u);
     EXPECT_EQ(c.interior.max->error, 1.0 / 128);
     EXPECT_EQ(c.interior.max->x, 3);
-    EXPECT_DOUBLE_EQ(*c.interior.mean, (1.0 / 128) / (180 * 3));
-    EXPECT_EQ(c.edge.max->error, 0.25);
-    EXPECT_EQ(c.edge.max->x, 9);
-    EXPECT_EQ(c.edge.failPixels, 1u);
-    EXPECT_DOUBLE_EQ(*c.edge.failPercent, 5.0);
+    EXPECT_DOUBLE_EQ(*c.interior.mean, (1.0 / 128) / (190 * 3));
+    EXPECT_EQ(c.seam.max->error, 0.25);
+    EXPECT_EQ(c.seam.max->x, 10);
+    EXPECT_EQ(c.seam.failPixels, 1u);
+    EXPECT_DOUBLE_EQ(*c.seam.failPercent, 10.0);
     EXPECT_EQ(r.overall.max->error, 0.25);
     EXPECT_EQ(r.pixelClasses.size(), 200u);
 
     EXPECT_EQ(metricValue(r, "interior.max"), 1.0 / 128);
-    EXPECT_EQ(metricValue(r, "interior.pixels"), 180.0);
-    EXPECT_EQ(metricValue(r, "edge.max"), 0.25);
-    EXPECT_EQ(metricValue(r, "edge.fail_percent"), 5.0);
-    EXPECT_EQ(metricValue(r, "edge.p99"), 0.25);  // 20 pixels: the nearest rank is the max
+    EXPECT_EQ(metricValue(r, "interior.pixels"), 190.0);
+    EXPECT_EQ(metricValue(r, "seam.max"), 0.25);
+    EXPECT_EQ(metricValue(r, "seam.fail_percent"), 10.0);
+    EXPECT_EQ(metricValue(r, "seam.p99"), 0.25);  // 10 pixels: the nearest rank is the max
 }
 
 TEST(CompareClasses, AnEmptyClassHasNoStatisticsButACount) {
@@ -183,18 +218,18 @@ TEST(CompareClasses, BackgroundDoesNotDiluteTheInterior) {
     set(test, "B", 11, 12, 0.75f);
     Result r = compare(ref, test);
     ASSERT_TRUE(r.classes);
-    EXPECT_EQ(r.classes->interior.size(), 4u);  // the 2x2 centre
-    EXPECT_DOUBLE_EQ(*r.classes->interior.mean, 0.25 / 12);
+    EXPECT_EQ(r.classes->interior.size(), 16u);  // one triangle in both: all of it
+    EXPECT_DOUBLE_EQ(*r.classes->interior.mean, 0.25 / 48);
     EXPECT_EQ(*r.classes->interior.p99, 0.25);
-    EXPECT_EQ(r.classes->background.size(), 40u * 40u - 16u - 20u);  // 20 outside the rim
+    EXPECT_EQ(r.classes->background.size(), 40u * 40u - 16u);
     EXPECT_EQ(r.classes->background.max->error, 0.0);
 }
 
 TEST(CompareClasses, ShadingTermsOfTheInterior) {
-    Frame ref = twoTriangles();
-    Frame test = twoTriangles();
+    Frame ref = twoTriangles(10);
+    Frame test = twoTriangles(11);
     set(test, "diffuse.G", 3, 3, 0.25f);   // interior: counts
-    set(test, "diffuse.R", 9, 3, 0.5f);    // edge: not in the interior terms
+    set(test, "diffuse.R", 10, 3, 0.5f);   // seam: not in the interior terms
     set(test, "specular.B", 15, 7, 0.125f);
     Result r = compare(ref, test);
     ASSERT_TRUE(r.classes);
@@ -219,13 +254,13 @@ TEST(CompareClasses, ShadingTermsOfTheInterior) {
 }
 
 TEST(CompareClasses, NaNIsCountedInItsClass) {
-    Frame ref = twoTriangles();
-    Frame test = twoTriangles();
+    Frame ref = twoTriangles(10);
+    Frame test = twoTriangles(11);
     set(test, "R", 10, 2, std::numeric_limits<float>::quiet_NaN());
     Result r = compare(ref, test);
-    EXPECT_EQ(r.classes->edge.nonFinitePixels, 1u);
-    EXPECT_EQ(r.classes->edge.pixels, 19u);
-    EXPECT_EQ(metricValue(r, "edge.pixels"), 20.0);
+    EXPECT_EQ(r.classes->seam.nonFinitePixels, 1u);
+    EXPECT_EQ(r.classes->seam.pixels, 9u);
+    EXPECT_EQ(metricValue(r, "seam.pixels"), 10.0);
     EXPECT_EQ(r.verdict, Verdict::fail);
 }
 
@@ -236,7 +271,7 @@ TEST(CompareClasses, NoIdLayersMeansNoClasses) {
     EXPECT_FALSE(r.classes);
     EXPECT_TRUE(r.pixelClasses.empty());
     EXPECT_FALSE(metricValue(r, "interior.mean"));
-    EXPECT_THROW(classifyPixels(plain, plain), std::invalid_argument);
+    EXPECT_THROW(classifyPixels(plain, plain, SurfaceMatch::sameMesh), std::invalid_argument);
 
     CompareOptions statsOnly;
     statsOnly.explain = false;
@@ -246,12 +281,12 @@ TEST(CompareClasses, NoIdLayersMeansNoClasses) {
 }
 
 TEST(CompareClasses, TheTextReportLeadsWithTheInterior) {
-    Frame ref = twoTriangles();
-    Frame test = twoTriangles();
+    Frame ref = twoTriangles(10);
+    Frame test = twoTriangles(11);
     set(test, "G", 3, 3, 0.5f + 1.0f / 128);
     std::string text = formatText(compare(ref, test), "ref", "test");
-    std::size_t interior = text.find("\n  Interior: 180 pixels, mean ");
-    std::size_t edge = text.find("\n  Edge: 20 pixels");
+    std::size_t interior = text.find("\n  Interior: 190 pixels, mean ");
+    std::size_t edge = text.find("\n  Seam: 10 pixels");
     std::size_t coverage = text.find("\n  Coverage: 0 pixels, no statistics");
     std::size_t overall = text.find("\n  Mean error = ");
     ASSERT_NE(interior, std::string::npos) << text;
@@ -261,7 +296,7 @@ TEST(CompareClasses, TheTextReportLeadsWithTheInterior) {
     EXPECT_LT(interior, edge);
     EXPECT_LT(edge, overall);
     EXPECT_NE(text.find("max 0.0078125 @ (3, 3, G)"), std::string::npos) << text;
-    EXPECT_NE(text.find("\n    diffuse: 180 pixels"), std::string::npos) << text;
+    EXPECT_NE(text.find("\n    diffuse: 190 pixels"), std::string::npos) << text;
 }
 
 }  // namespace

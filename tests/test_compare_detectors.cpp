@@ -385,5 +385,90 @@ TEST(CompareComponents, EightConnectedAndNumberedInScanOrder) {
     EXPECT_THROW(connectedComponents(mask, 4, 3), std::invalid_argument);
 }
 
+void setDiffuse(Frame& frame, int x, int y, float value) {
+    for (std::string_view c : image::aov::diffuse) set(frame, c, x, y, value);
+}
+
+// A light pool: diffuse 0.6 at (cx, cy) falling off as 1 / (1 + d^2 / 9) over the frame,
+// as a point light just above a floor lights it.
+void pool(Frame& frame, int cx, int cy) {
+    for (int y = 0; y < frame.height(); ++y) {
+        for (int x = 0; x < frame.width(); ++x) {
+            const float d2 = static_cast<float>((x - cx) * (x - cx) + (y - cy) * (y - cy));
+            setDiffuse(frame, x, y, 0.6f / (1.0f + d2 / 9.0f));
+        }
+    }
+}
+
+TEST(LightPools, APoolTheTestDoesNotShowIsMissedWithItsEnergy) {
+    Frame ref = quadrants();
+    Frame test = quadrants();
+    pool(ref, 10, 10);  // inside primitive 0, away from every vertex
+    for (int y = 0; y < 40; ++y) {
+        for (int x = 0; x < 40; ++x) setDiffuse(test, x, y, 0.01f);  // Gouraud: the corners' darkness
+    }
+    Result r = compare(ref, test);
+    ASSERT_TRUE(r.artifacts);
+    ASSERT_EQ(r.artifacts->missedLightPool.count(), 1u) << r;
+    const Region& found = r.artifacts->missedLightPool.regions[0];
+    EXPECT_LE(found.minX, 10);
+    EXPECT_GE(found.maxX, 10);
+    EXPECT_NEAR(found.peakReferenceSpecular, 0.6, 1e-6);  // the diffuse peak, despite the name
+    EXPECT_GT(found.energyLost, 0.0);
+    EXPECT_EQ(r.artifacts->smearedLightPool.count(), 0u);
+    EXPECT_EQ(metricValue(r, "missed_light_pool.count"), 1.0);
+    // The test shows the pool (as Phong does): nothing is missed.
+    Result shown = compare(ref, ref);
+    EXPECT_EQ(shown.artifacts->missedLightPool.count(), 0u);
+    // The converse is a smeared pool.
+    Result smeared = compare(test, ref);
+    EXPECT_EQ(smeared.artifacts->smearedLightPool.count(), 1u);
+    EXPECT_EQ(smeared.artifacts->missedLightPool.count(), 0u);
+}
+
+TEST(LightPools, ARampTheTestShadesLowerIsNoPool) {
+    // A coarse sphere's side under a directional light: the test is darker over a band
+    // whose brightness keeps rising beyond it (the reference's maximum is not inside).
+    Frame ref = quadrants();
+    Frame test = quadrants();
+    for (int y = 0; y < 40; ++y) {
+        for (int x = 0; x < 40; ++x) {
+            const float ramp = 0.02f * static_cast<float>(x);  // 0 .. 0.78, brightest at the right
+            setDiffuse(ref, x, y, ramp);
+            setDiffuse(test, x, y, x < 20 ? 0.0f : ramp);  // the left half shaded far lower
+        }
+    }
+    Result r = compare(ref, test);
+    ASSERT_TRUE(r.artifacts);
+    EXPECT_EQ(r.artifacts->missedLightPool.count(), 0u) << r;
+}
+
+TEST(EffectRegions, TheEffectsComparisonNamesShadowsAndReflectionsNotArtifacts) {
+    Frame with = quadrants();
+    Frame without = quadrants();
+    disc(10, 10, [&](int x, int y) {
+        for (std::string_view c : image::aov::color) set(with, c, x, y, 0.05f);  // a shadow: darker with effects
+    });
+    disc(30, 30, [&](int x, int y) {
+        for (std::string_view c : image::aov::color) set(with, c, x, y, 0.6f);  // a mirror image: brighter
+        setSpecular(with, x, y, 0.0f);
+    });
+    CompareOptions options;
+    options.detect = DetectorSet::effects;
+    Result r = compare(with, without, options);
+    EXPECT_FALSE(r.artifacts);
+    ASSERT_TRUE(r.effectChanges);
+    EXPECT_EQ(r.effectChanges->shadow.count(), 1u);
+    EXPECT_EQ(r.effectChanges->shadow.pixels, 37u);
+    EXPECT_EQ(r.effectChanges->reflection.count(), 1u);
+    EXPECT_EQ(metricValue(r, "shadow.count"), 1.0);
+    EXPECT_FALSE(metricValue(r, "missed_highlight.count"));  // not looked for
+    // The same frames compared as shading: no effect regions, artifacts instead.
+    Result shading = compare(with, without);
+    EXPECT_TRUE(shading.artifacts);
+    EXPECT_FALSE(shading.effectChanges);
+    EXPECT_FALSE(metricValue(shading, "shadow.count"));
+}
+
 }  // namespace
 }  // namespace shadecheck::compare

@@ -615,7 +615,7 @@ TEST(CompareChannels, RenderFramesCompareTheColorByDefault) {
 }
 
 TEST(CompareMetrics, EveryNameIsKnownAndOverallValuesAreTheStatistics) {
-    EXPECT_EQ(metricNames().size(), 42u);
+    EXPECT_EQ(metricNames().size(), 67u);  // 5 classes x 7 statistics, 2 terms, 2 excesses, 7 region kinds x 4
     for (std::string_view name : metricNames()) EXPECT_TRUE(isMetricName(name)) << name;
     EXPECT_FALSE(isMetricName("overall.median"));
     KnownPair pair;

@@ -115,6 +115,7 @@ TEST(DiffFrame, ClassChannelHoldsThePixelClasses) {
     };
     Frame ref = frame();
     Frame test = frame();
+    for (int y = 0; y < 4; ++y) set(test, "primID", 2, y, 0.0f);  // the test gives column 2 to the left triangle
     Result r = compare::compare(ref, test);
     ASSERT_EQ(r.pixelClasses.size(), 32u);
     Frame diff = diffFrame(r, ref, test);
@@ -127,7 +128,7 @@ TEST(DiffFrame, ClassChannelHoldsThePixelClasses) {
     }
     EXPECT_EQ(diff.at(diffClassChannel, 7, 0), 3.0f);  // background
     EXPECT_EQ(diff.at(diffClassChannel, 0, 0), 0.0f);  // interior
-    EXPECT_EQ(diff.at(diffClassChannel, 2, 0), 1.0f);  // edge between the triangles
+    EXPECT_EQ(diff.at(diffClassChannel, 2, 0), 4.0f);  // seam: another triangle in each frame
     EXPECT_FALSE(diffFrame(compare::compare(rgb(2, 2, 0), rgb(2, 2, 0)), rgb(2, 2, 0), rgb(2, 2, 0))
                      .hasChannel(diffClassChannel));
 }

@@ -177,9 +177,10 @@ TEST(Heatmap, BackgroundIsGreyAndAPerfectSurfaceIsNot) {
     Heatmap h = renderHeatmap(r, ref, test);
     EXPECT_EQ(heatAt(h, 20, 20), heatmapBackgroundColor);
     EXPECT_EQ(heatAt(h, 2, 20), image::colormap(0.0));  // interior, error 0: darkest, not grey
-    // The edge band either side of the silhouette: grey where there is no surface.
-    ASSERT_EQ(r.pixelClasses[20 * 24 + 12], PixelClass::edge);
-    ASSERT_EQ(r.pixelClasses[20 * 24 + 11], PixelClass::edge);
+    // Either side of the silhouette: grey where there is no surface, the map's darkest
+    // color on the surface's last column.
+    ASSERT_EQ(r.pixelClasses[20 * 24 + 12], PixelClass::background);
+    ASSERT_EQ(r.pixelClasses[20 * 24 + 11], PixelClass::interior);
     EXPECT_EQ(heatAt(h, 12, 20), heatmapBackgroundColor);
     EXPECT_EQ(heatAt(h, 11, 20), image::colormap(0.0));
     EXPECT_EQ(heatAt(h, 4, 4), expectedColor(0.35f - 0.25f, h.layout.scale));

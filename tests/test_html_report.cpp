@@ -278,7 +278,7 @@ TEST(HtmlReport, FramesDecodeToTheirHalfValues) {
     EXPECT_NEAR(0.01, halfValue(error[0][plain]), 1e-5);
     EXPECT_EQ(0.0f, halfValue(error[0][outside]));
     EXPECT_EQ(static_cast<std::uint16_t>(PixelClass::interior), error[1][spot]);
-    EXPECT_EQ(static_cast<std::uint16_t>(PixelClass::edge), error[1][outside]) << "next to the object's corner";
+    EXPECT_EQ(static_cast<std::uint16_t>(PixelClass::background), error[1][outside]) << "no surface at the corner";
 }
 
 TEST(HtmlReport, CaseCarriesRegionsGatesStatisticsAndHeatMap) {

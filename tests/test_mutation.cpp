@@ -304,20 +304,23 @@ const std::string kQuad = (kSource / "scenes/catalog/analytic/quad-directional.s
 
 // On the flat quad under a directional light, treating the light as a point changes
 // every pixel, but the normal matrix is a rotation, so the modelview transforms the
-// normal as well as its inverse transpose does: one mutant killed, one surviving, exit 2.
-TEST(MutateCommand, PrintsTheKillMatrixAndFailsWhenAMutantSurvives) {
+// normal as well as its inverse transpose does: one mutant killed, one equivalent there
+// (it cannot change this scene), so every live mutant is killed: exit 0.
+TEST(MutateCommand, PrintsTheKillMatrixAndTellsAnEquivalentMutantFromASurvivor) {
     TempDir dir("mutate");
     const std::string json = dir.file("mutate.json");
     const auto result = runCommand(kBinary + " mutate " + kQuad +
                                    " --mutants directional-as-point,normal-by-modelview --size 64x64 --json " + json);
-    EXPECT_EQ(result.exitCode, 2) << result.out << result.err;
+    EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
     EXPECT_NE(result.out.find("baseline: the unmutated build passes all 3 cases"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("kill matrix"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("directional-as-point  X   1/1"), std::string::npos) << result.out;
-    EXPECT_NE(result.out.find("normal-by-modelview   .   0/1"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("normal-by-modelview   =   0/1  equivalent everywhere"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("\n  1  analytic/quad-directional\n"), std::string::npos) << result.out;
-    EXPECT_NE(result.out.find("SURVIVED"), std::string::npos) << result.out;
-    EXPECT_NE(result.out.find("kill rate: 1/2 mutants killed (50%)"), std::string::npos) << result.out;
+    EXPECT_EQ(result.out.find("SURVIVED"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("EQUIVALENT on every scene"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("kill rate: 1/1 live mutants killed (100%; 1 equivalent on every scene)"),
+              std::string::npos) << result.out;
     // (Sanitizer builds may add their leak report's summary to stderr, so only the
     // progress bar's absence is checked.)
     EXPECT_EQ(result.err.find("mutate:"), std::string::npos) << "no progress bar when stderr is not a terminal";
@@ -330,7 +333,10 @@ TEST(MutateCommand, PrintsTheKillMatrixAndFailsWhenAMutantSurvives) {
     EXPECT_EQ(j["mutants"][0]["killed"], true);
     EXPECT_EQ(j["mutants"][0]["cells"][0]["mode"], "flat");
     EXPECT_EQ(j["mutants"][1]["killed"], false);
+    EXPECT_EQ(j["mutants"][1]["equivalent"], true);
+    EXPECT_EQ(j["mutants"][1]["cells"][0]["largestChange"], 0.0);
     EXPECT_EQ(j["killed"], 1);
+    EXPECT_EQ(j["live"], 1);
     EXPECT_EQ(j["total"], 2);
 }
 
@@ -338,7 +344,7 @@ TEST(MutateCommand, PassesWhenEveryMutantIsKilled) {
     const auto result = runCommand(kBinary + " mutate " + kQuad +
                                    " --mutants directional-as-point,eye-vector-reversed --size 64x64");
     EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
-    EXPECT_NE(result.out.find("kill rate: 2/2 mutants killed (100%)"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("kill rate: 2/2 live mutants killed (100%"), std::string::npos) << result.out;
 }
 
 // A gate the unmutated build breaches is a false alarm: the command names it and runs

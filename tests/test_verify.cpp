@@ -12,6 +12,7 @@
 #include "scenes/scene_error.h"
 #include "shading/precision_budget.h"
 #include "verify/gates.h"
+#include "verify/mutation_matrix.h"
 #include "verify/scene_reading.h"
 #include "verify/verifier.h"
 
@@ -135,19 +136,56 @@ TEST(Verifier, ACaseHasItsComparisonsAndGatesInOrder) {
         EXPECT_EQ(c.comparisons[0].name, "implementation");
         EXPECT_EQ(c.comparisons[1].name, "model");
         EXPECT_EQ(c.comparisons[2].name, "effects");
-        EXPECT_EQ(c.gates.front().gate.metric, "interior.max");  // the budget first
-        EXPECT_EQ(c.gates[1].gate.metric, "non_finite_values");
+        EXPECT_EQ(c.gates.front().gate.metric, "interior.excess");  // the budget first, on interior
+        EXPECT_EQ(c.gates[1].gate.metric, "seam.excess");           // and on the continuous seams
+        EXPECT_EQ(c.gates[2].gate.metric, "non_finite_values");
         EXPECT_EQ(c.gates.back().gate.origin, "--warn-gate");
         for (const compare::GateOutcome& gate : c.gates) EXPECT_EQ(gate.verdict, compare::Verdict::pass) << gate.text;
     }
-    EXPECT_EQ(cases[0].gates.size(), 3u);  // gouraud: no expect line of its own
-    EXPECT_EQ(cases[1].gates.size(), 4u);
+    EXPECT_EQ(cases[0].gates.size(), 4u);  // gouraud: no expect line of its own
+    EXPECT_EQ(cases[1].gates.size(), 5u);
     // One mode's case alone is the same case as in the run of all modes.
     const verify::SceneReferences references = verify::traceReferences(scene, settings);
     const compare::SuiteCase phong = verifier.verifyMode(scene, references, 1, settings);
     EXPECT_EQ(phong.name, "phong");
     EXPECT_EQ(compare::metricValue(phong.comparisons[0].result, "interior.max"),
               compare::metricValue(cases[1].comparisons[0].result, "interior.max"));
+}
+
+TEST(Verifier, AnEmptyClassWarnsInTheBuiltInGateAndFailsAUsersGate) {
+    // The camera looks away from the quad: nothing is covered, nothing can be judged.
+    std::string away = header;
+    away.replace(away.find("camera 0 0 4 0 0 0"), 18, "camera 0 0 4 0 0 9");
+    const scenes::Scene empty = parse(away);
+    verify::VerifySettings settings;
+    settings.modes = {scenes::ShadingMode::phong};
+    verify::Verifier verifier;
+    compare::SuiteCase c = verifier.verify(empty, settings).front();
+    EXPECT_EQ(c.gates[0].verdict, compare::Verdict::warn) << c.gates[0].text;
+    EXPECT_NE(c.gates[0].text.find("cannot be measured"), std::string::npos) << c.gates[0].text;
+    EXPECT_EQ(c.gates[1].verdict, compare::Verdict::pass) << c.gates[1].text;  // no seam: nothing to judge
+    EXPECT_EQ(c.verdict(), compare::Verdict::warn);
+    const scenes::Scene gated = parse(away + "expect phong interior.max <= 1\n");
+    c = verifier.verify(gated, settings).front();
+    EXPECT_EQ(c.gates.back().verdict, compare::Verdict::fail) << c.gates.back().text;
+}
+
+TEST(MutationMatrix, AMutantThatCannotChangeTheSceneIsEquivalentThereAndNotCounted) {
+    // No spot light in the scene: reversing the spot direction changes no pixel.
+    const scenes::Scene scene = parse(header);
+    const auto mutants = verify::selectMutants({"spot-direction-reversed", "eye-vector-reversed"});
+    const verify::KillMatrix matrix = verify::runKillMatrix({scene}, {"quad"}, mutants);
+    ASSERT_TRUE(matrix.falseAlarms.empty()) << matrix.falseAlarms.front();
+    ASSERT_EQ(matrix.rows.size(), 2u);
+    EXPECT_TRUE(matrix.rows[0].equivalent());
+    EXPECT_FALSE(matrix.rows[0].killed());
+    EXPECT_EQ(matrix.rows[0].cells[0].largestChange, 0.0);
+    EXPECT_TRUE(matrix.rows[1].killed()) << verify::formatKillMatrix(matrix);
+    EXPECT_FALSE(matrix.rows[1].cells[0].equivalent);
+    EXPECT_EQ(matrix.live(), 1u);
+    EXPECT_TRUE(matrix.complete());
+    EXPECT_NE(verify::formatKillMatrix(matrix).find("1/1 live mutants killed"), std::string::npos)
+        << verify::formatKillMatrix(matrix);
 }
 
 }  // namespace

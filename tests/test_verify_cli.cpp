@@ -62,12 +62,14 @@ TEST(CliVerify, TheCatalogArtifactPassesItsGatesInEveryMode) {
     EXPECT_EQ(gouraud["comparisons"]["implementation"]["reference"], "trace gouraud");
     EXPECT_EQ(gouraud["comparisons"]["model"]["reference"], "trace exact");
     EXPECT_EQ(gouraud["comparisons"]["model"]["result"]["detectors"]["missed_highlight"]["count"], 1);
-    // Gates in order: the budget, the NaN check, then the scene's expect lines.
-    ASSERT_GE(gouraud["gates"].size(), 4u);
-    EXPECT_EQ(gouraud["gates"][0]["metric"], "interior.max");
+    // Gates in order: the budget on interior and on seams, the NaN check, then the
+    // scene's expect lines.
+    ASSERT_GE(gouraud["gates"].size(), 5u);
+    EXPECT_EQ(gouraud["gates"][0]["metric"], "interior.excess");
     EXPECT_NE(gouraud["gates"][0]["origin"].get<std::string>().find("budget"), std::string::npos);
-    EXPECT_EQ(gouraud["gates"][1]["metric"], "non_finite_values");
-    EXPECT_EQ(gouraud["gates"][2]["origin"], missedHighlight + ":" + "26:1");
+    EXPECT_EQ(gouraud["gates"][1]["metric"], "seam.excess");
+    EXPECT_EQ(gouraud["gates"][2]["metric"], "non_finite_values");
+    EXPECT_EQ(gouraud["gates"][3]["origin"], missedHighlight + ":" + "26:1");
     for (const char* stage : {"raster", "trace", "compare"}) EXPECT_TRUE(gouraud["timings_ms"].contains(stage)) << stage;
 }
 
@@ -127,7 +129,7 @@ TEST(CliVerify, EffectsTheRasterizerLacksAreLeftOutAndMeasuredApart) {
     // the budget gate catches it.
     CommandResult all = shadecheck("verify " + scene + " --modes phong --effects all");
     EXPECT_EQ(all.exitCode, 2) << all.out;
-    EXPECT_NE(all.out.find("FAIL implementation.interior.max <="), std::string::npos) << all.out;
+    EXPECT_NE(all.out.find("FAIL implementation.interior.excess <="), std::string::npos) << all.out;
 }
 
 TEST(CliVerify, JunitHasOneTestCasePerSceneAndMode) {

@@ -40,7 +40,11 @@ auto parseWord(const scenes::LocatedWord& word, Parse parse) {
 std::span<const std::string_view> comparisonNames() { return comparisons; }
 
 compare::Gate resolveComparison(compare::Gate gate) {
-    if (gate.comparison.empty()) gate.comparison = compare::isDetectorMetric(gate.metric) ? "model" : "implementation";
+    if (gate.comparison.empty()) {
+        gate.comparison = compare::isDetectorMetric(gate.metric) ? "model"
+                          : compare::isEffectMetric(gate.metric) ? "effects"
+                                                                 : "implementation";
+    }
     return gate;
 }
 
@@ -76,12 +80,22 @@ std::vector<compare::Gate> expectedGates(const scenes::Scene& scene, scenes::Sha
 compare::Gate budgetGate(const scenes::Scene& scene) {
     compare::Gate gate;
     gate.comparison = "implementation";
-    gate.metric = "interior.max";
+    gate.metric = "interior.excess";
     gate.op = compare::GateOp::lessEqual;
     gate.value = shading::implementationErrorBudget(scene.maxShininess(), scene.lightingScale());
+    // No pixel shows the same triangle in both frames (nothing covered, or triangles
+    // smaller than the pixels everywhere): nothing to hold to the budget, said as a warning.
+    gate.onUnmeasured = compare::Verdict::warn;
     gate.origin = std::string(shading::implementationErrorBudgetFormula) +
                   " with s = " + compare::formatNumber(scene.maxShininess()) +
                   ", A = " + compare::formatNumber(scene.lightingScale()) + ": docs/PRECISION.md";
+    return gate;
+}
+
+compare::Gate seamGate(const scenes::Scene& scene) {
+    compare::Gate gate = budgetGate(scene);
+    gate.metric = "seam.excess";
+    gate.onUnmeasured = compare::Verdict::pass;
     return gate;
 }
 

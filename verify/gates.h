@@ -33,9 +33,15 @@ compare::Gate parseCommandLineGate(std::string_view text, compare::Verdict onBre
 // their lines. Throws scenes::SceneError at the word that is wrong (file:line:col).
 std::vector<compare::Gate> expectedGates(const scenes::Scene& scene, scenes::ShadingMode mode);
 
-// interior.max of the implementation comparison within shading/precision_budget.h's
-// budget for the scene's shininess and lighting scale.
+// interior.excess of the implementation comparison (the error beyond the local slope,
+// compare/gradient_excess.h) within shading/precision_budget.h's budget for the scene's
+// shininess and lighting scale; a warning when interior is empty.
 compare::Gate budgetGate(const scenes::Scene& scene);
+
+// The same budget on seam.excess: where the mesh's shading is continuous across an
+// edge, the engines' two sides agree to the slope plus the budget; where it is not (face
+// normals, flat), the step itself allows the difference. No seam pixel: nothing to judge.
+compare::Gate seamGate(const scenes::Scene& scene);
 
 // A rendered frame with a NaN or an infinity in any layer is broken, whatever the
 // comparisons make of it (they only look at the compared channels). Null frames are

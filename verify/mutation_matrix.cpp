@@ -1,13 +1,18 @@
 #include "verify/mutation_matrix.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <span>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
 #include "compare/number_format.h"
+#include "image/aov.h"
 #include "report/json_report.h"
 #include "verify/clock.h"
+#include "verify/gates.h"
 #include "verify/verifier.h"
 
 namespace shadecheck::verify {
@@ -23,12 +28,40 @@ const compare::GateOutcome* firstBreach(const compare::SuiteCase& c) {
     return nullptr;
 }
 
+// The frame's R, G, B alone: what the gates read (the term layers follow the color).
+image::Frame colorOf(const image::Frame& frame) {
+    image::Frame color(frame.width(), frame.height());
+    for (std::string_view name : image::aov::color) {
+        std::span<const float> from = frame.channel(name);
+        std::span<float> to = color.addChannelForOverwrite(std::string(name));
+        std::copy(from.begin(), from.end(), to.begin());
+    }
+    return color;
+}
+
+// max |mutated - unmutated| over R, G, B; infinity where either is not finite and they
+// differ (a NaN is a change).
+double largestDifference(const image::Frame& unmutated, const image::Frame& mutated) {
+    double largest = 0.0;
+    for (std::string_view name : image::aov::color) {
+        std::span<const float> a = unmutated.channel(name);
+        std::span<const float> b = mutated.channel(name);
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            if (a[i] == b[i]) continue;
+            const double d = std::fabs(static_cast<double>(b[i]) - static_cast<double>(a[i]));
+            largest = std::isfinite(d) ? std::max(largest, d) : std::numeric_limits<double>::infinity();
+        }
+    }
+    return largest;
+}
+
 std::string matrixTable(const KillMatrix& matrix) {
     const auto& scenes = matrix.scenes;
     std::size_t nameWidth = 6;
     for (const MutantRow& row : matrix.rows) nameWidth = std::max(nameWidth, row.mutant->name.size());
     std::ostringstream out;
-    out << "kill matrix: X killed, . survived; columns are the scenes numbered below\n";
+    out << "kill matrix: X killed, . survived, = equivalent there (the bug cannot change that scene's raster\n"
+           "frames); columns are the scenes numbered below\n";
     out << std::string(nameWidth, ' ');
     for (std::size_t s = 0; s < scenes.size(); ++s) {
         const std::string number = std::to_string(s + 1);
@@ -37,8 +70,8 @@ std::string matrixTable(const KillMatrix& matrix) {
     out << "   kills\n";
     for (const MutantRow& row : matrix.rows) {
         out << row.mutant->name << std::string(nameWidth - row.mutant->name.size(), ' ');
-        for (const auto& cell : row.cells) out << "  " << (cell ? 'X' : '.');
-        out << "   " << row.kills() << "/" << scenes.size() << "\n";
+        for (const Cell& cell : row.cells) out << "  " << (cell.kill ? 'X' : cell.equivalent ? '=' : '.');
+        out << "   " << row.kills() << "/" << scenes.size() << (row.equivalent() ? "  equivalent everywhere" : "") << "\n";
     }
     for (std::size_t s = 0; s < scenes.size(); ++s) {
         const std::string number = std::to_string(s + 1);
@@ -50,12 +83,22 @@ std::string matrixTable(const KillMatrix& matrix) {
 }  // namespace
 
 std::size_t MutantRow::kills() const {
-    return static_cast<std::size_t>(std::count_if(cells.begin(), cells.end(), [](const auto& c) { return c.has_value(); }));
+    return static_cast<std::size_t>(std::count_if(cells.begin(), cells.end(), [](const Cell& c) { return c.kill.has_value(); }));
+}
+
+bool MutantRow::equivalent() const {
+    return std::all_of(cells.begin(), cells.end(), [](const Cell& c) { return c.equivalent; });
 }
 
 std::size_t KillMatrix::killed() const {
-    return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const MutantRow& r) { return r.kills() > 0; }));
+    return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const MutantRow& r) { return r.killed(); }));
 }
+
+std::size_t KillMatrix::live() const {
+    return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const MutantRow& r) { return !r.equivalent(); }));
+}
+
+double equivalenceTolerance(const scenes::Scene& scene) { return budgetGate(scene).value / 10.0; }
 
 std::vector<std::string> sceneLabels(const std::vector<std::string>& paths) {
     namespace fs = std::filesystem;
@@ -110,14 +153,18 @@ KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::ve
     report("mutate: tracing", scenes.size(), scenes.size());
 
     Verifier verifier;
+    // The unmutated raster color per scene and mode, to tell an equivalent mutant.
+    std::vector<std::vector<image::Frame>> baseline(scenes.size());
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         report("mutate: baseline", i, scenes.size());
-        for (const compare::SuiteCase& c : verifier.verify(scenes[i], references[i], settings)) {
+        std::vector<CaseFrames> frames;
+        for (const compare::SuiteCase& c : verifier.verify(scenes[i], references[i], settings, &frames)) {
             ++matrix.baselineCases;
             if (const compare::GateOutcome* breach = firstBreach(c)) {
                 matrix.falseAlarms.push_back(labels[i] + " [" + c.name + "] " + describeBreach(*breach));
             }
         }
+        for (CaseFrames& f : frames) baseline[i].push_back(colorOf(f.raster));
     }
     report("mutate: baseline", scenes.size(), scenes.size());
 
@@ -128,14 +175,17 @@ KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::ve
             MutantRow row{mutants[k], {}};
             for (std::size_t s = 0; s < scenes.size(); ++s) {
                 report("mutate: mutant x scene", k * scenes.size() + s, cellCount);
-                std::optional<Kill> kill;
+                Cell cell;
                 // A cell is killed by its first mode that does not pass; the rest of its
                 // modes cannot change that, so they are not rendered.
-                for (std::size_t m = 0; m < references[s].byMode.size() && !kill; ++m) {
-                    compare::SuiteCase c = verifier.verifyMode(scenes[s], references[s], m, settings);
-                    if (const compare::GateOutcome* breach = firstBreach(c)) kill = Kill{c.name, *breach};
+                for (std::size_t m = 0; m < references[s].byMode.size() && !cell.kill; ++m) {
+                    std::optional<CaseFrames> frames;
+                    compare::SuiteCase c = verifier.verifyMode(scenes[s], references[s], m, settings, &frames);
+                    if (const compare::GateOutcome* breach = firstBreach(c)) cell.kill = Kill{c.name, *breach};
+                    cell.largestChange = std::max(cell.largestChange, largestDifference(baseline[s][m], frames->raster));
                 }
-                row.cells.push_back(std::move(kill));
+                cell.equivalent = !cell.kill && cell.largestChange <= equivalenceTolerance(scenes[s]);
+                row.cells.push_back(std::move(cell));
             }
             matrix.rows.push_back(std::move(row));
         }
@@ -172,18 +222,27 @@ std::string formatKillMatrix(const KillMatrix& matrix) {
     out << "killed by (each scene that kills the mutant, the first mode that fails and its first gate):\n";
     for (const MutantRow& row : matrix.rows) {
         out << "  " << row.mutant->name << ": " << row.mutant->description << "\n";
-        if (row.kills() == 0) out << "    SURVIVED: no scene kills it; the catalog lacks a scene\n";
+        if (row.equivalent()) {
+            out << "    EQUIVALENT on every scene: it changes no raster frame by more than a tenth of the budget\n";
+        } else if (!row.killed()) {
+            out << "    SURVIVED: it changes the picture and no gate catches it\n";
+        }
         for (std::size_t s = 0; s < row.cells.size(); ++s) {
-            if (const auto& kill = row.cells[s]) {
-                out << "    " << matrix.scenes[s].label << " [" << kill->mode << "] " << describeBreach(kill->gate)
+            const Cell& cell = row.cells[s];
+            if (cell.kill) {
+                out << "    " << matrix.scenes[s].label << " [" << cell.kill->mode << "] " << describeBreach(cell.kill->gate)
                     << "\n";
+            } else if (!cell.equivalent) {
+                out << "    " << matrix.scenes[s].label << ": survived, the raster color moved by "
+                    << compare::formatNumber(cell.largestChange, 3) << "\n";
             }
         }
     }
-    const std::size_t total = matrix.rows.size();
-    const double percent = total == 0 ? 0.0 : 100.0 * static_cast<double>(matrix.killed()) / static_cast<double>(total);
-    out << "kill rate: " << matrix.killed() << "/" << total << " mutants killed (" << compare::formatFixed(percent, 0)
-        << "%) on " << matrix.scenes.size() << " scenes, in " << compare::formatNumber(matrix.seconds, 3) << " s\n";
+    const std::size_t live = matrix.live();
+    const double percent = live == 0 ? 100.0 : 100.0 * static_cast<double>(matrix.killed()) / static_cast<double>(live);
+    out << "kill rate: " << matrix.killed() << "/" << live << " live mutants killed (" << compare::formatFixed(percent, 0)
+        << "%; " << matrix.rows.size() - live << " equivalent on every scene) on " << matrix.scenes.size()
+        << " scenes, in " << compare::formatNumber(matrix.seconds, 3) << " s\n";
     return out.str();
 }
 
@@ -202,12 +261,17 @@ json killMatrixJson(const KillMatrix& matrix, const std::string& size) {
         json m;
         m["name"] = row.mutant->name;
         m["description"] = row.mutant->description;
-        m["killed"] = row.kills() > 0;
+        m["killed"] = row.killed();
+        m["equivalent"] = row.equivalent();
         m["kills"] = row.kills();
         m["cells"] = json::array();
         for (std::size_t s = 0; s < row.cells.size(); ++s) {
-            json cell{{"scene", matrix.scenes[s].label}, {"killed", row.cells[s].has_value()}};
-            if (const auto& kill = row.cells[s]) {
+            const Cell& c = row.cells[s];
+            json cell{{"scene", matrix.scenes[s].label},
+                      {"killed", c.kill.has_value()},
+                      {"equivalent", c.equivalent},
+                      {"largestChange", report::jsonNumber(c.largestChange)}};
+            if (const auto& kill = c.kill) {
                 cell["mode"] = kill->mode;
                 cell["gate"] = compare::toString(kill->gate.gate);
                 cell["origin"] = kill->gate.gate.origin;
@@ -218,8 +282,9 @@ json killMatrixJson(const KillMatrix& matrix, const std::string& size) {
         j["mutants"].push_back(m);
     }
     j["killed"] = matrix.killed();
+    j["live"] = matrix.live();
     j["total"] = matrix.rows.size();
-    j["killRate"] = matrix.rows.empty() ? 0.0 : static_cast<double>(matrix.killed()) / static_cast<double>(matrix.rows.size());
+    j["killRate"] = matrix.live() == 0 ? 1.0 : static_cast<double>(matrix.killed()) / static_cast<double>(matrix.live());
     j["seconds"] = matrix.seconds;
     return j;
 }

@@ -25,11 +25,23 @@ struct Kill {
     compare::GateOutcome gate;
 };
 
+// A mutant on one scene: killed (some mode's case fails), equivalent there (its raster
+// frame in every mode is the unmutated one within a tenth of the budget: the bug cannot
+// show in this scene, so no gate could catch it), or survived (it changed the picture
+// and every gate passed: a hole in the gates).
+struct Cell {
+    std::optional<Kill> kill;
+    bool equivalent = false;
+    double largestChange = 0.0;  // of the raster color against the unmutated frame, any mode
+};
+
 struct MutantRow {
     const raster::Mutation* mutant = nullptr;
-    std::vector<std::optional<Kill>> cells;  // one per scene; nullopt: survived there
+    std::vector<Cell> cells;  // one per scene
 
     std::size_t kills() const;
+    bool killed() const { return kills() > 0; }
+    bool equivalent() const;  // on every scene: excluded from the kill rate
 };
 
 struct MatrixScene {
@@ -48,7 +60,14 @@ struct KillMatrix {
     double seconds = 0.0;
 
     std::size_t killed() const;  // mutants killed by some scene
+    std::size_t live() const;    // mutants not equivalent on every scene
+    // Every live mutant is killed by some scene (mutate's exit 0).
+    bool complete() const { return falseAlarms.empty() && killed() == live(); }
 };
+
+// A tenth of the implementation budget: a raster frame that moved less than that is the
+// unmutated frame as far as any gate can tell.
+double equivalenceTolerance(const scenes::Scene& scene);
 
 // "analytic/quad-directional" for .../scenes/catalog/analytic/quad-directional.scene:
 // the folder and the stem, or the whole path when two scenes of the run share that.

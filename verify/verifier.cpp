@@ -22,8 +22,10 @@ TracedFrame traceTimed(const scenes::Scene& scene, raytrace::TraceShading shadin
 }
 
 compare::Result compareTimed(const image::Frame& reference, const image::Frame& test, double pixelThreshold,
-                             const compare::DetectorOptions& detectors, double& ms) {
+                             const compare::DetectorOptions& detectors, double& ms,
+                             compare::DetectorSet detect = compare::DetectorSet::shading) {
     compare::CompareOptions options;
+    options.detect = detect;
     options.thresholds.fail = pixelThreshold;
     options.thresholds.warn = pixelThreshold;
     options.detectors = detectors;
@@ -106,14 +108,15 @@ compare::SuiteCase Verifier::verifyMode(const scenes::Scene& scene, const SceneR
         c.comparisons.push_back({"effects", "trace exact with " + scenes::toString(scene.effects),
                                  "trace exact with " + scenes::toString(traced),
                                  compareTimed(exactWithEffects->frame, exact.frame, visibleDifference,
-                                              settings.detectors, compareMs)});
+                                              settings.detectors, compareMs, compare::DetectorSet::effects)});
         c.notes.push_back("left out of the traced images (the rasterizer cannot show them): " + leftOut +
                           "; what they add is comparison 'effects'");
     }
     c.timingsMs.emplace_back("compare", compareMs);
     c.notes.push_back("traced effects: " + scenes::toString(traced));
 
-    compare::applyGates(c, std::span(&budget, 1));
+    const compare::Gate builtIn[] = {budget, seamGate(scene)};
+    compare::applyGates(c, builtIn);
     c.gates.push_back(finiteFramesOutcome(
         {{"raster", &rasterFrame},
          {"trace", &trace.frame},

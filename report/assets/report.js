@@ -10,8 +10,12 @@
 
 (function () {
   const data = JSON.parse(document.getElementById('report-data').textContent);
-  const classNames = ['interior', 'edge', 'coverage', 'background'];
-  const detectorNames = { missed: 'missed highlight', smeared: 'smeared highlight', faceting: 'faceting' };
+  const classNames = ['interior', 'edge', 'coverage', 'background', 'seam'];
+  const detectorNames = { missed: 'missed highlight', smeared: 'smeared highlight', faceting: 'faceting',
+    'missed-pool': 'missed light pool', 'smeared-pool': 'smeared light pool', shadow: 'shadow', reflection: 'reflection' };
+  const detectorLetters = { missed: 'M', smeared: 'S', faceting: 'F', 'missed-pool': 'P', 'smeared-pool': 'Q', shadow: 'D', reflection: 'R' };
+  // The term a region's peaks and energies measure (compare/detector.h, Region).
+  const termOf = (kind) => (kind.endsWith('pool') ? 'diffuse' : kind === 'shadow' || kind === 'reflection' ? 'color' : 'specular');
   const terms = [['color', ['R', 'G', 'B']], ['ambient', ['ambient.R', 'ambient.G', 'ambient.B']],
                  ['diffuse', ['diffuse.R', 'diffuse.G', 'diffuse.B']], ['specular', ['specular.R', 'specular.G', 'specular.B']]];
   const errors = [];
@@ -143,10 +147,10 @@
     legend.append(
       element('span', { class: 'key' }, element('span', { class: 'swatch', style: 'background: var(--test)' }), 'test (raster)'),
       element('span', { class: 'key' }, element('span', { class: 'swatch', style: 'background: var(--reference)' }), 'reference (trace)'));
-    for (const kind of ['missed', 'smeared', 'faceting']) {
+    for (const kind of Object.keys(detectorNames)) {
       legend.append(element('span', { class: 'key' },
         element('span', { class: 'swatch ring', style: 'border-color: ' + p[kind] }),
-        kind[0].toUpperCase() + ' ' + detectorNames[kind]));
+        detectorLetters[kind] + ' ' + detectorNames[kind]));
     }
   }
   function buildNav() {
@@ -437,13 +441,15 @@
       return;
     }
     f.regions.forEach((r, n) => {
-      const energy = r.kind === 'smeared' ? 'specular added ' + fmt(r.energyAdded) : 'specular lost ' + fmt(r.energyLost);
+      const term = termOf(r.kind);
+      const adds = r.kind === 'smeared' || r.kind === 'smeared-pool' || r.kind === 'reflection';
+      const energy = adds ? term + ' added ' + fmt(r.energyAdded) : term + ' lost ' + fmt(r.energyLost);
       const button = element('button', { type: 'button', 'data-region': n },
         element('span', { class: 'label', style: 'color: ' + data.palette[r.kind] }, r.label),
         // Specular figures say what a highlight region lost or gained; a facet is a
         // color step, told by its size.
         element('span', {}, detectorNames[r.kind] + ': ' + r.pixels + ' px' + (r.kind === 'faceting' ? ''
-          : ', peak specular ' + fmt(r.peakTest) + ' (test) vs ' + fmt(r.peakReference) + ', ' + energy)));
+          : ', peak ' + term + ' ' + fmt(r.peakTest) + ' (test) vs ' + fmt(r.peakReference) + ', ' + energy)));
       button.addEventListener('click', () => selectRegion(n));
       list.append(element('li', {}, button));
     });
@@ -480,7 +486,7 @@
       const a = comparison.artifacts;
       if (a) {
         cell.append(element('div', { class: 'artifact-line' },
-          ['missed', 'smeared', 'faceting'].map((k) => detectorNames[k] + 's ' + a[k].count +
+          Object.keys(a).map((k) => detectorNames[k] + 's ' + a[k].count +
             (a[k].count ? ' (' + a[k].pixels + ' px)' : '')).join(' \u00b7 ')));
       }
       box.append(cell);

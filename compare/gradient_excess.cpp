@@ -1,0 +1,74 @@
+#include "compare/gradient_excess.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "image/aov.h"
+
+namespace shadecheck::compare {
+
+namespace {
+
+bool onSurface(PixelClass c) { return c == PixelClass::interior || c == PixelClass::edge || c == PixelClass::seam; }
+
+}  // namespace
+
+std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+                                    std::span<const std::uint8_t> judged) {
+    const double fraction = interiorSlopeFraction;
+    const int width = planes.width;
+    const int height = planes.height;
+    std::optional<double> largest;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * width + x;
+            if (classes[i] != of || (!judged.empty() && !judged[i])) continue;
+            double error = 0.0;
+            double step = 0.0;
+            for (std::size_t c = 0; c < planes.names.size(); ++c) {
+                const double r = planes.reference[c][i];
+                const double t = planes.test[c][i];
+                if (!std::isfinite(r) || !std::isfinite(t)) return std::nullopt;
+                error = std::max(error, std::fabs(t - r));
+                for (int dy = -1; dy <= 1; ++dy) {
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = x + dx, ny = y + dy;
+                        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+                        const std::size_t j = static_cast<std::size_t>(ny) * width + nx;
+                        if (!onSurface(classes[j])) continue;
+                        const double neighbour = planes.reference[c][j];
+                        if (std::isfinite(neighbour)) step = std::max(step, std::fabs(neighbour - r));
+                    }
+                }
+            }
+            largest = std::max(largest.value_or(0.0), std::max(0.0, error - fraction * step));
+        }
+    }
+    return largest;
+}
+
+std::vector<std::uint8_t> continuousSeams(const image::Frame& reference, const image::Frame& test,
+                                          std::span<const PixelClass> classes) {
+    for (const image::Frame* frame : {&reference, &test}) {
+        for (std::string_view n : image::aov::normal) {
+            if (!frame->hasChannel(n)) return {};
+        }
+        // Flat shading takes one vertex's normal per triangle, whatever N interpolates:
+        // discontinuous across every edge by definition.
+        auto shading = frame->metadata().find(std::string(image::aov::shadingKey));
+        if (shading != frame->metadata().end() && shading->second == "flat") return {};
+    }
+    std::vector<std::uint8_t> continuous(classes.size(), 0);
+    for (std::size_t i = 0; i < classes.size(); ++i) {
+        if (classes[i] != PixelClass::seam) continue;
+        bool close = true;
+        for (std::string_view n : image::aov::normal) {
+            close &= std::fabs(test.channel(n)[i] - reference.channel(n)[i]) <= continuousNormal;  // NaN: not close
+        }
+        continuous[i] = close;
+    }
+    return continuous;
+}
+
+}  // namespace shadecheck::compare

@@ -1,0 +1,43 @@
+// Error beyond what the picture's own slope explains: at a pixel where the two frames
+// evaluate the same surface at points a fraction of a pixel apart, or on either side of
+// a shared edge, the difference may be as large as the reference's step to its
+// neighbours times that fraction; only what exceeds it is the formula's error.
+#pragma once
+
+#include <optional>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "compare/error_stats.h"
+#include "compare/pixel_classes.h"
+
+namespace shadecheck::compare {
+
+// The fraction of the reference's local step an interior pixel may differ by: both
+// engines hit the same triangle at the pixel centre, but the rasterizer interpolates from
+// vertices snapped to its sub-pixel grid and the tracer from the exact ray hit. 1/32 of a
+// pixel is 8 times llvmpipe's half step of 1/256 px (docs/PRECISION.md, section 10).
+inline constexpr double interiorSlopeFraction = 1.0 / 32.0;
+// A seam pixel's centre lies on a shared edge and each engine took another side. Where
+// the mesh's shading is continuous across the edge (the frames' normals N agree there
+// to within continuousNormal, as shared vertex normals give), both sides evaluate the
+// same values at the same point, so a seam is judged as interior is; where it is not
+// (face normals, flat shading) either side is right and the seam is not judged.
+inline constexpr double continuousNormal = 1e-3;  // largest |N_test - N_ref| component
+
+// For each judged pixel of class `of`, e - f * g with e its error (max over the compared
+// channels of |t - r|), g the reference's largest step to an 8-neighbour that is on a
+// surface in both frames (not background or coverage), f = interiorSlopeFraction; the
+// largest over the class, or 0 when nothing exceeds; nullopt when no pixel is judged or
+// one holds a non-finite value. judged: empty for every pixel of the class, else a mask.
+std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+                                    std::span<const std::uint8_t> judged = {});
+
+// The seam pixels whose shading is continuous across their edge: both frames carry N
+// and agree on it to within continuousNormal. Empty without N in both frames, and for
+// flat shading (metadata image::aov::shadingKey "flat"), which is never continuous.
+std::vector<std::uint8_t> continuousSeams(const image::Frame& reference, const image::Frame& test,
+                                          std::span<const PixelClass> classes);
+
+}  // namespace shadecheck::compare

@@ -1,0 +1,36 @@
+// Missed and smeared light pools: the diffuse term's local maximum present in one frame
+// and not the other.
+#pragma once
+
+#include "compare/detector.h"
+
+namespace shadecheck::compare {
+
+// missed_light_pool: where a point or spot light's falloff or cone puts a bright pool
+// of diffuse light between far-apart vertices (a floor quad with corner vertices only,
+// a Cornell box wall), Gouraud shades the vertices, all outside the pool, and
+// interpolates darkness across it. A pool is a connected set of eligible pixels
+// (detector.h) where the reference's diffuse luminance exceeds the test's by at least
+// poolThreshold and that holds the reference's local maximum (no pixel of the same
+// object next to its brightest one is brighter: the light's pool, not a ramp one frame
+// shades lower); it is missed when the test shows less than highlightRatio of the
+// reference's diffuse energy over it,
+//     sum Dt < highlightRatio * sum Dr   over the pool's pixels.
+// Region energies and peaks are of the diffuse luminance. Needs diffuse.R/G/B in both
+// frames; without them no region is reported.
+DetectorResult detectMissedLightPools(const DetectorInput& input, const DetectorOptions& options);
+
+// smeared_light_pool: the converse, a pool of the test over which the reference has
+// less than highlightRatio of the test's diffuse energy (one vertex near the light
+// spreading its brightness over the large triangles around it).
+DetectorResult detectSmearedLightPools(const DetectorInput& input, const DetectorOptions& options);
+
+// What traced effects change, for the comparison of trace exact with every effect
+// (reference) against trace exact without (test): connected regions where the color's
+// luminance differs by at least effectThreshold. Darker with the effects is a shadow
+// (a light the surface does not see), brighter is a reflection (the mirror term adds
+// specular times the radiance along the mirror direction). Energies are of the color.
+DetectorResult detectShadows(const DetectorInput& input, const DetectorOptions& options);
+DetectorResult detectReflections(const DetectorInput& input, const DetectorOptions& options);
+
+}  // namespace shadecheck::compare
