@@ -14,11 +14,12 @@
 
 namespace shadecheck::compare {
 
-// The fraction of the reference's local step an interior pixel may differ by: both
-// engines hit the same triangle at the pixel centre, but the rasterizer interpolates from
-// vertices snapped to its sub-pixel grid and the tracer from the exact ray hit. 1/32 of a
-// pixel is 8 times llvmpipe's half step of 1/256 px (docs/PRECISION.md, section 10).
-inline constexpr double interiorSlopeFraction = 1.0 / 32.0;
+// The fraction of the reference's local step a judged pixel may differ by: both engines
+// evaluate the same surface at the pixel centre, but the rasterizer interpolates from
+// vertices snapped to its sub-pixel grid of 1/256 px, so its point is up to half a step,
+// 1/512 px, from the tracer's exact ray hit (docs/PRECISION.md, section 10: the catalog
+// needs no more at any size; at 1/1024 the teapot's patch seams at 240x180 fail).
+inline constexpr double interiorSlopeFraction = 1.0 / 512.0;
 // A seam pixel's centre lies on a shared edge and each engine took another side. Where
 // the mesh's shading is continuous across the edge (the frames' normals N agree there
 // to within continuousNormal, as shared vertex normals give), both sides evaluate the

@@ -125,12 +125,12 @@
   const panels = ['#panel-a', '#panel-b', '#panel-heat'].map((id) => {
     const figure = $(id);
     return { figure, viewport: $('.viewport', figure), stage: $('.stage', figure), overlay: $('.overlay', figure),
-             canvas: $('canvas', figure), img: $('img', figure), name: $('.frame-name', figure) };
+             canvas: $('canvas', figure), img: $('img', figure), name: $('.frame-name', figure), role: $('.role', figure) };
   });
   const state = {
     index: -1, c: null, frames: null, w: 1, h: 1,
     test: null, reference: null, error: null, testPicture: null, referencePicture: null,
-    swapped: false, flickerTimer: null, outlines: true, selected: -1, cursor: null,
+    swapped: false, flickerTimer: null, outlines: true, classes: false, selected: -1, cursor: null,
     view: { k: 1, fitK: 1, x0: 0, y0: 0 },
   };
   let shown = Promise.resolve();
@@ -215,6 +215,7 @@
       state.testPicture = pictureOf(test, f.width, f.height);
       state.referencePicture = pictureOf(reference, f.width, f.height);
       drawPanels();
+      if (state.classes) showClasses(true);
     });
     return shown;
   }
@@ -252,6 +253,41 @@
     state.outlines = !state.outlines;
     $('#outlines').setAttribute('aria-pressed', String(state.outlines));
     for (const p of panels.slice(0, 2)) p.overlay.classList.toggle('no-outlines', !state.outlines);
+  }
+
+  // --- the class view: each pixel's class (compare/pixel_classes.h) in the third panel -
+  const classColors = { interior: [70, 110, 170], seam: [235, 205, 60], edge: [230, 120, 40],
+    coverage: [210, 50, 80], background: [64, 64, 64] };
+  const classMeaning = { interior: 'the same triangle (or surface) in both', seam: 'the same object, another triangle',
+    edge: 'an object, coverage or depth boundary', coverage: 'covered in one frame only, or another object',
+    background: 'no surface in either' };
+  function classPictureUrl() {
+    const e = state.error, w = state.w, h = state.h;
+    if (!e || !e.class) return null;
+    const canvas = document.createElement('canvas');
+    canvas.width = w;
+    canvas.height = h;
+    const image = new ImageData(w, h);
+    for (let i = 0; i < w * h; i++) {
+      const c = classColors[classNames[e.class[i]]] || [0, 0, 0];
+      image.data.set([c[0], c[1], c[2], 255], 4 * i);
+    }
+    context(canvas).putImageData(image, 0, 0);
+    return canvas.toDataURL();
+  }
+  function showClasses(on) {
+    state.classes = on;
+    $('#classes').setAttribute('aria-pressed', String(on));
+    const f = state.frames;
+    if (!f) return;
+    const url = on ? classPictureUrl() : null;
+    panels[2].img.src = url || pngUrl(f.heatmap.blob);
+    panels[2].role.textContent = url ? 'pixel classes' : 'heat map';
+    if (!url) { buildHeatLegend(f, f.heatmap); return; }
+    const present = new Set(Array.from(state.error.class, (c) => classNames[c]));
+    $('#heat-legend').replaceChildren(...Object.keys(classColors).filter((k) => present.has(k)).map((k) =>
+      element('span', { class: 'key', title: classMeaning[k] },
+        element('span', { class: 'swatch', style: 'background: rgb(' + classColors[k].join(',') + ')' }), k)));
   }
 
   // --- zoom and pan: one view shared by the three panels -----------------------------
@@ -620,6 +656,7 @@
     $('#swap').addEventListener('click', swap);
     $('#flicker').addEventListener('click', toggleFlicker);
     $('#outlines').addEventListener('click', toggleOutlines);
+    $('#classes').addEventListener('click', () => showClasses(!state.classes));
     $('#zoom-in').addEventListener('click', () => zoomAt(2));
     $('#zoom-out').addEventListener('click', () => zoomAt(0.5));
     $('#fit').addEventListener('click', fit);
@@ -640,7 +677,8 @@
     if (window.ResizeObserver) new ResizeObserver(refit).observe(panels[0].viewport);
     document.addEventListener('keydown', (e) => {
       if (e.ctrlKey || e.metaKey || e.altKey || (e.target && e.target.tagName === 'INPUT')) return;
-      const actions = { s: swap, f: toggleFlicker, o: toggleOutlines, 0: fit, '+': () => zoomAt(2), '=': () => zoomAt(2),
+      const actions = { s: swap, f: toggleFlicker, o: toggleOutlines, c: () => showClasses(!state.classes), 0: fit,
+                        '+': () => zoomAt(2), '=': () => zoomAt(2),
                         '-': () => zoomAt(0.5),
                         n: () => showCase((state.index + 1) % data.cases.length),
                         p: () => showCase((state.index + data.cases.length - 1) % data.cases.length) };
@@ -694,6 +732,17 @@
         $('#swap').click();
         await nextFrame();
         check(samePixels(pixelsOf(a.canvas), before), 'swapping back restores panel A' + where);
+        // Classes: the third panel shows each pixel's class, with a legend of those present.
+        $('#classes').click();
+        await nextFrame();
+        const heatUrl = pngUrl(f.heatmap.blob);
+        check(heat.src !== heatUrl && panels[2].role.textContent === 'pixel classes', 'Classes shows the class picture' + where);
+        check($('#heat-legend').textContent.includes(classNames[state.error.class[mid]]),
+              'the class legend names the middle pixel\'s class' + where);
+        $('#classes').click();
+        await nextFrame();
+        check(heat.src === heatUrl && panels[2].role.textContent === 'heat map', 'Classes toggles back' + where);
+        if (!heat.complete) await new Promise((resolve) => heat.addEventListener('load', resolve, { once: true }));
         // Values under the cursor: the middle of panel A (fitted again first: pictures
         // loading further down may have changed the layout since the case was shown).
         fit();
