@@ -3,6 +3,7 @@ add_library(image STATIC
   frame.cpp
   plane_allocator.cpp
   file_access.cpp
+  output_set.cpp
   exr_io.cpp
   png_io.cpp
   aov.cpp

@@ -12,6 +12,7 @@
 
 #include "image/atomic_file.h"
 #include "image/image_error.h"
+#include "image/output_set.h"
 
 namespace shadecheck::image::detail {
 
@@ -21,22 +22,21 @@ namespace {
 
 std::string errnoText() { return errno != 0 ? std::strerror(errno) : "unknown error"; }
 
-// "render.exr.tmp.<pid>.<n>" beside the destination: the same directory keeps the
-// rename atomic (same file system); the pid keeps two processes apart and the counter
-// two threads of one process that write the same destination.
-fs::path temporaryFor(const fs::path& destination) {
+}  // namespace
+
+fs::path temporaryFor(const fs::path& destination, const fs::path& folder) {
     static std::atomic<unsigned> counter{0};
-    fs::path temp = destination;
+    fs::path temp = folder / destination.filename();
     temp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
     return temp;
 }
 
+fs::path temporaryFor(const fs::path& destination) { return temporaryFor(destination, destination.parent_path()); }
+
 void removeQuietly(const fs::path& path) {
-    std::error_code ignored;  // nothing better to do: we are already reporting a failure
+    std::error_code ignored;
     fs::remove(path, ignored);
 }
-
-}  // namespace
 
 void checkInputFile(const fs::path& path) {
     std::error_code error;
@@ -91,15 +91,8 @@ using detail::temporaryFor;
 void writeFileAtomically(
     const fs::path& destination,
     const std::function<void(std::ofstream& out, const fs::path& tempPath)>& write) {
-    if (!destination.has_filename()) throw FileError(destination, "cannot write: not a file name");
-    fs::path directory = destination.parent_path();
+    checkWritable(destination);
     std::error_code error;
-    if (!directory.empty() && !fs::is_directory(directory, error)) {
-        throw FileError(destination, "cannot write: " + directory.string() +
-                                          (fs::exists(directory, error) ? " is not a directory"
-                                                                        : " does not exist"));
-    }
-
     fs::path temp = temporaryFor(destination);
     try {
         {

@@ -20,6 +20,16 @@ std::vector<unsigned char> readFileBytes(
     const std::filesystem::path& path,
     std::size_t maxBytes = std::numeric_limits<std::size_t>::max());
 
+// "render.exr.tmp.<pid>.<n>" for destination "render.exr", in folder (default: the
+// destination's own): the same folder keeps a rename atomic (one file system); the pid
+// keeps two processes apart and the counter two threads of one process.
+std::filesystem::path temporaryFor(const std::filesystem::path& destination,
+                                   const std::filesystem::path& folder);
+std::filesystem::path temporaryFor(const std::filesystem::path& destination);
+
+// Removes path if it is there, ignoring failure: for cleaning up while reporting another.
+void removeQuietly(const std::filesystem::path& path);
+
 // image::writeFileAtomically (atomic_file.h) for the image writers: ImageError instead
 // of FileError.
 void writeAtomically(

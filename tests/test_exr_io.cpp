@@ -561,8 +561,9 @@ TEST_F(ExrIo, FailedWriteOntoADirectoryLeavesNoTemporary) {
     Frame frame(2, 2);
     frame.addChannel("R");
     fs::create_directory(dir / "taken.exr");
-    expectNamesPath(imageErrorOf([&] { writeExr(frame, dir / "taken.exr"); }),
-                    dir / "taken.exr", "cannot move temporary file into place");
+    // Refused before anything is written (image::checkWritable), not at the rename.
+    expectNamesPath(imageErrorOf([&] { writeExr(frame, dir / "taken.exr"); }), dir / "taken.exr",
+                    "cannot write: is a directory");
     EXPECT_EQ(entries(), Names{"taken.exr"});
     EXPECT_TRUE(fs::is_directory(dir / "taken.exr"));
 }
