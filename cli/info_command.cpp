@@ -12,6 +12,7 @@
 #include "cli/exit_codes.h"
 #include "cli/scene_options.h"
 #include "compare/gate.h"
+#include "report/json_report.h"
 #include "scenes/parser.h"
 #include "verify/scene_reading.h"
 
@@ -154,7 +155,7 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
     command->add_flag("--json", *asJson, "Print the same as JSON");
     command->callback([options, asJson, &exitCode] {
         Scene scene = verify::readScene(options->path, options->parseOptions());
-        if (*asJson) std::cout << sceneJson(scene).dump(2) << "\n";
+        if (*asJson) std::cout << report::jsonText(sceneJson(scene));
         else printText(scene, std::cout);
         exitCode = exitPass;
     });

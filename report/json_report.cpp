@@ -137,8 +137,13 @@ json toJson(const compare::Result& r) {
     return j;
 }
 
+std::string jsonText(const nlohmann::json& document, int indent) {
+    std::string text = document.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+    return indent < 0 ? text : text + "\n";
+}
+
 void writeJson(const compare::Result& result, const std::filesystem::path& path) {
-    std::string text = toJson(result).dump(2) + "\n";
+    std::string text = jsonText(toJson(result));
     image::writeFileAtomically(path, [&text](std::ofstream& out, const std::filesystem::path&) {
         out << text;
     });

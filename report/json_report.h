@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 #include <nlohmann/json_fwd.hpp>
@@ -25,6 +26,12 @@ nlohmann::json toJson(const compare::Result& result);
 // A number as this schema writes it: the value, or "inf" / "-inf" / "nan" (JSON has
 // none of those), so that other reports built on it follow the same convention.
 nlohmann::json jsonNumber(double value);
+
+// The text of a JSON document, always valid UTF-8: a byte that is not part of
+// well-formed UTF-8 (a Latin-1 file name, a scene's stray byte quoted in its error)
+// becomes U+FFFD rather than nlohmann's exception. indent < 0: one line; else pretty,
+// ending in a newline.
+std::string jsonText(const nlohmann::json& document, int indent = 2);
 
 // Writes toJson(result), indented, atomically (a temporary file renamed into place).
 // Throws image::ImageError naming path when it cannot be written.

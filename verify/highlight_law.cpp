@@ -15,6 +15,7 @@
 #include "image/aov.h"
 #include "raster/raster_renderer.h"
 #include "raytrace/tracer.h"
+#include "report/json_report.h"
 #include "scenes/camera.h"
 #include "scenes/tessellation.h"
 
@@ -191,7 +192,7 @@ std::string lawJsonText(const std::vector<HighlightLawRow>& rows, const std::str
                         {"peak_kept", r.peakKept}});
     }
     nlohmann::json j = {{"schema", "shadecheck.highlight_law"}, {"version", 1}, {"scene", scene}, {"rows", list}};
-    return j.dump(2) + "\n";
+    return report::jsonText(j);
 }
 
 std::vector<report::PlotSeries> lawPlotSeries(const std::vector<HighlightLawRow>& rows) {

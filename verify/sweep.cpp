@@ -236,7 +236,7 @@ std::string toJsonText(const Sweep& sweep, std::string_view metric) {
     nlohmann::json j = {{"schema", "shadecheck.sweep"}, {"version", 1},      {"scene", sweep.scene},
                         {"repeat", sweep.options.repeat}, {"modes", modes}, {"levels", sweep.options.levels},
                         {"pareto_metric", metric},       {"rows", rows}};
-    return j.dump(2) + "\n";
+    return report::jsonText(j);
 }
 
 std::vector<report::PlotSeries> plotSeries(const Sweep& sweep, std::string_view metric) {
