@@ -7,6 +7,7 @@
 #include "compare/compare.h"
 #include "compare/not_comparable.h"
 #include "compare/read_pair.h"
+#include "image/output_set.h"
 #include "report/diff_frame.h"
 #include "report/heatmap.h"
 #include "report/json_report.h"
@@ -68,6 +69,8 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
         } catch (const std::invalid_argument& error) {
             throw CLI::ValidationError(error.what());
         }
+        image::OutputSet outputs;  // every path checked before the images are read
+        for (const std::string* path : {&options->json, &options->heatmap, &options->diff}) outputs.check(*path);
         compare::FramePair frames = compare::readPair(options->reference, options->test);
         compare::CompareOptions compareOptions;
         compareOptions.channels = options->channels;
@@ -84,11 +87,17 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
             return;
         }
         std::cout << report::formatText(result, options->reference, options->test);
-        if (!options->json.empty()) report::writeJson(result, options->json);
+        using Path = std::filesystem::path;
+        if (!options->json.empty()) outputs.write(options->json, [&](const Path& file) { report::writeJson(result, file); });
         if (!options->heatmap.empty()) {
-            report::writeHeatmap(result, frames.reference, frames.test, options->heatmap, options->heatmapOptions);
+            outputs.write(options->heatmap, [&](const Path& file) {
+                report::writeHeatmap(result, frames.reference, frames.test, file, options->heatmapOptions);
+            });
         }
-        if (!options->diff.empty()) report::writeDiff(result, frames.reference, frames.test, options->diff);
+        if (!options->diff.empty()) {
+            outputs.write(options->diff, [&](const Path& file) { report::writeDiff(result, frames.reference, frames.test, file); });
+        }
+        outputs.commit();
         exitCode = compare::exitCode(result.verdict);
     });
 }

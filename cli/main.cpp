@@ -21,7 +21,11 @@ using namespace shadecheck;
 int main(int argc, char** argv) {
     CLI::App app{"shadecheck: renders one scene with OpenGL and with a ray tracer, evaluating the same\n"
                  "Blinn-Phong formulas, then measures, explains and gates the difference.\n"
-                 "Exit codes: 0 pass, 1 warn, 2 fail, 3 images not comparable, 4 input error, 5 internal error."};
+                 "Exit codes: 0 pass, 1 warn, 2 fail, 3 images not comparable, 4 input error, 5 internal error.\n"
+                 "verify, report and mutate over many scenes run every scene that can be read and exit with the\n"
+                 "worst: 4 when any scene could not be read, even if others failed (the run is incomplete); their\n"
+                 "reports are written all the same, a case per unread scene and mode with verdict 'error'.\n"
+                 "Every output path is checked before any work; a command that stops writes none of its outputs."};
     app.set_version_flag("--version", "shadecheck " SHADECHECK_VERSION);
     app.require_subcommand(1);
     int exitCode = cli::exitInternalError;

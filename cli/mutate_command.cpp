@@ -6,7 +6,8 @@
 #include "cli/exit_codes.h"
 #include "cli/progress_bar.h"
 #include "cli/scene_options.h"
-#include "image/atomic_file.h"
+#include "image/output_set.h"
+#include "report/json_report.h"
 #include "verify/mutation_matrix.h"
 #include "verify/scene_reading.h"
 
@@ -29,7 +30,8 @@ void addMutateCommand(CLI::App& app, int& exitCode) {
         "mutate",
         "Mutation testing of the gate: plant each catalog shading bug in the rasterizer (the tracer stays the "
         "oracle), run verify's cases on the scenes, print the kill matrix (mutant x scene) and the kill rate; exit 0 "
-        "when the unmutated build passes every case and every mutant is killed by some scene, else 2");
+        "when the unmutated build passes every case and every mutant is killed by some scene, 4 when a scene could "
+        "not be read (the others still run), else 2");
     command->add_option("scenes", options->scenes, "Scene files (with their expect lines)")->required();
     options->parse.addParseOptionsTo(*command);
     command->add_option("--mutants", options->mutants, "Only these mutants, by name (default: the whole catalog)")
@@ -43,17 +45,23 @@ void addMutateCommand(CLI::App& app, int& exitCode) {
             throw CLI::ValidationError("--mutants", error.what());
         }
         for (const raster::Mutation* m : mutants) raster::checkEdits(*m);  // a stale mutant fails before any work
-        const std::vector<scenes::Scene> scenes = verify::readScenes(options->scenes, options->parse.parseOptions());
+        image::OutputSet outputs;
+        outputs.check(options->json);
+        const std::vector<verify::SceneInput> inputs = options->parse.readSceneBatch(options->scenes);
 
         StagedProgressBar progress;  // on a terminal only (DESIGN.md: long work is quiet in CI)
         const verify::KillMatrix matrix = verify::runKillMatrix(
-            scenes, verify::sceneLabels(options->scenes), mutants,
+            inputs, verify::sceneLabels(options->scenes), mutants,
             [&progress](std::string_view stage, std::size_t done, std::size_t total) { progress.update(stage, done, total); });
         progress.finish();
 
         std::cout << verify::formatKillMatrix(matrix);
-        if (!options->json.empty()) image::writeTextFileAtomically(options->json, verify::killMatrixJson(matrix, options->parse.size).dump(2) + "\n");
-        exitCode = matrix.falseAlarms.empty() && matrix.killed() == matrix.rows.size() ? exitPass : exitFail;
+        if (!options->json.empty()) outputs.writeText(options->json, report::jsonText(verify::killMatrixJson(matrix, options->parse.size)));
+        outputs.commit();
+        // A scene not read leaves the matrix incomplete: an input error, as in verify.
+        exitCode = matrix.unread() > 0                                                   ? exitInputError
+                   : matrix.falseAlarms.empty() && matrix.killed() == matrix.rows.size() ? exitPass
+                                                                                         : exitFail;
     });
 }
 

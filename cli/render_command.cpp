@@ -9,6 +9,7 @@
 #include "cli/scene_options.h"
 #include "image/aov.h"
 #include "image/exr_io.h"
+#include "image/output_set.h"
 #include "image/png_io.h"
 #include "raster/raster_renderer.h"
 #include "raytrace/tracer.h"
@@ -99,12 +100,18 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         if (raster && options->effects != "all") {
             throw CLI::ValidationError("--effects", "applies to --engine trace; the rasterizer simulates attenuation and spot lights only");
         }
+        image::OutputSet outputs;  // both checked before the scene is read
+        outputs.check(options->output);
+        outputs.check(options->png);
         scenes::Scene scene = verify::readScene(options->scene.path, options->scene.parseOptions());
         image::Frame frame = raster ? renderRaster(scene, *options) : renderTrace(scene, *options);
         frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
-        image::writeExr(frame, options->output,
-                        options->compression == "none" ? image::ExrCompression::none : image::ExrCompression::zip);
-        if (!options->png.empty()) image::writePng(frame, options->png);
+        const auto compression = options->compression == "none" ? image::ExrCompression::none : image::ExrCompression::zip;
+        outputs.write(options->output, [&](const std::filesystem::path& file) { image::writeExr(frame, file, compression); });
+        if (!options->png.empty()) {
+            outputs.write(options->png, [&](const std::filesystem::path& file) { image::writePng(frame, file); });
+        }
+        outputs.commit();
         exitCode = exitPass;
     });
 }

@@ -7,6 +7,7 @@
 #include "cli/exit_codes.h"
 #include "cli/progress_bar.h"
 #include "cli/scene_options.h"
+#include "image/output_set.h"
 #include "report/suite_report.h"
 #include "scenes/tessellation.h"
 #include "verify/report_page.h"
@@ -47,7 +48,9 @@ void addReportCommand(CLI::App& app, int& exitCode) {
         "with the frames, heat maps, values under the cursor, artifact regions, figures and gates");
     command->add_option("scenes", options->scenes, "Scene files")->required();
     options->parse.addParseOptionsTo(*command);
-    command->add_option("-o,--output", options->output, "The report's folder (DIR/index.html is written)")->required();
+    command->add_option("-o,--output", options->output,
+                        "The report's folder: DIR/index.html is written, DIR made if missing (its parent must exist)")
+        ->required();
     command->add_option("--modes", options->modes, "Shading modes to verify")->delimiter(',')->capture_default_str();
     command->add_flag("--sweep", options->sweep,
                       "Also run the accuracy-vs-time sweep on each scene (tessellation 2, 4, 8, 16, 3 frames each) "
@@ -64,19 +67,22 @@ void addReportCommand(CLI::App& app, int& exitCode) {
     command->callback([options, &exitCode] {
         verify::VerifySettings settings;
         settings.modes = parseModes(options->modes);
+        image::OutputSet outputs;  // checked before any scene is read
+        outputs.check(verify::reportPagePath(options->output), true);
         const scenes::ParseOptions parseOptions = options->parse.parseOptions();
-        const std::vector<scenes::Scene> scenes = verify::readScenes(options->scenes, parseOptions);
+        const std::vector<verify::SceneInput> inputs = options->parse.readSceneBatch(options->scenes);
         const verify::ReportExtras extras{options->sweep, options->orbitFrames, options->orbitTessellation, parseOptions};
 
         report::HtmlReport page("shadecheck report");
         std::vector<std::string> notes;
         StagedProgressBar progress;
         const compare::SuiteReport suite = verify::buildReport(
-            page, scenes, options->scenes, settings, extras, notes,
+            page, inputs, settings, extras, notes,
             [&progress](std::string_view stage, std::size_t done, std::size_t total) { progress.update(stage, done, total); });
         progress.finish();
         for (const std::string& note : notes) std::cerr << note << "\n";
-        const std::filesystem::path written = verify::writeReportPage(page, options->output);
+        const std::filesystem::path written = verify::writeReportPage(page, options->output, outputs);
+        outputs.commit();
         std::string text = report::formatSuiteText(suite);
         if (options->quiet) text = text.substr(text.rfind('\n', text.size() - 2) + 1);
         std::cout << text << "report: " << written.string() << "\n";

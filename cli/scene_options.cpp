@@ -1,6 +1,7 @@
 #include "cli/scene_options.h"
 
 #include <charconv>
+#include <iostream>
 
 #include "scenes/tessellation.h"
 
@@ -46,6 +47,14 @@ scenes::ParseOptions SceneOptions::parseOptions() const {
         options.height = height;
     }
     return options;
+}
+
+std::vector<verify::SceneInput> SceneOptions::readSceneBatch(const std::vector<std::string>& paths) const {
+    std::vector<verify::SceneInput> inputs = verify::readSceneBatch(paths, parseOptions());
+    for (const verify::SceneInput& input : inputs) {
+        if (!input.scene) std::cerr << input.error << "\n";
+    }
+    return inputs;
 }
 
 }  // namespace shadecheck::cli

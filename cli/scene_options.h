@@ -3,10 +3,12 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "scenes/parser.h"
+#include "verify/scene_reading.h"
 
 namespace shadecheck::cli {
 
@@ -23,6 +25,9 @@ struct SceneOptions {
     void addParseOptionsTo(CLI::App& command, bool withTessellation = true);
     // Throws CLI::ValidationError for a malformed --size.
     scenes::ParseOptions parseOptions() const;
+    // verify::readSceneBatch with these options; each scene that could not be read is
+    // reported on stderr at once, as its one line (file:line:col: message).
+    std::vector<verify::SceneInput> readSceneBatch(const std::vector<std::string>& paths) const;
 };
 
 }  // namespace shadecheck::cli

@@ -6,7 +6,7 @@
 #include "cli/exit_codes.h"
 #include "cli/progress_bar.h"
 #include "cli/scene_options.h"
-#include "image/atomic_file.h"
+#include "image/output_set.h"
 #include "verify/highlight_law.h"
 #include "verify/sweep.h"
 
@@ -28,7 +28,9 @@ struct SweepCommandOptions {
     std::string plot;
 };
 
-void runLaw(const SweepCommandOptions& options, int& exitCode) {
+using Path = std::filesystem::path;
+
+void runLaw(const SweepCommandOptions& options, image::OutputSet& outputs, int& exitCode) {
     verify::HighlightLawOptions law;
     law.shininess = options.shininess;
     law.levels = options.levels;
@@ -41,11 +43,14 @@ void runLaw(const SweepCommandOptions& options, int& exitCode) {
                                       [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
     }
     std::cout << verify::formatLawTable(rows);
-    if (!options.csv.empty()) image::writeTextFileAtomically(options.csv, verify::lawCsv(rows));
-    if (!options.json.empty()) image::writeTextFileAtomically(options.json, verify::lawJsonText(rows, options.scene.path));
+    if (!options.csv.empty()) outputs.writeText(options.csv, verify::lawCsv(rows));
+    if (!options.json.empty()) outputs.writeText(options.json, verify::lawJsonText(rows, options.scene.path));
     if (!options.plot.empty()) {
-        report::writeSvgPlot(verify::lawPlotSeries(rows), verify::lawPlotAxes(options.scene.path), options.plot);
+        outputs.write(options.plot, [&](const Path& file) {
+            report::writeSvgPlot(verify::lawPlotSeries(rows), verify::lawPlotAxes(options.scene.path), file);
+        });
     }
+    outputs.commit();
     exitCode = exitPass;
 }
 
@@ -89,9 +94,11 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
         } catch (const std::invalid_argument& error) {
             throw CLI::ValidationError(error.what());
         }
+        image::OutputSet outputs;  // every path checked before any frame is rendered
+        for (const std::string* path : {&options->csv, &options->json, &options->plot}) outputs.check(*path);
         if (!options->shininess.empty()) {
             try {
-                runLaw(*options, exitCode);
+                runLaw(*options, outputs, exitCode);
             } catch (const std::invalid_argument& error) {
                 throw CLI::ValidationError(error.what());  // a scene without its one sphere
             }
@@ -131,12 +138,15 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
                 std::cout << "no setting reaches " << options->metric << " <= " << *options->targetError << "\n";
             }
         }
-        if (!options->csv.empty()) image::writeTextFileAtomically(options->csv, verify::toCsv(sweep));
-        if (!options->json.empty()) image::writeTextFileAtomically(options->json, verify::toJsonText(sweep, options->metric));
+        if (!options->csv.empty()) outputs.writeText(options->csv, verify::toCsv(sweep));
+        if (!options->json.empty()) outputs.writeText(options->json, verify::toJsonText(sweep, options->metric));
         if (!options->plot.empty()) {
-            report::writeSvgPlot(verify::plotSeries(sweep, options->metric), verify::plotAxes(sweep, options->metric),
-                                  options->plot);
+            outputs.write(options->plot, [&](const Path& file) {
+                report::writeSvgPlot(verify::plotSeries(sweep, options->metric), verify::plotAxes(sweep, options->metric),
+                                     file);
+            });
         }
+        outputs.commit();
         exitCode = exitPass;
     });
 }

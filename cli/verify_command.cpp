@@ -6,6 +6,7 @@
 #include "cli/effects_option.h"
 #include "cli/exit_codes.h"
 #include "cli/scene_options.h"
+#include "image/output_set.h"
 #include "report/heatmap.h"
 #include "report/suite_report.h"
 #include "verify/gates.h"
@@ -109,17 +110,28 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
     command->add_flag("-q,--quiet", options->quiet, "Print only the closing verdict line");
     command->callback([options, &exitCode] {
         const verify::VerifySettings settings = settingsOf(*options);
-        const std::vector<scenes::Scene> scenes = verify::readScenes(options->scenes, options->parse.parseOptions());
+        image::OutputSet outputs;  // every path checked before any scene is read
+        for (const std::string* path : {&options->json, &options->junit, &options->heatmap, &options->diff}) {
+            outputs.check(*path);
+        }
+        if (!options->html.empty()) outputs.check(verify::reportPagePath(options->html), true);
+        const std::vector<verify::SceneInput> inputs = options->parse.readSceneBatch(options->scenes);
         report::HtmlReport page("shadecheck verify");
         const verify::CaseDrawings drawings{options->heatmap, options->diff, options->html.empty() ? nullptr : &page,
                                             options->heatmapOptions};
-        const compare::SuiteReport suite = verify::verifyScenes(scenes, options->scenes, settings, drawings);
+        const compare::SuiteReport suite = verify::verifyScenes(inputs, settings, drawings, outputs);
         std::string text = report::formatSuiteText(suite);
         if (options->quiet) text = text.substr(text.rfind('\n', text.size() - 2) + 1);
         std::cout << text;
-        if (!options->json.empty()) report::writeSuiteJson(suite, options->json);
-        if (!options->junit.empty()) report::writeJunit(suite, options->junit);
-        if (!options->html.empty()) std::cout << "report: " << verify::writeReportPage(page, options->html).string() << "\n";
+        if (!options->json.empty()) {
+            outputs.write(options->json, [&](const std::filesystem::path& file) { report::writeSuiteJson(suite, file); });
+        }
+        if (!options->junit.empty()) {
+            outputs.write(options->junit, [&](const std::filesystem::path& file) { report::writeJunit(suite, file); });
+        }
+        const std::string pagePath = options->html.empty() ? "" : verify::writeReportPage(page, options->html, outputs).string();
+        outputs.commit();
+        if (!pagePath.empty()) std::cout << "report: " << pagePath << "\n";
         exitCode = compare::exitCode(suite.verdict());
     });
 }

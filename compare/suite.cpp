@@ -3,6 +3,14 @@
 
 namespace shadecheck::compare {
 
+SuiteCase SuiteCase::notRun(std::string suite, std::string name, std::string error) {
+    SuiteCase c;
+    c.suite = std::move(suite);
+    c.name = std::move(name);
+    c.error = std::move(error);
+    return c;
+}
+
 const NamedComparison* SuiteCase::find(std::string_view comparison) const {
     for (const NamedComparison& c : comparisons) {
         if (c.name == comparison) return &c;
@@ -11,6 +19,7 @@ const NamedComparison* SuiteCase::find(std::string_view comparison) const {
 }
 
 Verdict SuiteCase::verdict() const {
+    if (!error.empty()) return Verdict::error;
     Verdict verdict = Verdict::pass;
     for (const GateOutcome& gate : gates) verdict = worse(verdict, gate.verdict);
     return verdict;
@@ -35,6 +44,12 @@ Verdict SuiteReport::verdict() const {
     Verdict verdict = Verdict::pass;
     for (const SuiteCase& c : cases) verdict = worse(verdict, c.verdict());
     return verdict;
+}
+
+std::size_t SuiteReport::count(Verdict verdict) const {
+    std::size_t n = 0;
+    for (const SuiteCase& c : cases) n += c.verdict() == verdict;
+    return n;
 }
 
 }  // namespace shadecheck::compare

@@ -29,12 +29,19 @@ struct SuiteCase {
     std::vector<GateOutcome> gates;
     std::vector<std::pair<std::string, double>> timingsMs;  // stage name, milliseconds
     std::vector<std::string> notes;  // one line each, e.g. which effects were left out
+    // Why the case could not be run, one line ("bad.scene:3:14: ..."); empty when it ran.
+    // A case with an error has no comparisons, gates or timings.
+    std::string error;
+
+    // A case that could not be run, for the reports of a run that went on without it.
+    static SuiteCase notRun(std::string suite, std::string name, std::string error);
 
     // Null when the case has no comparison of that name.
     const NamedComparison* find(std::string_view comparison) const;
 
-    // The worst gate verdict; pass when there are no gates. A case's comparisons'
-    // own idiff verdicts do not count: in a suite, only gates decide.
+    // error when the case has an error; else the worst gate verdict, pass when there are
+    // no gates. A case's comparisons' own idiff verdicts do not count: in a suite, only
+    // gates decide.
     Verdict verdict() const;
 };
 
@@ -47,6 +54,7 @@ struct SuiteReport {
     std::vector<SuiteCase> cases;
 
     Verdict verdict() const;  // the worst case verdict; pass for no cases
+    std::size_t count(Verdict verdict) const;  // the cases with that verdict
 };
 
 }  // namespace shadecheck::compare

@@ -18,6 +18,7 @@ std::string_view toString(Verdict verdict) {
     case Verdict::pass: return "pass";
     case Verdict::warn: return "warn";
     case Verdict::fail: return "fail";
+    case Verdict::error: return "error";
     }
     return "?";
 }
@@ -27,6 +28,7 @@ int exitCode(Verdict verdict) {
     case Verdict::pass: return 0;
     case Verdict::warn: return 1;
     case Verdict::fail: return 2;
+    case Verdict::error: return 4;
     }
     return 2;
 }

@@ -10,16 +10,19 @@
 
 namespace shadecheck::compare {
 
-enum class Verdict { pass, warn, fail };
+// error: a case of a run that could not be run at all (its scene did not parse or its
+// OBJ is missing); never the verdict of a comparison. The order is the severity.
+enum class Verdict { pass, warn, fail, error };
 
-// "pass", "warn", "fail".
+// "pass", "warn", "fail", "error".
 std::string_view toString(Verdict verdict);
 
-// idiff's exit codes: 0 pass, 1 warn, 2 fail. (NotComparableError is 3, an input error 4:
-// cli/ maps those, the library only throws them.)
+// idiff's exit codes: 0 pass, 1 warn, 2 fail; 4 (input error) for error: a run with a
+// case that could not be run is incomplete, whatever the others say. (NotComparableError
+// is 3: cli/ maps it, the library only throws it.)
 int exitCode(Verdict verdict);
 
-// The worse of two verdicts (fail > warn > pass), for aggregating gates.
+// The worse of two verdicts (error > fail > warn > pass), for aggregating gates and cases.
 Verdict worse(Verdict a, Verdict b);
 
 // One line of why a comparison is not a pass, and which verdict that line causes.

@@ -194,8 +194,13 @@ json caseJson(const compare::SuiteCase& c) {
     }
     json timings = json::array();
     for (const auto& [stage, ms] : c.timingsMs) timings.push_back({stage, jsonNumber(ms)});
-    return {{"suite", c.suite},       {"name", c.name},   {"verdict", toString(c.verdict())},
-            {"comparisons", comparisons}, {"gates", gates}, {"notes", c.notes},
+    return {{"suite", c.suite},
+            {"name", c.name},
+            {"verdict", toString(c.verdict())},
+            {"error", c.error.empty() ? json(nullptr) : json(c.error)},
+            {"comparisons", comparisons},
+            {"gates", gates},
+            {"notes", c.notes},
             {"timings", timings}};
 }
 
@@ -321,7 +326,7 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase) {
     json c = caseJson(suiteCase);
     c["frames"] = nullptr;
     suiteNamed(suiteCase.suite).cases.push_back(cases.size());
-    cases.push_back(c.dump());
+    cases.push_back(jsonText(c, -1));
     verdicts.push_back(suiteCase.verdict());
 }
 
@@ -396,7 +401,7 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame
     json c = caseJson(suiteCase);
     c["frames"] = frames;
     suiteNamed(suiteCase.suite).cases.push_back(cases.size());
-    cases.push_back(c.dump());
+    cases.push_back(jsonText(c, -1));
     verdicts.push_back(suiteCase.verdict());
 }
 
@@ -453,7 +458,7 @@ void HtmlReport::addAnimationFrame(std::size_t animation, std::span<const image:
 
 std::string HtmlReport::html() const {
     compare::Verdict worst = compare::Verdict::pass;
-    json counts = {{"pass", 0}, {"warn", 0}, {"fail", 0}};
+    json counts = {{"pass", 0}, {"warn", 0}, {"fail", 0}, {"error", 0}};
     for (compare::Verdict v : verdicts) {
         worst = worse(worst, v);
         counts[std::string(toString(v))] = counts[std::string(toString(v))].get<int>() + 1;
@@ -496,7 +501,7 @@ std::string HtmlReport::html() const {
     const json head = {{"title", title},       {"verdict", toString(worst)}, {"counts", counts},
                        {"suites", suiteList},  {"palette", palette},         {"blobs", blobList}};
     // The cases' text is already JSON: spliced in rather than parsed and dumped again.
-    std::string data = head.dump();
+    std::string data = jsonText(head, -1);
     data.insert(data.size() - 1, ",\"cases\":" + caseArray);
 
     std::string payloads;

@@ -45,7 +45,15 @@ std::string comparisonLine(const compare::NamedComparison& c) {
     return line;
 }
 
-std::string upper(compare::Verdict v) { return v == compare::Verdict::pass ? "PASS" : v == compare::Verdict::warn ? "WARN" : "FAIL"; }
+std::string upper(compare::Verdict v) {
+    switch (v) {
+    case compare::Verdict::pass: return "PASS";
+    case compare::Verdict::warn: return "WARN";
+    case compare::Verdict::fail: return "FAIL";
+    case compare::Verdict::error: return "ERROR";
+    }
+    return "FAIL";
+}
 
 double totalMs(const compare::SuiteCase& c) {
     double total = 0.0;
@@ -71,11 +79,10 @@ std::string seconds(double ms) { return compare::formatFixed(ms / 1000.0, 3); }
 
 std::string formatSuiteText(const compare::SuiteReport& report) {
     std::ostringstream out;
-    std::map<compare::Verdict, int> counts;
     for (const compare::SuiteCase& c : report.cases) {
         compare::Verdict verdict = c.verdict();
-        ++counts[verdict];
         out << upper(verdict) << "  " << c.suite << " [" << c.name << "]\n";
+        if (!c.error.empty()) out << "  not run: " << c.error << "\n";
         for (const compare::NamedComparison& comparison : c.comparisons) out << comparisonLine(comparison) << "\n";
         for (const compare::GateOutcome& gate : c.gates) {
             out << "  " << (gate.verdict == compare::Verdict::pass ? "ok  " : upper(gate.verdict)) << " " << gate.text << "\n";
@@ -87,8 +94,11 @@ std::string formatSuiteText(const compare::SuiteReport& report) {
             out << "\n";
         }
     }
-    out << upper(report.verdict()) << ": " << report.cases.size() << " cases, " << counts[compare::Verdict::pass]
-        << " passed, " << counts[compare::Verdict::warn] << " warned, " << counts[compare::Verdict::fail] << " failed\n";
+    using compare::Verdict;
+    out << upper(report.verdict()) << ": " << report.cases.size() << " cases, " << report.count(Verdict::pass)
+        << " passed, " << report.count(Verdict::warn) << " warned, " << report.count(Verdict::fail) << " failed";
+    if (const std::size_t notRun = report.count(Verdict::error)) out << ", " << notRun << " not run (input error)";
+    out << "\n";
     return out.str();
 }
 
@@ -108,6 +118,7 @@ nlohmann::json toJson(const compare::SuiteReport& report) {
         cases.push_back({{"suite", c.suite},
                          {"name", c.name},
                          {"verdict", toString(c.verdict())},
+                         {"error", c.error.empty() ? json(nullptr) : json(c.error)},
                          {"comparisons", comparisons},
                          {"gates", gates},
                          {"timings_ms", timings},
@@ -120,6 +131,7 @@ nlohmann::json toJson(const compare::SuiteReport& report) {
 }
 
 std::string toJunitXml(const compare::SuiteReport& report) {
+    using compare::Verdict;
     // Suites in order of first appearance, each with its cases.
     std::vector<std::string> suites;
     std::map<std::string, std::vector<const compare::SuiteCase*>> casesOf;
@@ -127,37 +139,42 @@ std::string toJunitXml(const compare::SuiteReport& report) {
         if (!casesOf.count(c.suite)) suites.push_back(c.suite);
         casesOf[c.suite].push_back(&c);
     }
-    std::size_t failures = 0;
     double allMs = 0.0;
-    for (const compare::SuiteCase& c : report.cases) {
-        failures += c.verdict() == compare::Verdict::fail;
-        allMs += totalMs(c);
-    }
+    for (const compare::SuiteCase& c : report.cases) allMs += totalMs(c);
     std::ostringstream out;
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    out << "<testsuites name=\"shadecheck verify\" tests=\"" << report.cases.size() << "\" failures=\"" << failures
-        << "\" errors=\"0\" time=\"" << seconds(allMs) << "\">\n";
+    out << "<testsuites name=\"shadecheck verify\" tests=\"" << report.cases.size() << "\" failures=\""
+        << report.count(Verdict::fail) << "\" errors=\"" << report.count(Verdict::error) << "\" time=\""
+        << seconds(allMs) << "\">\n";
     for (const std::string& suite : suites) {
         const std::vector<const compare::SuiteCase*>& cases = casesOf[suite];
-        std::size_t suiteFailures = 0;
+        const std::string name = escapeMarkup(suite);
+        std::size_t suiteFailures = 0, suiteErrors = 0;
         double suiteMs = 0.0;
         for (const compare::SuiteCase* c : cases) {
-            suiteFailures += c->verdict() == compare::Verdict::fail;
+            suiteFailures += c->verdict() == Verdict::fail;
+            suiteErrors += c->verdict() == Verdict::error;
             suiteMs += totalMs(*c);
         }
-        out << "  <testsuite name=\"" << escapeMarkup(suite) << "\" tests=\"" << cases.size() << "\" failures=\""
-            << suiteFailures << "\" errors=\"0\" skipped=\"0\" time=\"" << seconds(suiteMs) << "\">\n";
+        out << "  <testsuite name=\"" << name << "\" tests=\"" << cases.size() << "\" failures=\"" << suiteFailures
+            << "\" errors=\"" << suiteErrors << "\" skipped=\"0\" time=\"" << seconds(suiteMs) << "\">\n";
         for (const compare::SuiteCase* c : cases) {
-            out << "    <testcase classname=\"" << escapeMarkup(suite) << "\" name=\"" << escapeMarkup(c->name)
-                << "\" time=\"" << seconds(totalMs(*c)) << "\">\n";
+            out << "    <testcase classname=\"" << name << "\" name=\"" << escapeMarkup(c->name) << "\" time=\""
+                << seconds(totalMs(*c)) << "\">\n";
+            if (!c->error.empty()) {
+                out << "      <error type=\"input\" message=\"" << escapeMarkup(c->error) << "\">"
+                    << escapeMarkup(c->error) << "</error>\n";
+                out << "    </testcase>\n";
+                continue;
+            }
             std::string failed, warned;
             std::size_t failedCount = 0;
             for (const compare::GateOutcome& gate : c->gates) {
-                if (gate.verdict == compare::Verdict::fail) {
+                if (gate.verdict == Verdict::fail) {
                     failed += gate.text + "\n";
                     ++failedCount;
                 }
-                if (gate.verdict == compare::Verdict::warn) warned += "WARNING: " + gate.text + "\n";
+                if (gate.verdict == Verdict::warn) warned += "WARNING: " + gate.text + "\n";
             }
             if (failedCount > 0) {
                 out << "      <failure type=\"gate\" message=\"" << failedCount << " gate"
@@ -176,9 +193,11 @@ std::string toJunitXml(const compare::SuiteReport& report) {
 }
 
 void writeSuiteJson(const compare::SuiteReport& report, const std::filesystem::path& path) {
-    image::writeTextFileAtomically(path, toJson(report).dump(2) + "\n");
+    image::writeTextFileAtomically(path, jsonText(toJson(report)));
 }
 
-void writeJunit(const compare::SuiteReport& report, const std::filesystem::path& path) { image::writeTextFileAtomically(path, toJunitXml(report)); }
+void writeJunit(const compare::SuiteReport& report, const std::filesystem::path& path) {
+    image::writeTextFileAtomically(path, toJunitXml(report));
+}
 
 }  // namespace shadecheck::report

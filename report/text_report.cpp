@@ -120,6 +120,7 @@ std::string_view verdictWord(compare::Verdict v) {
     case compare::Verdict::pass: return "PASS";
     case compare::Verdict::warn: return "WARNING";
     case compare::Verdict::fail: return "FAILURE";
+    case compare::Verdict::error: return "ERROR";  // not a comparison's verdict; for completeness
     }
     return "FAILURE";
 }

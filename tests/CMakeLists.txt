@@ -53,6 +53,9 @@ add_dependencies(test_sweep shadecheck)
 target_link_libraries(test_sweep PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_verify_cli shadecheck)
 target_link_libraries(test_verify_cli PRIVATE nlohmann_json::nlohmann_json)
+# Every output path of every command: refused before any work, nothing left behind.
+shadecheck_add_test(test_output_paths)
+add_dependencies(test_output_paths shadecheck)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_conformance PRIVATE nlohmann_json::nlohmann_json)
 # These tests write foreign files (HALF EXRs, JPEGs) with the libraries directly.

@@ -253,6 +253,52 @@ TEST(SuiteReport, JunitHasASuitePerSceneAndACasePerMode) {
     EXPECT_EQ(xml.find("<&>"), std::string::npos) << "markup characters are escaped";
 }
 
+// A run with a case of each verdict: warned (a warn gate only), failed, not run.
+SuiteReport everyVerdict() {
+    SuiteReport report;
+    SuiteCase warned = caseWith("scenes/w.scene", "phong", 0.25f);
+    applyGates(warned, std::vector<Gate>{parseGate("implementation.interior.max<=0.2", Verdict::warn, "--warn-gate")});
+    SuiteCase passed = caseWith("scenes/w.scene", "flat", 0.0f);
+    report.cases = {warned, passed, SuiteCase::notRun("bad.scene", "flat", "bad.scene:2:14: 'sphere' takes 4 numbers")};
+    return report;
+}
+
+TEST(SuiteReport, ACaseNotRunIsAnErrorThatOutranksEveryOtherVerdict) {
+    const SuiteReport report = everyVerdict();
+    EXPECT_EQ(report.cases[2].verdict(), Verdict::error);
+    EXPECT_EQ(report.verdict(), Verdict::error);
+    EXPECT_EQ(exitCode(Verdict::error), 4) << "an input error, as a bad scene alone";
+    EXPECT_EQ(worse(Verdict::fail, Verdict::error), Verdict::error);
+    EXPECT_EQ(report.count(Verdict::warn), 1u);
+    EXPECT_EQ(report.count(Verdict::error), 1u);
+
+    const std::string text = formatSuiteText(report);
+    EXPECT_NE(text.find("ERROR  bad.scene [flat]\n  not run: bad.scene:2:14: 'sphere' takes 4 numbers\n"),
+              std::string::npos)
+        << text;
+    EXPECT_TRUE(text.ends_with("ERROR: 3 cases, 1 passed, 1 warned, 0 failed, 1 not run (input error)\n")) << text;
+
+    const nlohmann::json j = toJson(report);
+    EXPECT_EQ(j["verdict"], "error");
+    EXPECT_EQ(j["cases"][2]["verdict"], "error");
+    EXPECT_EQ(j["cases"][2]["error"], "bad.scene:2:14: 'sphere' takes 4 numbers");
+    EXPECT_TRUE(j["cases"][0]["error"].is_null());
+    EXPECT_TRUE(j["cases"][2]["comparisons"].empty());
+}
+
+TEST(SuiteReport, JunitHasAnErrorTestCaseForACaseNotRun) {
+    const std::string xml = toJunitXml(everyVerdict());
+    EXPECT_NE(xml.find("<testsuites name=\"shadecheck verify\" tests=\"3\" failures=\"0\" errors=\"1\""),
+              std::string::npos)
+        << xml;
+    EXPECT_NE(xml.find("<testsuite name=\"bad.scene\" tests=\"1\" failures=\"0\" errors=\"1\""), std::string::npos)
+        << xml;
+    EXPECT_NE(xml.find("<testcase classname=\"bad.scene\" name=\"flat\" time=\"0.000\">\n      <error type=\"input\" "
+                       "message=\"bad.scene:2:14: &apos;sphere&apos; takes 4 numbers\">"),
+              std::string::npos)
+        << xml;
+}
+
 TEST(SuiteReport, WritesAreAtomicAndNameThePath) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "shadecheck-test-gates";
     std::filesystem::create_directories(dir);

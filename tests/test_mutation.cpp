@@ -355,6 +355,31 @@ TEST(MutateCommand, AFailingBaselineIsAFalseAlarm) {
     EXPECT_EQ(result.out.find("kill matrix"), std::string::npos) << result.out;
 }
 
+// Issue 14: a scene that cannot be read keeps its column, marked E, the others still run,
+// and the matrix being incomplete, the exit code is 4.
+TEST(MutateCommand, AnUnreadSceneIsMarkedAndTheOthersRun) {
+    TempDir dir("mutate");
+    const std::string bad = dir.write("bad.scene", "size 8 8\nfrobnicate\n");
+    const std::string json = dir.file("mutate.json");
+    const auto result = runCommand(kBinary + " mutate " + kQuad + " " + bad +
+                                   " --mutants directional-as-point --size 64x64 --json " + json);
+    EXPECT_EQ(result.exitCode, 4) << result.out << result.err;
+    EXPECT_EQ(result.err.rfind(bad + ":2:1: ", 0), 0u) << result.err;
+    EXPECT_NE(result.out.find("ERROR " + dir.path.filename().string() + "/bad: not read, not run: " + bad + ":2:1: "),
+              std::string::npos)
+        << result.out;
+    EXPECT_NE(result.out.find("baseline: the unmutated build passes all 3 cases (1 scenes x 3 modes)"),
+              std::string::npos)
+        << result.out;
+    EXPECT_NE(result.out.find("directional-as-point  X  E   1/1"), std::string::npos) << result.out;
+    const nlohmann::json j = nlohmann::json::parse(readWholeFile(json));
+    EXPECT_TRUE(j["scenes"][0]["error"].is_null());
+    EXPECT_EQ(j["scenes"][1]["error"].get<std::string>().rfind(bad + ":2:1: ", 0), 0u) << j["scenes"][1];
+    EXPECT_EQ(j["mutants"][0]["cells"][0]["killed"], true);
+    EXPECT_EQ(j["mutants"][0]["cells"][1]["error"], true);
+    EXPECT_EQ(j["killed"], 1);
+}
+
 TEST(MutateCommand, AnUnknownMutantIsAnInputError) {
     const auto result = runCommand(kBinary + " mutate " + kQuad + " --mutants no-such-bug");
     EXPECT_EQ(result.exitCode, 4) << result.out << result.err;

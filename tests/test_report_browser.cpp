@@ -81,11 +81,12 @@ TEST(ReportInBrowser, LoadsWithoutErrorsAndPassesItsSelfCheck) {
     fs::remove_all(output);
     fs::create_directories(output);
     // Two scenes so that the navigation, the shared reference and the suite switch are
-    // exercised; Gouraud first, whose frames differ from trace exact visibly.
+    // exercised; Gouraud first, whose frames differ from trace exact visibly. A third
+    // that cannot be read: its cases are on the page as not run (exit 4).
     const CommandResult report = runCommand(binary + " report " + catalog + "artifacts/missed-highlight.scene " +
-                                            catalog + "artifacts/highlight-smear.scene --size 200x200 " +
+                                            catalog + "artifacts/highlight-smear.scene missing.scene --size 200x200 " +
                                             "--modes gouraud,phong --orbit-light 5 -q -o '" + output.string() + "'");
-    ASSERT_EQ(0, report.exitCode) << report.out << report.err;
+    ASSERT_EQ(4, report.exitCode) << report.out << report.err;
     const fs::path page = output / "index.html";
     ASSERT_TRUE(fs::exists(page));
     const std::string url = "file://" + page.string() + "#selftest";
@@ -98,7 +99,8 @@ TEST(ReportInBrowser, LoadsWithoutErrorsAndPassesItsSelfCheck) {
     // The expected elements, in the DOM as the script left it.
     for (const char* id : {"id=\"swap\"", "id=\"flicker\"", "id=\"panel-a\"", "id=\"panel-b\"", "id=\"panel-heat\"",
                            "id=\"readout\"", "id=\"regions\"", "id=\"gates\"", "id=\"stats\"", "class=\"case-button",
-                           "class=\"extra animation\"", "class=\"region\""}) {
+                           "class=\"extra animation\"", "class=\"region\"", "class=\"case-button error",
+                           "6 cases: 4 pass, 0 warn, 0 fail, 2 not run"}) {
         EXPECT_NE(std::string::npos, dom.out.find(id)) << id;
     }
     const std::size_t verdict = dom.out.find("selftest: ");

@@ -132,14 +132,31 @@ TEST_F(ReportDir, VerifyWritesThePageWithHtml) {
     EXPECT_EQ(64, d["cases"][1]["frames"]["height"]);
 }
 
-TEST_F(ReportDir, BadInputWritesNothing) {
+TEST_F(ReportDir, BadOptionsWriteNothing) {
     EXPECT_EQ(4, shadecheck("report " + missedHighlight + " --orbit-light 0 -o " + dir.string()).exitCode);
     EXPECT_EQ(4, shadecheck("report " + missedHighlight).exitCode) << "-o is required";
     EXPECT_EQ(4, shadecheck("report " + missedHighlight + " --modes shiny -o " + dir.string()).exitCode);
-    CommandResult missing = shadecheck("report " + missedHighlight + " nowhere.scene -o " + dir.string());
-    EXPECT_EQ(4, missing.exitCode);
-    EXPECT_NE(std::string::npos, missing.err.find("nowhere.scene"));
-    EXPECT_FALSE(fs::exists(dir / "index.html"));
+    EXPECT_FALSE(fs::exists(dir));
+}
+
+// Issue 14: a scene that cannot be read is on the page as its cases, verdict error with
+// the reason; the other scenes and their extras still run; the exit code is 4.
+TEST_F(ReportDir, AMissingSceneIsOnThePageAndTheOthersRun) {
+    CommandResult r = shadecheck("report " + missedHighlight + " nowhere.scene --size 32x32 --modes phong --sweep -o " +
+                                 dir.string());
+    EXPECT_EQ(4, r.exitCode) << r.out << r.err;
+    EXPECT_EQ("nowhere.scene: cannot open the scene file\n", r.err);
+    EXPECT_NE(std::string::npos, r.out.find("ERROR: 2 cases, 1 passed, 0 warned, 0 failed, 1 not run")) << r.out;
+    const json d = data();
+    ASSERT_EQ(2u, d["cases"].size());
+    EXPECT_EQ("error", d["verdict"]);
+    EXPECT_EQ("pass", d["cases"][0]["verdict"]);
+    EXPECT_EQ("nowhere.scene", d["cases"][1]["suite"]);
+    EXPECT_EQ("error", d["cases"][1]["verdict"]);
+    EXPECT_EQ("nowhere.scene: cannot open the scene file", d["cases"][1]["error"]);
+    ASSERT_EQ(2u, d["suites"].size());
+    EXPECT_EQ(1u, d["suites"][0]["figures"].size()) << "the good scene's sweep";
+    EXPECT_TRUE(d["suites"][1]["figures"].empty());
 }
 
 }  // namespace

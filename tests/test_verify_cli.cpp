@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -88,7 +89,7 @@ TEST(CliVerify, GatesDecideTheExitCode) {
     EXPECT_NE(absent.out.find("no comparison 'effects'"), std::string::npos) << absent.out;
 }
 
-TEST(CliVerify, BadGatesAndScenesAreInputErrorsThatWriteNothing) {
+TEST(CliVerify, BadOptionsAreInputErrorsThatWriteNothing) {
     TempDir dir("verify-errors");
     const std::string outputs = " --json " + dir.file("v.json") + " --junit " + dir.file("v.xml");
     CommandResult unknown = shadecheck("verify " + quad + " --gate 'interior.maximum<=1'" + outputs);
@@ -99,15 +100,90 @@ TEST(CliVerify, BadGatesAndScenesAreInputErrorsThatWriteNothing) {
     EXPECT_NE(comparison.err.find("no comparison 'modle'"), std::string::npos) << comparison.err;
     EXPECT_EQ(shadecheck("verify " + quad + " --gate interior.max" + outputs).exitCode, 4);
     EXPECT_EQ(shadecheck("verify " + quad + " --modes exact" + outputs).exitCode, 4);
-    // A bad scene among good ones: nothing rendered, nothing written.
-    std::string bad = dir.write("bad.scene", "size 10 10\nsphere 0 0 0\n");
-    CommandResult parse = shadecheck("verify " + quad + " " + bad + outputs);
-    EXPECT_EQ(parse.exitCode, 4);
-    EXPECT_NE(parse.err.find("bad.scene:2:"), std::string::npos) << parse.err;
-    EXPECT_EQ(parse.out, "");
     EXPECT_EQ(shadecheck("verify " + dir.file("missing.scene")).exitCode, 4);
     EXPECT_FALSE(std::filesystem::exists(dir.file("v.json")));
     EXPECT_FALSE(std::filesystem::exists(dir.file("v.xml")));
+}
+
+// Issue 14: a batch keeps going past a scene that does not parse or whose OBJ is
+// missing; each becomes a case per mode with verdict error and its located message,
+// in every report; the run exits 4, even though another scene failed.
+TEST(CliVerify, ABatchRunsPastBadScenesAndRecordsThemInEveryReport) {
+    TempDir dir("verify-batch");
+    const std::string parse = dir.write("parse.scene", "size 10 10\nsphere 0 0 0\n");
+    const std::string obj = dir.write("obj.scene", "size 10 10\ncamera 0 0 5 0 0 0 0 1 0 45\nobj missing.obj\n");
+    const std::string failing = dir.write("failing.scene", readWholeFile(quad) + "\nexpect phong interior.max < 0\n");
+    const std::string parseError = parse + ":2:14: 'sphere' takes 4 numbers (x y z r), got 3";
+    const std::string objError = obj + ":3:5: 'obj': " + dir.file("missing.obj") + ": no such file";
+    CommandResult r = shadecheck("verify " + quad + " " + parse + " " + obj + " " + failing +
+                                 " --size 32x32 --modes flat,phong --json " + dir.file("v.json") + " --junit " +
+                                 dir.file("v.xml") + " --html " + dir.file("html"));
+    EXPECT_EQ(r.exitCode, 4) << r.out << r.err;
+    // stderr: each bad scene's one line, as it was read.
+    EXPECT_EQ(r.err, parseError + "\n" + objError + "\n");
+    // The text: the good scene verified, the bad ones said not run, the counts.
+    EXPECT_NE(r.out.find("PASS  " + quad + " [phong]"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("ERROR  " + parse + " [flat]\n  not run: " + parseError + "\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("FAIL  " + failing + " [phong]"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("ERROR: 8 cases, 3 passed, 0 warned, 1 failed, 4 not run (input error)\n"), std::string::npos)
+        << r.out;
+
+    const nlohmann::json j = nlohmann::json::parse(readWholeFile(dir.file("v.json")));
+    EXPECT_EQ(j["verdict"], "error");
+    ASSERT_EQ(j["cases"].size(), 8u);
+    EXPECT_EQ(j["cases"][0]["verdict"], "pass");
+    EXPECT_TRUE(j["cases"][0]["error"].is_null());
+    for (const auto& [index, scene, message] : {std::tuple{2, parse, parseError}, std::tuple{3, parse, parseError},
+                                                std::tuple{4, obj, objError}, std::tuple{5, obj, objError}}) {
+        const nlohmann::json& c = j["cases"][index];
+        EXPECT_EQ(c["suite"], scene);
+        EXPECT_EQ(c["name"], index % 2 == 0 ? "flat" : "phong");
+        EXPECT_EQ(c["verdict"], "error");
+        EXPECT_EQ(c["error"], message);
+        EXPECT_TRUE(c["comparisons"].empty());
+        EXPECT_TRUE(c["gates"].empty());
+    }
+    EXPECT_EQ(j["cases"][7]["verdict"], "fail");
+
+    const std::string xml = readWholeFile(dir.file("v.xml"));
+    EXPECT_NE(xml.find("tests=\"8\" failures=\"1\" errors=\"4\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<error type=\"input\" message=\"" + parse + ":2:14: &apos;sphere&apos; takes 4 numbers"),
+              std::string::npos)
+        << xml;
+    EXPECT_NE(xml.find("<error type=\"input\" message=\"" + obj + ":3:5: &apos;obj&apos;: " + dir.file("missing.obj") +
+                       ": no such file\""),
+              std::string::npos)
+        << xml;
+
+    const std::string page = readWholeFile(dir.file("html/index.html"));
+    const std::string open = "<script type=\"application/json\" id=\"report-data\">";
+    const std::size_t start = page.find(open);
+    ASSERT_NE(start, std::string::npos);
+    const nlohmann::json data =
+        nlohmann::json::parse(page.substr(start + open.size(), page.find("</script>", start) - start - open.size()));
+    ASSERT_EQ(data["cases"].size(), 8u);
+    EXPECT_EQ(data["verdict"], "error");
+    EXPECT_EQ(data["counts"]["error"], 4);
+    EXPECT_EQ(data["cases"][4]["verdict"], "error");
+    EXPECT_EQ(data["cases"][4]["error"], objError);
+    EXPECT_TRUE(data["cases"][4]["frames"].is_null());
+    EXPECT_FALSE(data["cases"][0]["frames"].is_null()) << "the good scene is drawn";
+}
+
+// A scene's error quotes its words, and a word may hold bytes that are not UTF-8 (a
+// Latin-1 file): the reports stay valid (each such byte U+FFFD) instead of the JSON
+// writer's exception ending the run as an internal error (exit 5).
+TEST(CliVerify, ReportsStayValidWhenAMessageIsNotUtf8) {
+    TempDir dir("verify-utf8");
+    const std::string latin1 = dir.write("latin1.scene", "size 8 8\nfr\xe9quence 1\n");
+    CommandResult r = shadecheck("verify " + quad + " " + latin1 + " --size 16x16 --modes phong --json " +
+                                 dir.file("v.json") + " --html " + dir.file("html"));
+    EXPECT_EQ(r.exitCode, 4) << r.out << r.err;
+    const nlohmann::json j = nlohmann::json::parse(readWholeFile(dir.file("v.json")));  // throws on bad UTF-8
+    EXPECT_EQ(j["cases"][1]["error"], latin1 + ":2:1: unknown command 'fr\xef\xbf\xbdquence'");
+    const std::string page = readWholeFile(dir.file("html/index.html"));
+    EXPECT_NE(page.find("unknown command 'fr\xef\xbf\xbdquence'"), std::string::npos);
+    EXPECT_EQ(page.find("fr\xe9"), std::string::npos);
 }
 
 TEST(CliVerify, EffectsTheRasterizerLacksAreLeftOutAndMeasuredApart) {

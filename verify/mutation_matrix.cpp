@@ -28,7 +28,8 @@ std::string matrixTable(const KillMatrix& matrix) {
     std::size_t nameWidth = 6;
     for (const MutantRow& row : matrix.rows) nameWidth = std::max(nameWidth, row.mutant->name.size());
     std::ostringstream out;
-    out << "kill matrix: X killed, . survived; columns are the scenes numbered below\n";
+    out << "kill matrix: X killed, . survived" << (matrix.unread() > 0 ? ", E not read" : "")
+        << "; columns are the scenes numbered below\n";
     out << std::string(nameWidth, ' ');
     for (std::size_t s = 0; s < scenes.size(); ++s) {
         const std::string number = std::to_string(s + 1);
@@ -37,8 +38,10 @@ std::string matrixTable(const KillMatrix& matrix) {
     out << "   kills\n";
     for (const MutantRow& row : matrix.rows) {
         out << row.mutant->name << std::string(nameWidth - row.mutant->name.size(), ' ');
-        for (const auto& cell : row.cells) out << "  " << (cell ? 'X' : '.');
-        out << "   " << row.kills() << "/" << scenes.size() << "\n";
+        for (std::size_t s = 0; s < row.cells.size(); ++s) {
+            out << "  " << (!scenes[s].error.empty() ? 'E' : row.cells[s] ? 'X' : '.');
+        }
+        out << "   " << row.kills() << "/" << scenes.size() - matrix.unread() << "\n";
     }
     for (std::size_t s = 0; s < scenes.size(); ++s) {
         const std::string number = std::to_string(s + 1);
@@ -55,6 +58,11 @@ std::size_t MutantRow::kills() const {
 
 std::size_t KillMatrix::killed() const {
     return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const MutantRow& r) { return r.kills() > 0; }));
+}
+
+std::size_t KillMatrix::unread() const {
+    return static_cast<std::size_t>(
+        std::count_if(scenes.begin(), scenes.end(), [](const MatrixScene& s) { return !s.error.empty(); }));
 }
 
 std::vector<std::string> sceneLabels(const std::vector<std::string>& paths) {
@@ -91,7 +99,7 @@ std::vector<const raster::Mutation*> selectMutants(const std::vector<std::string
     return selected;
 }
 
-KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::vector<std::string>& labels,
+KillMatrix runKillMatrix(const std::vector<SceneInput>& inputs, const std::vector<std::string>& labels,
                          const std::vector<const raster::Mutation*>& mutants, const StagedProgress& progress) {
     const Clock::time_point start = Clock::now();
     auto report = [&progress](std::string_view stage, std::size_t done, std::size_t total) {
@@ -100,39 +108,41 @@ KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::ve
     const VerifySettings settings;  // verify's defaults: every mode, its effects and detectors
     KillMatrix matrix;
     matrix.modes = settings.modes.size();
-    for (std::size_t i = 0; i < scenes.size(); ++i) matrix.scenes.push_back({labels.at(i), scenes[i].sourceName});
+    for (std::size_t i = 0; i < inputs.size(); ++i) matrix.scenes.push_back({labels.at(i), inputs[i].path, inputs[i].error});
 
-    std::vector<SceneReferences> references;
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-        report("mutate: tracing", i, scenes.size());
-        references.push_back(traceReferences(scenes[i], settings));
+    // Only the scenes read are traced and run; the others' cells stay empty.
+    std::vector<std::optional<SceneReferences>> references(inputs.size());
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        report("mutate: tracing", i, inputs.size());
+        if (inputs[i].scene) references[i] = traceReferences(*inputs[i].scene, settings);
     }
-    report("mutate: tracing", scenes.size(), scenes.size());
+    report("mutate: tracing", inputs.size(), inputs.size());
 
     Verifier verifier;
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-        report("mutate: baseline", i, scenes.size());
-        for (const compare::SuiteCase& c : verifier.verify(scenes[i], references[i], settings)) {
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        report("mutate: baseline", i, inputs.size());
+        if (!inputs[i].scene) continue;
+        for (const compare::SuiteCase& c : verifier.verify(*inputs[i].scene, *references[i], settings)) {
             ++matrix.baselineCases;
             if (const compare::GateOutcome* breach = firstBreach(c)) {
                 matrix.falseAlarms.push_back(labels[i] + " [" + c.name + "] " + describeBreach(*breach));
             }
         }
     }
-    report("mutate: baseline", scenes.size(), scenes.size());
+    report("mutate: baseline", inputs.size(), inputs.size());
 
     if (matrix.falseAlarms.empty()) {
-        const std::size_t cellCount = mutants.size() * scenes.size();
+        const std::size_t cellCount = mutants.size() * inputs.size();
         for (std::size_t k = 0; k < mutants.size(); ++k) {
             verifier.rasterizer().setMutation(mutants[k]);
             MutantRow row{mutants[k], {}};
-            for (std::size_t s = 0; s < scenes.size(); ++s) {
-                report("mutate: mutant x scene", k * scenes.size() + s, cellCount);
+            for (std::size_t s = 0; s < inputs.size(); ++s) {
+                report("mutate: mutant x scene", k * inputs.size() + s, cellCount);
                 std::optional<Kill> kill;
                 // A cell is killed by its first mode that does not pass; the rest of its
                 // modes cannot change that, so they are not rendered.
-                for (std::size_t m = 0; m < references[s].byMode.size() && !kill; ++m) {
-                    compare::SuiteCase c = verifier.verifyMode(scenes[s], references[s], m, settings);
+                for (std::size_t m = 0; references[s] && m < references[s]->byMode.size() && !kill; ++m) {
+                    compare::SuiteCase c = verifier.verifyMode(*inputs[s].scene, *references[s], m, settings);
                     if (const compare::GateOutcome* breach = firstBreach(c)) kill = Kill{c.name, *breach};
                 }
                 row.cells.push_back(std::move(kill));
@@ -160,14 +170,17 @@ std::string describeBreach(const compare::GateOutcome& outcome) {
 
 std::string formatKillMatrix(const KillMatrix& matrix) {
     std::ostringstream out;
+    for (const MatrixScene& s : matrix.scenes) {
+        if (!s.error.empty()) out << "ERROR " << s.label << ": not read, not run: " << s.error << "\n";
+    }
     if (!matrix.falseAlarms.empty()) {
         out << "FALSE ALARM: the unmutated build fails " << matrix.falseAlarms.size() << " of " << matrix.baselineCases
             << " cases, so a kill would prove nothing; no mutant was run\n";
         for (const std::string& line : matrix.falseAlarms) out << "  " << line << "\n";
         return out.str();
     }
-    out << "baseline: the unmutated build passes all " << matrix.baselineCases << " cases (" << matrix.scenes.size()
-        << " scenes x " << matrix.modes << " modes)\n";
+    out << "baseline: the unmutated build passes all " << matrix.baselineCases << " cases ("
+        << matrix.scenes.size() - matrix.unread() << " scenes x " << matrix.modes << " modes)\n";
     out << matrixTable(matrix);
     out << "killed by (each scene that kills the mutant, the first mode that fails and its first gate):\n";
     for (const MutantRow& row : matrix.rows) {
@@ -183,7 +196,9 @@ std::string formatKillMatrix(const KillMatrix& matrix) {
     const std::size_t total = matrix.rows.size();
     const double percent = total == 0 ? 0.0 : 100.0 * static_cast<double>(matrix.killed()) / static_cast<double>(total);
     out << "kill rate: " << matrix.killed() << "/" << total << " mutants killed (" << compare::formatFixed(percent, 0)
-        << "%) on " << matrix.scenes.size() << " scenes, in " << compare::formatNumber(matrix.seconds, 3) << " s\n";
+        << "%) on " << matrix.scenes.size() - matrix.unread() << " scenes"
+        << (matrix.unread() > 0 ? " (" + std::to_string(matrix.unread()) + " not read)" : "") << ", in "
+        << compare::formatNumber(matrix.seconds, 3) << " s\n";
     return out.str();
 }
 
@@ -193,7 +208,9 @@ json killMatrixJson(const KillMatrix& matrix, const std::string& size) {
     j["version"] = 1;
     j["size"] = size.empty() ? json(nullptr) : json(size);
     j["scenes"] = json::array();
-    for (const MatrixScene& s : matrix.scenes) j["scenes"].push_back({{"label", s.label}, {"file", s.file}});
+    for (const MatrixScene& s : matrix.scenes) {
+        j["scenes"].push_back({{"label", s.label}, {"file", s.file}, {"error", s.error.empty() ? json(nullptr) : json(s.error)}});
+    }
     j["baseline"] = {{"cases", matrix.baselineCases},
                      {"passed", matrix.falseAlarms.empty()},
                      {"falseAlarms", matrix.falseAlarms}};
@@ -207,6 +224,7 @@ json killMatrixJson(const KillMatrix& matrix, const std::string& size) {
         m["cells"] = json::array();
         for (std::size_t s = 0; s < row.cells.size(); ++s) {
             json cell{{"scene", matrix.scenes[s].label}, {"killed", row.cells[s].has_value()}};
+            if (!matrix.scenes[s].error.empty()) cell["error"] = true;
             if (const auto& kill = row.cells[s]) {
                 cell["mode"] = kill->mode;
                 cell["gate"] = compare::toString(kill->gate.gate);

@@ -15,6 +15,7 @@
 #include "raster/mutation.h"
 #include "scenes/scene.h"
 #include "verify/progress.h"
+#include "verify/scene_reading.h"
 
 namespace shadecheck::verify {
 
@@ -27,7 +28,7 @@ struct Kill {
 
 struct MutantRow {
     const raster::Mutation* mutant = nullptr;
-    std::vector<std::optional<Kill>> cells;  // one per scene; nullopt: survived there
+    std::vector<std::optional<Kill>> cells;  // one per scene; nullopt: survived there, or not read
 
     std::size_t kills() const;
 };
@@ -35,6 +36,7 @@ struct MutantRow {
 struct MatrixScene {
     std::string label;  // the matrix's name for it, sceneLabels()
     std::string file;
+    std::string error;  // why it could not be read (its column is E); empty when it was
 };
 
 struct KillMatrix {
@@ -48,6 +50,7 @@ struct KillMatrix {
     double seconds = 0.0;
 
     std::size_t killed() const;  // mutants killed by some scene
+    std::size_t unread() const;  // scenes that could not be read
 };
 
 // "analytic/quad-directional" for .../scenes/catalog/analytic/quad-directional.scene:
@@ -58,17 +61,18 @@ std::vector<std::string> sceneLabels(const std::vector<std::string>& paths);
 // std::invalid_argument for an unknown name, listing the catalog.
 std::vector<const raster::Mutation*> selectMutants(const std::vector<std::string>& names);
 
-// Runs verify's default cases (every mode, its effects and detectors) on every scene,
-// unmutated and then with each mutant; labels[i] names scenes[i].
-KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::vector<std::string>& labels,
+// Runs verify's default cases (every mode, its effects and detectors) on every scene
+// read, unmutated and then with each mutant; labels[i] names inputs[i]. A scene that
+// could not be read keeps its column, marked with its error, and the others still run.
+KillMatrix runKillMatrix(const std::vector<SceneInput>& inputs, const std::vector<std::string>& labels,
                          const std::vector<const raster::Mutation*>& mutants, const StagedProgress& progress = {});
 
 // "implementation.interior.max <= 4.2e-05: measured 0.31 (the implementation budget)":
 // the gate and what it measured, the budget's derivation left to docs/PRECISION.md.
 std::string describeBreach(const compare::GateOutcome& outcome);
 
-// The matrix for a terminal: X killed, . survived, the scenes numbered below it, then
-// each mutant's kills and the kill rate.
+// The matrix for a terminal: X killed, . survived, E not read, the scenes numbered below
+// it, then each mutant's kills and the kill rate.
 std::string formatKillMatrix(const KillMatrix& matrix);
 
 // Schema "shadecheck.mutate" version 1; size is the --size asked for (empty: none).

@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "compare/number_format.h"
-#include "image/image_error.h"
 #include "report/svg_plot.h"
 #include "verify/light_orbit.h"
 #include "verify/sweep.h"
@@ -110,32 +109,37 @@ void addVerifiedCases(report::HtmlReport& page, std::span<const compare::SuiteCa
     }
 }
 
-std::filesystem::path writeReportPage(const report::HtmlReport& page, const std::filesystem::path& directory) {
-    std::error_code error;
-    std::filesystem::create_directories(directory, error);
-    if (error) throw image::FileError(directory, "cannot make the report's folder: " + error.message());
-    const std::filesystem::path path = directory / "index.html";
-    page.write(path);
+std::filesystem::path reportPagePath(const std::filesystem::path& directory) { return directory / "index.html"; }
+
+std::filesystem::path writeReportPage(const report::HtmlReport& page, const std::filesystem::path& directory,
+                                      image::OutputSet& outputs) {
+    const std::filesystem::path path = reportPagePath(directory);
+    outputs.write(path, [&page](const std::filesystem::path& file) { page.write(file); }, true);
     return path;
 }
 
-compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<scenes::Scene>& scenes,
-                                 const std::vector<std::string>& paths, const VerifySettings& settings,
-                                 const ReportExtras& extras, std::vector<std::string>& notes,
-                                 const StagedProgress& progress) {
+compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<SceneInput>& inputs,
+                                 const VerifySettings& settings, const ReportExtras& extras,
+                                 std::vector<std::string>& notes, const StagedProgress& progress) {
     compare::SuiteReport suite;
     Verifier verifier;
-    for (std::size_t s = 0; s < scenes.size(); ++s) {
+    for (const SceneInput& input : inputs) {
+        if (!input.scene) {
+            const std::vector<compare::SuiteCase> notRun = notRunCases(input, settings.modes);
+            addVerifiedCases(page, notRun, {});
+            suite.cases.insert(suite.cases.end(), notRun.begin(), notRun.end());
+            continue;
+        }
         std::vector<CaseFrames> frames;
-        std::vector<compare::SuiteCase> cases = verifier.verify(scenes[s], settings, &frames);
+        std::vector<compare::SuiteCase> cases = verifier.verify(*input.scene, settings, &frames);
         addVerifiedCases(page, cases, frames);
         frames.clear();
         for (compare::SuiteCase& c : cases) suite.cases.push_back(std::move(c));
         if (extras.orbitFrames) {
-            addOrbit(page, scenes[s], paths[s], extras.parse, extras.orbitTessellation, *extras.orbitFrames, notes,
-                     progress);
+            addOrbit(page, *input.scene, input.path, extras.parse, extras.orbitTessellation, *extras.orbitFrames,
+                     notes, progress);
         }
-        if (extras.sweep) addSweep(page, scenes[s], paths[s], settings.modes, extras.parse, progress);
+        if (extras.sweep) addSweep(page, *input.scene, input.path, settings.modes, extras.parse, progress);
     }
     return suite;
 }

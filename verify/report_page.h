@@ -10,21 +10,29 @@
 #include <vector>
 
 #include "compare/suite.h"
+#include "image/output_set.h"
 #include "report/html_report.h"
 #include "scenes/parser.h"
 #include "verify/progress.h"
+#include "verify/scene_reading.h"
 #include "verify/verifier.h"
 
 namespace shadecheck::verify {
 
 // Adds verify's cases of one scene with their frames: each case's page draws its model
-// comparison (raster M against trace exact). frames[i] belongs to cases[i].
+// comparison (raster M against trace exact). frames[i] belongs to cases[i]; cases
+// without frames (past frames' end, or not run) get their figures and gates only.
 void addVerifiedCases(report::HtmlReport& page, std::span<const compare::SuiteCase> cases,
                       std::span<const CaseFrames> frames);
 
-// Writes the page as DIR/index.html, making DIR if needed; returns that path. Throws
-// image::FileError.
-std::filesystem::path writeReportPage(const report::HtmlReport& page, const std::filesystem::path& directory);
+// DIR/index.html, the page's file; its folder DIR is made if missing (its parent must
+// exist): check it with outputs.check(reportPagePath(DIR), true) before the work.
+std::filesystem::path reportPagePath(const std::filesystem::path& directory);
+
+// Writes the page as reportPagePath(directory) through outputs; returns that path.
+// Throws image::FileError.
+std::filesystem::path writeReportPage(const report::HtmlReport& page, const std::filesystem::path& directory,
+                                      image::OutputSet& outputs);
 
 struct ReportExtras {
     bool sweep = false;                    // tessellation 2, 4, 8, 16, 3 frames each
@@ -33,12 +41,12 @@ struct ReportExtras {
     scenes::ParseOptions parse;            // how the scenes were read (the sweep and orbit read them again)
 };
 
-// Verifies scenes[i] (read from paths[i]) in settings' modes, adding every case and the
-// extras asked for to the page; returns the gated cases. Notes (a scene with no light to
-// orbit) go to notes.
-compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<scenes::Scene>& scenes,
-                                 const std::vector<std::string>& paths, const VerifySettings& settings,
-                                 const ReportExtras& extras, std::vector<std::string>& notes,
-                                 const StagedProgress& progress = {});
+// Verifies each scene read in settings' modes, adding every case and the extras asked
+// for to the page; returns the gated cases. A scene that could not be read is its
+// notRunCases, on the page too, and the others still run. Notes (a scene with no light
+// to orbit) go to notes.
+compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<SceneInput>& inputs,
+                                 const VerifySettings& settings, const ReportExtras& extras,
+                                 std::vector<std::string>& notes, const StagedProgress& progress = {});
 
 }  // namespace shadecheck::verify

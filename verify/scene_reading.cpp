@@ -1,5 +1,7 @@
 #include "verify/scene_reading.h"
 
+#include "image/image_error.h"
+#include "scenes/scene_error.h"
 #include "verify/gates.h"
 
 namespace shadecheck::verify {
@@ -15,10 +17,28 @@ scenes::Scene readScene(const std::filesystem::path& path, const scenes::ParseOp
     return scene;
 }
 
-std::vector<scenes::Scene> readScenes(const std::vector<std::string>& paths, const scenes::ParseOptions& options) {
-    std::vector<scenes::Scene> scenes;
-    for (const std::string& path : paths) scenes.push_back(readScene(path, options));
-    return scenes;
+std::vector<SceneInput> readSceneBatch(const std::vector<std::string>& paths, const scenes::ParseOptions& options) {
+    std::vector<SceneInput> inputs;
+    for (const std::string& path : paths) {
+        SceneInput input{path, std::nullopt, ""};
+        try {
+            input.scene = readScene(path, options);
+        } catch (const scenes::SceneError& error) {
+            input.error = error.what();
+        } catch (const image::FileError& error) {
+            input.error = error.what();
+        }
+        inputs.push_back(std::move(input));
+    }
+    return inputs;
+}
+
+std::vector<compare::SuiteCase> notRunCases(const SceneInput& input, const std::vector<scenes::ShadingMode>& modes) {
+    std::vector<compare::SuiteCase> cases;
+    for (scenes::ShadingMode mode : modes) {
+        cases.push_back(compare::SuiteCase::notRun(input.path, std::string(scenes::toString(mode)), input.error));
+    }
+    return cases;
 }
 
 }  // namespace shadecheck::verify

@@ -24,15 +24,23 @@ std::string caseOutputPath(const std::filesystem::path& path, const std::string&
     return out.string();
 }
 
-compare::SuiteReport verifyScenes(const std::vector<scenes::Scene>& scenes, const std::vector<std::string>& paths,
-                                  const VerifySettings& settings, const CaseDrawings& drawings) {
+compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const VerifySettings& settings,
+                                  const CaseDrawings& drawings, image::OutputSet& outputs) {
     compare::SuiteReport suite;
     Verifier verifier;
     const bool drawn = !drawings.heatmap.empty() || !drawings.diff.empty() || drawings.page;
-    const std::size_t caseCount = scenes.size() * settings.modes.size();
-    for (const scenes::Scene& scene : scenes) {
+    std::vector<std::string> paths;
+    for (const SceneInput& input : inputs) paths.push_back(input.path);
+    const std::size_t caseCount = inputs.size() * settings.modes.size();
+    for (const SceneInput& input : inputs) {
+        if (!input.scene) {
+            const std::vector<compare::SuiteCase> notRun = notRunCases(input, settings.modes);
+            if (drawings.page) addVerifiedCases(*drawings.page, notRun, {});
+            suite.cases.insert(suite.cases.end(), notRun.begin(), notRun.end());
+            continue;
+        }
         std::vector<CaseFrames> frames;
-        for (compare::SuiteCase& c : verifier.verify(scene, settings, drawn ? &frames : nullptr)) {
+        for (compare::SuiteCase& c : verifier.verify(*input.scene, settings, drawn ? &frames : nullptr)) {
             suite.cases.push_back(std::move(c));
         }
         const std::span<const compare::SuiteCase> cases = std::span(suite.cases).last(frames.size());
@@ -40,13 +48,17 @@ compare::SuiteReport verifyScenes(const std::vector<scenes::Scene>& scenes, cons
             const compare::SuiteCase& c = cases[i];
             const compare::Result& model = c.find("model")->result;
             if (!drawings.heatmap.empty()) {
-                report::writeHeatmap(model, frames[i].exact, frames[i].raster,
-                                     caseOutputPath(drawings.heatmap, c.suite, c.name, paths, caseCount),
-                                     drawings.heatmapOptions);
+                outputs.write(caseOutputPath(drawings.heatmap, c.suite, c.name, paths, caseCount),
+                              [&](const std::filesystem::path& file) {
+                                  report::writeHeatmap(model, frames[i].exact, frames[i].raster, file,
+                                                       drawings.heatmapOptions);
+                              });
             }
             if (!drawings.diff.empty()) {
-                report::writeDiff(model, frames[i].exact, frames[i].raster,
-                                  caseOutputPath(drawings.diff, c.suite, c.name, paths, caseCount));
+                outputs.write(caseOutputPath(drawings.diff, c.suite, c.name, paths, caseCount),
+                              [&](const std::filesystem::path& file) {
+                                  report::writeDiff(model, frames[i].exact, frames[i].raster, file);
+                              });
             }
         }
         if (drawings.page) addVerifiedCases(*drawings.page, cases, frames);

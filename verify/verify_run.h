@@ -7,9 +7,11 @@
 #include <vector>
 
 #include "compare/suite.h"
+#include "image/output_set.h"
 #include "report/heatmap.h"
 #include "report/html_report.h"
 #include "scenes/scene.h"
+#include "verify/scene_reading.h"
 #include "verify/verifier.h"
 
 namespace shadecheck::verify {
@@ -27,9 +29,11 @@ struct CaseDrawings {
 std::string caseOutputPath(const std::filesystem::path& path, const std::string& scene, const std::string& mode,
                            const std::vector<std::string>& allScenes, std::size_t caseCount);
 
-// Verifies scenes[i] (read from paths[i]) in each of settings' modes, drawing what
-// drawings asks for as each scene is done (so only one scene's frames are held).
-compare::SuiteReport verifyScenes(const std::vector<scenes::Scene>& scenes, const std::vector<std::string>& paths,
-                                  const VerifySettings& settings, const CaseDrawings& drawings);
+// Verifies each scene read in each of settings' modes, drawing what drawings asks for
+// as each scene is done (so only one scene's frames are held); the heat maps and diffs
+// are written through outputs. A scene that could not be read is its notRunCases, and
+// the others still run.
+compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const VerifySettings& settings,
+                                  const CaseDrawings& drawings, image::OutputSet& outputs);
 
 }  // namespace shadecheck::verify

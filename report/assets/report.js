@@ -130,6 +130,7 @@
     view: { k: 1, fitK: 1, x0: 0, y0: 0 },
   };
   let shown = Promise.resolve();
+  const noFramesText = $('#no-frames').textContent;
 
   // --- header, legend, navigation ----------------------------------------------------
   function buildHeader() {
@@ -138,7 +139,8 @@
     run.textContent = data.verdict;
     run.className = 'verdict ' + data.verdict;
     const c = data.counts;
-    $('#run-counts').textContent = data.cases.length + ' cases: ' + c.pass + ' pass, ' + c.warn + ' warn, ' + c.fail + ' fail';
+    $('#run-counts').textContent = data.cases.length + ' cases: ' + c.pass + ' pass, ' + c.warn + ' warn, ' + c.fail + ' fail' +
+      (c.error ? ', ' + c.error + ' not run' : '');
     const p = data.palette, legend = $('#legend');
     legend.append(
       element('span', { class: 'key' }, element('span', { class: 'swatch', style: 'background: var(--test)' }), 'test (raster)'),
@@ -184,6 +186,8 @@
     if (previousSuite !== c.suite) buildExtras(c.suite);
     const f = state.frames = c.frames;
     $('#no-frames').hidden = !!f;
+    // A case not run (its scene could not be read) says why in place of its pictures.
+    $('#no-frames').textContent = c.error ? 'Not run: ' + c.error : noFramesText;
     for (const id of ['#toolbar', '#panels', '#readout-box', '#regions-box']) $(id).hidden = !f;
     if (!f) { shown = Promise.resolve(); return shown; }
     state.w = f.width;
@@ -669,6 +673,9 @@
         const c = data.cases[index], f = c.frames, where = ' (case ' + index + ')';
         check($('#gates').children.length === Math.max(1, c.gates.length), 'one line per gate' + where);
         check(document.querySelectorAll('#stats table').length === c.comparisons.length, 'a table per comparison' + where);
+        if (c.error) {
+          check(!$('#no-frames').hidden && $('#no-frames').textContent === 'Not run: ' + c.error, 'a case not run says why' + where);
+        }
         if (!f) continue;
         const a = panels[0], b = panels[1], heat = panels[2].img;
         check(a.canvas.width === f.width && a.canvas.height === f.height, 'panel A is the frame size' + where);
