@@ -31,6 +31,7 @@ struct VerifyCommandOptions {
     std::string heatmap;
     std::string diff;
     std::string html;
+    std::string junitRoot;  // empty: the working directory
     report::HeatmapOptions heatmapOptions;
     bool quiet = false;
 };
@@ -95,7 +96,13 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
     command->add_option("--facet-step", d.facetStep, "Faceting: extra color step across a primitive boundary (linear)")->capture_default_str();
     command->add_option("--min-region", d.minRegionPixels, "Artifact regions smaller than this many pixels are dropped")->capture_default_str();
     command->add_option("--json", options->json, "Write every figure, gate and timing as JSON (schema shadecheck.verify)");
-    command->add_option("--junit", options->junit, "Write JUnit XML: one test case per scene and mode");
+    command->add_option("--junit", options->junit,
+                        "Write JUnit XML: one test case per scene and mode; a warned case passes, its warnings first "
+                        "in its output (README, \"JUnit in CI\")");
+    command->add_option("--junit-root", options->junitRoot,
+                        "JUnit classnames are the scene paths relative to this folder (default: the working "
+                        "directory)")
+        ->check(CLI::ExistingDirectory);
     command->add_option("--heatmap", options->heatmap,
                         "Write the model error (raster vs trace exact) as a heat map PNG, artifacts outlined; with "
                         "several scenes or modes, FILE.SCENE.MODE.png each");
@@ -127,7 +134,9 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
             outputs.write(options->json, [&](const std::filesystem::path& file) { report::writeSuiteJson(suite, file); });
         }
         if (!options->junit.empty()) {
-            outputs.write(options->junit, [&](const std::filesystem::path& file) { report::writeJunit(suite, file); });
+            const report::JunitOptions junit{options->junitRoot.empty() ? std::filesystem::current_path()
+                                                                        : std::filesystem::path(options->junitRoot)};
+            outputs.write(options->junit, [&](const std::filesystem::path& file) { report::writeJunit(suite, file, junit); });
         }
         const std::string pagePath = options->html.empty() ? "" : verify::writeReportPage(page, options->html, outputs).string();
         outputs.commit();

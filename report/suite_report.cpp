@@ -130,7 +130,23 @@ nlohmann::json toJson(const compare::SuiteReport& report) {
             {"cases", cases}};
 }
 
-std::string toJunitXml(const compare::SuiteReport& report) {
+std::string junitSuiteName(const std::string& suite, const std::filesystem::path& root) {
+    namespace fs = std::filesystem;
+    if (root.empty()) return suite;
+    // The folders resolved (getcwd() gives the working directory resolved), the file's
+    // own name kept as given.
+    std::error_code error;
+    const fs::path absolute = fs::absolute(suite, error);
+    if (error) return suite;
+    const fs::path folder = fs::weakly_canonical(absolute.parent_path(), error);
+    if (error) return suite;
+    const fs::path base = fs::weakly_canonical(fs::absolute(root, error), error);
+    if (error) return suite;
+    const fs::path relative = (folder / absolute.filename()).lexically_relative(base);
+    return relative.empty() ? suite : relative.generic_string();
+}
+
+std::string toJunitXml(const compare::SuiteReport& report, const JunitOptions& options) {
     using compare::Verdict;
     // Suites in order of first appearance, each with its cases.
     std::vector<std::string> suites;
@@ -148,16 +164,25 @@ std::string toJunitXml(const compare::SuiteReport& report) {
         << seconds(allMs) << "\">\n";
     for (const std::string& suite : suites) {
         const std::vector<const compare::SuiteCase*>& cases = casesOf[suite];
-        const std::string name = escapeMarkup(suite);
+        const std::string name = escapeMarkup(junitSuiteName(suite, options.root));
         std::size_t suiteFailures = 0, suiteErrors = 0;
         double suiteMs = 0.0;
+        std::string properties;  // a warned case's warnings, for readers of the suite
         for (const compare::SuiteCase* c : cases) {
             suiteFailures += c->verdict() == Verdict::fail;
             suiteErrors += c->verdict() == Verdict::error;
             suiteMs += totalMs(*c);
+            if (c->verdict() != Verdict::warn) continue;
+            std::string warnings;
+            for (const compare::GateOutcome& gate : c->gates) {
+                if (gate.verdict == Verdict::warn) warnings += (warnings.empty() ? "" : "; ") + gate.text;
+            }
+            properties += "      <property name=\"shadecheck.warning." + escapeMarkup(c->name) + "\" value=\"" +
+                          escapeMarkup(warnings) + "\"/>\n";
         }
         out << "  <testsuite name=\"" << name << "\" tests=\"" << cases.size() << "\" failures=\"" << suiteFailures
             << "\" errors=\"" << suiteErrors << "\" skipped=\"0\" time=\"" << seconds(suiteMs) << "\">\n";
+        if (!properties.empty()) out << "    <properties>\n" << properties << "    </properties>\n";
         for (const compare::SuiteCase* c : cases) {
             out << "    <testcase classname=\"" << name << "\" name=\"" << escapeMarkup(c->name) << "\" time=\""
                 << seconds(totalMs(*c)) << "\">\n";
@@ -196,8 +221,8 @@ void writeSuiteJson(const compare::SuiteReport& report, const std::filesystem::p
     image::writeTextFileAtomically(path, jsonText(toJson(report)));
 }
 
-void writeJunit(const compare::SuiteReport& report, const std::filesystem::path& path) {
-    image::writeTextFileAtomically(path, toJunitXml(report));
+void writeJunit(const compare::SuiteReport& report, const std::filesystem::path& path, const JunitOptions& options) {
+    image::writeTextFileAtomically(path, toJunitXml(report, options));
 }
 
 }  // namespace shadecheck::report

@@ -25,15 +25,30 @@ std::string formatSuiteText(const compare::SuiteReport& report);
 
 nlohmann::json toJson(const compare::SuiteReport& report);
 
-// JUnit XML as CI servers read it (Jenkins, GitLab, GitHub test reporters): one
-// <testsuite> per distinct SuiteCase::suite, one <testcase> per case (classname the
-// suite, name the case), a <failure> per case whose verdict is fail listing the breached
-// gates, an <error type="input"> with the message of a case not run, warnings in
-// <system-out>; times in seconds.
-std::string toJunitXml(const compare::SuiteReport& report);
+struct JunitOptions {
+    // When set, each suite (a scene's path) is named relative to this folder, so that
+    // runs from two checkouts name their tests alike; empty: suites as they are.
+    std::filesystem::path root;
+};
+
+// A suite's name in JUnit: its path relative to root (directory symlinks resolved on
+// both sides, as getcwd() does), '/'-separated; the suite itself when root is empty or
+// no relative path exists.
+std::string junitSuiteName(const std::string& suite, const std::filesystem::path& root);
+
+// JUnit XML as CI servers read it (Jenkins, GitLab, GitHub test reporters; the mapping
+// and what each shows: README, "JUnit in CI"): one <testsuite> per distinct SuiteCase::suite,
+// one <testcase> per case (classname the suite's junitSuiteName, name the case, so a
+// test keeps its name whatever its verdict), a <failure type="gate"> listing the
+// breached gates of a failed case, an <error type="input"> with the message of a case
+// not run; a warned case passes, its warnings first in its <system-out> and, for
+// machines, a property shadecheck.warning.NAME of its suite. Times in seconds. Valid
+// against tests/junit.xsd.
+std::string toJunitXml(const compare::SuiteReport& report, const JunitOptions& options = {});
 
 // Write atomically; throw image::ImageError naming the path when they cannot.
 void writeSuiteJson(const compare::SuiteReport& report, const std::filesystem::path& path);
-void writeJunit(const compare::SuiteReport& report, const std::filesystem::path& path);
+void writeJunit(const compare::SuiteReport& report, const std::filesystem::path& path,
+                const JunitOptions& options = {});
 
 }  // namespace shadecheck::report

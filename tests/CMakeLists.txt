@@ -53,6 +53,10 @@ add_dependencies(test_sweep shadecheck)
 target_link_libraries(test_sweep PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_verify_cli shadecheck)
 target_link_libraries(test_verify_cli PRIVATE nlohmann_json::nlohmann_json)
+# JUnit as CI servers read it: validated against tests/junit.xsd with xmllint
+# (libxml2-utils; skipped where it is missing).
+shadecheck_add_test(test_junit_cli)
+add_dependencies(test_junit_cli shadecheck)
 # Every output path of every command: refused before any work, nothing left behind.
 shadecheck_add_test(test_output_paths)
 add_dependencies(test_output_paths shadecheck)

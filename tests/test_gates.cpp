@@ -1,5 +1,7 @@
 // Tests of gates (compare/gate.h), their aggregation over a run (compare/suite.h) and
 // the run's reports (report/suite_report.h: text, JSON, JUnit XML).
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -286,7 +288,7 @@ TEST(SuiteReport, ACaseNotRunIsAnErrorThatOutranksEveryOtherVerdict) {
     EXPECT_TRUE(j["cases"][2]["comparisons"].empty());
 }
 
-TEST(SuiteReport, JunitHasAnErrorTestCaseForACaseNotRun) {
+TEST(SuiteReport, JunitErrorsAndWarnings) {
     const std::string xml = toJunitXml(everyVerdict());
     EXPECT_NE(xml.find("<testsuites name=\"shadecheck verify\" tests=\"3\" failures=\"0\" errors=\"1\""),
               std::string::npos)
@@ -297,6 +299,36 @@ TEST(SuiteReport, JunitHasAnErrorTestCaseForACaseNotRun) {
                        "message=\"bad.scene:2:14: &apos;sphere&apos; takes 4 numbers\">"),
               std::string::npos)
         << xml;
+    // The warned case passes (no failure) and says why, first in its output and in its
+    // suite's properties, which come before the suite's test cases.
+    EXPECT_EQ(count(xml, "<failure"), 0u) << xml;
+    EXPECT_NE(xml.find("<testsuite name=\"scenes/w.scene\" tests=\"2\" failures=\"0\" errors=\"0\" skipped=\"0\" "
+                       "time=\"1.000\">\n    <properties>\n      <property name=\"shadecheck.warning.phong\" "
+                       "value=\"implementation.interior.max &lt;= 0.2: measured 0.25 (--warn-gate)\"/>\n    "
+                       "</properties>\n    <testcase "),
+              std::string::npos)
+        << xml;
+    EXPECT_NE(xml.find("name=\"phong\" time=\"0.500\">\n      <system-out>WARNING: implementation.interior.max &lt;= 0.2"),
+              std::string::npos)
+        << xml;
+    EXPECT_EQ(count(xml, "<property "), 1u) << "only the warned case: " << xml;
+}
+
+TEST(SuiteReport, JunitNamesSuitesRelativeToTheRoot) {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::temp_directory_path() / ("shadecheck-test-root-" + std::to_string(::getpid()));
+    fs::create_directories(root / "catalog" / "a");
+    EXPECT_EQ(junitSuiteName((root / "catalog/a/x.scene").string(), root), "catalog/a/x.scene");
+    EXPECT_EQ(junitSuiteName((root / "catalog/a/../a/x.scene").string(), root / "catalog"), "a/x.scene");
+    EXPECT_EQ(junitSuiteName((root / "y.scene").string(), root / "catalog"), "../y.scene");
+    // Through a link to a folder, as getcwd() would resolve it.
+    fs::create_directory_symlink(root / "catalog", root / "link");
+    EXPECT_EQ(junitSuiteName((root / "link/a/x.scene").string(), root / "catalog"), "a/x.scene");
+    EXPECT_EQ(junitSuiteName("scenes/c.scene", ""), "scenes/c.scene") << "no root: as given";
+    const std::string xml = toJunitXml(everyVerdict(), {fs::current_path() / "scenes"});
+    EXPECT_NE(xml.find("<testcase classname=\"w.scene\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<testcase classname=\"../bad.scene\""), std::string::npos) << xml;
+    fs::remove_all(root);
 }
 
 TEST(SuiteReport, WritesAreAtomicAndNameThePath) {

@@ -209,11 +209,13 @@ TEST(CliVerify, EffectsTheRasterizerLacksAreLeftOutAndMeasuredApart) {
 TEST(CliVerify, JunitHasOneTestCasePerSceneAndMode) {
     TempDir dir("verify-junit");
     CommandResult r = shadecheck("verify " + quad + " " + missedHighlight + " --size 64x64 --modes gouraud,phong " +
-                                 "--gate 'model.missed_highlight.count==0' --junit " + dir.file("v.xml"));
+                                 "--gate 'model.missed_highlight.count==0' --junit " + dir.file("v.xml") +
+                                 " --junit-root " + catalog);
     EXPECT_EQ(r.exitCode, 2) << "Gouraud misses the highlight: " << r.out;
     std::string xml = readWholeFile(dir.file("v.xml"));
     EXPECT_NE(xml.find("<testsuites name=\"shadecheck verify\" tests=\"4\" failures=\"1\""), std::string::npos) << xml;
-    EXPECT_NE(xml.find("<testcase classname=\"" + missedHighlight + "\" name=\"gouraud\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<testcase classname=\"artifacts/missed-highlight.scene\" name=\"gouraud\""), std::string::npos)
+        << xml;
     EXPECT_NE(xml.find("<failure type=\"gate\" message=\"1 gate failed\">model.missed_highlight.count == 0: "
                        "measured 1 (--gate)"),
               std::string::npos)
