@@ -40,6 +40,7 @@ shadecheck_add_test(test_compare_stats compare report)
 shadecheck_add_test(test_compare_classes compare report)
 shadecheck_add_test(test_compare_detectors compare report)
 shadecheck_add_test(test_compare_idiff compare report)
+add_dependencies(test_compare_idiff shadecheck)  # the README's idiff table runs `shadecheck compare`
 shadecheck_add_test(test_verify verify raytrace shading)
 shadecheck_add_test(test_gates compare report)
 shadecheck_add_test(test_markup report)

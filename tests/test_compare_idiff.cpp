@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <optional>
 #include <regex>
 #include <sstream>
@@ -367,6 +369,75 @@ TEST_F(IdiffParity, IdiffBugsThatCompareDoesNotCopy) {
     auto [e, f] = writeExrPair("size", ref, smooth(9, 8, 0.0f, 1.0f, 7));
     EXPECT_EQ(runCommand("idiff '" + e.string() + "' '" + f.string() + "'").exitCode, 2);
     EXPECT_THROW(compare(image::readImage(e), image::readImage(f)), NotComparableError);
+}
+
+// README.md, "compare and idiff": the table of where compare's exit codes differ from
+// idiff's is measured, every row with both tools on the images it names, so that the
+// README cannot drift from either.
+struct TableRow {
+    std::string reference, test;  // image names
+    std::string options;          // as idiff spells them
+    int idiff = -1, shadecheck = -1;
+};
+
+std::vector<TableRow> readmeTable() {
+    std::ifstream in(std::string(SHADECHECK_SOURCE_DIR) + "/README.md");
+    std::vector<TableRow> rows;
+    std::string line;
+    bool inTable = false;
+    static const std::regex row(R"(^\| `([a-z-]+)` `([a-z-]+)` \| (?:`([^`]*)`)? *\| (\d) \| (\d) \|)");
+    std::smatch m;
+    while (std::getline(in, line)) {
+        if (line.starts_with("| images | options | idiff | shadecheck | why |")) inTable = true;
+        if (!inTable) continue;
+        if (!line.starts_with("|")) break;
+        if (std::regex_search(line, m, row)) rows.push_back({m[1], m[2], m[3], std::stoi(m[4]), std::stoi(m[5])});
+    }
+    return rows;
+}
+
+TEST_F(IdiffParity, TheReadmeTableOfDifferencesIsMeasured) {
+    auto grey = [](int w, int h) {
+        Frame f(w, h);
+        for (const char* c : {"R", "G", "B"}) f.addChannel(c, 0.5f);
+        return f;
+    };
+    std::map<std::string, Frame> images;
+    images.emplace("grey", grey(10, 10));
+    Frame oneOff = grey(10, 10);
+    oneOff.channel("R")[0] = 0.51f;
+    images.emplace("one-off", oneOff);
+    Frame fifthOff = grey(10, 10);
+    for (int i = 0; i < 20; ++i) fifthOff.channel("R")[i] = 0.51f;
+    images.emplace("fifth-off", fifthOff);
+    Frame oneFar = grey(10, 10);
+    oneFar.channel("R")[0] = 1.0f;
+    images.emplace("one-far", oneFar);
+    Frame nan = grey(10, 10);
+    nan.channel("R")[0] = std::nanf("");
+    images.emplace("nan", nan);
+    images.emplace("small", grey(8, 8));
+    Frame luma(10, 10);
+    luma.addChannel("Y", 0.5f);
+    images.emplace("luma", luma);
+    Frame rgba = grey(10, 10);
+    rgba.addChannel("A", 1.0f);
+    images.emplace("rgba", rgba);
+    for (const auto& [name, frame] : images) image::writeExr(frame, dir / (name + ".exr"));
+
+    const std::vector<TableRow> rows = readmeTable();
+    ASSERT_GE(rows.size(), 11u) << "the README's table was not found or lost rows";
+    for (const TableRow& r : rows) {
+        SCOPED_TRACE(r.reference + " " + r.test + " " + r.options);
+        ASSERT_TRUE(images.count(r.reference) && images.count(r.test)) << "an image the test does not make";
+        const std::string files = " '" + (dir / (r.reference + ".exr")).string() + "' '" +
+                                  (dir / (r.test + ".exr")).string() + "'";
+        // shadecheck spells idiff's options with two dashes.
+        const std::string options = std::regex_replace(r.options, std::regex("(^| )-([a-z])"), "$1--$2");
+        EXPECT_EQ(runCommand("idiff " + r.options + files).exitCode, r.idiff);
+        EXPECT_EQ(runCommand(std::string(SHADECHECK_BINARY) + " compare " + options + files).exitCode, r.shadecheck);
+        EXPECT_NE(r.idiff, r.shadecheck) << "a row of differences where both agree";
+    }
 }
 
 }  // namespace
