@@ -6,6 +6,7 @@
 #include "cli/effects_option.h"
 #include "cli/exit_codes.h"
 #include "cli/scene_options.h"
+#include "image/output_set.h"
 #include "report/heatmap.h"
 #include "report/suite_report.h"
 #include "verify/gates.h"
@@ -30,6 +31,7 @@ struct VerifyCommandOptions {
     std::string heatmap;
     std::string diff;
     std::string html;
+    std::string junitRoot;  // empty: the working directory
     report::HeatmapOptions heatmapOptions;
     bool quiet = false;
 };
@@ -94,7 +96,13 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
     command->add_option("--facet-step", d.facetStep, "Faceting: extra color step across a primitive boundary (linear)")->capture_default_str();
     command->add_option("--min-region", d.minRegionPixels, "Artifact regions smaller than this many pixels are dropped")->capture_default_str();
     command->add_option("--json", options->json, "Write every figure, gate and timing as JSON (schema shadecheck.verify)");
-    command->add_option("--junit", options->junit, "Write JUnit XML: one test case per scene and mode");
+    command->add_option("--junit", options->junit,
+                        "Write JUnit XML: one test case per scene and mode; a warned case passes, its warnings first "
+                        "in its output (README, \"JUnit in CI\")");
+    command->add_option("--junit-root", options->junitRoot,
+                        "JUnit classnames are the scene paths relative to this folder (default: the working "
+                        "directory)")
+        ->check(CLI::ExistingDirectory);
     command->add_option("--heatmap", options->heatmap,
                         "Write the model error (raster vs trace exact) as a heat map PNG, artifacts outlined; with "
                         "several scenes or modes, FILE.SCENE.MODE.png each");
@@ -109,17 +117,30 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
     command->add_flag("-q,--quiet", options->quiet, "Print only the closing verdict line");
     command->callback([options, &exitCode] {
         const verify::VerifySettings settings = settingsOf(*options);
-        const std::vector<scenes::Scene> scenes = verify::readScenes(options->scenes, options->parse.parseOptions());
+        image::OutputSet outputs;  // every path checked before any scene is read
+        for (const std::string* path : {&options->json, &options->junit, &options->heatmap, &options->diff}) {
+            outputs.check(*path);
+        }
+        if (!options->html.empty()) outputs.check(verify::reportPagePath(options->html), true);
+        const std::vector<verify::SceneInput> inputs = options->parse.readSceneBatch(options->scenes);
         report::HtmlReport page("shadecheck verify");
         const verify::CaseDrawings drawings{options->heatmap, options->diff, options->html.empty() ? nullptr : &page,
                                             options->heatmapOptions};
-        const compare::SuiteReport suite = verify::verifyScenes(scenes, options->scenes, settings, drawings);
+        const compare::SuiteReport suite = verify::verifyScenes(inputs, settings, drawings, outputs);
         std::string text = report::formatSuiteText(suite);
         if (options->quiet) text = text.substr(text.rfind('\n', text.size() - 2) + 1);
         std::cout << text;
-        if (!options->json.empty()) report::writeSuiteJson(suite, options->json);
-        if (!options->junit.empty()) report::writeJunit(suite, options->junit);
-        if (!options->html.empty()) std::cout << "report: " << verify::writeReportPage(page, options->html).string() << "\n";
+        if (!options->json.empty()) {
+            outputs.write(options->json, [&](const std::filesystem::path& file) { report::writeSuiteJson(suite, file); });
+        }
+        if (!options->junit.empty()) {
+            const report::JunitOptions junit{options->junitRoot.empty() ? std::filesystem::current_path()
+                                                                        : std::filesystem::path(options->junitRoot)};
+            outputs.write(options->junit, [&](const std::filesystem::path& file) { report::writeJunit(suite, file, junit); });
+        }
+        const std::string pagePath = options->html.empty() ? "" : verify::writeReportPage(page, options->html, outputs).string();
+        outputs.commit();
+        if (!pagePath.empty()) std::cout << "report: " << pagePath << "\n";
         exitCode = compare::exitCode(suite.verdict());
     });
 }

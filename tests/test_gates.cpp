@@ -1,5 +1,7 @@
 // Tests of gates (compare/gate.h), their aggregation over a run (compare/suite.h) and
 // the run's reports (report/suite_report.h: text, JSON, JUnit XML).
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -251,6 +253,82 @@ TEST(SuiteReport, JunitHasASuitePerSceneAndACasePerMode) {
     EXPECT_NE(xml.find("WARNING: implementation.interior.max &lt;= 0.2"), std::string::npos) << xml;
     EXPECT_NE(xml.find("note: left out: shadows &lt;&amp;&gt;"), std::string::npos) << xml;
     EXPECT_EQ(xml.find("<&>"), std::string::npos) << "markup characters are escaped";
+}
+
+// A run with a case of each verdict: warned (a warn gate only), failed, not run.
+SuiteReport everyVerdict() {
+    SuiteReport report;
+    SuiteCase warned = caseWith("scenes/w.scene", "phong", 0.25f);
+    applyGates(warned, std::vector<Gate>{parseGate("implementation.interior.max<=0.2", Verdict::warn, "--warn-gate")});
+    SuiteCase passed = caseWith("scenes/w.scene", "flat", 0.0f);
+    report.cases = {warned, passed, SuiteCase::notRun("bad.scene", "flat", "bad.scene:2:14: 'sphere' takes 4 numbers")};
+    return report;
+}
+
+TEST(SuiteReport, ACaseNotRunIsAnErrorThatOutranksEveryOtherVerdict) {
+    const SuiteReport report = everyVerdict();
+    EXPECT_EQ(report.cases[2].verdict(), Verdict::error);
+    EXPECT_EQ(report.verdict(), Verdict::error);
+    EXPECT_EQ(exitCode(Verdict::error), 4) << "an input error, as a bad scene alone";
+    EXPECT_EQ(worse(Verdict::fail, Verdict::error), Verdict::error);
+    EXPECT_EQ(report.count(Verdict::warn), 1u);
+    EXPECT_EQ(report.count(Verdict::error), 1u);
+
+    const std::string text = formatSuiteText(report);
+    EXPECT_NE(text.find("ERROR  bad.scene [flat]\n  not run: bad.scene:2:14: 'sphere' takes 4 numbers\n"),
+              std::string::npos)
+        << text;
+    EXPECT_TRUE(text.ends_with("ERROR: 3 cases, 1 passed, 1 warned, 0 failed, 1 not run (input error)\n")) << text;
+
+    const nlohmann::json j = toJson(report);
+    EXPECT_EQ(j["verdict"], "error");
+    EXPECT_EQ(j["cases"][2]["verdict"], "error");
+    EXPECT_EQ(j["cases"][2]["error"], "bad.scene:2:14: 'sphere' takes 4 numbers");
+    EXPECT_TRUE(j["cases"][0]["error"].is_null());
+    EXPECT_TRUE(j["cases"][2]["comparisons"].empty());
+}
+
+TEST(SuiteReport, JunitErrorsAndWarnings) {
+    const std::string xml = toJunitXml(everyVerdict());
+    EXPECT_NE(xml.find("<testsuites name=\"shadecheck verify\" tests=\"3\" failures=\"0\" errors=\"1\""),
+              std::string::npos)
+        << xml;
+    EXPECT_NE(xml.find("<testsuite name=\"bad.scene\" tests=\"1\" failures=\"0\" errors=\"1\""), std::string::npos)
+        << xml;
+    EXPECT_NE(xml.find("<testcase classname=\"bad.scene\" name=\"flat\" time=\"0.000\">\n      <error type=\"input\" "
+                       "message=\"bad.scene:2:14: &apos;sphere&apos; takes 4 numbers\">"),
+              std::string::npos)
+        << xml;
+    // The warned case passes (no failure) and says why, first in its output and in its
+    // suite's properties, which come before the suite's test cases.
+    EXPECT_EQ(count(xml, "<failure"), 0u) << xml;
+    EXPECT_NE(xml.find("<testsuite name=\"scenes/w.scene\" tests=\"2\" failures=\"0\" errors=\"0\" skipped=\"0\" "
+                       "time=\"1.000\">\n    <properties>\n      <property name=\"shadecheck.warning.phong\" "
+                       "value=\"implementation.interior.max &lt;= 0.2: measured 0.25 (--warn-gate)\"/>\n    "
+                       "</properties>\n    <testcase "),
+              std::string::npos)
+        << xml;
+    EXPECT_NE(xml.find("name=\"phong\" time=\"0.500\">\n      <system-out>WARNING: implementation.interior.max &lt;= 0.2"),
+              std::string::npos)
+        << xml;
+    EXPECT_EQ(count(xml, "<property "), 1u) << "only the warned case: " << xml;
+}
+
+TEST(SuiteReport, JunitNamesSuitesRelativeToTheRoot) {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::temp_directory_path() / ("shadecheck-test-root-" + std::to_string(::getpid()));
+    fs::create_directories(root / "catalog" / "a");
+    EXPECT_EQ(junitSuiteName((root / "catalog/a/x.scene").string(), root), "catalog/a/x.scene");
+    EXPECT_EQ(junitSuiteName((root / "catalog/a/../a/x.scene").string(), root / "catalog"), "a/x.scene");
+    EXPECT_EQ(junitSuiteName((root / "y.scene").string(), root / "catalog"), "../y.scene");
+    // Through a link to a folder, as getcwd() would resolve it.
+    fs::create_directory_symlink(root / "catalog", root / "link");
+    EXPECT_EQ(junitSuiteName((root / "link/a/x.scene").string(), root / "catalog"), "a/x.scene");
+    EXPECT_EQ(junitSuiteName("scenes/c.scene", ""), "scenes/c.scene") << "no root: as given";
+    const std::string xml = toJunitXml(everyVerdict(), {fs::current_path() / "scenes"});
+    EXPECT_NE(xml.find("<testcase classname=\"w.scene\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<testcase classname=\"../bad.scene\""), std::string::npos) << xml;
+    fs::remove_all(root);
 }
 
 TEST(SuiteReport, WritesAreAtomicAndNameThePath) {

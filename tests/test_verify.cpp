@@ -174,7 +174,7 @@ TEST(MutationMatrix, AMutantThatCannotChangeTheSceneIsEquivalentThereAndNotCount
     // No spot light in the scene: reversing the spot direction changes no pixel.
     const scenes::Scene scene = parse(header);
     const auto mutants = verify::selectMutants({"spot-direction-reversed", "eye-vector-reversed"});
-    const verify::KillMatrix matrix = verify::runKillMatrix({scene}, {"quad"}, mutants);
+    const verify::KillMatrix matrix = verify::runKillMatrix({verify::SceneInput{"t.scene", scene, ""}}, {"quad"}, mutants);
     ASSERT_TRUE(matrix.falseAlarms.empty()) << matrix.falseAlarms.front();
     ASSERT_EQ(matrix.rows.size(), 2u);
     EXPECT_TRUE(matrix.rows[0].equivalent());

@@ -61,7 +61,7 @@ std::string matrixTable(const KillMatrix& matrix) {
     for (const MutantRow& row : matrix.rows) nameWidth = std::max(nameWidth, row.mutant->name.size());
     std::ostringstream out;
     out << "kill matrix: X killed, . survived, = equivalent there (the bug cannot change that scene's raster\n"
-           "frames); columns are the scenes numbered below\n";
+           "frames)" << (matrix.unread() > 0 ? ", E not read" : "") << "; columns are the scenes numbered below\n";
     out << std::string(nameWidth, ' ');
     for (std::size_t s = 0; s < scenes.size(); ++s) {
         const std::string number = std::to_string(s + 1);
@@ -70,8 +70,12 @@ std::string matrixTable(const KillMatrix& matrix) {
     out << "   kills\n";
     for (const MutantRow& row : matrix.rows) {
         out << row.mutant->name << std::string(nameWidth - row.mutant->name.size(), ' ');
-        for (const Cell& cell : row.cells) out << "  " << (cell.kill ? 'X' : cell.equivalent ? '=' : '.');
-        out << "   " << row.kills() << "/" << scenes.size() << (row.equivalent() ? "  equivalent everywhere" : "") << "\n";
+        for (std::size_t s = 0; s < row.cells.size(); ++s) {
+            const Cell& cell = row.cells[s];
+            out << "  " << (!scenes[s].error.empty() ? 'E' : cell.kill ? 'X' : cell.equivalent ? '=' : '.');
+        }
+        out << "   " << row.kills() << "/" << scenes.size() - matrix.unread()
+            << (row.equivalent() ? "  equivalent everywhere" : "") << "\n";
     }
     for (std::size_t s = 0; s < scenes.size(); ++s) {
         const std::string number = std::to_string(s + 1);
@@ -92,6 +96,11 @@ bool MutantRow::equivalent() const {
 
 std::size_t KillMatrix::killed() const {
     return static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const MutantRow& r) { return r.killed(); }));
+}
+
+std::size_t KillMatrix::unread() const {
+    return static_cast<std::size_t>(
+        std::count_if(scenes.begin(), scenes.end(), [](const MatrixScene& s) { return !s.error.empty(); }));
 }
 
 std::size_t KillMatrix::live() const {
@@ -134,7 +143,7 @@ std::vector<const raster::Mutation*> selectMutants(const std::vector<std::string
     return selected;
 }
 
-KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::vector<std::string>& labels,
+KillMatrix runKillMatrix(const std::vector<SceneInput>& inputs, const std::vector<std::string>& labels,
                          const std::vector<const raster::Mutation*>& mutants, const StagedProgress& progress) {
     const Clock::time_point start = Clock::now();
     auto report = [&progress](std::string_view stage, std::size_t done, std::size_t total) {
@@ -143,22 +152,25 @@ KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::ve
     const VerifySettings settings;  // verify's defaults: every mode, its effects and detectors
     KillMatrix matrix;
     matrix.modes = settings.modes.size();
-    for (std::size_t i = 0; i < scenes.size(); ++i) matrix.scenes.push_back({labels.at(i), scenes[i].sourceName});
+    for (std::size_t i = 0; i < inputs.size(); ++i) matrix.scenes.push_back({labels.at(i), inputs[i].path, inputs[i].error});
 
-    std::vector<SceneReferences> references;
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-        report("mutate: tracing", i, scenes.size());
-        references.push_back(traceReferences(scenes[i], settings));
+    // Only the scenes read are traced and run; the others' cells stay empty (and count
+    // as equivalent, so that they make no mutant live).
+    std::vector<std::optional<SceneReferences>> references(inputs.size());
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        report("mutate: tracing", i, inputs.size());
+        if (inputs[i].scene) references[i] = traceReferences(*inputs[i].scene, settings);
     }
-    report("mutate: tracing", scenes.size(), scenes.size());
+    report("mutate: tracing", inputs.size(), inputs.size());
 
     Verifier verifier;
     // The unmutated raster color per scene and mode, to tell an equivalent mutant.
-    std::vector<std::vector<image::Frame>> baseline(scenes.size());
-    for (std::size_t i = 0; i < scenes.size(); ++i) {
-        report("mutate: baseline", i, scenes.size());
+    std::vector<std::vector<image::Frame>> baseline(inputs.size());
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        report("mutate: baseline", i, inputs.size());
+        if (!inputs[i].scene) continue;
         std::vector<CaseFrames> frames;
-        for (const compare::SuiteCase& c : verifier.verify(scenes[i], references[i], settings, &frames)) {
+        for (const compare::SuiteCase& c : verifier.verify(*inputs[i].scene, *references[i], settings, &frames)) {
             ++matrix.baselineCases;
             if (const compare::GateOutcome* breach = firstBreach(c)) {
                 matrix.falseAlarms.push_back(labels[i] + " [" + c.name + "] " + describeBreach(*breach));
@@ -166,25 +178,31 @@ KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::ve
         }
         for (CaseFrames& f : frames) baseline[i].push_back(colorOf(f.raster));
     }
-    report("mutate: baseline", scenes.size(), scenes.size());
+    report("mutate: baseline", inputs.size(), inputs.size());
 
     if (matrix.falseAlarms.empty()) {
-        const std::size_t cellCount = mutants.size() * scenes.size();
+        const std::size_t cellCount = mutants.size() * inputs.size();
         for (std::size_t k = 0; k < mutants.size(); ++k) {
             verifier.rasterizer().setMutation(mutants[k]);
             MutantRow row{mutants[k], {}};
-            for (std::size_t s = 0; s < scenes.size(); ++s) {
-                report("mutate: mutant x scene", k * scenes.size() + s, cellCount);
+            for (std::size_t s = 0; s < inputs.size(); ++s) {
+                report("mutate: mutant x scene", k * inputs.size() + s, cellCount);
                 Cell cell;
+                if (!inputs[s].scene) {
+                    cell.equivalent = true;  // nothing was run there
+                    row.cells.push_back(std::move(cell));
+                    continue;
+                }
+                const scenes::Scene& scene = *inputs[s].scene;
                 // A cell is killed by its first mode that does not pass; the rest of its
                 // modes cannot change that, so they are not rendered.
-                for (std::size_t m = 0; m < references[s].byMode.size() && !cell.kill; ++m) {
+                for (std::size_t m = 0; m < references[s]->byMode.size() && !cell.kill; ++m) {
                     std::optional<CaseFrames> frames;
-                    compare::SuiteCase c = verifier.verifyMode(scenes[s], references[s], m, settings, &frames);
+                    compare::SuiteCase c = verifier.verifyMode(scene, *references[s], m, settings, &frames);
                     if (const compare::GateOutcome* breach = firstBreach(c)) cell.kill = Kill{c.name, *breach};
                     cell.largestChange = std::max(cell.largestChange, largestDifference(baseline[s][m], frames->raster));
                 }
-                cell.equivalent = !cell.kill && cell.largestChange <= equivalenceTolerance(scenes[s]);
+                cell.equivalent = !cell.kill && cell.largestChange <= equivalenceTolerance(scene);
                 row.cells.push_back(std::move(cell));
             }
             matrix.rows.push_back(std::move(row));
@@ -210,14 +228,17 @@ std::string describeBreach(const compare::GateOutcome& outcome) {
 
 std::string formatKillMatrix(const KillMatrix& matrix) {
     std::ostringstream out;
+    for (const MatrixScene& s : matrix.scenes) {
+        if (!s.error.empty()) out << "ERROR " << s.label << ": not read, not run: " << s.error << "\n";
+    }
     if (!matrix.falseAlarms.empty()) {
         out << "FALSE ALARM: the unmutated build fails " << matrix.falseAlarms.size() << " of " << matrix.baselineCases
             << " cases, so a kill would prove nothing; no mutant was run\n";
         for (const std::string& line : matrix.falseAlarms) out << "  " << line << "\n";
         return out.str();
     }
-    out << "baseline: the unmutated build passes all " << matrix.baselineCases << " cases (" << matrix.scenes.size()
-        << " scenes x " << matrix.modes << " modes)\n";
+    out << "baseline: the unmutated build passes all " << matrix.baselineCases << " cases ("
+        << matrix.scenes.size() - matrix.unread() << " scenes x " << matrix.modes << " modes)\n";
     out << matrixTable(matrix);
     out << "killed by (each scene that kills the mutant, the first mode that fails and its first gate):\n";
     for (const MutantRow& row : matrix.rows) {
@@ -232,7 +253,7 @@ std::string formatKillMatrix(const KillMatrix& matrix) {
             if (cell.kill) {
                 out << "    " << matrix.scenes[s].label << " [" << cell.kill->mode << "] " << describeBreach(cell.kill->gate)
                     << "\n";
-            } else if (!cell.equivalent) {
+            } else if (!cell.equivalent && matrix.scenes[s].error.empty()) {
                 out << "    " << matrix.scenes[s].label << ": survived, the raster color moved by "
                     << compare::formatNumber(cell.largestChange, 3) << "\n";
             }
@@ -241,8 +262,9 @@ std::string formatKillMatrix(const KillMatrix& matrix) {
     const std::size_t live = matrix.live();
     const double percent = live == 0 ? 100.0 : 100.0 * static_cast<double>(matrix.killed()) / static_cast<double>(live);
     out << "kill rate: " << matrix.killed() << "/" << live << " live mutants killed (" << compare::formatFixed(percent, 0)
-        << "%; " << matrix.rows.size() - live << " equivalent on every scene) on " << matrix.scenes.size()
-        << " scenes, in " << compare::formatNumber(matrix.seconds, 3) << " s\n";
+        << "%; " << matrix.rows.size() - live << " equivalent on every scene) on " << matrix.scenes.size() - matrix.unread()
+        << " scenes" << (matrix.unread() > 0 ? " (" + std::to_string(matrix.unread()) + " not read)" : "") << ", in "
+        << compare::formatNumber(matrix.seconds, 3) << " s\n";
     return out.str();
 }
 
@@ -252,7 +274,9 @@ json killMatrixJson(const KillMatrix& matrix, const std::string& size) {
     j["version"] = 1;
     j["size"] = size.empty() ? json(nullptr) : json(size);
     j["scenes"] = json::array();
-    for (const MatrixScene& s : matrix.scenes) j["scenes"].push_back({{"label", s.label}, {"file", s.file}});
+    for (const MatrixScene& s : matrix.scenes) {
+        j["scenes"].push_back({{"label", s.label}, {"file", s.file}, {"error", s.error.empty() ? json(nullptr) : json(s.error)}});
+    }
     j["baseline"] = {{"cases", matrix.baselineCases},
                      {"passed", matrix.falseAlarms.empty()},
                      {"falseAlarms", matrix.falseAlarms}};
@@ -271,6 +295,7 @@ json killMatrixJson(const KillMatrix& matrix, const std::string& size) {
                       {"killed", c.kill.has_value()},
                       {"equivalent", c.equivalent},
                       {"largestChange", report::jsonNumber(c.largestChange)}};
+            if (!matrix.scenes[s].error.empty()) cell["error"] = true;
             if (const auto& kill = c.kill) {
                 cell["mode"] = kill->mode;
                 cell["gate"] = compare::toString(kill->gate.gate);

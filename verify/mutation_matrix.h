@@ -15,6 +15,7 @@
 #include "raster/mutation.h"
 #include "scenes/scene.h"
 #include "verify/progress.h"
+#include "verify/scene_reading.h"
 
 namespace shadecheck::verify {
 
@@ -30,7 +31,7 @@ struct Kill {
 // show in this scene, so no gate could catch it), or survived (it changed the picture
 // and every gate passed: a hole in the gates).
 struct Cell {
-    std::optional<Kill> kill;
+    std::optional<Kill> kill;  // nullopt: not killed there, or the scene was not read
     bool equivalent = false;
     double largestChange = 0.0;  // of the raster color against the unmutated frame, any mode
 };
@@ -47,6 +48,7 @@ struct MutantRow {
 struct MatrixScene {
     std::string label;  // the matrix's name for it, sceneLabels()
     std::string file;
+    std::string error;  // why it could not be read (its column is E); empty when it was
 };
 
 struct KillMatrix {
@@ -60,7 +62,8 @@ struct KillMatrix {
     double seconds = 0.0;
 
     std::size_t killed() const;  // mutants killed by some scene
-    std::size_t live() const;    // mutants not equivalent on every scene
+    std::size_t live() const;    // mutants not equivalent on every scene read
+    std::size_t unread() const;  // scenes that could not be read
     // Every live mutant is killed by some scene (mutate's exit 0).
     bool complete() const { return falseAlarms.empty() && killed() == live(); }
 };
@@ -77,17 +80,18 @@ std::vector<std::string> sceneLabels(const std::vector<std::string>& paths);
 // std::invalid_argument for an unknown name, listing the catalog.
 std::vector<const raster::Mutation*> selectMutants(const std::vector<std::string>& names);
 
-// Runs verify's default cases (every mode, its effects and detectors) on every scene,
-// unmutated and then with each mutant; labels[i] names scenes[i].
-KillMatrix runKillMatrix(const std::vector<scenes::Scene>& scenes, const std::vector<std::string>& labels,
+// Runs verify's default cases (every mode, its effects and detectors) on every scene
+// read, unmutated and then with each mutant; labels[i] names inputs[i]. A scene that
+// could not be read keeps its column, marked with its error, and the others still run.
+KillMatrix runKillMatrix(const std::vector<SceneInput>& inputs, const std::vector<std::string>& labels,
                          const std::vector<const raster::Mutation*>& mutants, const StagedProgress& progress = {});
 
 // "implementation.interior.max <= 4.2e-05: measured 0.31 (the implementation budget)":
 // the gate and what it measured, the budget's derivation left to docs/PRECISION.md.
 std::string describeBreach(const compare::GateOutcome& outcome);
 
-// The matrix for a terminal: X killed, . survived, the scenes numbered below it, then
-// each mutant's kills and the kill rate.
+// The matrix for a terminal: X killed, . survived, = equivalent there, E not read, the
+// scenes numbered below it, then each mutant's kills and the kill rate.
 std::string formatKillMatrix(const KillMatrix& matrix);
 
 // Schema "shadecheck.mutate" version 1; size is the --size asked for (empty: none).
