@@ -25,6 +25,15 @@ inline std::string readWholeFile(const std::filesystem::path& path) {
     return text.str();
 }
 
+// What the command wrote to stderr, without the summary LeakSanitizer appends at exit in
+// sanitizer builds when a suppression was used (raster/lsan.supp: libOSMesa's own leak):
+// that block is the sanitizer's, not the command's, and starts with a rule of dashes.
+inline std::string withoutLeakSuppressionSummary(std::string err) {
+    const std::string::size_type summary = err.find("-----------------------------------------------------\nSuppressions used:");
+    if (summary != std::string::npos) err.erase(summary);
+    return err;
+}
+
 // `command` is passed to /bin/sh; stderr is captured through a temporary file.
 inline CommandResult runCommand(const std::string& command) {
     std::filesystem::path errPath = std::filesystem::temp_directory_path() /
@@ -37,7 +46,7 @@ inline CommandResult runCommand(const std::string& command) {
     while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
     int status = ::pclose(pipe);
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.err = readWholeFile(errPath);
+    result.err = withoutLeakSuppressionSummary(readWholeFile(errPath));
     std::filesystem::remove(errPath);
     return result;
 }
