@@ -102,10 +102,10 @@ endforeach()
 # Mutation testing of those gates (docs/MUTATION.md): every shading bug of the catalog
 # (raster/mutation.h), planted in the rasterizer one at a time, must be caught by some
 # gated scene, and the unmutated build must pass them all. 240x180 keeps the run short
-# (docs/MUTATION.md has the measured times) while every scene keeps interior pixels
-# (pixels whose 3x3 neighbourhood is one triangle) for the implementation budget to
-# measure; at 160x120 the finely tessellated spheres have none and their budget gate
-# cannot be measured. The sanitizer build runs every mutant too, only slower.
+# (docs/MUTATION.md has the measured times); since pixel classes are decided per pixel
+# (docs/PRECISION.md section 10) every scene has interior pixels at any size, and 240x180
+# keeps its pictures large enough that the bugs show. The sanitizer build runs every
+# mutant too, only slower.
 add_test(NAME "mutate/catalog" COMMAND shadecheck mutate ${gated_catalog_scenes} --size 240x180)
 # COST: the longest test by far (minutes under the sanitizers), so a fresh build's ctest
 # starts it first instead of running it alone after everything else.

@@ -189,8 +189,9 @@ glm::vec3 pixel(const image::Frame& f, const char* layer, int x, int y) {
     return {f.at(l + ".X", x, y), f.at(l + ".Y", x, y), f.at(l + ".Z", x, y)};
 }
 
-// Interior as compare/ classifies it: covered in both frames, and the same object and
-// triangle over the 3x3 neighbourhood in both.
+// A strict interior: covered in both frames, and the same object and triangle over the
+// whole 3x3 neighbourhood in both (compare/'s interior, decided per pixel, holds these
+// and more); the pixels where a surface point is unambiguous in both engines.
 bool interior(const FramePair& f, int x, int y) {
     if (x < 1 || y < 1 || x + 1 >= f.trace.width() || y + 1 >= f.trace.height()) return false;
     const float object = f.trace.at("objectID", x, y), prim = f.trace.at("primID", x, y);
