@@ -90,6 +90,8 @@ Rect ringOf(const compare::Region& region, const HeatmapLayout& layout) {
 void drawRegions(Canvas& canvas, const HeatmapLayout& layout, const compare::Artifacts& artifacts) {
     // Missed highlights last, so that the headline artifact is on top where boxes overlap.
     const std::vector<DetectorStyle> detectors = {
+        {artifacts.smearedLightPool, smearedPoolColor, 'Q'},
+        {artifacts.missedLightPool, missedPoolColor, 'P'},
         {artifacts.faceting, facetingColor, 'F'},
         {artifacts.smearedHighlight, smearedHighlightColor, 'S'},
         {artifacts.missedHighlight, missedHighlightColor, 'M'},

@@ -55,6 +55,8 @@ LegendPlan planLegend(int top, int canvasWidth, int textScale, int line) {
         {missedHighlightColor, true, "M missed highlight"},
         {smearedHighlightColor, true, "S smeared highlight"},
         {facetingColor, true, "F faceting"},
+        {missedPoolColor, true, "P missed light pool"},
+        {smearedPoolColor, true, "Q smeared light pool"},
     };
     int x = margin;
     int row = 0;
