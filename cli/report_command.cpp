@@ -28,16 +28,6 @@ struct ReportCommandOptions {
     bool quiet = false;
 };
 
-std::vector<scenes::ShadingMode> parseModes(const std::vector<std::string>& words) {
-    std::vector<scenes::ShadingMode> modes;
-    for (const std::string& word : words) {
-        auto mode = scenes::parseShadingMode(word);
-        if (!mode) throw CLI::ValidationError("--modes", "expected flat, gouraud or phong, got '" + word + "'");
-        modes.push_back(*mode);
-    }
-    return modes;
-}
-
 }  // namespace
 
 void addReportCommand(CLI::App& app, int& exitCode) {
@@ -66,7 +56,7 @@ void addReportCommand(CLI::App& app, int& exitCode) {
     command->add_flag("-q,--quiet", options->quiet, "Print only the closing verdict line and the report's path");
     command->callback([options, &exitCode] {
         verify::VerifySettings settings;
-        settings.modes = parseModes(options->modes);
+        settings.modes = parseModesOption(options->modes);
         image::OutputSet outputs;  // checked before any scene is read
         outputs.check(verify::reportPagePath(options->output), true);
         const scenes::ParseOptions parseOptions = options->parse.parseOptions();

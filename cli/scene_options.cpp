@@ -57,4 +57,14 @@ std::vector<verify::SceneInput> SceneOptions::readSceneBatch(const std::vector<s
     return inputs;
 }
 
+std::vector<scenes::ShadingMode> parseModesOption(const std::vector<std::string>& words) {
+    std::vector<scenes::ShadingMode> modes;
+    for (const std::string& word : words) {
+        auto mode = scenes::parseShadingMode(word);
+        if (!mode) throw CLI::ValidationError("--modes", "expected flat, gouraud or phong, got '" + word + "'");
+        modes.push_back(*mode);
+    }
+    return modes;
+}
+
 }  // namespace shadecheck::cli

@@ -30,4 +30,7 @@ struct SceneOptions {
     std::vector<verify::SceneInput> readSceneBatch(const std::vector<std::string>& paths) const;
 };
 
+// The words of --modes as shading modes. Throws CLI::ValidationError for another word.
+std::vector<scenes::ShadingMode> parseModesOption(const std::vector<std::string>& words);
+
 }  // namespace shadecheck::cli

@@ -105,12 +105,7 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
             return;
         }
         verify::SweepOptions sweepOptions;
-        sweepOptions.modes.clear();
-        for (const std::string& word : options->modes) {
-            auto mode = scenes::parseShadingMode(word);
-            if (!mode) throw CLI::ValidationError("--modes", "expected flat, gouraud or phong, got '" + word + "'");
-            sweepOptions.modes.push_back(*mode);
-        }
+        sweepOptions.modes = parseModesOption(options->modes);
         sweepOptions.levels = options->levels;
         sweepOptions.repeat = options->repeat;
         sweepOptions.parse = options->scene.parseOptions();

@@ -51,12 +51,7 @@ std::vector<compare::Gate> parseGates(const std::vector<std::string>& texts, com
 
 verify::VerifySettings settingsOf(const VerifyCommandOptions& options) {
     verify::VerifySettings settings;
-    settings.modes.clear();
-    for (const std::string& word : options.modes) {
-        auto mode = scenes::parseShadingMode(word);
-        if (!mode) throw CLI::ValidationError("--modes", "expected flat, gouraud or phong, got '" + word + "'");
-        settings.modes.push_back(*mode);
-    }
+    settings.modes = parseModesOption(options.modes);
     if (!options.effects.empty()) settings.tracedEffects = parseEffectsList(options.effects);
     settings.gates = parseGates(options.gates, compare::Verdict::fail, "--gate");
     for (compare::Gate& gate : parseGates(options.warnGates, compare::Verdict::warn, "--warn-gate")) {

@@ -20,19 +20,15 @@
 #include "raytrace/surface.h"
 #include "scenes/light_order.h"
 #include "scenes/parser.h"
+#include "support/same_bits.h"
 
 namespace {
+
+using shadecheck::test_support::sameBits;
 
 using namespace shadecheck;
 using raytrace::packetLanes;
 using raytrace::TraceLight;
-
-bool sameBits(glm::vec3 a, glm::vec3 b) {
-    for (int c = 0; c < 3; ++c) {
-        if (std::bit_cast<std::uint32_t>(a[c]) != std::bit_cast<std::uint32_t>(b[c])) return false;
-    }
-    return true;
-}
 
 std::string sourceText(const char* path) {
     std::ifstream in(std::filesystem::path(SHADECHECK_SOURCE_DIR) / path);

@@ -15,19 +15,15 @@
 #include "raytrace/lights.h"
 #include "raytrace/shade.h"
 #include "raytrace/surface.h"
+#include "support/same_bits.h"
 
 namespace {
+
+using shadecheck::test_support::sameBits;
 
 using namespace shadecheck;
 using raytrace::packetLanes;
 using raytrace::TraceLight;
-
-bool sameBits(glm::vec3 a, glm::vec3 b) {
-    for (int c = 0; c < 3; ++c) {
-        if (std::bit_cast<std::uint32_t>(a[c]) != std::bit_cast<std::uint32_t>(b[c])) return false;
-    }
-    return true;
-}
 
 std::string show(glm::vec3 v) {
     return "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + ")";

@@ -34,8 +34,11 @@
 #include "scenes/light_order.h"
 #include "scenes/parser.h"
 #include "shading/shading.h"
+#include "support/same_bits.h"
 
 namespace {
+
+using shadecheck::test_support::sameBits;
 
 namespace aov = shadecheck::image::aov;
 namespace raster = shadecheck::raster;
@@ -78,8 +81,6 @@ struct Pixels {
     int object(int x, int y) const { return static_cast<int>(at(aov::objectId, x, y)); }
     int primitive(int x, int y) const { return static_cast<int>(at(aov::primitiveId, x, y)); }
 };
-
-bool sameBits(float a, float b) { return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b); }
 
 double maxAbs(vec3 v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
 

@@ -23,8 +23,11 @@
 #include "raster/program.h"
 #include "raytrace/fp_mode.h"
 #include "shading/shading.h"
+#include "support/same_bits.h"
 
 namespace {
+
+using shadecheck::test_support::sameBits;
 
 namespace sh = shadecheck::shading;
 using glm::dvec3;
@@ -173,8 +176,6 @@ FormulaProbe& probe() {
     static FormulaProbe instance;  // one per test program: the GL context is process-wide anyway
     return instance;
 }
-
-bool sameBits(float a, float b) { return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b); }
 
 // ---------------------------------------------------------------------------------
 // max(c, 0)^e: cosinePower and specularLobe (the same function under two names).

@@ -15,15 +15,14 @@
 #include "raytrace/eye_scene.h"
 #include "raytrace/surface.h"
 #include "scenes/parser.h"
+#include "support/same_bits.h"
 
 namespace {
 
+using shadecheck::test_support::sameBits;
+
 using namespace shadecheck;
 using raytrace::packetLanes;
-
-bool sameBits(glm::vec3 a, glm::vec3 b) {
-    return std::bit_cast<std::array<std::uint32_t, 3>>(a) == std::bit_cast<std::array<std::uint32_t, 3>>(b);
-}
 
 // Two tessellated spheres, the second squashed (its normals are not unit length after
 // the inverse transpose, which the interpolation must keep).
