@@ -2,6 +2,8 @@
 #include "compare/compare.h"
 
 #include <array>
+#include <cmath>
+#include <stdexcept>
 #include <string_view>
 
 #include "compare/channel_selection.h"
@@ -25,7 +27,8 @@ bool hasLayer(const image::Frame& frame, const std::array<std::string_view, 3>& 
 
 ClassBreakdown measureClasses(const image::Frame& reference, const image::Frame& test,
                               const ChannelPlanes& planes, const Thresholds& thresholds,
-                              const std::vector<PixelClass>& classes, unsigned threads) {
+                              const std::vector<PixelClass>& classes, unsigned threads,
+                              double specularRelativeError) {
     std::array<ErrorStats, pixelClassCount> byClass = measureByClass(planes, thresholds, classes, threads);
     ClassBreakdown b;
     b.interior = byClass[static_cast<std::size_t>(PixelClass::interior)];
@@ -33,9 +36,11 @@ ClassBreakdown measureClasses(const image::Frame& reference, const image::Frame&
     b.coverage = byClass[static_cast<std::size_t>(PixelClass::coverage)];
     b.background = byClass[static_cast<std::size_t>(PixelClass::background)];
     b.seam = byClass[static_cast<std::size_t>(PixelClass::seam)];
-    b.interiorExcess = largestExcess(planes, classes, PixelClass::interior);
+    const std::vector<float> allowance = specularAllowance(reference, specularRelativeError);
+    b.interiorExcess = largestExcess(planes, classes, PixelClass::interior, {}, allowance);
     const std::vector<std::uint8_t> continuous = continuousSeams(reference, test, classes);
-    b.seamExcess = continuous.empty() ? std::nullopt : largestExcess(planes, classes, PixelClass::seam, continuous);
+    b.seamExcess =
+        continuous.empty() ? std::nullopt : largestExcess(planes, classes, PixelClass::seam, continuous, allowance);
     const std::array<std::pair<std::string_view, std::array<std::string_view, 3>>, 3> terms = {{
         {"ambient", image::aov::ambient},
         {"diffuse", image::aov::diffuse},
@@ -59,6 +64,9 @@ Result compare(const image::Frame& reference, const image::Frame& test,
                const CompareOptions& options) {
     validate(options.thresholds);
     validate(options.detectors);
+    if (!(options.specularRelativeError >= 0.0) || !std::isfinite(options.specularRelativeError)) {
+        throw std::invalid_argument("specularRelativeError must be finite and >= 0");
+    }
     if (reference.width() != test.width() || reference.height() != test.height()) {
         throw NotComparableError::sizes(reference.width(), reference.height(), test.width(),
                                         test.height());
@@ -81,7 +89,8 @@ Result compare(const image::Frame& reference, const image::Frame& test,
         result.surfaces = options.surfaces.value_or(surfaceMatchOf(reference, test));
         result.pixelClasses = classifyPixels(reference, test, *result.surfaces);
         result.classes =
-            measureClasses(reference, test, planes, options.thresholds, result.pixelClasses, options.threads);
+            measureClasses(reference, test, planes, options.thresholds, result.pixelClasses, options.threads,
+                           options.specularRelativeError);
         if (canDetect(reference, test)) {
             DetectorInput input = makeDetectorInput(reference, test, result.pixelClasses);
             if (options.detect == DetectorSet::effects) {

@@ -31,6 +31,11 @@ struct CompareOptions {
     DetectorSet detect = DetectorSet::shading;
     // How the frames' primitive ids relate (pixel_classes.h); nullopt: surfaceMatchOf.
     std::optional<SurfaceMatch> surfaces;
+    // The relative error the reference's specular term may carry: interior.excess and
+    // seam.excess allow each pixel this times its specular value (layer specular.*) as
+    // well as the slope (gradient_excess.h). verify sets 5e-7 s: pow(N.H, s) turns an ulp
+    // of N.H into s ulp of the lobe (docs/PRECISION.md, section 6). 0: none.
+    double specularRelativeError = 0.0;
 };
 
 // The reference is the image believed right (idiff's first image), the test the one

@@ -15,7 +15,7 @@ bool onSurface(PixelClass c) { return c == PixelClass::interior || c == PixelCla
 }  // namespace
 
 std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
-                                    std::span<const std::uint8_t> judged) {
+                                    std::span<const std::uint8_t> judged, std::span<const float> allowance) {
     const double fraction = interiorSlopeFraction;
     const int width = planes.width;
     const int height = planes.height;
@@ -42,10 +42,27 @@ std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const
                     }
                 }
             }
-            largest = std::max(largest.value_or(0.0), std::max(0.0, error - fraction * step));
+            const double own = allowance.empty() ? 0.0 : allowance[i];
+            largest = std::max(largest.value_or(0.0), std::max(0.0, error - fraction * step - own));
         }
     }
     return largest;
+}
+
+std::vector<float> specularAllowance(const image::Frame& reference, double relativeError) {
+    if (relativeError <= 0.0) return {};
+    for (std::string_view c : image::aov::specular) {
+        if (!reference.hasChannel(c)) return {};
+    }
+    const std::span<const float> r = reference.channel(image::aov::specular[0]);
+    const std::span<const float> g = reference.channel(image::aov::specular[1]);
+    const std::span<const float> b = reference.channel(image::aov::specular[2]);
+    std::vector<float> allowance(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        const double term = std::max({r[i], g[i], b[i]});
+        allowance[i] = std::isfinite(term) && term > 0.0 ? static_cast<float>(relativeError * term) : 0.0f;
+    }
+    return allowance;
 }
 
 std::vector<std::uint8_t> continuousSeams(const image::Frame& reference, const image::Frame& test,

@@ -27,13 +27,20 @@ inline constexpr double interiorSlopeFraction = 1.0 / 512.0;
 // (face normals, flat shading) either side is right and the seam is not judged.
 inline constexpr double continuousNormal = 1e-3;  // largest |N_test - N_ref| component
 
-// For each judged pixel of class `of`, e - f * g with e its error (max over the compared
-// channels of |t - r|), g the reference's largest step to an 8-neighbour that is on a
-// surface in both frames (not background or coverage), f = interiorSlopeFraction; the
-// largest over the class, or 0 when nothing exceeds; nullopt when no pixel is judged or
-// one holds a non-finite value. judged: empty for every pixel of the class, else a mask.
+// For each judged pixel of class `of`, e - f * g - a with e its error (max over the
+// compared channels of |t - r|), g the reference's largest step to an 8-neighbour that
+// is on a surface in both frames (not background or coverage), f =
+// interiorSlopeFraction, a the pixel's own allowance (specularAllowance; 0 when empty);
+// the largest over the class, or 0 when nothing exceeds; nullopt when no pixel is judged
+// or one holds a non-finite value. judged: empty for every pixel of the class, else a mask.
 std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
-                                    std::span<const std::uint8_t> judged = {});
+                                    std::span<const std::uint8_t> judged = {},
+                                    std::span<const float> allowance = {});
+
+// Per pixel, relativeError times the reference's specular term (the largest of its
+// specular.R, .G, .B): what a term computed to that relative precision may be off by.
+// Empty when relativeError is 0 or the reference has no specular layer.
+std::vector<float> specularAllowance(const image::Frame& reference, double relativeError);
 
 // The seam pixels whose shading is continuous across their edge: both frames carry N
 // and agree on it to within continuousNormal. Empty without N in both frames, and for

@@ -43,17 +43,17 @@ float Scene::maxShininess() const {
 }
 
 double Scene::lightingScale() const {
-    auto largest = [](glm::vec3 v) { return static_cast<double>(std::max({v.x, v.y, v.z})); };
-    double material = 0.0;
+    glm::dvec3 material(0.0);
     for (const Object& object : objects) {
-        material = std::max({material, largest(object.material.diffuse), largest(object.material.specular)});
+        material = glm::max(material, glm::max(glm::dvec3(object.material.diffuse), glm::dvec3(object.material.specular)));
     }
-    double lightSum = 0.0;
+    glm::dvec3 lightSum(0.0);
     for (const Light& light : lights) {
         const double c0 = light.attenuation.x;
-        lightSum += largest(light.color) * (c0 > 0.0 && c0 < 1.0 ? 1.0 / c0 : 1.0);
+        lightSum += glm::dvec3(light.color) * (c0 > 0.0 && c0 < 1.0 ? 1.0 / c0 : 1.0);
     }
-    return material * lightSum;
+    const glm::dvec3 reach = material * lightSum;
+    return std::max({reach.x, reach.y, reach.z});
 }
 
 std::string_view toString(Dialect dialect) { return dialect == Dialect::hw2 ? "hw2" : "hw3"; }

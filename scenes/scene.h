@@ -131,9 +131,10 @@ struct Scene {
     std::size_t triangleCount() const;
     // The largest shininess of any object's material (0 for no objects).
     float maxShininess() const;
-    // What the lit terms can add to one color channel: the largest diffuse or
-    // specular component of any material times the sum over lights of each light's
-    // largest color component, times 1/c0 for an attenuated light with c0 < 1 (the
+    // What the lit terms can add to one color channel: the largest over R, G, B of the
+    // channel's largest diffuse or specular component of any material times the sum over
+    // lights of the channel's light color (a red light on a blue material reaches
+    // neither channel far), times 1/c0 for an attenuated light with c0 < 1 (the
     // attenuation's largest value, at d = 0). With c0 = 0 the attenuation has no
     // bound (it grows as 1/d or 1/d^2 towards the light) and the light counts with its
     // color alone. Precision budgets scale with it (shading/precision_budget.h).

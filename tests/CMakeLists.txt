@@ -38,6 +38,7 @@ shadecheck_add_test(test_far_lights raytrace raster scenes shading embree TBB::t
 shadecheck_add_test(test_light_order raytrace raster scenes shading embree TBB::tbb)
 shadecheck_add_test(test_compare_stats compare report)
 shadecheck_add_test(test_compare_classes compare report)
+shadecheck_add_test(test_gradient_excess compare)
 shadecheck_add_test(test_compare_detectors compare report)
 shadecheck_add_test(test_compare_idiff compare report)
 add_dependencies(test_compare_idiff shadecheck)  # the README's idiff table runs `shadecheck compare`

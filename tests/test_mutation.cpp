@@ -386,6 +386,49 @@ TEST(MutateCommand, AnUnreadSceneIsMarkedAndTheOthersRun) {
     EXPECT_EQ(j["killed"], 1);
 }
 
+// On the sheared box every visible face is lit (N.L > 0), so N.L unclamped moves only
+// three silhouette pixels that the rasterizer covers and the tracer does not (coverage:
+// no traced surface to compare with). Equivalent where the gates judge, said so, and the
+// change is kept apart from the one the gates can see.
+TEST(MutateCommand, AMutantThatMovesOnlyUnjudgedPixelsIsEquivalentThere) {
+    TempDir dir("mutate");
+    const std::string json = dir.file("mutate.json");
+    const std::string box = (kSource / "scenes/catalog/analytic/sheared-box.scene").string();
+    const auto result = runCommand(kBinary + " mutate " + box + " --mutants ndotl-not-clamped --json " + json);
+    EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
+    EXPECT_NE(result.out.find("analytic/sheared-box: equivalent where the gates judge; it moved only pixels they cannot"),
+              std::string::npos)
+        << result.out;
+    const nlohmann::json cell = nlohmann::json::parse(readWholeFile(json))["mutants"][0]["cells"][0];
+    EXPECT_EQ(cell["equivalent"], true);
+    EXPECT_GT(cell["largestChange"].get<double>(), 0.1) << cell;
+    EXPECT_LE(cell["judgedChange"].get<double>(), 1e-6) << cell;
+}
+
+// The scene's own radiance and lobe set the budget, not the catalog's: without their
+// expect lines, shininess 1e6 (whose old budget was 0.5 on every pixel) and lights of
+// 1e6 on channels the materials barely reflect kill what they can show.
+TEST(MutateCommand, TheBuiltInBudgetKillsOnGlossyAndBrightScenes) {
+    TempDir dir("mutate");
+    std::string scenes;
+    for (const char* name : {"shininess-1e6", "bright-lights"}) {
+        std::ifstream in(kSource / "scenes/catalog/stress" / (std::string(name) + ".scene"));
+        std::string line, text;
+        while (std::getline(in, line)) {
+            if (line.rfind("expect", 0) != 0) text += line + "\n";
+        }
+        scenes += " " + dir.write(std::string(name) + ".scene", text);
+    }
+    const std::string json = dir.file("mutate.json");
+    const auto result = runCommand(kBinary + " mutate" + scenes +
+                                   " --mutants ndotl-not-clamped,screen-space-interpolation --json " + json);
+    EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
+    const nlohmann::json j = nlohmann::json::parse(readWholeFile(json));
+    ASSERT_EQ(j["mutants"].size(), 2u);
+    EXPECT_EQ(j["mutants"][0]["cells"][0]["killed"], true) << "ndotl-not-clamped on shininess 1e6";
+    EXPECT_EQ(j["mutants"][1]["cells"][1]["killed"], true) << "screen-space-interpolation under bright lights";
+}
+
 TEST(MutateCommand, AnUnknownMutantIsAnInputError) {
     const auto result = runCommand(kBinary + " mutate " + kQuad + " --mutants no-such-bug");
     EXPECT_EQ(result.exitCode, 4) << result.out << result.err;

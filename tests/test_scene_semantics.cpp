@@ -203,6 +203,17 @@ TEST(Hw2Lights, MoreThanTheCoursesTenAreAllowed) {
     EXPECT_EQ(scene.lights.size(), 12u);
 }
 
+// What the lit terms can reach is taken channel by channel: a red light on a blue
+// material reaches neither channel far (the precision budget scales with it).
+TEST(LightingScale, IsTheLargestChannelsReach) {
+    Scene scene = parseBody("point 0 0 3 1 0 0\npoint 0 3 0 0 0 0.25\ndiffuse 0.5 0 2\nspecular 0 0.1 0\nsphere 0 0 0 1\n");
+    EXPECT_DOUBLE_EQ(scene.lightingScale(), 0.5);  // R: 0.5 x 1, G: 0.1 x 0, B: 2 x 0.25
+    scene = parseBody("directional 0 0 1 0 0 1\ndiffuse 1 0 0\nsphere 0 0 0 1\n");
+    EXPECT_DOUBLE_EQ(scene.lightingScale(), 0.0);
+    scene = parseBody("attenuation 0.25 0 0\npoint 0 0 3 1 1 1\ndiffuse 0.5 0.5 0.5\nsphere 0 0 0 1\n");
+    EXPECT_DOUBLE_EQ(scene.lightingScale(), 2.0);  // 1/c0 = 4: the attenuation's largest value
+}
+
 // ---------------------------------------------------------------------------------
 // hw3 lights: take the transform current when declared.
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "compare/compare.h"
 #include "compare/metrics.h"
 #include "raster/raster_renderer.h"
 #include "scenes/parser.h"
@@ -100,14 +101,37 @@ TEST(VerifyGates, CommandLineGatesNameAComparisonVerifyHas) {
 TEST(VerifyGates, BudgetGateQuotesTheFormulaItEvaluates) {
     const scenes::Scene scene = parse(header);
     const compare::Gate gate = verify::budgetGate(scene);
-    EXPECT_EQ(gate.value, shading::implementationErrorBudget(20.0, scene.lightingScale()));
+    // The gate holds the part every pixel gets; the specular part is compare's allowance.
+    EXPECT_EQ(gate.value, shading::implementationBudgetFloor(scene.lightingScale()));
+    EXPECT_EQ(shading::specularRelativeBudget(20.0), 20.0 * shading::budgetPerShininess);
     // The quoted text and the constants are one formula.
     const std::string formula = shading::implementationErrorBudgetFormula;
     double floor = 0.0, perShininess = 0.0;
-    ASSERT_EQ(std::sscanf(formula.c_str(), "budget (%lf + %lf s) max(A, 1)", &floor, &perShininess), 2) << formula;
+    ASSERT_EQ(std::sscanf(formula.c_str(), "budget %lf max(A, 1) + %lf s S", &floor, &perShininess), 2) << formula;
     EXPECT_EQ(floor, shading::budgetFloor);
     EXPECT_EQ(perShininess, shading::budgetPerShininess);
     EXPECT_EQ(gate.origin.rfind(formula, 0), 0u) << gate.origin;
+}
+
+// The implementation comparison allows each pixel 5e-7 s of its own specular term: a
+// case's result says so, and a scene of shininess 1e6 no longer gets a budget of 0.5 on
+// every pixel (the diffuse-only floor is judged at 1e-5).
+TEST(VerifyGates, TheSpecularShareIsThePixelsOwn) {
+    const scenes::Scene scene = parse(header + "shininess 1e6\nsphere 0 0 0 1\n");
+    verify::Verifier verifier;
+    verify::VerifySettings settings;
+    settings.modes = {scenes::ShadingMode::phong};
+    std::vector<verify::CaseFrames> frames;
+    const std::vector<compare::SuiteCase> cases = verifier.verify(scene, settings, &frames);
+    ASSERT_EQ(cases.size(), 1u);
+    EXPECT_EQ(cases[0].gates.at(0).gate.value, shading::budgetFloor);
+    ASSERT_EQ(cases[0].comparisons.at(0).name, "implementation");
+    // Recomputed from the frames: the excess with the allowance of 5e-7 s S.
+    compare::CompareOptions options;
+    options.specularRelativeError = shading::specularRelativeBudget(1e6);
+    const compare::Result again = compare::compare(frames[0].trace, frames[0].raster, options);
+    EXPECT_EQ(compare::metricValue(cases[0].comparisons[0].result, "interior.excess"),
+              compare::metricValue(again, "interior.excess"));
 }
 
 TEST(VerifyEffects, TheRasterizerShowsAttenuationAndSpotsOnly) {

@@ -82,7 +82,9 @@ compare::Gate budgetGate(const scenes::Scene& scene) {
     gate.comparison = "implementation";
     gate.metric = "interior.excess";
     gate.op = compare::GateOp::lessEqual;
-    gate.value = shading::implementationErrorBudget(scene.maxShininess(), scene.lightingScale());
+    // The part of the budget every pixel gets; the part relative to each pixel's specular
+    // term is compare's allowance (implementationCompareOptions).
+    gate.value = shading::implementationBudgetFloor(scene.lightingScale());
     // No pixel shows the same triangle in both frames (nothing covered, or triangles
     // smaller than the pixels everywhere): nothing to hold to the budget, said as a warning.
     gate.onUnmeasured = compare::Verdict::warn;

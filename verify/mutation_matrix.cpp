@@ -8,9 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "compare/gradient_excess.h"
 #include "compare/number_format.h"
 #include "image/aov.h"
 #include "report/json_report.h"
+#include "shading/precision_budget.h"
 #include "verify/clock.h"
 #include "verify/gates.h"
 #include "verify/verifier.h"
@@ -53,6 +55,34 @@ double largestDifference(const image::Frame& unmutated, const image::Frame& muta
         }
     }
     return largest;
+}
+
+// The mutant's change where the implementation gates can see it: on that comparison's
+// interior and continuous seam pixels (classes of trace M against the mutated raster M),
+// |mutated - unmutated| beyond what the gate allows any pixel anyway (the picture's slope
+// and the specular allowance, compare/gradient_excess.h). A change only on coverage
+// pixels (the tracer has no surface there to compare with) or within the slope no gate
+// can tell from the engines' own difference.
+double judgedChange(const image::Frame& unmutatedColor, const CaseFrames& mutated, const compare::SuiteCase& c,
+                    double specularRelativeError) {
+    const double anywhere = largestDifference(unmutatedColor, mutated.raster);
+    const auto implementation = std::find_if(c.comparisons.begin(), c.comparisons.end(),
+                                             [](const compare::NamedComparison& n) { return n.name == "implementation"; });
+    if (!std::isfinite(anywhere) || implementation == c.comparisons.end() ||
+        implementation->result.pixelClasses.empty()) {
+        return anywhere;
+    }
+    const std::vector<compare::PixelClass>& classes = implementation->result.pixelClasses;
+    const std::vector<std::string> color(image::aov::color.begin(), image::aov::color.end());
+    const compare::ChannelPlanes planes = compare::planesOf(unmutatedColor, mutated.raster, color);
+    const std::vector<float> allowance = compare::specularAllowance(mutated.trace, specularRelativeError);
+    double change = compare::largestExcess(planes, classes, compare::PixelClass::interior, {}, allowance).value_or(0.0);
+    const std::vector<std::uint8_t> continuous = compare::continuousSeams(mutated.trace, mutated.raster, classes);
+    if (!continuous.empty()) {
+        change = std::max(change, compare::largestExcess(planes, classes, compare::PixelClass::seam, continuous, allowance)
+                                      .value_or(0.0));
+    }
+    return change;
 }
 
 std::string matrixTable(const KillMatrix& matrix) {
@@ -201,8 +231,13 @@ KillMatrix runKillMatrix(const std::vector<SceneInput>& inputs, const std::vecto
                     compare::SuiteCase c = verifier.verifyMode(scene, *references[s], m, settings, &frames);
                     if (const compare::GateOutcome* breach = firstBreach(c)) cell.kill = Kill{c.name, *breach};
                     cell.largestChange = std::max(cell.largestChange, largestDifference(baseline[s][m], frames->raster));
+                    cell.judgedChange = std::max(
+                        cell.judgedChange, judgedChange(baseline[s][m], *frames, c,
+                                                        shading::specularRelativeBudget(scene.maxShininess())));
                 }
-                cell.equivalent = !cell.kill && cell.largestChange <= equivalenceTolerance(scene);
+                const double tolerance = equivalenceTolerance(scene);
+                cell.equivalent = !cell.kill && cell.judgedChange <= tolerance;
+                cell.unjudgedOnly = cell.equivalent && cell.largestChange > tolerance;
                 row.cells.push_back(std::move(cell));
             }
             matrix.rows.push_back(std::move(row));
@@ -244,7 +279,7 @@ std::string formatKillMatrix(const KillMatrix& matrix) {
     for (const MutantRow& row : matrix.rows) {
         out << "  " << row.mutant->name << ": " << row.mutant->description << "\n";
         if (row.equivalent()) {
-            out << "    EQUIVALENT on every scene: it changes no raster frame by more than a tenth of the budget\n";
+            out << "    EQUIVALENT on every scene: it moves no pixel the gates judge by more than a tenth of the budget\n";
         } else if (!row.killed()) {
             out << "    SURVIVED: it changes the picture and no gate catches it\n";
         }
@@ -255,7 +290,12 @@ std::string formatKillMatrix(const KillMatrix& matrix) {
                     << "\n";
             } else if (!cell.equivalent && matrix.scenes[s].error.empty()) {
                 out << "    " << matrix.scenes[s].label << ": survived, the raster color moved by "
-                    << compare::formatNumber(cell.largestChange, 3) << "\n";
+                    << compare::formatNumber(cell.judgedChange, 3) << " where the gates judge ("
+                    << compare::formatNumber(cell.largestChange, 3) << " anywhere)\n";
+            } else if (cell.unjudgedOnly) {
+                out << "    " << matrix.scenes[s].label << ": equivalent where the gates judge; it moved only pixels "
+                    << "they cannot (coverage, or within the slope), by up to " << compare::formatNumber(cell.largestChange, 3)
+                    << "\n";
             }
         }
     }
@@ -294,7 +334,8 @@ json killMatrixJson(const KillMatrix& matrix, const std::string& size) {
             json cell{{"scene", matrix.scenes[s].label},
                       {"killed", c.kill.has_value()},
                       {"equivalent", c.equivalent},
-                      {"largestChange", report::jsonNumber(c.largestChange)}};
+                      {"largestChange", report::jsonNumber(c.largestChange)},
+                      {"judgedChange", report::jsonNumber(c.judgedChange)}};
             if (!matrix.scenes[s].error.empty()) cell["error"] = true;
             if (const auto& kill = c.kill) {
                 cell["mode"] = kill->mode;

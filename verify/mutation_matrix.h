@@ -32,8 +32,12 @@ struct Kill {
 // and every gate passed: a hole in the gates).
 struct Cell {
     std::optional<Kill> kill;  // nullopt: not killed there, or the scene was not read
-    bool equivalent = false;
-    double largestChange = 0.0;  // of the raster color against the unmutated frame, any mode
+    bool equivalent = false;     // judgedChange within equivalenceTolerance
+    double largestChange = 0.0;  // of the raster color against the unmutated frame, any mode, any pixel
+    double judgedChange = 0.0;   // the same where the implementation gates judge, beyond their allowances
+    // Equivalent where the gates judge, though largestChange is beyond the tolerance: the
+    // bug moved only pixels no comparison with the tracer can judge.
+    bool unjudgedOnly = false;
 };
 
 struct MutantRow {

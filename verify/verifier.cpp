@@ -3,6 +3,7 @@
 
 #include "compare/compare.h"
 #include "raytrace/tracer.h"
+#include "shading/precision_budget.h"
 #include "verify/clock.h"
 #include "verify/gates.h"
 
@@ -21,14 +22,18 @@ TracedFrame traceTimed(const scenes::Scene& scene, raytrace::TraceShading shadin
     return {std::move(frame), msSince(start)};
 }
 
-compare::Result compareTimed(const image::Frame& reference, const image::Frame& test, double pixelThreshold,
-                             const compare::DetectorOptions& detectors, double& ms,
-                             compare::DetectorSet detect = compare::DetectorSet::shading) {
+compare::CompareOptions compareOptions(double pixelThreshold, const compare::DetectorOptions& detectors,
+                                       compare::DetectorSet detect = compare::DetectorSet::shading) {
     compare::CompareOptions options;
     options.detect = detect;
     options.thresholds.fail = pixelThreshold;
     options.thresholds.warn = pixelThreshold;
     options.detectors = detectors;
+    return options;
+}
+
+compare::Result compareTimed(const image::Frame& reference, const image::Frame& test,
+                             const compare::CompareOptions& options, double& ms) {
     Clock::time_point start = Clock::now();
     compare::Result result = compare::compare(reference, test, options);
     ms += msSince(start);
@@ -99,16 +104,21 @@ compare::SuiteCase Verifier::verifyMode(const scenes::Scene& scene, const SceneR
     if (exactWithEffects) c.timingsMs.emplace_back("trace effects", exactWithEffects->ms);
 
     double compareMs = 0.0;
+    compare::CompareOptions implementation = compareOptions(budget.value, settings.detectors);
+    implementation.specularRelativeError = shading::specularRelativeBudget(scene.maxShininess());
     c.comparisons.push_back({"implementation", "trace " + modeName, "raster " + modeName,
-                             compareTimed(trace.frame, rasterFrame, budget.value, settings.detectors, compareMs)});
+                             compareTimed(trace.frame, rasterFrame, implementation, compareMs)});
     c.comparisons.push_back({"model", "trace exact", "raster " + modeName,
-                             compareTimed(exact.frame, rasterFrame, visibleDifference, settings.detectors, compareMs)});
+                             compareTimed(exact.frame, rasterFrame, compareOptions(visibleDifference, settings.detectors),
+                                          compareMs)});
     if (exactWithEffects) {
         const std::string leftOut = scenes::toString(scene.effects.without(traced));
         c.comparisons.push_back({"effects", "trace exact with " + scenes::toString(scene.effects),
                                  "trace exact with " + scenes::toString(traced),
-                                 compareTimed(exactWithEffects->frame, exact.frame, visibleDifference,
-                                              settings.detectors, compareMs, compare::DetectorSet::effects)});
+                                 compareTimed(exactWithEffects->frame, exact.frame,
+                                              compareOptions(visibleDifference, settings.detectors,
+                                                             compare::DetectorSet::effects),
+                                              compareMs)});
         c.notes.push_back("left out of the traced images (the rasterizer cannot show them): " + leftOut +
                           "; what they add is comparison 'effects'");
     }
