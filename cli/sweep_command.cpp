@@ -71,7 +71,8 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
                         "Error for the plot, the Pareto front and --target-error: interior|overall . rms|max|p99")
         ->capture_default_str();
     command->add_option("--target-error", options->targetError,
-                        "Print the cheapest setting (raster time) whose error is at most this (linear radiance)");
+                        "Print the cheapest setting (raster time) whose error is at most this (linear radiance); "
+                        "exit 1 when no setting reaches it");
     command->add_option("--shininess", options->shininess,
                         "Run the highlight law instead: these shininess values on the scene's one sphere")
         ->delimiter(',');
@@ -126,8 +127,9 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
             const verify::SweepRow* best = verify::cheapestWithin(sweep, options->metric, *options->targetError);
             if (best) {
                 std::cout << "cheapest with " << options->metric << " <= " << *options->targetError << ": "
-                          << scenes::toString(best->mode) << " at tessellation " << best->level << " ("
-                          << best->triangles << " triangles), raster " << best->rasterMs << " ms, "
+                          << scenes::toString(best->mode)
+                          << (sweep.tessellationApplies ? " at tessellation " + std::to_string(best->level) : "")
+                          << " (" << best->triangles << " triangles), raster " << best->rasterMs << " ms, "
                           << options->metric << " " << *verify::errorOf(*best, options->metric) << "\n";
             } else {
                 std::cout << "no setting reaches " << options->metric << " <= " << *options->targetError << "\n";
@@ -142,7 +144,10 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
             });
         }
         outputs.commit();
-        exitCode = exitPass;
+        // A target nothing reaches is the warning of an idiff-style gate: exit 1.
+        const bool unreached =
+            options->targetError && !verify::cheapestWithin(sweep, options->metric, *options->targetError);
+        exitCode = unreached ? exitWarn : exitPass;
     });
 }
 

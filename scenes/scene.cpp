@@ -42,6 +42,11 @@ float Scene::maxShininess() const {
     return s;
 }
 
+bool Scene::tessellationApplies() const {
+    return std::any_of(objects.begin(), objects.end(),
+                       [](const Object& o) { return o.kind == ShapeKind::sphere || o.kind == ShapeKind::teapot; });
+}
+
 double Scene::lightingScale() const {
     glm::dvec3 material(0.0);
     for (const Object& object : objects) {

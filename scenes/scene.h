@@ -129,6 +129,9 @@ struct Scene {
     std::vector<Expectation> expectations;
 
     std::size_t triangleCount() const;
+    // Whether the tessellation level changes any mesh: the scene has a sphere or a
+    // teapot (cubes, triangles and OBJ meshes are the same at every level).
+    bool tessellationApplies() const;
     // The largest shininess of any object's material (0 for no objects).
     float maxShininess() const;
     // What the lit terms can add to one color channel: the largest over R, G, B of the

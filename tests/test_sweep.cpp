@@ -131,6 +131,35 @@ TEST(SweepCommand, WritesTheTableCsvJsonAndPlot) {
     EXPECT_EQ(runCommand(binary + " sweep " + missedHighlight + " --metric edge.rms").exitCode, 4);
 }
 
+// A scene of hw2 triangles and a cube has the same meshes at every level: one row per
+// mode, a note instead of a level to recommend, and a target nothing reaches is exit 1.
+TEST(SweepCommand, SaysWhenTessellationDoesNotApply) {
+    TempDir dir("sweep");
+    const std::string quad = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/analytic/quad-directional.scene";
+    auto r = runCommand(binary + " sweep " + quad + " --size 32x32 --modes gouraud,phong --tessellation 2,4,8 --repeat 1" +
+                        " --target-error 1 --json " + dir.file("s.json") + " --csv " + dir.file("s.csv"));
+    ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("tessellation does not apply: quad-directional.scene has no sphere or teapot"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(r.out.find("at tessellation"), std::string::npos) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(readWholeFile(dir.file("s.json")));
+    ASSERT_EQ(j["rows"].size(), 2u);
+    EXPECT_TRUE(j["rows"][0]["level"].is_null());
+    EXPECT_EQ(j["tessellation_applies"], false);
+    EXPECT_TRUE(j["note"].is_string());
+    EXPECT_NE(readWholeFile(dir.file("s.csv")).find("\ngouraud,,"), std::string::npos);
+
+    r = runCommand(binary + " sweep " + quad + " --size 32x32 --modes phong --repeat 1 --target-error 1e-12");
+    EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find("no setting reaches overall.rms <= 1e-12"), std::string::npos) << r.out;
+    // A sphere scene sweeps every level.
+    r = runCommand(binary + " sweep " + missedHighlight + " --size 32x32 --modes phong --tessellation 2,4 --repeat 1" +
+                   " --json " + dir.file("t.json"));
+    ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_EQ(nlohmann::json::parse(readWholeFile(dir.file("t.json")))["rows"].size(), 2u);
+}
+
 TEST(SweepCommand, TheHighlightLawMissesMoreOnCoarserMeshesAndTighterLobes) {
     TempDir dir("sweep");
     auto r = runCommand(binary + " sweep " + missedHighlight +

@@ -41,6 +41,9 @@ ErrorFigures figuresOf(const compare::ErrorStats& s) {
 // A table cell for a figure that may be missing (an empty class): "-".
 std::string tableFigure(std::optional<double> value) { return value ? compare::formatNumber(*value, 3) : "-"; }
 
+// The row's level, "-" where tessellation does not apply.
+std::string levelText(const SweepRow& row) { return row.level > 0 ? std::to_string(row.level) : "-"; }
+
 nlohmann::json number(std::optional<double> value) {
     return value ? report::jsonNumber(*value) : nlohmann::json(nullptr);
 }
@@ -65,16 +68,22 @@ void validate(const SweepOptions& options) {
 
 Sweep runSweep(const std::filesystem::path& scenePath, const SweepOptions& options, const Progress& progress) {
     validate(options);
-    Sweep sweep{scenePath.string(), options, {}};
+    Sweep sweep{scenePath.string(), options, true, {}};
     // Every level is parsed before anything is rendered: a bad scene fails at once.
     std::vector<scenes::Scene> scenes;
     for (int level : options.levels) {
         scenes::ParseOptions parse = options.parse;
         parse.tessellationLevel = level;
         scenes.push_back(scenes::parseSceneFile(scenePath, parse));
+        // Identical meshes at every level: one level is the whole sweep.
+        if (!scenes.front().tessellationApplies()) {
+            sweep.tessellationApplies = false;
+            break;
+        }
     }
+    const std::size_t levelCount = scenes.size();
     raster::RasterRenderer raster;
-    const std::size_t total = options.levels.size() * options.modes.size();
+    const std::size_t total = levelCount * options.modes.size();
     std::size_t done = 0;
     std::vector<SweepRow> rows(total);
     for (std::size_t l = 0; l < scenes.size(); ++l) {
@@ -85,9 +94,9 @@ Sweep runSweep(const std::filesystem::path& scenePath, const SweepOptions& optio
         const image::Frame exact = raytrace::trace(scene, exactOptions);
         for (std::size_t m = 0; m < options.modes.size(); ++m) {
             const ShadingMode mode = options.modes[m];
-            SweepRow& row = rows[m * options.levels.size() + l];
+            SweepRow& row = rows[m * levelCount + l];
             row.mode = mode;
-            row.level = options.levels[l];
+            row.level = sweep.tessellationApplies ? options.levels[l] : 0;
             row.triangles = scene.triangleCount();
 
             image::Frame rasterFrame = image::aov::makeRenderFrame(scene.width, scene.height);
@@ -180,6 +189,12 @@ const SweepRow* cheapestWithin(const Sweep& sweep, std::string_view metric, doub
     return best;
 }
 
+std::string tessellationNote(const Sweep& sweep) {
+    if (sweep.tessellationApplies) return "";
+    return "tessellation does not apply: " + std::filesystem::path(sweep.scene).filename().string() +
+           " has no sphere or teapot, so every level is the same mesh; one row per mode";
+}
+
 std::string formatTable(const Sweep& sweep, std::string_view metric) {
     std::ostringstream out;
     char line[256];
@@ -187,10 +202,13 @@ std::string formatTable(const Sweep& sweep, std::string_view metric) {
                   "triangles", "raster ms", "(setup)", "trace ms", "(build)", "int.rms", "int.max", "int.p99",
                   "all.rms", "missed", "lost", "pareto");
     out << sweep.scene << ": model error against trace exact; times: median of " << sweep.options.repeat
-        << " warm frames; pareto on raster time and " << metric << "\n" << line;
+        << " warm frames; pareto on raster time and " << metric << "\n";
+    if (!sweep.tessellationApplies) out << tessellationNote(sweep) << "\n";
+    out << line;
     for (const SweepRow& r : sweep.rows) {
-        std::snprintf(line, sizeof line, "%-8s %5d %9zu %11s %9s %11s %9s %9s %9s %9s %9s %6zu %9s %s\n",
-                      std::string(scenes::toString(r.mode)).c_str(), r.level, r.triangles, compare::formatFixed(r.rasterMs, 2).c_str(),
+        std::snprintf(line, sizeof line, "%-8s %5s %9zu %11s %9s %11s %9s %9s %9s %9s %9s %6zu %9s %s\n",
+                      std::string(scenes::toString(r.mode)).c_str(), levelText(r).c_str(), r.triangles,
+                      compare::formatFixed(r.rasterMs, 2).c_str(),
                       compare::formatFixed(r.rasterSetupMs, 1).c_str(), compare::formatFixed(r.traceMs, 2).c_str(), compare::formatFixed(r.traceSetupMs, 1).c_str(),
                       tableFigure(r.interior.rms).c_str(), tableFigure(r.interior.max).c_str(), tableFigure(r.interior.p99).c_str(),
                       tableFigure(r.overall.rms).c_str(), r.missedHighlights, tableFigure(r.specularEnergyLost).c_str(),
@@ -206,7 +224,7 @@ std::string toCsv(const Sweep& sweep) {
            "interior_p99,overall_rms,overall_max,overall_p99,missed_highlights,specular_energy_lost,pareto\n";
     auto cell = [](std::optional<double> v) { return v ? compare::formatNumber(*v, 9) : std::string(); };
     for (const SweepRow& r : sweep.rows) {
-        out << scenes::toString(r.mode) << "," << r.level << "," << r.triangles << "," << cell(r.rasterMs) << ","
+        out << scenes::toString(r.mode) << "," << (r.level > 0 ? std::to_string(r.level) : "") << "," << r.triangles << "," << cell(r.rasterMs) << ","
             << cell(r.rasterSetupMs) << "," << cell(r.traceMs) << "," << cell(r.traceSetupMs) << ","
             << cell(r.interior.rms) << "," << cell(r.interior.max) << "," << cell(r.interior.p99) << ","
             << cell(r.overall.rms) << "," << cell(r.overall.max) << "," << cell(r.overall.p99) << ","
@@ -219,7 +237,7 @@ std::string toJsonText(const Sweep& sweep, std::string_view metric) {
     nlohmann::json rows = nlohmann::json::array();
     for (const SweepRow& r : sweep.rows) {
         rows.push_back({{"mode", scenes::toString(r.mode)},
-                        {"level", r.level},
+                        {"level", r.level > 0 ? nlohmann::json(r.level) : nlohmann::json(nullptr)},
                         {"triangles", r.triangles},
                         {"raster_ms", r.rasterMs},
                         {"raster_setup_ms", r.rasterSetupMs},
@@ -236,6 +254,8 @@ std::string toJsonText(const Sweep& sweep, std::string_view metric) {
     nlohmann::json j = {{"schema", "shadecheck.sweep"}, {"version", 1},      {"scene", sweep.scene},
                         {"repeat", sweep.options.repeat}, {"modes", modes}, {"levels", sweep.options.levels},
                         {"pareto_metric", metric},       {"rows", rows}};
+    j["tessellation_applies"] = sweep.tessellationApplies;
+    j["note"] = sweep.tessellationApplies ? nlohmann::json(nullptr) : nlohmann::json(tessellationNote(sweep));
     return report::jsonText(j);
 }
 
@@ -246,7 +266,7 @@ std::vector<report::PlotSeries> plotSeries(const Sweep& sweep, std::string_view 
         for (const SweepRow& r : sweep.rows) {
             if (r.mode != mode) continue;
             std::optional<double> error = errorOf(r, metric);
-            s.points.push_back({r.rasterMs, error.value_or(0.0), std::to_string(r.level), r.paretoOptimal});
+            s.points.push_back({r.rasterMs, error.value_or(0.0), r.level > 0 ? levelText(r) : "", r.paretoOptimal});
         }
         series.push_back(std::move(s));
     }

@@ -41,7 +41,7 @@ struct ErrorFigures {
 
 struct SweepRow {
     scenes::ShadingMode mode = scenes::ShadingMode::phong;
-    int level = 0;
+    int level = 0;  // 0 when tessellation does not apply to the scene
     std::size_t triangles = 0;
     // Setup is the first frame (context on first use, program build, buffers): timed
     // apart. The frame times are the median of `repeat` warm frames into one reused
@@ -63,8 +63,14 @@ struct SweepRow {
 struct Sweep {
     std::string scene;  // the file
     SweepOptions options;
+    // false when the scene has no sphere or teapot: every level is the same mesh, so
+    // there is one row per mode (level 0) and no tessellation to recommend.
+    bool tessellationApplies = true;
     std::vector<SweepRow> rows;  // modes outer, levels inner, in the options' order
 };
+
+// One line saying that tessellation does not apply, and why; empty when it does.
+std::string tessellationNote(const Sweep& sweep);
 
 // Renders and measures every (mode, level). Throws what the parser throws for a bad
 // scene (scenes::SceneError), std::invalid_argument for bad options.
