@@ -1,5 +1,4 @@
 # The `shadecheck` command: argument parsing and wiring only.
-configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/version.h @ONLY)
 add_executable(shadecheck
   main.cpp
   info_command.cpp
@@ -14,5 +13,4 @@ add_executable(shadecheck
   report_command.cpp
 )
 shadecheck_include_root(TARGET shadecheck COMPONENT cli)
-target_include_directories(shadecheck PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(shadecheck PRIVATE verify raster raytrace report compare scenes image CLI11::CLI11 nlohmann_json::nlohmann_json)

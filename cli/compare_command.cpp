@@ -88,7 +88,11 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
         }
         std::cout << report::formatText(result, options->reference, options->test);
         using Path = std::filesystem::path;
-        if (!options->json.empty()) outputs.write(options->json, [&](const Path& file) { report::writeJson(result, file); });
+        if (!options->json.empty()) {
+            auto [referenceInput, testInput] = compare::recordPair(options->reference, options->test, frames);
+            const report::CompareRecord record{image::buildProvenance(), std::move(referenceInput), std::move(testInput)};
+            outputs.write(options->json, [&](const Path& file) { report::writeJson(result, file, &record); });
+        }
         if (!options->heatmap.empty()) {
             outputs.write(options->heatmap, [&](const Path& file) {
                 report::writeHeatmap(result, frames.reference, frames.test, file, options->heatmapOptions);

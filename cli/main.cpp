@@ -12,8 +12,8 @@
 #include "cli/report_command.h"
 #include "cli/sweep_command.h"
 #include "cli/verify_command.h"
-#include "cli/version.h"
 #include "image/image_error.h"
+#include "image/provenance.h"
 #include "scenes/scene_error.h"
 
 using namespace shadecheck;
@@ -26,7 +26,9 @@ int main(int argc, char** argv) {
                  "worst: 4 when any scene could not be read, even if others failed (the run is incomplete); their\n"
                  "reports are written all the same, a case per unread scene and mode with verdict 'error'.\n"
                  "Every output path is checked before any work; a command that stops writes none of its outputs."};
-    app.set_version_flag("--version", "shadecheck " SHADECHECK_VERSION);
+    const image::Provenance& build = image::buildProvenance();
+    app.set_version_flag("--version", "shadecheck " + *build.find("shadecheck.version") + " (commit " +
+                                          *build.find("shadecheck.commit") + ")");
     app.require_subcommand(1);
     int exitCode = cli::exitInternalError;
     cli::addInfoCommand(app, exitCode);

@@ -14,6 +14,7 @@
 #include "raster/raster_renderer.h"
 #include "raytrace/tracer.h"
 #include "scenes/parser.h"
+#include "verify/provenance.h"
 #include "verify/scene_reading.h"
 
 namespace shadecheck::cli {
@@ -41,6 +42,7 @@ image::Frame renderRaster(const scenes::Scene& scene, const RenderOptions& optio
     raster::RasterRenderer renderer;
     raster::RasterTimings timings;
     image::Frame frame = renderer.render(scene, mode, &timings);
+    image::addToMetadata(verify::rasterFrameProvenance(renderer, scene, mode), frame.metadata());
     if (options.time) {
         std::cout << "raster " << scenes::toString(mode) << " " << scene.width << "x" << scene.height << ", "
                   << scene.triangleCount() << " triangles: setup " << timings.setupMs << " ms, upload "
@@ -61,6 +63,7 @@ image::Frame renderTrace(const scenes::Scene& scene, const RenderOptions& option
     traceOptions.allowedEffects = parseEffectsList(options.effects);
     raytrace::TraceStats stats;
     image::Frame frame = raytrace::trace(scene, traceOptions, &stats);
+    image::addToMetadata(verify::traceFrameProvenance(scene, traceOptions), frame.metadata());
     if (options.time) {
         std::cout << "trace " << raytrace::toString(traceOptions.shading) << " " << scene.width << "x" << scene.height
                   << ", " << scene.triangleCount() << " triangles: build " << stats.buildMs << " ms, trace "

@@ -1,7 +1,10 @@
 // Reads the two images of a comparison at the same time.
 #pragma once
 
+#include <array>
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "image/frame.h"
 
@@ -20,5 +23,20 @@ struct FramePair {
 // (image::ImageError naming the path); when both fail, the reference's error, so the
 // message does not depend on which thread finished first.
 FramePair readPair(const std::filesystem::path& reference, const std::filesystem::path& test);
+
+// What a comparison knows of one input, for its record (README, "Provenance"): the path
+// as given, the SHA-256 of the file's bytes (`sha256sum` prints the same) and the
+// string attributes its header carried (an EXR's, a shadecheck render's provenance
+// among them; none for PNG or JPEG).
+struct InputRecord {
+    std::string path;
+    std::string sha256;
+    std::map<std::string, std::string> attributes;
+};
+
+// The records of a pair readPair read, both files hashed at once (a 48 MB EXR takes
+// about 0.2 s to hash here). Throws image::FileError when a file can no longer be read.
+std::array<InputRecord, 2> recordPair(const std::filesystem::path& reference, const std::filesystem::path& test,
+                                      const FramePair& frames);
 
 }  // namespace shadecheck::compare

@@ -10,6 +10,7 @@
 #include "compare/gate.h"
 #include "compare/result.h"
 #include "compare/verdict.h"
+#include "image/provenance.h"
 
 namespace shadecheck::compare {
 
@@ -32,6 +33,9 @@ struct SuiteCase {
     // Why the case could not be run, one line ("bad.scene:3:14: ..."); empty when it ran.
     // A case with an error has no comparisons, gates or timings.
     std::string error;
+    // What produced this case beyond what its run shares (SuiteReport::provenance): in
+    // verify, the scene file and its SHA-256, the shader sources' SHA-256.
+    image::Provenance provenance;
 
     // A case that could not be run, for the reports of a run that went on without it.
     static SuiteCase notRun(std::string suite, std::string name, std::string error);
@@ -52,6 +56,8 @@ void applyGates(SuiteCase& suiteCase, std::span<const Gate> gates);
 
 struct SuiteReport {
     std::vector<SuiteCase> cases;
+    // What produced every case of the run: the build, the machine, the engines.
+    image::Provenance provenance;
 
     Verdict verdict() const;  // the worst case verdict; pass for no cases
     std::size_t count(Verdict verdict) const;  // the cases with that verdict

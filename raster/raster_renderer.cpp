@@ -1,6 +1,7 @@
 #include "raster/raster_renderer.h"
 
 #include <chrono>
+#include <cstdlib>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "image/aov.h"
+#include "image/sha256.h"
 #include "raster/aov_targets.h"
 #include "raster/gl.h"
 #include "raster/gl_check.h"
@@ -173,6 +175,26 @@ void RasterRenderer::setMutation(const Mutation* mutation) {
     if (mutation) checkEdits(*mutation);
     activeMutation = mutation;
     if (context) context->programs.clear();
+}
+
+image::Provenance RasterRenderer::provenance() {
+    const GlContextInfo& info = ensureGlContext();
+    image::Provenance record;
+    record.set("gl.vendor", info.vendor);
+    record.set("gl.renderer", info.renderer);
+    record.set("gl.version", info.version);
+    record.set("gl.glsl_version", info.glslVersion);
+    const char* threads = std::getenv("LP_NUM_THREADS");
+    record.set("raster.threads", threads ? threads : "auto");
+    return record;
+}
+
+std::string RasterRenderer::shaderSha256(const scenes::Scene& scene, scenes::ShadingMode mode) const {
+    const StageSources sources = surfaceSources(programKeyFor(scene, programKindFor(mode)), activeMutation);
+    image::Sha256 hash;
+    hash.update(sources.vertex.text());
+    hash.update(sources.fragment.text());
+    return image::toHex(hash.digest());
 }
 
 image::Frame RasterRenderer::render(const scenes::Scene& scene, scenes::ShadingMode mode, RasterTimings* timings) {

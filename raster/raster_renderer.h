@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "image/frame.h"
+#include "image/provenance.h"
 #include "raster/shader_source.h"
 #include "scenes/scene.h"
 
@@ -70,6 +71,17 @@ public:
     // keeps the current mutation, when one of its edits does not apply.
     void setMutation(const Mutation* mutation);
     const Mutation* mutation() const { return activeMutation; }
+
+    // What this renderer's frames come from (README, "Provenance"): the GL context's
+    // gl.vendor, gl.renderer, gl.version (Mesa's version is in it) and gl.glsl_version;
+    // and raster.threads, llvmpipe's LP_NUM_THREADS or "auto" (one per CPU). Makes the
+    // context if needed. The same for every renderer: there is one context.
+    static image::Provenance provenance();
+
+    // The SHA-256 of the program render(scene, mode) compiles: its vertex stage's text
+    // followed by its fragment stage's, as handed to glShaderSource (the embedded GLSL,
+    // the specialisation's #defines and the planted mutation's edits).
+    std::string shaderSha256(const scenes::Scene& scene, scenes::ShadingMode mode) const;
 
 private:
     void draw(const scenes::Scene& scene, const ProgramKey& key, image::Frame& frame, RasterTimings* timings);

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <tbb/info.h>
+
 #include "image/aov.h"
 #include "raytrace/camera_rays.h"
 #include "raytrace/embree_device.h"
@@ -113,6 +115,32 @@ void Tracer::render(image::Frame& frame, TraceStats* stats) const {
         stats->buildMs = impl->buildMs;
         stats->traceMs = traceMs;
     }
+}
+
+image::Provenance provenance(const TraceOptions& options) {
+    static const image::Provenance device = [] {
+        const EmbreeDevice embree;
+        const auto property = [&](RTCDeviceProperty p) { return rtcGetDeviceProperty(embree.handle(), p); };
+        image::Provenance r;
+        r.set("embree.version", std::to_string(property(RTC_DEVICE_PROPERTY_VERSION_MAJOR)) + "." +
+                                    std::to_string(property(RTC_DEVICE_PROPERTY_VERSION_MINOR)) + "." +
+                                    std::to_string(property(RTC_DEVICE_PROPERTY_VERSION_PATCH)));
+        const bool native4 = property(RTC_DEVICE_PROPERTY_NATIVE_RAY4_SUPPORTED) != 0;
+        const bool native8 = property(RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) != 0;
+        const bool native16 = property(RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) != 0;
+        std::string packets = std::string(native4 ? "4 " : "") + (native8 ? "8 " : "") + (native16 ? "16 " : "");
+        r.set("embree.native_packets", packets.empty() ? "none" : packets.substr(0, packets.size() - 1));
+        r.set("embree.isa", native16  ? "avx512 (inferred from 16-wide packets)"
+                            : native8 ? "avx or avx2 (inferred from 8-wide packets)"
+                            : native4 ? "sse (inferred from 4-wide packets)"
+                                      : "unknown");
+        const ssize_t tasking = property(RTC_DEVICE_PROPERTY_TASKING_SYSTEM);
+        r.set("embree.tasking", tasking == 0 ? "internal" : tasking == 1 ? "TBB" : tasking == 2 ? "PPL" : "unknown");
+        return r;
+    }();
+    image::Provenance record = device;
+    record.set("trace.threads", std::to_string(options.threads > 0 ? options.threads : tbb::info::default_concurrency()));
+    return record;
 }
 
 image::Frame trace(const scenes::Scene& scene, const TraceOptions& options, TraceStats* stats) {

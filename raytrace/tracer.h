@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "image/frame.h"
+#include "image/provenance.h"
 #include "scenes/scene.h"
 
 namespace shadecheck::raytrace {
@@ -89,6 +90,13 @@ private:
 //   objectID: Object::id. Background: A = 0, ids -1, everything else 0.
 // In gouraud and flat modes the color and layers are the vertex values (interpolated,
 // or the provoking vertex's); shadows are still decided at the hit point.
+// What frames traced with options come from (README, "Provenance"): embree.version;
+// embree.native_packets, the packet widths Embree runs natively here; embree.isa, the
+// vector ISA those imply (Embree 3 has no property that names the ISA it chose, so this
+// is inferred: 16-wide needs its AVX-512 kernels, 8-wide AVX); embree.tasking; and
+// trace.threads, the threads that trace.
+image::Provenance provenance(const TraceOptions& options = {});
+
 image::Frame trace(const scenes::Scene& scene, const TraceOptions& options, TraceStats* stats = nullptr);
 
 }  // namespace shadecheck::raytrace

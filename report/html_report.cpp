@@ -343,6 +343,7 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase) {
     suiteNamed(suiteCase.suite).cases.push_back(cases.size());
     cases.push_back(jsonText(c, -1));
     verdicts.push_back(suiteCase.verdict());
+    caseRecords.emplace_back(suiteCase.suite + " [" + suiteCase.name + "]", suiteCase.provenance);
 }
 
 void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame& reference, const image::Frame& test,
@@ -412,6 +413,7 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame
     suiteNamed(suiteCase.suite).cases.push_back(cases.size());
     cases.push_back(jsonText(c, -1));
     verdicts.push_back(suiteCase.verdict());
+    caseRecords.emplace_back(suiteCase.suite + " [" + suiteCase.name + "]", suiteCase.provenance);
 }
 
 void HtmlReport::addFigure(const std::string& suite, std::string figureTitle, std::string svg) {
@@ -463,6 +465,24 @@ void HtmlReport::addAnimationFrame(std::size_t animation, std::span<const image:
     }
     a.frames.push_back(std::move(frame));
     a.captions.push_back(std::move(caption));
+}
+
+// The Provenance section: static markup (no script needed to read it), a table per record.
+std::string provenanceSection(const image::Provenance& run,
+                              const std::vector<std::pair<std::string, image::Provenance>>& cases) {
+    const auto table = [](const image::Provenance& record) {
+        std::string rows;
+        for (const auto& [key, value] : record.entries()) {
+            rows += "<tr><th>" + escapeMarkup(key) + "</th><td>" + escapeMarkup(value) + "</td></tr>\n";
+        }
+        return "<table class=\"provenance\">\n" + rows + "</table>\n";
+    };
+    std::string out = "<section id=\"provenance\">\n<h3>Provenance</h3>\n" + table(run);
+    for (const auto& [name, record] : cases) {
+        if (record.empty()) continue;
+        out += "<details><summary>" + escapeMarkup(name) + "</summary>\n" + table(record) + "</details>\n";
+    }
+    return out + "</section>";
 }
 
 std::string HtmlReport::html() const {
@@ -528,6 +548,7 @@ std::string HtmlReport::html() const {
                          {"STYLE", std::string(assets::reportCss)},
                          {"DATA", "<script type=\"application/json\" id=\"report-data\">" + scriptSafe(data) +
                                       "</script>\n" + payloads},
+                         {"PROVENANCE", provenanceSection(runRecord, caseRecords)},
                          {"SCRIPT", std::string(assets::reportJs)}});
 }
 

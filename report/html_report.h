@@ -15,6 +15,7 @@
 
 #include "compare/suite.h"
 #include "image/frame.h"
+#include "image/provenance.h"
 
 namespace shadecheck::report {
 
@@ -80,6 +81,10 @@ public:
 
     std::size_t caseCount() const { return cases.size(); }
 
+    // The run's provenance record (README, "Provenance"): the page's Provenance section
+    // shows it, then each case's own record (SuiteCase::provenance) as it was added.
+    void setProvenance(image::Provenance record) { runRecord = std::move(record); }
+
     // The page.
     std::string html() const;
     // html() written atomically; throws image::ImageError naming the path.
@@ -115,6 +120,8 @@ private:
     std::string title;
     std::vector<std::string> cases;  // each case's JSON text
     std::vector<compare::Verdict> verdicts;
+    image::Provenance runRecord;
+    std::vector<std::pair<std::string, image::Provenance>> caseRecords;  // "suite [name]", its record
     std::vector<Suite> suites;
     std::vector<Blob> blobs;
     std::map<std::string, std::size_t> blobIndex;  // description + payload -> index

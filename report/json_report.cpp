@@ -141,13 +141,29 @@ json toJson(const compare::Result& r) {
     return j;
 }
 
+json provenanceJson(const image::Provenance& record) {
+    json j = json::object();
+    for (const auto& [key, value] : record.entries()) j[key] = value;
+    return j;
+}
+
+json toJson(const compare::Result& result, const CompareRecord& record) {
+    json j = toJson(result);
+    j["provenance"] = provenanceJson(record.provenance);
+    const auto input = [](const compare::InputRecord& in) {
+        return json{{"path", in.path}, {"sha256", in.sha256}, {"attributes", in.attributes}};
+    };
+    j["inputs"] = {{"reference", input(record.reference)}, {"test", input(record.test)}};
+    return j;
+}
+
 std::string jsonText(const nlohmann::json& document, int indent) {
     std::string text = document.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
     return indent < 0 ? text : text + "\n";
 }
 
-void writeJson(const compare::Result& result, const std::filesystem::path& path) {
-    std::string text = jsonText(toJson(result));
+void writeJson(const compare::Result& result, const std::filesystem::path& path, const CompareRecord* record) {
+    std::string text = jsonText(record ? toJson(result, *record) : toJson(result));
     image::writeFileAtomically(path, [&text](std::ofstream& out, const std::filesystem::path&) {
         out << text;
     });

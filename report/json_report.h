@@ -7,7 +7,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "compare/read_pair.h"
 #include "compare/result.h"
+#include "image/provenance.h"
 
 namespace shadecheck::report {
 
@@ -33,8 +35,24 @@ nlohmann::json jsonNumber(double value);
 // ending in a newline.
 std::string jsonText(const nlohmann::json& document, int indent = 2);
 
-// Writes toJson(result), indented, atomically (a temporary file renamed into place).
-// Throws image::ImageError naming path when it cannot be written.
-void writeJson(const compare::Result& result, const std::filesystem::path& path);
+// A provenance record as a JSON object of strings, one key per entry (README,
+// "Provenance"; JSON objects have no order, so the record's is not kept).
+nlohmann::json provenanceJson(const image::Provenance& record);
+
+// What `compare` records of itself and its inputs beside the figures.
+struct CompareRecord {
+    image::Provenance provenance;  // the build and machine that measured
+    compare::InputRecord reference;
+    compare::InputRecord test;
+};
+
+// toJson(result) with "provenance" and "inputs" (report/json_schema.md) added.
+nlohmann::json toJson(const compare::Result& result, const CompareRecord& record);
+
+// Writes toJson(result), or with record toJson(result, *record), indented, atomically
+// (a temporary file renamed into place). Throws image::ImageError naming path when it
+// cannot be written.
+void writeJson(const compare::Result& result, const std::filesystem::path& path,
+               const CompareRecord* record = nullptr);
 
 }  // namespace shadecheck::report

@@ -130,11 +130,13 @@ nlohmann::json toJson(const compare::SuiteReport& report) {
                          {"comparisons", comparisons},
                          {"gates", gates},
                          {"timings_ms", timings},
-                         {"notes", c.notes}});
+                         {"notes", c.notes},
+                         {"provenance", provenanceJson(c.provenance)}});
     }
     return {{"schema", suiteSchemaName},
             {"version", suiteSchemaVersion},
             {"verdict", toString(report.verdict())},
+            {"provenance", provenanceJson(report.provenance)},
             {"cases", cases}};
 }
 
@@ -175,7 +177,18 @@ std::string toJunitXml(const compare::SuiteReport& report, const JunitOptions& o
         const std::string name = escapeMarkup(junitSuiteName(suite, options.root));
         std::size_t suiteFailures = 0, suiteErrors = 0;
         double suiteMs = 0.0;
-        std::string properties;  // a warned case's warnings, for readers of the suite
+        // The run's record, then each case's (named by its mode), then a warned case's
+        // warnings: testcase has no properties of its own in Jenkins' schema.
+        std::string properties;
+        const auto property = [&](const std::string& key, const std::string& value) {
+            properties += "      <property name=\"" + escapeMarkup(key) + "\" value=\"" + escapeMarkup(value) + "\"/>\n";
+        };
+        for (const auto& [key, value] : report.provenance.entries()) property("shadecheck.provenance." + key, value);
+        for (const compare::SuiteCase* c : cases) {
+            for (const auto& [key, value] : c->provenance.entries()) {
+                property("shadecheck.provenance." + c->name + "." + key, value);
+            }
+        }
         for (const compare::SuiteCase* c : cases) {
             suiteFailures += c->verdict() == Verdict::fail;
             suiteErrors += c->verdict() == Verdict::error;
@@ -185,8 +198,7 @@ std::string toJunitXml(const compare::SuiteReport& report, const JunitOptions& o
             for (const compare::GateOutcome& gate : c->gates) {
                 if (gate.verdict == Verdict::warn) warnings += (warnings.empty() ? "" : "; ") + gate.text;
             }
-            properties += "      <property name=\"shadecheck.warning." + escapeMarkup(c->name) + "\" value=\"" +
-                          escapeMarkup(warnings) + "\"/>\n";
+            property("shadecheck.warning." + c->name, warnings);
         }
         out << "  <testsuite name=\"" << name << "\" tests=\"" << cases.size() << "\" failures=\"" << suiteFailures
             << "\" errors=\"" << suiteErrors << "\" skipped=\"0\" time=\"" << seconds(suiteMs) << "\">\n";

@@ -42,8 +42,9 @@ std::string junitSuiteName(const std::string& suite, const std::filesystem::path
 // test keeps its name whatever its verdict), a <failure type="gate"> listing the
 // breached gates of a failed case, an <error type="input"> with the message of a case
 // not run; a warned case passes, its warnings first in its <system-out> and, for
-// machines, a property shadecheck.warning.NAME of its suite. Times in seconds. Valid
-// against tests/junit.xsd.
+// machines, a property shadecheck.warning.NAME of its suite; the suite's properties
+// also hold the run's provenance record (shadecheck.provenance.KEY) and each case's
+// (shadecheck.provenance.NAME.KEY). Times in seconds. Valid against tests/junit.xsd.
 std::string toJunitXml(const compare::SuiteReport& report, const JunitOptions& options = {});
 
 // Write atomically; throw image::ImageError naming the path when they cannot.

@@ -67,6 +67,14 @@ target_link_libraries(test_conformance PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_exr_io PRIVATE OpenEXR::OpenEXR)
 target_link_libraries(test_png_io PRIVATE PkgConfig::STB)
 shadecheck_add_test(test_colormap image)
+# Provenance (README, "Provenance"): the hash, the record, what the engines fill in, and
+# every command's outputs carrying it.
+shadecheck_add_test(test_sha256 image)
+shadecheck_add_test(test_provenance image)
+shadecheck_add_test(test_engine_provenance verify raster raytrace scenes embree)
+shadecheck_add_test(test_provenance_cli image)
+add_dependencies(test_provenance_cli shadecheck)
+target_link_libraries(test_provenance_cli PRIVATE nlohmann_json::nlohmann_json)
 shadecheck_add_test(test_diff_frame report)
 shadecheck_add_test(test_heatmap report)
 add_dependencies(test_heatmap shadecheck)  # its end-to-end test runs `shadecheck compare`

@@ -76,10 +76,12 @@ TEST(JunitCli, AWarnedCasePassesAndCarriesItsWarning) {
     ASSERT_NE(flat, std::string::npos) << xml;
     EXPECT_NE(xml.find("<system-out>WARNING: model.overall.max &lt; 0.01: measured 0.05", flat), std::string::npos)
         << xml;
-    EXPECT_TRUE(std::regex_search(xml, std::regex("<properties>\\s*<property name=\"shadecheck.warning.flat\" "
+    // Among the suite's properties, after the provenance record (README, "Provenance").
+    EXPECT_TRUE(std::regex_search(xml, std::regex("<properties>[\\s\\S]*<property name=\"shadecheck.warning.flat\" "
                                                   "value=\"model.overall.max &lt; 0.01: measured 0.05[0-9]* "
                                                   "\\(--warn-gate\\)\"/>\\s*</properties>")))
         << xml;
+    EXPECT_EQ(xml.find("shadecheck.warning.phong"), std::string::npos) << xml;
     const std::size_t phong = xml.find("name=\"phong\"");
     ASSERT_NE(phong, std::string::npos) << xml;
     EXPECT_EQ(xml.find("WARNING", phong), std::string::npos) << "phong passed: " << xml;

@@ -11,6 +11,7 @@ add_library(verify STATIC
   highlight_law.cpp
   light_orbit.cpp
   report_page.cpp
+  provenance.cpp
 )
 shadecheck_include_root(TARGET verify COMPONENT verify)
 target_link_libraries(verify PUBLIC compare report raster scenes image nlohmann_json::nlohmann_json

@@ -18,6 +18,7 @@
 #include "report/json_report.h"
 #include "scenes/camera.h"
 #include "scenes/tessellation.h"
+#include "verify/provenance.h"
 
 namespace shadecheck::verify {
 
@@ -191,7 +192,10 @@ std::string lawJsonText(const std::vector<HighlightLawRow>& rows, const std::str
                         {"missed_fraction", r.missedFraction},
                         {"peak_kept", r.peakKept}});
     }
-    nlohmann::json j = {{"schema", "shadecheck.highlight_law"}, {"version", 1}, {"scene", scene}, {"rows", list}};
+    image::Provenance record = runProvenance();
+    record.append(sceneProvenance(scene));
+    nlohmann::json j = {{"schema", "shadecheck.highlight_law"}, {"version", 1}, {"scene", scene}, {"rows", list},
+                        {"provenance", report::provenanceJson(record)}};
     return report::jsonText(j);
 }
 

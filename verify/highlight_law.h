@@ -56,6 +56,7 @@ std::vector<HighlightLawRow> runHighlightLaw(const std::filesystem::path& scene,
 
 std::string formatLawTable(const std::vector<HighlightLawRow>& rows);
 std::string lawCsv(const std::vector<HighlightLawRow>& rows);
+// With the run's provenance record and the scene file's (provenance.h) as "provenance".
 std::string lawJsonText(const std::vector<HighlightLawRow>& rows, const std::string& scene);
 
 // Fraction missed against n Delta^2 (log x), one line per shininess: if the law

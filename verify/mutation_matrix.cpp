@@ -13,6 +13,7 @@
 #include "report/json_report.h"
 #include "verify/clock.h"
 #include "verify/gates.h"
+#include "verify/provenance.h"
 #include "verify/verifier.h"
 
 namespace shadecheck::verify {
@@ -152,7 +153,10 @@ KillMatrix runKillMatrix(const std::vector<SceneInput>& inputs, const std::vecto
     const VerifySettings settings;  // verify's defaults: every mode, its effects and detectors
     KillMatrix matrix;
     matrix.modes = settings.modes.size();
-    for (std::size_t i = 0; i < inputs.size(); ++i) matrix.scenes.push_back({labels.at(i), inputs[i].path, inputs[i].error});
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        matrix.scenes.push_back({labels.at(i), inputs[i].path, inputs[i].error,
+                                 *sceneProvenance(inputs[i].path).find("scene.sha256")});
+    }
 
     // Only the scenes read are traced and run; the others' cells stay empty (and count
     // as equivalent, so that they make no mutant live).
@@ -164,6 +168,7 @@ KillMatrix runKillMatrix(const std::vector<SceneInput>& inputs, const std::vecto
     report("mutate: tracing", inputs.size(), inputs.size());
 
     Verifier verifier;
+    matrix.provenance = runProvenance();
     // The unmutated raster color per scene and mode, to tell an equivalent mutant.
     std::vector<std::vector<image::Frame>> baseline(inputs.size());
     for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -273,9 +278,13 @@ json killMatrixJson(const KillMatrix& matrix, const std::string& size) {
     j["schema"] = "shadecheck.mutate";
     j["version"] = 1;
     j["size"] = size.empty() ? json(nullptr) : json(size);
+    j["provenance"] = report::provenanceJson(matrix.provenance);
     j["scenes"] = json::array();
     for (const MatrixScene& s : matrix.scenes) {
-        j["scenes"].push_back({{"label", s.label}, {"file", s.file}, {"error", s.error.empty() ? json(nullptr) : json(s.error)}});
+        j["scenes"].push_back({{"label", s.label},
+                               {"file", s.file},
+                               {"sha256", s.sha256},
+                               {"error", s.error.empty() ? json(nullptr) : json(s.error)}});
     }
     j["baseline"] = {{"cases", matrix.baselineCases},
                      {"passed", matrix.falseAlarms.empty()},

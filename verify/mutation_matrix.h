@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/gate.h"
+#include "image/provenance.h"
 #include "raster/mutation.h"
 #include "scenes/scene.h"
 #include "verify/progress.h"
@@ -49,6 +50,7 @@ struct MatrixScene {
     std::string label;  // the matrix's name for it, sceneLabels()
     std::string file;
     std::string error;  // why it could not be read (its column is E); empty when it was
+    std::string sha256;  // of the file's bytes (provenance.h, sceneProvenance)
 };
 
 struct KillMatrix {
@@ -60,6 +62,7 @@ struct KillMatrix {
     std::vector<MutantRow> rows;
     std::size_t modes = 0;
     double seconds = 0.0;
+    image::Provenance provenance;  // the run's (provenance.h, runProvenance)
 
     std::size_t killed() const;  // mutants killed by some scene
     std::size_t live() const;    // mutants not equivalent on every scene read

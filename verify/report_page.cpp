@@ -7,6 +7,7 @@
 #include "compare/number_format.h"
 #include "report/svg_plot.h"
 #include "verify/light_orbit.h"
+#include "verify/provenance.h"
 #include "verify/sweep.h"
 
 namespace shadecheck::verify {
@@ -123,6 +124,8 @@ compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<Sce
                                  std::vector<std::string>& notes, const StagedProgress& progress) {
     compare::SuiteReport suite;
     Verifier verifier;
+    suite.provenance = runProvenance();
+    page.setProvenance(suite.provenance);
     for (const SceneInput& input : inputs) {
         if (!input.scene) {
             const std::vector<compare::SuiteCase> notRun = notRunCases(input, settings.modes);

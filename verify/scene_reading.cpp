@@ -3,6 +3,7 @@
 #include "image/image_error.h"
 #include "scenes/scene_error.h"
 #include "verify/gates.h"
+#include "verify/provenance.h"
 
 namespace shadecheck::verify {
 
@@ -37,6 +38,7 @@ std::vector<compare::SuiteCase> notRunCases(const SceneInput& input, const std::
     std::vector<compare::SuiteCase> cases;
     for (scenes::ShadingMode mode : modes) {
         cases.push_back(compare::SuiteCase::notRun(input.path, std::string(scenes::toString(mode)), input.error));
+        cases.back().provenance = sceneProvenance(input.path);  // a file that does not parse has bytes too
     }
     return cases;
 }

@@ -16,6 +16,7 @@
 #include "report/json_report.h"
 #include "scenes/tessellation.h"
 #include "verify/clock.h"
+#include "verify/provenance.h"
 
 namespace shadecheck::verify {
 
@@ -65,7 +66,8 @@ void validate(const SweepOptions& options) {
 
 Sweep runSweep(const std::filesystem::path& scenePath, const SweepOptions& options, const Progress& progress) {
     validate(options);
-    Sweep sweep{scenePath.string(), options, {}};
+    Sweep sweep{scenePath.string(), options, {}, runProvenance()};
+    sweep.provenance.append(sceneProvenance(scenePath.string()));
     // Every level is parsed before anything is rendered: a bad scene fails at once.
     std::vector<scenes::Scene> scenes;
     for (int level : options.levels) {
@@ -235,7 +237,8 @@ std::string toJsonText(const Sweep& sweep, std::string_view metric) {
     for (ShadingMode m : sweep.options.modes) modes.push_back(scenes::toString(m));
     nlohmann::json j = {{"schema", "shadecheck.sweep"}, {"version", 1},      {"scene", sweep.scene},
                         {"repeat", sweep.options.repeat}, {"modes", modes}, {"levels", sweep.options.levels},
-                        {"pareto_metric", metric},       {"rows", rows}};
+                        {"pareto_metric", metric},       {"rows", rows},
+                        {"provenance", report::provenanceJson(sweep.provenance)}};
     return report::jsonText(j);
 }
 

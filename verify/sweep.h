@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "compare/detector.h"
+#include "image/provenance.h"
 #include "report/svg_plot.h"
 #include "scenes/expect.h"
 #include "scenes/parser.h"
@@ -64,6 +65,7 @@ struct Sweep {
     std::string scene;  // the file
     SweepOptions options;
     std::vector<SweepRow> rows;  // modes outer, levels inner, in the options' order
+    image::Provenance provenance;  // the run's and the scene file's (provenance.h)
 };
 
 // Renders and measures every (mode, level). Throws what the parser throws for a bad

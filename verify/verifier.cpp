@@ -5,6 +5,7 @@
 #include "raytrace/tracer.h"
 #include "verify/clock.h"
 #include "verify/gates.h"
+#include "verify/provenance.h"
 
 namespace shadecheck::verify {
 
@@ -89,6 +90,7 @@ compare::SuiteCase Verifier::verifyMode(const scenes::Scene& scene, const SceneR
     compare::SuiteCase c;
     c.suite = scene.sourceName;
     c.name = std::string(scenes::toString(mode));
+    c.provenance = caseProvenance(scene, mode, raster);
     const std::string modeName = c.name;
 
     Clock::time_point start = Clock::now();

@@ -4,6 +4,7 @@
 #include <span>
 
 #include "report/diff_frame.h"
+#include "verify/provenance.h"
 #include "verify/report_page.h"
 
 namespace shadecheck::verify {
@@ -28,6 +29,8 @@ compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const V
                                   const CaseDrawings& drawings, image::OutputSet& outputs) {
     compare::SuiteReport suite;
     Verifier verifier;
+    suite.provenance = runProvenance();
+    if (drawings.page) drawings.page->setProvenance(suite.provenance);
     const bool drawn = !drawings.heatmap.empty() || !drawings.diff.empty() || drawings.page;
     std::vector<std::string> paths;
     for (const SceneInput& input : inputs) paths.push_back(input.path);

@@ -1,0 +1,135 @@
+// End to end: every result the commands write carries the provenance record (README,
+// "Provenance"), its scene hash checked against sha256sum of the file's bytes.
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "image/exr_io.h"
+#include "support/run_command.h"
+#include "support/temp_dir.h"
+
+namespace {
+
+using nlohmann::json;
+using shadecheck::test_support::CommandResult;
+using shadecheck::test_support::readWholeFile;
+using shadecheck::test_support::runCommand;
+using shadecheck::test_support::TempDir;
+
+const std::string binary = SHADECHECK_BINARY;
+const std::string quad = SHADECHECK_SOURCE_DIR "/scenes/catalog/analytic/quad-directional.scene";
+
+CommandResult shadecheck(const std::string& arguments) { return runCommand(binary + " " + arguments); }
+
+std::string sha256sum(const std::string& path) {
+    const CommandResult sum = runCommand("sha256sum '" + path + "'");
+    EXPECT_EQ(sum.exitCode, 0) << sum.err;
+    return sum.out.substr(0, 64);
+}
+
+// A copy of the quad scene in dir, so that the test may change it.
+std::string sceneCopy(const TempDir& dir, const std::string& extra = "") {
+    return dir.write("quad.scene", readWholeFile(quad) + extra);
+}
+
+void expectRunRecord(const json& record) {
+    for (const char* key : {"shadecheck.version", "shadecheck.commit", "build.compiler", "build.fp_flags", "host.cpu",
+                            "host.threads", "gl.renderer", "gl.version", "embree.version", "embree.isa",
+                            "trace.threads"}) {
+        ASSERT_TRUE(record.contains(key)) << key << " missing from " << record.dump();
+        EXPECT_FALSE(record[key].get<std::string>().empty()) << key;
+    }
+}
+
+TEST(ProvenanceCli, VerifysJsonJunitAndPageRecordTheRunAndEachCase) {
+    TempDir dir("provenance-verify");
+    const std::string scene = sceneCopy(dir);
+    const CommandResult run = shadecheck("verify '" + scene + "' --modes flat,phong --size 32x32 --json '" +
+                                         dir.file("v.json") + "' --junit '" + dir.file("v.xml") + "' --html '" +
+                                         dir.file("page") + "'");
+    ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+    const std::string hash = sha256sum(scene);
+
+    const json v = json::parse(readWholeFile(dir.file("v.json")));
+    expectRunRecord(v["provenance"]);
+    ASSERT_EQ(v["cases"].size(), 2u);
+    std::string shaders;
+    for (const json& c : v["cases"]) {
+        EXPECT_EQ(c["provenance"]["scene.file"], scene);
+        EXPECT_EQ(c["provenance"]["scene.sha256"], hash);
+        EXPECT_EQ(c["provenance"]["shader.sha256"].get<std::string>().size(), 64u);
+        shaders += c["provenance"]["shader.sha256"].get<std::string>() + " ";
+    }
+    EXPECT_NE(v["cases"][0]["provenance"]["shader.sha256"], v["cases"][1]["provenance"]["shader.sha256"]) << shaders;
+
+    const std::string junit = readWholeFile(dir.file("v.xml"));
+    EXPECT_NE(junit.find("<property name=\"shadecheck.provenance.phong.scene.sha256\" value=\"" + hash + "\"/>"),
+              std::string::npos) << junit;
+    EXPECT_NE(junit.find("<property name=\"shadecheck.provenance.gl.renderer\" value=\""), std::string::npos) << junit;
+    if (runCommand("command -v xmllint").exitCode == 0) {
+        const CommandResult valid = runCommand("xmllint --noout --schema '" SHADECHECK_SOURCE_DIR
+                                               "/tests/junit.xsd' '" + dir.file("v.xml") + "'");
+        EXPECT_EQ(valid.exitCode, 0) << valid.err;
+    }
+
+    const std::string page = readWholeFile(dir.file("page/index.html"));
+    const std::size_t section = page.find("<section id=\"provenance\">");
+    ASSERT_NE(section, std::string::npos);
+    EXPECT_NE(page.find("<th>scene.sha256</th><td>" + hash + "</td>", section), std::string::npos);
+    EXPECT_NE(page.find("<th>embree.version</th>", section), std::string::npos);
+}
+
+TEST(ProvenanceCli, ChangingTheSceneChangesItsRecordedHash) {
+    TempDir dir("provenance-change");
+    std::string hashes[2];
+    for (int i = 0; i < 2; ++i) {
+        const std::string scene = sceneCopy(dir, i == 0 ? "" : "# a comment changes the bytes, not the picture\n");
+        ASSERT_EQ(shadecheck("verify '" + scene + "' --modes phong --size 16x16 --quiet --json '" + dir.file("v.json") + "'").exitCode, 0);
+        hashes[i] = json::parse(readWholeFile(dir.file("v.json")))["cases"][0]["provenance"]["scene.sha256"];
+        EXPECT_EQ(hashes[i], sha256sum(scene));
+    }
+    EXPECT_NE(hashes[0], hashes[1]);
+}
+
+// A scene that does not parse still has bytes: its not-run cases record their hash.
+TEST(ProvenanceCli, ASceneNotRunStillRecordsItsFile) {
+    TempDir dir("provenance-bad");
+    const std::string bad = dir.write("bad.scene", "size 8 8\nsphere 0 0 nonsense 1\n");
+    ASSERT_EQ(shadecheck("verify '" + bad + "' --quiet --json '" + dir.file("v.json") + "'").exitCode, 4);
+    const json v = json::parse(readWholeFile(dir.file("v.json")));
+    expectRunRecord(v["provenance"]);
+    EXPECT_EQ(v["cases"][0]["provenance"]["scene.sha256"], sha256sum(bad));
+}
+
+TEST(ProvenanceCli, RendersCarryTheRecordInTheirExrHeader) {
+    TempDir dir("provenance-render");
+    const std::string scene = sceneCopy(dir);
+    const std::string hash = sha256sum(scene);
+    ASSERT_EQ(shadecheck("render '" + scene + "' --size 16x16 --engine raster --shading phong -o '" + dir.file("r.exr") + "'").exitCode, 0);
+    ASSERT_EQ(shadecheck("render '" + scene + "' --size 16x16 --engine trace --shading exact -o '" + dir.file("t.exr") + "'").exitCode, 0);
+    const auto raster = shadecheck::image::readExr(dir.file("r.exr")).metadata();
+    const auto trace = shadecheck::image::readExr(dir.file("t.exr")).metadata();
+    EXPECT_EQ(raster.at("provenance:scene.sha256"), hash);
+    EXPECT_EQ(trace.at("provenance:scene.sha256"), hash);
+    EXPECT_EQ(raster.at("provenance:shader.sha256").size(), 64u);
+    EXPECT_NE(raster.at("provenance:gl.version").find("Mesa"), std::string::npos);
+    EXPECT_FALSE(raster.contains("provenance:embree.version"));  // each frame names its own engine
+    EXPECT_FALSE(trace.at("provenance:embree.version").empty());
+    EXPECT_FALSE(trace.contains("provenance:gl.renderer"));
+    EXPECT_EQ(raster.at("provenance:shadecheck.commit"), trace.at("provenance:shadecheck.commit"));
+
+    // compare records both inputs: sha256sum of each file, and what their headers said.
+    ASSERT_EQ(shadecheck("compare '" + dir.file("t.exr") + "' '" + dir.file("r.exr") + "' --json '" + dir.file("c.json") + "' --fail 1").exitCode, 0);
+    const json c = json::parse(readWholeFile(dir.file("c.json")));
+    EXPECT_EQ(c["inputs"]["reference"]["path"], dir.file("t.exr"));
+    EXPECT_EQ(c["inputs"]["reference"]["sha256"], sha256sum(dir.file("t.exr")));
+    EXPECT_EQ(c["inputs"]["test"]["sha256"], sha256sum(dir.file("r.exr")));
+    EXPECT_NE(c["inputs"]["reference"]["sha256"], c["inputs"]["test"]["sha256"]);
+    EXPECT_EQ(c["inputs"]["test"]["attributes"]["provenance:scene.sha256"], hash);
+    EXPECT_EQ(c["inputs"]["test"]["attributes"]["shadecheck:engine"], "raster");
+    EXPECT_TRUE(c["provenance"].contains("shadecheck.commit"));
+    EXPECT_FALSE(c["provenance"].contains("gl.renderer"));  // compare runs no engine
+}
+
+}  // namespace
