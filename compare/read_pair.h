@@ -34,8 +34,9 @@ struct InputRecord {
     std::map<std::string, std::string> attributes;
 };
 
-// The records of a pair readPair read, both files hashed at once (a 48 MB EXR takes
-// about 0.2 s to hash here). Throws image::FileError when a file can no longer be read.
+// The records of a pair readPair read, both files hashed at once (two 92 MB EXRs add
+// 0.2 to 0.4 s to a 0.3 s comparison here). Throws image::FileError when a file can no
+// longer be read.
 std::array<InputRecord, 2> recordPair(const std::filesystem::path& reference, const std::filesystem::path& test,
                                       const FramePair& frames);
 

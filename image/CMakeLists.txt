@@ -1,4 +1,6 @@
-# Frames of named float channels, EXR and PNG/JPEG in and out.
+# Frames of named float channels, EXR and PNG/JPEG in and out; the provenance record
+# (here, the lowest installed library, so that report/ writes it knowing no engine) and
+# the SHA-256 it hashes files with.
 add_library(image STATIC
   frame.cpp
   plane_allocator.cpp

@@ -7,6 +7,11 @@
 
 #include "image/image_error.h"
 
+#if defined(__x86_64__)
+#include <cpuid.h>
+#include <immintrin.h>
+#endif
+
 namespace shadecheck::image {
 
 namespace {
@@ -62,9 +67,9 @@ std::uint32_t bigEndian32(const unsigned char* p) {
 
 }  // namespace
 
-Sha256::Sha256() : state(initialHash) {}
+namespace sha256_detail {
 
-void Sha256::compress(const unsigned char* block) {
+void compressPortable(State& state, const unsigned char* block) {
     using std::rotr;
     std::array<std::uint32_t, 64> w;  // the message schedule, 6.2.2 step 1
     for (int t = 0; t < 16; ++t) w[t] = bigEndian32(block + 4 * t);
@@ -90,16 +95,82 @@ void Sha256::compress(const unsigned char* block) {
         b = a;
         a = t1 + t2;
     }
-    const std::array<std::uint32_t, 8> add{a, b, c, d, e, f, g, h};
+    const State add{a, b, c, d, e, f, g, h};
     for (int i = 0; i < 8; ++i) state[i] += add[i];
 }
+
+#if defined(__x86_64__)
+bool shaExtensionsAvailable() {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    if (!__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
+    const bool sha = (b >> 29) & 1;  // CPUID.(EAX=7,ECX=0):EBX.SHA[bit 29]
+    if (!__get_cpuid(1, &a, &b, &c, &d)) return false;
+    const bool ssse3 = (c >> 9) & 1, sse41 = (c >> 19) & 1;
+    return sha && ssse3 && sse41;
+}
+
+// Intel's SHA extensions do two rounds per SHA256RNDS2, on the state split as ABEF and
+// CDGH (elements high to low); after two rounds the old ABEF is the new CDGH, so the
+// two registers swap roles each call. SHA256MSG1/MSG2 extend the schedule four words
+// at a time: W[t] = W[t-16] + s0(W[t-15]) + W[t-7] + s1(W[t-2]).
+__attribute__((target("sha,ssse3,sse4.1"))) void compressWithShaExtensions(State& state, const unsigned char* block) {
+    const __m128i byteSwap = _mm_set_epi8(12, 13, 14, 15, 8, 9, 10, 11, 4, 5, 6, 7, 0, 1, 2, 3);
+    __m128i abef = _mm_set_epi32(static_cast<int>(state[0]), static_cast<int>(state[1]),
+                                 static_cast<int>(state[4]), static_cast<int>(state[5]));
+    __m128i cdgh = _mm_set_epi32(static_cast<int>(state[2]), static_cast<int>(state[3]),
+                                 static_cast<int>(state[6]), static_cast<int>(state[7]));
+    const __m128i abefBefore = abef, cdghBefore = cdgh;
+    __m128i w[16];  // w[i] holds W[4i .. 4i+3], element 0 the first
+    for (int i = 0; i < 4; ++i) {
+        w[i] = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(block + 16 * i)), byteSwap);
+    }
+    for (int i = 4; i < 16; ++i) {
+        const __m128i partial = _mm_add_epi32(_mm_sha256msg1_epu32(w[i - 4], w[i - 3]),
+                                              _mm_alignr_epi8(w[i - 1], w[i - 2], 4));  // + W[4i-7 .. 4i-4]
+        w[i] = _mm_sha256msg2_epu32(partial, w[i - 1]);
+    }
+    for (int i = 0; i < 16; ++i) {
+        const __m128i k = _mm_loadu_si128(reinterpret_cast<const __m128i*>(roundConstants.data() + 4 * i));
+        const __m128i wk = _mm_add_epi32(w[i], k);
+        cdgh = _mm_sha256rnds2_epu32(cdgh, abef, wk);                          // rounds 4i, 4i+1
+        abef = _mm_sha256rnds2_epu32(abef, cdgh, _mm_shuffle_epi32(wk, 0x0E));  // rounds 4i+2, 4i+3
+    }
+    abef = _mm_add_epi32(abef, abefBefore);
+    cdgh = _mm_add_epi32(cdgh, cdghBefore);
+    std::array<std::uint32_t, 4> x, y;  // elements low to high: F E B A, H G D C
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(x.data()), abef);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(y.data()), cdgh);
+    state = {x[3], x[2], y[3], y[2], x[1], x[0], y[1], y[0]};
+}
+#else
+bool shaExtensionsAvailable() { return false; }
+void compressWithShaExtensions(State& state, const unsigned char* block) { compressPortable(state, block); }
+#endif
+
+}  // namespace sha256_detail
+
+namespace {
+
+// Decided once per process: the bits are the same either way (tests/test_sha256.cpp).
+void compress(sha256_detail::State& state, const unsigned char* block) {
+    static const bool fast = sha256_detail::shaExtensionsAvailable();
+    if (fast) {
+        sha256_detail::compressWithShaExtensions(state, block);
+    } else {
+        sha256_detail::compressPortable(state, block);
+    }
+}
+
+}  // namespace
+
+Sha256::Sha256() : state(initialHash) {}
 
 void Sha256::update(std::span<const unsigned char> bytes) {
     totalBytes += bytes.size();
     std::size_t i = 0;
     while (i < bytes.size()) {
         if (buffered == 0 && bytes.size() - i >= 64) {  // whole blocks straight from the input
-            compress(bytes.data() + i);
+            compress(state, bytes.data() + i);
             i += 64;
             continue;
         }
@@ -108,7 +179,7 @@ void Sha256::update(std::span<const unsigned char> bytes) {
         buffered += take;
         i += take;
         if (buffered == 64) {
-            compress(buffer.data());
+            compress(state, buffer.data());
             buffered = 0;
         }
     }

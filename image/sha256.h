@@ -22,8 +22,6 @@ public:
     std::array<std::uint8_t, 32> digest();
 
 private:
-    void compress(const unsigned char* block);
-
     std::array<std::uint32_t, 8> state;
     std::array<unsigned char, 64> buffer{};
     std::size_t buffered = 0;
@@ -37,5 +35,16 @@ std::string sha256Hex(std::string_view text);
 // The SHA-256 of a file's bytes, read in pieces. Throws FileError naming the path when
 // it cannot be opened or read.
 std::string fileSha256(const std::filesystem::path& path);
+
+// The compression function (FIPS 180-4, 6.2.2) two ways, exposed so that tests hold
+// one to the other: in portable C++, and with the x86 SHA extensions (SHA-NI), about 5x
+// faster, which Sha256 uses where the CPU has them (hashing compare's inputs, 2 x 92
+// MB, took 1.1 s portable). compressWithShaExtensions requires shaExtensionsAvailable().
+namespace sha256_detail {
+using State = std::array<std::uint32_t, 8>;
+void compressPortable(State& state, const unsigned char* block);
+bool shaExtensionsAvailable();
+void compressWithShaExtensions(State& state, const unsigned char* block);
+}  // namespace sha256_detail
 
 }  // namespace shadecheck::image

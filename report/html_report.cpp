@@ -467,6 +467,8 @@ void HtmlReport::addAnimationFrame(std::size_t animation, std::span<const image:
     a.captions.push_back(std::move(caption));
 }
 
+namespace {
+
 // The Provenance section: static markup (no script needed to read it), a table per record.
 std::string provenanceSection(const image::Provenance& run,
                               const std::vector<std::pair<std::string, image::Provenance>>& cases) {
@@ -484,6 +486,8 @@ std::string provenanceSection(const image::Provenance& run,
     }
     return out + "</section>";
 }
+
+}  // namespace
 
 std::string HtmlReport::html() const {
     compare::Verdict worst = compare::Verdict::pass;

@@ -43,6 +43,25 @@ TEST(Sha256, PiecesGiveTheWholeMessagesDigest) {
     }
 }
 
+// The SHA-NI path is what the vectors above ran through where the CPU has it; the
+// portable one must give the same state for any block and any state.
+TEST(Sha256, BothCompressionFunctionsAgree) {
+    namespace detail = shadecheck::image::sha256_detail;
+    if (!detail::shaExtensionsAvailable()) GTEST_SKIP() << "no SHA extensions: the vectors tested the portable path";
+    std::uint32_t seed = 12345;
+    const auto next = [&seed] { return seed = seed * 1664525u + 1013904223u; };  // any sequence will do
+    for (int n = 0; n < 2000; ++n) {
+        unsigned char block[64];
+        for (unsigned char& byte : block) byte = static_cast<unsigned char>(next() >> 24);
+        detail::State portable;
+        for (std::uint32_t& word : portable) word = next();
+        detail::State fast = portable;
+        detail::compressPortable(portable, block);
+        detail::compressWithShaExtensions(fast, block);
+        ASSERT_EQ(portable, fast) << "block " << n;
+    }
+}
+
 TEST(Sha256, AFilesHashIsSha256sums) {
     shadecheck::test_support::TempDir dir("sha256");
     std::string bytes;
