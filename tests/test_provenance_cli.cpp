@@ -132,4 +132,26 @@ TEST(ProvenanceCli, RendersCarryTheRecordInTheirExrHeader) {
     EXPECT_FALSE(c["provenance"].contains("gl.renderer"));  // compare runs no engine
 }
 
+// The other JSON results: the sweep's, the highlight law's and mutate's.
+TEST(ProvenanceCli, SweepLawAndMutateRecordTheRunAndTheScene) {
+    TempDir dir("provenance-others");
+    const std::string scene = sceneCopy(dir);
+    const std::string hash = sha256sum(scene);
+    ASSERT_EQ(shadecheck("sweep '" + scene + "' --tessellation 2 --repeat 1 --size 16x16 --json '" + dir.file("s.json") + "'").exitCode, 0);
+    const json sweep = json::parse(readWholeFile(dir.file("s.json")));
+    expectRunRecord(sweep["provenance"]);
+    EXPECT_EQ(sweep["provenance"]["scene.sha256"], hash);
+
+    const std::string sphere = dir.write("sphere.scene", readWholeFile(SHADECHECK_SOURCE_DIR "/scenes/catalog/artifacts/missed-highlight.scene"));
+    ASSERT_EQ(shadecheck("sweep '" + sphere + "' --shininess 10 --tessellation 4 --size 16x16 --json '" + dir.file("l.json") + "'").exitCode, 0);
+    const json law = json::parse(readWholeFile(dir.file("l.json")));
+    expectRunRecord(law["provenance"]);
+    EXPECT_EQ(law["provenance"]["scene.sha256"], sha256sum(sphere));
+
+    ASSERT_EQ(shadecheck("mutate '" + sphere + "' --mutants ndotl-not-clamped --size 32x32 --json '" + dir.file("m.json") + "'").exitCode, 0);
+    const json mutate = json::parse(readWholeFile(dir.file("m.json")));
+    expectRunRecord(mutate["provenance"]);
+    EXPECT_EQ(mutate["scenes"][0]["sha256"], sha256sum(sphere));
+}
+
 }  // namespace
