@@ -16,6 +16,7 @@
 #include "report/json_report.h"
 #include "scenes/tessellation.h"
 #include "verify/clock.h"
+#include "verify/provenance.h"
 
 namespace shadecheck::verify {
 
@@ -68,7 +69,8 @@ void validate(const SweepOptions& options) {
 
 Sweep runSweep(const std::filesystem::path& scenePath, const SweepOptions& options, const Progress& progress) {
     validate(options);
-    Sweep sweep{scenePath.string(), options, true, {}};
+    Sweep sweep{scenePath.string(), options, true, {}, runProvenance()};
+    sweep.provenance.append(sceneProvenance(scenePath.string()));
     // Every level is parsed before anything is rendered: a bad scene fails at once.
     std::vector<scenes::Scene> scenes;
     for (int level : options.levels) {
@@ -253,7 +255,8 @@ std::string toJsonText(const Sweep& sweep, std::string_view metric) {
     for (ShadingMode m : sweep.options.modes) modes.push_back(scenes::toString(m));
     nlohmann::json j = {{"schema", "shadecheck.sweep"}, {"version", 1},      {"scene", sweep.scene},
                         {"repeat", sweep.options.repeat}, {"modes", modes}, {"levels", sweep.options.levels},
-                        {"pareto_metric", metric},       {"rows", rows}};
+                        {"pareto_metric", metric},       {"rows", rows},
+                        {"provenance", report::provenanceJson(sweep.provenance)}};
     j["tessellation_applies"] = sweep.tessellationApplies;
     j["note"] = sweep.tessellationApplies ? nlohmann::json(nullptr) : nlohmann::json(tessellationNote(sweep));
     return report::jsonText(j);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "compare/detector.h"
+#include "image/provenance.h"
 #include "report/svg_plot.h"
 #include "scenes/expect.h"
 #include "scenes/parser.h"
@@ -67,6 +68,7 @@ struct Sweep {
     // there is one row per mode (level 0) and no tessellation to recommend.
     bool tessellationApplies = true;
     std::vector<SweepRow> rows;  // modes outer, levels inner, in the options' order
+    image::Provenance provenance;  // the run's and the scene file's (provenance.h)
 };
 
 // One line saying that tessellation does not apply, and why; empty when it does.
