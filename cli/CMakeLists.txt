@@ -4,6 +4,7 @@ add_executable(shadecheck
   main.cpp
   info_command.cpp
   scene_options.cpp
+  memory_option.cpp
   effects_option.cpp
   render_command.cpp
   compare_command.cpp

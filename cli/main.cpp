@@ -15,6 +15,7 @@
 #include "cli/version.h"
 #include "image/image_error.h"
 #include "scenes/scene_error.h"
+#include "verify/memory_budget.h"
 
 using namespace shadecheck;
 
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
         return code == 0 ? cli::exitPass : cli::exitInputError;
     } catch (const scenes::SceneError& error) {
         // file:line:col: message, as compilers print it, so editors can jump there.
+        std::cerr << error.what() << "\n";
+        return cli::exitInputError;
+    } catch (const verify::MemoryBudgetError& error) {  // refused before any work
         std::cerr << error.what() << "\n";
         return cli::exitInputError;
     } catch (const image::FileError& error) {  // an image, or any other file, unreadable or unwritable

@@ -8,6 +8,7 @@
 #include "cli/scene_options.h"
 #include "image/output_set.h"
 #include "report/json_report.h"
+#include "verify/memory_budget.h"
 #include "verify/mutation_matrix.h"
 #include "verify/scene_reading.h"
 
@@ -49,6 +50,7 @@ void addMutateCommand(CLI::App& app, int& exitCode) {
         image::OutputSet outputs;
         outputs.check(options->json);
         const std::vector<verify::SceneInput> inputs = options->parse.readSceneBatch(options->scenes);
+        options->parse.memory.check(verify::estimateMutate(inputs, verify::VerifySettings{}));
 
         StagedProgressBar progress;  // on a terminal only (DESIGN.md: long work is quiet in CI)
         const verify::KillMatrix matrix = verify::runKillMatrix(

@@ -14,6 +14,7 @@
 #include "raster/raster_renderer.h"
 #include "raytrace/tracer.h"
 #include "scenes/parser.h"
+#include "verify/memory_budget.h"
 #include "verify/scene_reading.h"
 
 namespace shadecheck::cli {
@@ -104,6 +105,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         outputs.check(options->output);
         outputs.check(options->png);
         scenes::Scene scene = verify::readScene(options->scene.path, options->scene.parseOptions());
+        options->scene.memory.check(verify::estimateRender(scene, raster, !options->png.empty()));
         image::Frame frame = raster ? renderRaster(scene, *options) : renderTrace(scene, *options);
         frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
         const auto compression = options->compression == "none" ? image::ExrCompression::none : image::ExrCompression::zip;

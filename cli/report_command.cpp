@@ -10,6 +10,7 @@
 #include "image/output_set.h"
 #include "report/suite_report.h"
 #include "scenes/tessellation.h"
+#include "verify/memory_budget.h"
 #include "verify/report_page.h"
 #include "verify/scene_reading.h"
 
@@ -61,6 +62,7 @@ void addReportCommand(CLI::App& app, int& exitCode) {
         outputs.check(verify::reportPagePath(options->output), true);
         const scenes::ParseOptions parseOptions = options->parse.parseOptions();
         const std::vector<verify::SceneInput> inputs = options->parse.readSceneBatch(options->scenes);
+        options->parse.memory.check(verify::estimateVerify(inputs, settings, {.page = true}));
         const verify::ReportExtras extras{options->sweep, options->orbitFrames, options->orbitTessellation, parseOptions};
 
         report::HtmlReport page("shadecheck report");

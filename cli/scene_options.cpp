@@ -20,6 +20,7 @@ void SceneOptions::addParseOptionsTo(CLI::App& command, bool withTessellation) {
             ->check(CLI::Range(1, scenes::maxTessellationLevel));
     }
     command.add_option("--size", size, "Image size WxH, overriding the scene's 'size'");
+    memory.addTo(command);
 }
 
 scenes::ParseOptions SceneOptions::parseOptions() const {

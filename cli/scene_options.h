@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/memory_option.h"
 #include "scenes/parser.h"
 #include "verify/scene_reading.h"
 
@@ -17,10 +18,11 @@ struct SceneOptions {
     std::string dialect;  // "", "hw2" or "hw3"
     std::optional<int> tessellation;
     std::string size;  // "WxH" or ""
+    MemoryLimitOption memory;
 
     // The scene argument and the options below.
     void addTo(CLI::App& command);
-    // --dialect, --tessellation, --size only, for commands that read several scenes;
+    // --dialect, --tessellation, --size and --memory-limit, for commands that read several scenes;
     // without --tessellation for those that take a list of levels.
     void addParseOptionsTo(CLI::App& command, bool withTessellation = true);
     // Throws CLI::ValidationError for a malformed --size.

@@ -36,6 +36,7 @@ void runLaw(const SweepCommandOptions& options, image::OutputSet& outputs, int& 
     law.levels = options.levels;
     law.positionsPerSide = options.positions;
     law.parse = options.scene.parseOptions();
+    law.checkMemory = [&options](const verify::MemoryEstimate& e) { options.scene.memory.check(e); };
     std::vector<verify::HighlightLawRow> rows;
     {
         ProgressBar bar("highlight law");
@@ -109,6 +110,7 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
         sweepOptions.levels = options->levels;
         sweepOptions.repeat = options->repeat;
         sweepOptions.parse = options->scene.parseOptions();
+        sweepOptions.checkMemory = [&options](const verify::MemoryEstimate& e) { options->scene.memory.check(e); };
         try {
             verify::validate(sweepOptions);
         } catch (const std::invalid_argument& error) {

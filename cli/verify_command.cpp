@@ -10,6 +10,7 @@
 #include "report/heatmap.h"
 #include "report/suite_report.h"
 #include "verify/gates.h"
+#include "verify/memory_budget.h"
 #include "verify/report_page.h"
 #include "verify/scene_reading.h"
 #include "verify/verify_run.h"
@@ -118,6 +119,8 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
         }
         if (!options->html.empty()) outputs.check(verify::reportPagePath(options->html), true);
         const std::vector<verify::SceneInput> inputs = options->parse.readSceneBatch(options->scenes);
+        options->parse.memory.check(verify::estimateVerify(
+            inputs, settings, {!options->heatmap.empty(), !options->diff.empty(), !options->html.empty()}));
         report::HtmlReport page("shadecheck verify");
         const verify::CaseDrawings drawings{options->heatmap, options->diff, options->html.empty() ? nullptr : &page,
                                             options->heatmapOptions};

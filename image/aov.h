@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string_view>
 
 #include "image/frame.h"
@@ -38,5 +39,11 @@ inline constexpr std::string_view sceneKey = "shadecheck:scene";      // the sce
 
 // A width x height frame with every channel above, in this order, set to background.
 Frame makeRenderFrame(int width, int height);
+
+// How many channels makeRenderFrame adds, and so what a render frame holds per pixel:
+// the memory budget (verify/memory_budget.h) counts frames with it.
+inline constexpr std::size_t renderChannelCount =
+    color.size() + 1 + ambient.size() + diffuse.size() + specular.size() + normal.size() + position.size() + 3;
+inline constexpr std::size_t renderFrameBytesPerPixel = renderChannelCount * sizeof(float);
 
 }  // namespace shadecheck::image::aov

@@ -165,6 +165,13 @@ struct RasterRenderer::Context {
 RasterRenderer::RasterRenderer() = default;
 RasterRenderer::~RasterRenderer() = default;
 
+std::size_t RasterRenderer::targetBytesPerPixel() {
+    constexpr std::size_t rgba = 4 * sizeof(float);
+    return aovTargets.size() * rgba + sizeof(float) + rgba;  // attachments, depth, readback staging
+}
+
+std::size_t RasterRenderer::meshBytes(const scenes::Scene& scene) { return SceneBuffers::bytesFor(scene); }
+
 std::size_t RasterRenderer::programCount() const {
     return context ? context->programs.size() : 0;
 }

@@ -1,6 +1,7 @@
 // The OpenGL (GLSL 3.30 core on OSMesa/llvmpipe) renderer: flat, Gouraud and Phong.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 
 #include "image/frame.h"
@@ -59,6 +60,13 @@ public:
     // P and Z. Throws std::invalid_argument for a kind that is not a baseline.
     void renderBaseline(const scenes::Scene& scene, image::Frame& frame, RasterTimings* timings = nullptr,
                         ProgramKind kind = ProgramKind::baseline);
+
+    // What a renderer holds, for the memory budget (verify/memory_budget.h): per pixel,
+    // the render targets (aovTargets' RGBA32F attachments and the float depth, kept
+    // between renders) and the staging of one attachment's readback; for a scene, its
+    // vertices and indices on our side and again in the driver's buffers.
+    static std::size_t targetBytesPerPixel();
+    static std::size_t meshBytes(const scenes::Scene& scene);
 
     // How many distinct programs this renderer has built (its cache's size).
     std::size_t programCount() const;

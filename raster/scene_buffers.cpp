@@ -1,5 +1,7 @@
 #include "raster/scene_buffers.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -87,6 +89,16 @@ void SceneBuffers::upload(const scenes::Scene& scene, bool rotateTriangleNormals
     fill(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t), indices.data(), indexCapacity);
     glBindVertexArray(0);
     checkGl("uploading the scene's meshes");
+}
+
+std::size_t SceneBuffers::bytesFor(const scenes::Scene& scene) {
+    std::size_t bytes = 0;
+    for (const scenes::Object& object : scene.objects) {
+        const std::size_t triangles = object.mesh.triangles.size();
+        const std::size_t vertices = std::max(object.mesh.positions.size(), 3 * triangles);
+        bytes += vertices * sizeof(Vertex) + 3 * triangles * sizeof(std::uint32_t);
+    }
+    return 2 * bytes;
 }
 
 void SceneBuffers::bind() const {

@@ -37,6 +37,10 @@ public:
     // corner k with the position of corner k and the normal of corner k + 1 (mod 3).
     void upload(const scenes::Scene& scene, bool rotateTriangleNormals = false);
 
+    // What upload holds for the scene, in staging and again in the GL buffers: an upper
+    // bound, counting rotateTriangleNormals' three vertices per triangle.
+    static std::size_t bytesFor(const scenes::Scene& scene);
+
     void bind() const;
     const std::vector<DrawRange>& ranges() const { return drawRanges; }
 

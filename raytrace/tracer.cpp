@@ -115,6 +115,19 @@ void Tracer::render(image::Frame& frame, TraceStats* stats) const {
     }
 }
 
+std::size_t tracerBytes(const scenes::Scene& scene) {
+    std::size_t bytes = 0;
+    for (const scenes::Object& object : scene.objects) {
+        const std::size_t vertices = object.mesh.positions.size();
+        const std::size_t triangles = object.mesh.triangles.size();
+        // EyeObject: positions, normals, triangles, corner normals; Embree: vertices, indices.
+        bytes += vertices * 2 * sizeof(glm::vec3) + triangles * (sizeof(glm::uvec3) + sizeof(EyeObject::CornerNormals));
+        bytes += (vertices + 1) * sizeof(glm::vec3) + triangles * sizeof(glm::uvec3);
+        bytes += triangles * bvhBytesPerTriangle;
+    }
+    return bytes;
+}
+
 image::Frame trace(const scenes::Scene& scene, const TraceOptions& options, TraceStats* stats) {
     Tracer tracer(scene, options);
     return tracer.render(stats);

@@ -1,6 +1,7 @@
 // The Embree ray tracer: the shared formulas at the true hit point, every shading mode.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -75,6 +76,14 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl;
 };
+
+// What a Tracer holds for a scene besides its frame, for the memory budget
+// (verify/memory_budget.h): each mesh's eye-space copy (EyeObject), Embree's vertex and
+// index buffers, and the BVH with its build's temporaries, bvhBytesPerTriangle.
+// Embree's BVH4 over triangle4 leaves with medium quality: about 60 bytes a triangle,
+// and its primitive references (32 bytes each, twice while it splits) during the build.
+inline constexpr std::size_t bvhBytesPerTriangle = 128;
+std::size_t tracerBytes(const scenes::Scene& scene);
 
 // Renders the scene at scene.width x scene.height into a frame with the channels of
 // image/aov.h; the frame's metadata names the effects simulated. What the layers hold:

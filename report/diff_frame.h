@@ -2,6 +2,7 @@
 // for `shadecheck compare --diff FILE.exr`.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string_view>
 #include <vector>
@@ -40,6 +41,13 @@ image::Frame diffFrame(const compare::Result& result, const image::Frame& refere
 // diffFrame written as a ZIP EXR, atomically. Throws image::ImageError naming path when
 // it cannot be written, or when diffFrame refuses the channels (a property of the input
 // files, so reported as one).
+// What writeDiff allocates per pixel, for a caller's memory budget, comparing
+// `channels` channels: the errors (double) and their magnitude (float), the diff frame
+// (each channel, error and class, float).
+constexpr std::size_t diffBytesPerPixel(std::size_t channels) {
+    return sizeof(double) + sizeof(float) + (channels + 2) * sizeof(float);
+}
+
 void writeDiff(const compare::Result& result, const image::Frame& reference, const image::Frame& test,
                const std::filesystem::path& path);
 

@@ -2,6 +2,7 @@
 // outlined and labelled, and a legend; written as PNG for `compare --heatmap FILE.png`.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 
 #include "compare/result.h"
@@ -42,6 +43,11 @@ Heatmap renderHeatmap(const compare::Result& result, const image::Frame& referen
 
 // renderHeatmap written as an 8-bit RGB PNG, atomically: image::ImageError naming png
 // when it cannot be written, and then no file (nor a partial one) is left there.
+// What writeHeatmap allocates per frame pixel, for a caller's memory budget: the errors
+// (double), the canvas and its PNG (RGB, at zoom 1: a frame below the canvas's minimum
+// width is enlarged, to a canvas of a fixed size).
+inline constexpr std::size_t heatmapBytesPerPixel = sizeof(double) + 3 + 3 + 2;
+
 void writeHeatmap(const compare::Result& result, const image::Frame& reference,
                   const image::Frame& test, const std::filesystem::path& png,
                   const HeatmapOptions& options = {});

@@ -55,6 +55,14 @@ public:
     // A case without frames: its statistics and gates only.
     void addCase(const compare::SuiteCase& suiteCase);
 
+    // The page's memory per frame pixel, for a caller's budget: what it keeps of each case
+    // with frames (both frames' shown channels, at most 12, and the error as halves, the
+    // class byte, the heat map's RGB; base64 of data zlib cannot make larger than 0.1%),
+    // and what one addCase allocates while it encodes (one frame's halves, packed,
+    // compressed and in base64, the errors as double, float and half).
+    static constexpr std::size_t keptBytesPerCasePixel = (2 * 12 * 2 + 2 + 1 + 3) * 4 / 3 + 1;
+    static constexpr std::size_t encodingBytesPerPixel = 12 * 2 * 3 + 12 * 2 * 4 / 3 + sizeof(double) + sizeof(float) + 2;
+
     // An SVG document (svgPlot's text, svg_plot.h) shown with a suite's cases, under a
     // title. Throws std::invalid_argument unless svg starts with "<svg".
     void addFigure(const std::string& suite, std::string title, std::string svg);

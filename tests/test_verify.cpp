@@ -127,10 +127,15 @@ TEST(Verifier, ACaseHasItsComparisonsAndGatesInOrder) {
     settings.modes = {scenes::ShadingMode::gouraud, scenes::ShadingMode::phong};
     settings.gates = {verify::parseCommandLineGate("overall.max <= 10", compare::Verdict::warn, "--warn-gate")};
     verify::Verifier verifier;
-    std::vector<verify::CaseFrames> frames;
-    const std::vector<compare::SuiteCase> cases = verifier.verify(scene, settings, &frames);
+    std::vector<std::string> drawn;  // each case's frames are handed over as it is done
+    const auto sink = [&drawn, &scene](const compare::SuiteCase& c, const verify::CaseFrames& frames) {
+        EXPECT_EQ(frames.raster.width(), scene.width);
+        EXPECT_EQ(frames.exact.width(), scene.width);
+        drawn.push_back(c.name);
+    };
+    const std::vector<compare::SuiteCase> cases = verifier.verify(scene, settings, sink);
     ASSERT_EQ(cases.size(), 2u);
-    ASSERT_EQ(frames.size(), 2u);
+    EXPECT_EQ(drawn, (std::vector<std::string>{"gouraud", "phong"}));
     for (const compare::SuiteCase& c : cases) {
         ASSERT_EQ(c.comparisons.size(), 3u);
         EXPECT_EQ(c.comparisons[0].name, "implementation");

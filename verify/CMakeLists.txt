@@ -3,6 +3,7 @@
 # build on it. The `shadecheck` command wires options to these calls.
 add_library(verify STATIC
   gates.cpp
+  memory_budget.cpp
   scene_reading.cpp
   verifier.cpp
   verify_run.cpp

@@ -100,6 +100,14 @@ compare::Gate seamGate(const scenes::Scene& scene) {
 }
 
 compare::GateOutcome finiteFramesOutcome(std::initializer_list<std::pair<const char*, const image::Frame*>> frames) {
+    std::vector<NonFiniteFinding> findings;
+    for (const auto& [name, frame] : frames) {
+        if (frame) findings.emplace_back(name, compare::findNonFinite(*frame));
+    }
+    return finiteFramesOutcome(findings);
+}
+
+compare::GateOutcome finiteFramesOutcome(const std::vector<NonFiniteFinding>& findings) {
     compare::GateOutcome outcome;
     outcome.gate.metric = "non_finite_values";
     outcome.gate.op = compare::GateOp::equal;
@@ -107,13 +115,12 @@ compare::GateOutcome finiteFramesOutcome(std::initializer_list<std::pair<const c
     outcome.gate.origin = "built in";
     double total = 0.0;
     std::string first;
-    for (const auto& [name, frame] : frames) {
-        if (!frame) continue;
-        if (auto found = compare::findNonFinite(*frame)) {
+    for (const auto& [name, found] : findings) {
+        if (found) {
             total += static_cast<double>(found->values);
             if (first.empty()) {
-                first = std::string(name) + " " + found->channel + " = " + compare::formatNumber(found->value) +
-                        " at (" + std::to_string(found->x) + ", " + std::to_string(found->y) + ")";
+                first = name + " " + found->channel + " = " + compare::formatNumber(found->value) + " at (" +
+                        std::to_string(found->x) + ", " + std::to_string(found->y) + ")";
             }
         }
     }

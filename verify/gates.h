@@ -3,12 +3,14 @@
 #pragma once
 
 #include <initializer_list>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "compare/finite_check.h"
 #include "compare/gate.h"
 #include "image/frame.h"
 #include "scenes/scene.h"
@@ -47,5 +49,8 @@ compare::Gate seamGate(const scenes::Scene& scene);
 // comparisons make of it (they only look at the compared channels). Null frames are
 // skipped.
 compare::GateOutcome finiteFramesOutcome(std::initializer_list<std::pair<const char*, const image::Frame*>> frames);
+// The same from each frame's compare::findNonFinite, for a frame no longer held.
+using NonFiniteFinding = std::pair<std::string, std::optional<compare::NonFiniteChannels>>;
+compare::GateOutcome finiteFramesOutcome(const std::vector<NonFiniteFinding>& findings);
 
 }  // namespace shadecheck::verify

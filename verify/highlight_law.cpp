@@ -73,6 +73,7 @@ std::vector<HighlightLawRow> runHighlightLaw(const std::filesystem::path& sceneP
         scenes.push_back(scenes::parseSceneFile(scenePath, parse));
         theSphere(scenes.back());
     }
+    if (options.checkMemory) options.checkMemory(estimateSweep(scenes));
     const int k = options.positionsPerSide;
     const std::size_t total = scenes.size() * options.shininess.size();
     std::size_t done = 0;

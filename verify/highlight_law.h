@@ -29,6 +29,7 @@ struct HighlightLawOptions {
     int positionsPerSide = 3;
     scenes::ParseOptions parse;  // the level is set per row
     compare::DetectorOptions detectors;
+    MemoryCheck checkMemory;  // as SweepOptions::checkMemory
 };
 
 void validate(const HighlightLawOptions& options);  // throws std::invalid_argument

@@ -169,14 +169,15 @@ KillMatrix runKillMatrix(const std::vector<SceneInput>& inputs, const std::vecto
     for (std::size_t i = 0; i < inputs.size(); ++i) {
         report("mutate: baseline", i, inputs.size());
         if (!inputs[i].scene) continue;
-        std::vector<CaseFrames> frames;
-        for (const compare::SuiteCase& c : verifier.verify(*inputs[i].scene, *references[i], settings, &frames)) {
+        const auto keepColor = [&baseline, i](const compare::SuiteCase&, const CaseFrames& frames) {
+            baseline[i].push_back(colorOf(frames.raster));
+        };
+        for (const compare::SuiteCase& c : verifier.verify(*inputs[i].scene, *references[i], settings, keepColor)) {
             ++matrix.baselineCases;
             if (const compare::GateOutcome* breach = firstBreach(c)) {
                 matrix.falseAlarms.push_back(labels[i] + " [" + c.name + "] " + describeBreach(*breach));
             }
         }
-        for (CaseFrames& f : frames) baseline[i].push_back(colorOf(f.raster));
     }
     report("mutate: baseline", inputs.size(), inputs.size());
 
@@ -197,10 +198,11 @@ KillMatrix runKillMatrix(const std::vector<SceneInput>& inputs, const std::vecto
                 // A cell is killed by its first mode that does not pass; the rest of its
                 // modes cannot change that, so they are not rendered.
                 for (std::size_t m = 0; m < references[s]->byMode.size() && !cell.kill; ++m) {
-                    std::optional<CaseFrames> frames;
-                    compare::SuiteCase c = verifier.verifyMode(scene, *references[s], m, settings, &frames);
+                    const auto measureChange = [&](const compare::SuiteCase&, const CaseFrames& frames) {
+                        cell.largestChange = std::max(cell.largestChange, largestDifference(baseline[s][m], frames.raster));
+                    };
+                    compare::SuiteCase c = verifier.verifyMode(scene, *references[s], m, settings, measureChange);
                     if (const compare::GateOutcome* breach = firstBreach(c)) cell.kill = Kill{c.name, *breach};
-                    cell.largestChange = std::max(cell.largestChange, largestDifference(baseline[s][m], frames->raster));
                 }
                 cell.equivalent = !cell.kill && cell.largestChange <= equivalenceTolerance(scene);
                 row.cells.push_back(std::move(cell));

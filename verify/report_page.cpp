@@ -98,14 +98,11 @@ void addOrbit(report::HtmlReport& page, const scenes::Scene& verified, const std
 
 }  // namespace
 
-void addVerifiedCases(report::HtmlReport& page, std::span<const compare::SuiteCase> cases,
-                      std::span<const CaseFrames> frames) {
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        if (i < frames.size()) {
-            page.addCase(cases[i], frames[i].exact, frames[i].raster, "model");
-        } else {
-            page.addCase(cases[i]);
-        }
+void addVerifiedCase(report::HtmlReport& page, const compare::SuiteCase& verified, const CaseFrames* frames) {
+    if (frames) {
+        page.addCase(verified, frames->exact, frames->raster, "model");
+    } else {
+        page.addCase(verified);
     }
 }
 
@@ -126,15 +123,17 @@ compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<Sce
     for (const SceneInput& input : inputs) {
         if (!input.scene) {
             const std::vector<compare::SuiteCase> notRun = notRunCases(input, settings.modes);
-            addVerifiedCases(page, notRun, {});
+            for (const compare::SuiteCase& c : notRun) addVerifiedCase(page, c, nullptr);
             suite.cases.insert(suite.cases.end(), notRun.begin(), notRun.end());
             continue;
         }
-        std::vector<CaseFrames> frames;
-        std::vector<compare::SuiteCase> cases = verifier.verify(*input.scene, settings, &frames);
-        addVerifiedCases(page, cases, frames);
-        frames.clear();
-        for (compare::SuiteCase& c : cases) suite.cases.push_back(std::move(c));
+        const auto draw = [&page](const compare::SuiteCase& c, const CaseFrames& frames) {
+            addVerifiedCase(page, c, &frames);
+        };
+        for (compare::SuiteCase& c : verifier.verify(*input.scene, settings, draw)) {
+            dropPixelClasses(c);
+            suite.cases.push_back(std::move(c));
+        }
         if (extras.orbitFrames) {
             addOrbit(page, *input.scene, input.path, extras.parse, extras.orbitTessellation, *extras.orbitFrames,
                      notes, progress);

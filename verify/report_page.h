@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -19,11 +18,10 @@
 
 namespace shadecheck::verify {
 
-// Adds verify's cases of one scene with their frames: each case's page draws its model
-// comparison (raster M against trace exact). frames[i] belongs to cases[i]; cases
-// without frames (past frames' end, or not run) get their figures and gates only.
-void addVerifiedCases(report::HtmlReport& page, std::span<const compare::SuiteCase> cases,
-                      std::span<const CaseFrames> frames);
+// Adds one of verify's cases with its frames: its page draws the model comparison
+// (raster M against trace exact). A case without frames (not run) gets its figures and
+// gates only.
+void addVerifiedCase(report::HtmlReport& page, const compare::SuiteCase& verified, const CaseFrames* frames);
 
 // DIR/index.html, the page's file; its folder DIR is made if missing (its parent must
 // exist): check it with outputs.check(reportPagePath(DIR), true) before the work.

@@ -73,6 +73,7 @@ Sweep runSweep(const std::filesystem::path& scenePath, const SweepOptions& optio
         parse.tessellationLevel = level;
         scenes.push_back(scenes::parseSceneFile(scenePath, parse));
     }
+    if (options.checkMemory) options.checkMemory(estimateSweep(scenes));
     raster::RasterRenderer raster;
     const std::size_t total = options.levels.size() * options.modes.size();
     std::size_t done = 0;

@@ -14,6 +14,7 @@
 #include "report/svg_plot.h"
 #include "scenes/expect.h"
 #include "scenes/parser.h"
+#include "verify/memory_budget.h"
 #include "verify/progress.h"
 
 namespace shadecheck::verify {
@@ -25,6 +26,9 @@ struct SweepOptions {
     int repeat = 5;                            // warm frames timed per engine and row
     scenes::ParseOptions parse;                // the level is set per row
     compare::DetectorOptions detectors;
+    // Called with estimateSweep of the parsed levels before anything is rendered; it
+    // throws (MemoryBudgetError) to refuse. Empty: no check.
+    MemoryCheck checkMemory;
 };
 
 // Throws std::invalid_argument naming the field: no modes or levels, a level outside

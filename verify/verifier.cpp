@@ -1,7 +1,7 @@
 #include "verify/verifier.h"
 
-
 #include "compare/compare.h"
+#include "compare/finite_check.h"
 #include "raytrace/tracer.h"
 #include "verify/clock.h"
 #include "verify/gates.h"
@@ -39,51 +39,72 @@ compare::Result compareTimed(const image::Frame& reference, const image::Frame& 
 // implementation error, one 8-bit level for what a viewer would see.
 constexpr double visibleDifference = 1.0 / 255.0;
 
-}  // namespace
-
-SceneReferences traceReferences(const scenes::Scene& scene, const VerifySettings& settings) {
+// Trace exact, and what the effects left out change; the modes' traces are the caller's.
+SceneReferences traceExact(const scenes::Scene& scene, const VerifySettings& settings) {
     SceneReferences references{scene.effects.restrictedTo(settings.tracedEffects),
                                traceTimed(scene, raytrace::TraceShading::exact, settings.tracedEffects),
                                std::nullopt,
                                {}};
     if (references.traced != scene.effects) {
-        references.exactWithEffects = traceTimed(scene, raytrace::TraceShading::exact, scenes::Effects::all());
+        const TracedFrame all = traceTimed(scene, raytrace::TraceShading::exact, scenes::Effects::all());
+        LeftOutEffects effects{all.ms, 0.0, {}, compare::findNonFinite(all.frame)};
+        effects.result = compareTimed(all.frame, references.exact.frame, visibleDifference, settings.detectors,
+                                      effects.compareMs, compare::DetectorSet::effects);
+        references.effects = std::move(effects);
     }
+    return references;
+}
+
+}  // namespace
+
+SceneReferences traceReferences(const scenes::Scene& scene, const VerifySettings& settings) {
+    SceneReferences references = traceExact(scene, settings);
     for (ShadingMode mode : settings.modes) {
         references.byMode.emplace_back(mode, traceTimed(scene, raytrace::traceShadingFor(mode), settings.tracedEffects));
     }
     return references;
 }
 
+void dropPixelClasses(compare::SuiteCase& verified) {
+    for (compare::NamedComparison& comparison : verified.comparisons) {
+        std::vector<compare::PixelClass>().swap(comparison.result.pixelClasses);
+    }
+}
+
 std::vector<compare::SuiteCase> Verifier::verify(const scenes::Scene& scene, const VerifySettings& settings,
-                                                 std::vector<CaseFrames>* frames) {
-    return verify(scene, traceReferences(scene, settings), settings, frames);
+                                                 const CaseSink& sink) {
+    const SceneReferences references = traceExact(scene, settings);
+    std::vector<compare::SuiteCase> cases;
+    for (std::size_t m = 0; m < settings.modes.size(); ++m) {
+        const ShadingMode mode = settings.modes[m];
+        const TracedFrame trace = traceTimed(scene, raytrace::traceShadingFor(mode), settings.tracedEffects);
+        cases.push_back(verifyCase(scene, references, mode, trace, m == 0, settings, sink));
+    }
+    return cases;
 }
 
 std::vector<compare::SuiteCase> Verifier::verify(const scenes::Scene& scene, const SceneReferences& references,
-                                                 const VerifySettings& settings, std::vector<CaseFrames>* frames) {
+                                                 const VerifySettings& settings, const CaseSink& sink) {
     std::vector<compare::SuiteCase> cases;
     for (std::size_t m = 0; m < references.byMode.size(); ++m) {
-        std::optional<CaseFrames> caseFrames;
-        cases.push_back(verifyMode(scene, references, m, settings, frames ? &caseFrames : nullptr));
-        // Rendered once per scene; charged to the first case so that the cases' times
-        // add up to the run's.
-        if (m > 0) {
-            std::erase_if(cases.back().timingsMs,
-                          [](const auto& t) { return t.first == "trace exact" || t.first == "trace effects"; });
-        }
-        if (frames) frames->push_back(std::move(*caseFrames));
+        const auto& [mode, trace] = references.byMode[m];
+        cases.push_back(verifyCase(scene, references, mode, trace, m == 0, settings, sink));
     }
     return cases;
 }
 
 compare::SuiteCase Verifier::verifyMode(const scenes::Scene& scene, const SceneReferences& references,
-                                        std::size_t modeIndex, const VerifySettings& settings,
-                                        std::optional<CaseFrames>* frames) {
+                                        std::size_t modeIndex, const VerifySettings& settings, const CaseSink& sink) {
+    const auto& [mode, trace] = references.byMode.at(modeIndex);
+    return verifyCase(scene, references, mode, trace, modeIndex == 0, settings, sink);
+}
+
+compare::SuiteCase Verifier::verifyCase(const scenes::Scene& scene, const SceneReferences& references,
+                                        ShadingMode mode, const TracedFrame& trace, bool firstOfScene,
+                                        const VerifySettings& settings, const CaseSink& sink) {
     const scenes::Effects& traced = references.traced;
     const TracedFrame& exact = references.exact;
-    const std::optional<TracedFrame>& exactWithEffects = references.exactWithEffects;
-    const auto& [mode, trace] = references.byMode.at(modeIndex);
+    const std::optional<LeftOutEffects>& effects = references.effects;
     const compare::Gate budget = budgetGate(scene);
 
     compare::SuiteCase c;
@@ -95,20 +116,22 @@ compare::SuiteCase Verifier::verifyMode(const scenes::Scene& scene, const SceneR
     image::Frame rasterFrame = raster.render(scene, mode);
     c.timingsMs.emplace_back("raster", msSince(start));
     c.timingsMs.emplace_back("trace", trace.ms);
-    c.timingsMs.emplace_back("trace exact", exact.ms);
-    if (exactWithEffects) c.timingsMs.emplace_back("trace effects", exactWithEffects->ms);
+    // Rendered once per scene; charged to the first case so that the cases' times add
+    // up to the run's.
+    if (firstOfScene) {
+        c.timingsMs.emplace_back("trace exact", exact.ms);
+        if (effects) c.timingsMs.emplace_back("trace effects", effects->traceMs);
+    }
 
-    double compareMs = 0.0;
+    double compareMs = firstOfScene && effects ? effects->compareMs : 0.0;
     c.comparisons.push_back({"implementation", "trace " + modeName, "raster " + modeName,
                              compareTimed(trace.frame, rasterFrame, budget.value, settings.detectors, compareMs)});
     c.comparisons.push_back({"model", "trace exact", "raster " + modeName,
                              compareTimed(exact.frame, rasterFrame, visibleDifference, settings.detectors, compareMs)});
-    if (exactWithEffects) {
+    if (effects) {
         const std::string leftOut = scenes::toString(scene.effects.without(traced));
         c.comparisons.push_back({"effects", "trace exact with " + scenes::toString(scene.effects),
-                                 "trace exact with " + scenes::toString(traced),
-                                 compareTimed(exactWithEffects->frame, exact.frame, visibleDifference,
-                                              settings.detectors, compareMs, compare::DetectorSet::effects)});
+                                 "trace exact with " + scenes::toString(traced), effects->result});
         c.notes.push_back("left out of the traced images (the rasterizer cannot show them): " + leftOut +
                           "; what they add is comparison 'effects'");
     }
@@ -117,15 +140,15 @@ compare::SuiteCase Verifier::verifyMode(const scenes::Scene& scene, const SceneR
 
     const compare::Gate builtIn[] = {budget, seamGate(scene)};
     compare::applyGates(c, builtIn);
-    c.gates.push_back(finiteFramesOutcome(
-        {{"raster", &rasterFrame},
-         {"trace", &trace.frame},
-         {"exact", &exact.frame},
-         {"exact with effects", exactWithEffects ? &exactWithEffects->frame : nullptr}}));
+    std::vector<NonFiniteFinding> findings = {{"raster", compare::findNonFinite(rasterFrame)},
+                                              {"trace", compare::findNonFinite(trace.frame)},
+                                              {"exact", compare::findNonFinite(exact.frame)}};
+    if (effects) findings.emplace_back("exact with effects", effects->nonFinite);
+    c.gates.push_back(finiteFramesOutcome(findings));
     compare::applyGates(c, expectedGates(scene, mode));
     compare::applyGates(c, settings.gates);
 
-    if (frames) frames->emplace(CaseFrames{std::move(rasterFrame), trace.frame, exact.frame});
+    if (sink) sink(c, CaseFrames{rasterFrame, trace.frame, exact.frame});
     return c;
 }
 

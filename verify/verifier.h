@@ -2,10 +2,12 @@
 // `verify` (DESIGN.md, "Data flow"), which report, mutate and the shader check build on.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
 #include "compare/detector.h"
+#include "compare/finite_check.h"
 #include "compare/gate.h"
 #include "compare/suite.h"
 #include "image/frame.h"
@@ -27,12 +29,15 @@ struct VerifySettings {
     compare::DetectorOptions detectors;
 };
 
-// The frames of one case, for the reports that draw them.
+// The frames of one case, for the reports that draw them: valid while a CaseSink runs,
+// and dropped after it, so that a run holds no more than one case's frames.
 struct CaseFrames {
-    image::Frame raster;  // raster mode M
-    image::Frame trace;   // trace mode M
-    image::Frame exact;   // trace exact
+    const image::Frame& raster;  // raster mode M
+    const image::Frame& trace;   // trace mode M
+    const image::Frame& exact;   // trace exact
 };
+// Called with each case as soon as it is gated, and its frames.
+using CaseSink = std::function<void(const compare::SuiteCase&, const CaseFrames&)>;
 
 // What the tracer renders for one scene: the references each raster render is compared
 // with. They do not depend on the rasterizer, so a caller that rasterizes one scene many
@@ -41,13 +46,26 @@ struct TracedFrame {
     image::Frame frame;
     double ms = 0.0;
 };
+// The effects the traced images leave out, measured once per scene (it does not depend
+// on the mode): trace exact with every effect against trace exact as compared. The
+// frame with every effect is not kept, only what the cases report of it.
+struct LeftOutEffects {
+    double traceMs = 0.0;
+    double compareMs = 0.0;
+    compare::Result result;
+    std::optional<compare::NonFiniteChannels> nonFinite;  // of the frame with every effect
+};
 struct SceneReferences {
     scenes::Effects traced;  // the effects simulated in every frame below
     TracedFrame exact;
-    std::optional<TracedFrame> exactWithEffects;  // when the scene calls for effects left out
+    std::optional<LeftOutEffects> effects;  // when the scene calls for effects left out
     std::vector<std::pair<scenes::ShadingMode, TracedFrame>> byMode;  // in settings.modes order
 };
 SceneReferences traceReferences(const scenes::Scene& scene, const VerifySettings& settings);
+
+// Frees the per-pixel classes of each of the case's comparisons (Result::pixelClasses)
+// once its pictures are drawn: of a batch's cases only their figures are kept.
+void dropPixelClasses(compare::SuiteCase& verified);
 
 class Verifier {
 public:
@@ -58,23 +76,29 @@ public:
     // trace exact as compared); its gates are, in order: the implementation budget
     // (shading/precision_budget.h) on interior.max, a check that no rendered frame
     // holds NaN or Inf in any layer, the scene's expect lines, settings.gates.
-    // With frames, also the rendered frames of each case.
+    // Each mode's trace is rendered when its case runs and dropped after it (and sink,
+    // when given, has seen the case's frames): at most three frames are held at once.
     std::vector<compare::SuiteCase> verify(const scenes::Scene& scene, const VerifySettings& settings,
-                                           std::vector<CaseFrames>* frames = nullptr);
+                                           const CaseSink& sink = {});
 
     // As above, against references traced earlier with the same settings.
     std::vector<compare::SuiteCase> verify(const scenes::Scene& scene, const SceneReferences& references,
-                                           const VerifySettings& settings, std::vector<CaseFrames>* frames = nullptr);
+                                           const VerifySettings& settings, const CaseSink& sink = {});
 
     // One mode's case, against references that hold that mode (references.byMode[modeIndex]).
     compare::SuiteCase verifyMode(const scenes::Scene& scene, const SceneReferences& references,
-                                  std::size_t modeIndex, const VerifySettings& settings,
-                                  std::optional<CaseFrames>* frames = nullptr);
+                                  std::size_t modeIndex, const VerifySettings& settings, const CaseSink& sink = {});
 
     // The rasterizer every case renders with, for callers that configure it.
     raster::RasterRenderer& rasterizer() { return raster; }
 
 private:
+    // The case of mode against its trace; firstOfScene: the case the scene's one-off
+    // renders and comparisons are charged to, so that the cases' times add up.
+    compare::SuiteCase verifyCase(const scenes::Scene& scene, const SceneReferences& references,
+                                  scenes::ShadingMode mode, const TracedFrame& trace, bool firstOfScene,
+                                  const VerifySettings& settings, const CaseSink& sink);
+
     raster::RasterRenderer raster;
 };
 

@@ -1,7 +1,6 @@
 #include "verify/verify_run.h"
 
 #include <algorithm>
-#include <span>
 
 #include "report/diff_frame.h"
 #include "verify/report_page.h"
@@ -32,36 +31,36 @@ compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const V
     std::vector<std::string> paths;
     for (const SceneInput& input : inputs) paths.push_back(input.path);
     const std::size_t caseCount = inputs.size() * settings.modes.size();
+    // Each case is drawn as soon as it is done, so only its frames are held.
+    const CaseSink draw = [&](const compare::SuiteCase& c, const CaseFrames& frames) {
+        const compare::Result& model = c.find("model")->result;
+        if (!drawings.heatmap.empty()) {
+            outputs.write(caseOutputPath(drawings.heatmap, c.suite, c.name, paths, caseCount),
+                          [&](const std::filesystem::path& file) {
+                              report::writeHeatmap(model, frames.exact, frames.raster, file, drawings.heatmapOptions);
+                          });
+        }
+        if (!drawings.diff.empty()) {
+            outputs.write(caseOutputPath(drawings.diff, c.suite, c.name, paths, caseCount),
+                          [&](const std::filesystem::path& file) {
+                              report::writeDiff(model, frames.exact, frames.raster, file);
+                          });
+        }
+        if (drawings.page) addVerifiedCase(*drawings.page, c, &frames);
+    };
     for (const SceneInput& input : inputs) {
         if (!input.scene) {
             const std::vector<compare::SuiteCase> notRun = notRunCases(input, settings.modes);
-            if (drawings.page) addVerifiedCases(*drawings.page, notRun, {});
+            if (drawings.page) {
+                for (const compare::SuiteCase& c : notRun) addVerifiedCase(*drawings.page, c, nullptr);
+            }
             suite.cases.insert(suite.cases.end(), notRun.begin(), notRun.end());
             continue;
         }
-        std::vector<CaseFrames> frames;
-        for (compare::SuiteCase& c : verifier.verify(*input.scene, settings, drawn ? &frames : nullptr)) {
+        for (compare::SuiteCase& c : verifier.verify(*input.scene, settings, drawn ? draw : CaseSink{})) {
+            dropPixelClasses(c);
             suite.cases.push_back(std::move(c));
         }
-        const std::span<const compare::SuiteCase> cases = std::span(suite.cases).last(frames.size());
-        for (std::size_t i = 0; i < frames.size(); ++i) {
-            const compare::SuiteCase& c = cases[i];
-            const compare::Result& model = c.find("model")->result;
-            if (!drawings.heatmap.empty()) {
-                outputs.write(caseOutputPath(drawings.heatmap, c.suite, c.name, paths, caseCount),
-                              [&](const std::filesystem::path& file) {
-                                  report::writeHeatmap(model, frames[i].exact, frames[i].raster, file,
-                                                       drawings.heatmapOptions);
-                              });
-            }
-            if (!drawings.diff.empty()) {
-                outputs.write(caseOutputPath(drawings.diff, c.suite, c.name, paths, caseCount),
-                              [&](const std::filesystem::path& file) {
-                                  report::writeDiff(model, frames[i].exact, frames[i].raster, file);
-                              });
-            }
-        }
-        if (drawings.page) addVerifiedCases(*drawings.page, cases, frames);
     }
     return suite;
 }
