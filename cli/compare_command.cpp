@@ -4,9 +4,11 @@
 #include <memory>
 
 #include "cli/exit_codes.h"
+#include "cli/memory_option.h"
 #include "compare/compare.h"
 #include "compare/not_comparable.h"
 #include "compare/read_pair.h"
+#include "image/image_shape.h"
 #include "image/output_set.h"
 #include "report/diff_frame.h"
 #include "report/heatmap.h"
@@ -28,6 +30,7 @@ struct CompareCommandOptions {
     compare::Thresholds thresholds;
     compare::DetectorOptions detectors;
     bool statisticsOnly = false;
+    MemoryLimitOption memory;
 };
 
 }  // namespace
@@ -61,6 +64,7 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
     command->add_option("--heatmap-min", options->heatmapOptions.minError, "Heat map scale's low end (default: its top / 1e4)");
     command->add_option("--heatmap-max", options->heatmapOptions.maxError, "Heat map scale's top (default: the power of ten above the largest error)");
     command->add_option("--diff", options->diff, "Also write test - reference per channel, error and class as EXR");
+    options->memory.addTo(*command);
     command->callback([options, &exitCode] {
         try {
             compare::validate(options->thresholds);
@@ -71,6 +75,15 @@ void addCompareCommand(CLI::App& app, int& exitCode) {
         }
         image::OutputSet outputs;  // every path checked before the images are read
         for (const std::string* path : {&options->json, &options->heatmap, &options->diff}) outputs.check(*path);
+        // From the headers, before the pixels are read; a file whose header cannot be read
+        // is left to readPair, which says why in its own words.
+        const auto reference = image::readImageShape(options->reference);
+        const auto test = image::readImageShape(options->test);
+        if (reference && test) {
+            options->memory.check(verify::estimateCompare(options->reference + " vs " + options->test, *reference, *test,
+                                                          !options->statisticsOnly, !options->heatmap.empty(),
+                                                          !options->diff.empty()));
+        }
         compare::FramePair frames = compare::readPair(options->reference, options->test);
         compare::CompareOptions compareOptions;
         compareOptions.channels = options->channels;

@@ -6,6 +6,7 @@ add_library(image STATIC
   output_set.cpp
   exr_io.cpp
   png_io.cpp
+  image_shape.cpp
   aov.cpp
   colormap.cpp
 )

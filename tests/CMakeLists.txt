@@ -43,7 +43,7 @@ shadecheck_add_test(test_compare_idiff compare report)
 add_dependencies(test_compare_idiff shadecheck)  # the README's idiff table runs `shadecheck compare`
 shadecheck_add_test(test_verify verify raytrace shading)
 shadecheck_add_test(test_memory_budget verify raster scenes image)
-shadecheck_add_test(test_memory_cli)
+shadecheck_add_test(test_memory_cli image)
 add_dependencies(test_memory_cli shadecheck)
 shadecheck_add_test(test_gates compare report)
 shadecheck_add_test(test_markup report)

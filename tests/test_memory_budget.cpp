@@ -8,16 +8,21 @@
 #include <gtest/gtest.h>
 
 #include "image/aov.h"
+#include "image/exr_io.h"
 #include "image/frame.h"
+#include "image/image_shape.h"
+#include "image/png_io.h"
 #include "raster/aov_targets.h"
 #include "raster/raster_renderer.h"
 #include "scenes/parser.h"
 #include "verify/memory_budget.h"
+#include "support/temp_dir.h"
 #include "verify/verifier.h"
 
 namespace {
 
 using namespace shadecheck;
+using test_support::TempDir;
 
 const std::string kCatalog = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/";
 
@@ -146,6 +151,28 @@ TEST(MemoryBudget, ARefusalIsOneLineWithTheEstimateAndTheSizeThatFits) {
                   std::string::npos)
             << line;
     }
+}
+
+// compare's estimate counts the channels readImage will make, read from the header alone.
+TEST(MemoryBudget, AnImagesShapeIsTheFrameItReadsAs) {
+    TempDir dir("memory-budget-shape");
+    image::Frame render = image::aov::makeRenderFrame(12, 7);
+    const std::string exr = dir.file("render.exr");
+    const std::string png = dir.file("render.png");
+    image::writeExr(render, exr);
+    image::writePng(render, png);
+    for (const std::string& path : {exr, png}) {
+        const image::Frame read = image::readImage(path);
+        const auto shape = image::readImageShape(path);
+        ASSERT_TRUE(shape) << path;
+        EXPECT_EQ(shape->width, read.width()) << path;
+        EXPECT_EQ(shape->height, read.height()) << path;
+        EXPECT_EQ(shape->channels, read.channelNames().size()) << path;
+        const verify::MemoryEstimate estimate = verify::estimateCompare(path, *shape, *shape, true, false, false);
+        EXPECT_GE(termOf(estimate, "the two images") * read.pixelCount(), 2 * frameBytes(read)) << path;
+    }
+    EXPECT_FALSE(image::readImageShape(dir.write("not-an-image.png", "hello")));
+    EXPECT_FALSE(image::readImageShape(dir.file("missing.exr")));
 }
 
 TEST(MemoryBudget, AvailableMemoryIsReadFromTheKernel) {

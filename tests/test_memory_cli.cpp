@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "image/frame.h"
+#include "image/png_io.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 
@@ -70,6 +72,25 @@ TEST(MemoryCli, EveryCommandRefusesAHugeSizeInUnderASecondWithOneLineAndNoOutput
         EXPECT_NE(suggestedSize(err), "") << err;
     }
     EXPECT_TRUE(fs::is_empty(dir.path)) << "a refused command left output";
+}
+
+TEST(MemoryCli, CompareRefusesImagesThatDoNotFitBeforeReadingThem) {
+    TempDir dir("memory-cli-compare");
+    const std::string png = dir.file("big.png");
+    shadecheck::image::Frame grey(4096, 2048);
+    for (const char* c : {"R", "G", "B"}) grey.addChannel(c, 0.5f);
+    shadecheck::image::writePng(grey, png);
+    const std::string json = dir.file("c.json");
+    // 8M pixels at about 100 B each do not fit in the 44 MB the process leaves of 300M.
+    const Timed refused = timedRun("compare " + png + " " + png + " --memory-limit 300M --json " + json);
+    EXPECT_EQ(refused.result.exitCode, 4) << refused.result.err;
+    EXPECT_LT(refused.seconds, refusalSeconds);
+    EXPECT_EQ(refused.result.err.rfind(png + " vs " + png + ": compare needs about ", 0), 0u) << refused.result.err;
+    EXPECT_EQ(refused.result.err.find('\n'), refused.result.err.size() - 1) << refused.result.err;
+    EXPECT_FALSE(fs::exists(json));
+    const Timed compared = timedRun("compare " + png + " " + png + " --memory-limit 4G --json " + json);
+    EXPECT_EQ(compared.result.exitCode, 0) << compared.result.err;
+    EXPECT_TRUE(fs::exists(json));
 }
 
 TEST(MemoryCli, TheSizeItSuggestsIsAccepted) {

@@ -40,6 +40,16 @@ MemoryEstimate estimateFor(const scenes::Scene& scene, std::string command) {
     return estimate;
 }
 
+// A command with nothing to render (a batch without a scene read).
+MemoryEstimate processAlone(std::string command) {
+    MemoryEstimate estimate;
+    estimate.subject = std::move(command);
+    estimate.width = 1;
+    estimate.height = 1;
+    estimate.fixedBytes = processBytes;
+    return estimate;
+}
+
 std::string frames(int count) { return std::to_string(count) + (count == 1 ? " render frame" : " render frames"); }
 
 // One case of verify at its peak, per pixel: trace exact, trace M and raster M with the
@@ -129,7 +139,7 @@ MemoryEstimate estimateVerify(const std::vector<SceneInput>& inputs, const Verif
         estimate.fixedBytes += raster::RasterRenderer::meshBytes(scene) + raytrace::tracerBytes(scene);
         scenes.push_back(std::move(estimate));
     }
-    if (scenes.empty()) return MemoryEstimate{"verify", 1, 1, {}, processBytes};
+    if (scenes.empty()) return processAlone("verify");
     auto largest = std::max_element(scenes.begin(), scenes.end(),
                                     [](const auto& a, const auto& b) { return a.totalBytes() < b.totalBytes(); });
     MemoryEstimate estimate = *largest;
@@ -156,7 +166,7 @@ MemoryEstimate estimateMutate(const std::vector<SceneInput>& inputs, const Verif
         meshes += sceneBytes(scene);
         if (!subject || pixelsOf(scene) > pixelsOf(*subject)) subject = &scene;
     }
-    if (!subject) return MemoryEstimate{"mutate", 1, 1, {}, processBytes};
+    if (!subject) return processAlone("mutate");
     MemoryEstimate estimate = estimateFor(*subject, "mutate");
     estimate.fixedBytes = processBytes + meshes + raster::RasterRenderer::meshBytes(*subject) +
                           raytrace::tracerBytes(*subject);
@@ -173,7 +183,7 @@ MemoryEstimate estimateMutate(const std::vector<SceneInput>& inputs, const Verif
 }
 
 MemoryEstimate estimateSweep(const std::vector<scenes::Scene>& levels) {
-    if (levels.empty()) return MemoryEstimate{"sweep", 1, 1, {}, processBytes};
+    if (levels.empty()) return processAlone("sweep");
     MemoryEstimate estimate = estimateFor(levels.front(), "sweep");
     std::size_t largestLevel = 0;
     for (std::size_t l = 0; l < levels.size(); ++l) {
@@ -185,6 +195,26 @@ MemoryEstimate estimateSweep(const std::vector<scenes::Scene>& levels) {
     estimate.perPixel.emplace_back(frames(3), 3 * renderFrameBytesPerPixel());
     estimate.perPixel.emplace_back("GL render targets", raster::RasterRenderer::targetBytesPerPixel());
     estimate.perPixel.emplace_back("comparison", compare::workingBytesPerPixel(true) + compare::resultBytesPerPixel);
+    return estimate;
+}
+
+MemoryEstimate estimateCompare(const std::string& subject, const image::ImageShape& reference,
+                               const image::ImageShape& test, bool explain, bool heatmap, bool diff) {
+    const image::ImageShape& larger =
+        static_cast<long long>(reference.width) * reference.height >= static_cast<long long>(test.width) * test.height
+            ? reference
+            : test;
+    MemoryEstimate estimate = processAlone(subject + ": compare");
+    estimate.width = larger.width;
+    estimate.height = larger.height;
+    estimate.sizeOption.clear();  // the files' own size
+    estimate.perPixel.emplace_back("the two images", (reference.channels + test.channels) * sizeof(float));
+    estimate.perPixel.emplace_back("decoding", std::max(reference.decodingBytesPerPixel, test.decodingBytesPerPixel));
+    std::size_t drawing = 0;
+    if (heatmap) drawing = std::max(drawing, report::heatmapBytesPerPixel);
+    if (diff) drawing = std::max(drawing, report::diffBytesPerPixel(std::max(reference.channels, test.channels)));
+    const std::size_t working = compare::workingBytesPerPixel(explain) + (explain ? compare::resultBytesPerPixel : 0);
+    estimate.perPixel.emplace_back(drawing > working ? "drawing" : "comparison", std::max(working, drawing));
     return estimate;
 }
 
@@ -226,7 +256,8 @@ void checkMemoryBudget(const MemoryEstimate& estimate, std::size_t limit, const 
     line << "; " << formatBytes(estimate.fixedBytes) << " besides), more than the " << formatBytes(limit) << " of "
          << limitSource << "; ";
     if (const auto fits = estimate.largestFitting(limit)) {
-        line << "the largest size that fits is " << fits->first << "x" << fits->second << " (--size)";
+        line << "the largest size that fits is " << fits->first << "x" << fits->second;
+        if (!estimate.sizeOption.empty()) line << " (" << estimate.sizeOption << ")";
     } else {
         line << "no size fits";
     }

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "image/image_shape.h"
 #include "scenes/scene.h"
 #include "verify/scene_reading.h"
 #include "verify/verifier.h"
@@ -25,6 +26,7 @@ struct MemoryEstimate {
     int height = 0;
     std::vector<std::pair<std::string, std::size_t>> perPixel;  // {"3 render frames", 264}, ...
     std::size_t fixedBytes = 0;
+    std::string sizeOption = "--size";  // what sets the size; empty: nothing (compare's files)
 
     std::size_t bytesPerPixel() const;
     std::size_t totalBytes() const;  // fixedBytes + bytesPerPixel * width * height
@@ -66,6 +68,11 @@ MemoryEstimate estimateMutate(const std::vector<SceneInput>& inputs, const Verif
 // sweep and the highlight law: every level's scene is held, one level's frames at a
 // time (trace exact, a raster and a trace frame) with the BVH of that level.
 MemoryEstimate estimateSweep(const std::vector<scenes::Scene>& levels);
+
+// compare: both images as read (the larger's size), a comparison's working memory when
+// it explains (pixel classes and detectors), the heat map or diff drawn.
+MemoryEstimate estimateCompare(const std::string& subject, const image::ImageShape& reference,
+                               const image::ImageShape& test, bool explain, bool heatmap, bool diff);
 
 // What a pipeline that parses its own scenes calls before it renders (sweep.h).
 using MemoryCheck = std::function<void(const MemoryEstimate&)>;
