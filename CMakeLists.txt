@@ -12,9 +12,10 @@ endif()
 option(SHADECHECK_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(SHADECHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHADECHECK_TESTS "Build the GoogleTest suite" ON)
-# libFuzzer targets for every input format (tests/fuzz/); clang only, built by
-# scripts/fuzz into its own folder: only the readers are built, instrumented.
-option(SHADECHECK_FUZZ "Build the libFuzzer targets of the scene and image readers (clang)" OFF)
+# libFuzzer targets for every input format and for the whole pipeline (tests/fuzz/);
+# clang only, built by scripts/fuzz into its own folder: the libraries and the targets,
+# instrumented, and no command, tests or benchmarks.
+option(SHADECHECK_FUZZ "Build the libFuzzer targets of the readers and of the pipeline (clang)" OFF)
 
 # Pinned floating-point flags. The two engines are compared to a few ulp, so the C++
 # side must compute exactly what its source says: GCC contracts a*b+c into an FMA
@@ -56,12 +57,18 @@ include(scripts/embed_text.cmake)
 include(scripts/include_roots.cmake)
 add_subdirectory(shading)
 if(SHADECHECK_FUZZ)
-  # The readers are what untrusted bytes reach; the fuzzer's coverage and sanitizer
-  # instrumentation goes on them and on the targets, nothing else is built.
+  # Untrusted bytes reach the readers, and through a scene every stage after them
+  # (fuzz_pipeline): the fuzzer's coverage and sanitizer instrumentation goes on every
+  # library and on the targets; the command, tests and benchmarks are not built.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(scenes)
   add_subdirectory(image)
+  add_subdirectory(raster)
+  add_subdirectory(raytrace)
+  add_subdirectory(compare)
+  add_subdirectory(report)
+  add_subdirectory(verify)
   add_subdirectory(tests/fuzz)
   return()
 endif()

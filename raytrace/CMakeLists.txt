@@ -26,8 +26,8 @@ set_source_files_properties(block_tracer.cpp camera_rays.cpp shade.cpp surface.c
 # rtcIntersect16 on its BVH; the packet tests) link them themselves.
 target_link_libraries(raytrace PUBLIC scenes image PRIVATE embree TBB::tbb shading)
 # Every ray is checked before each Embree call in Debug builds (no NDEBUG) and in the
-# sanitizer build, which is RelWithDebInfo (NDEBUG set): raytrace/ray_check.h. Public,
+# sanitizer and fuzzing builds, which are RelWithDebInfo (NDEBUG set): raytrace/ray_check.h. Public,
 # so that tests of the check see it as the library does.
-if(SHADECHECK_SANITIZE)
+if(SHADECHECK_SANITIZE OR SHADECHECK_FUZZ)
   target_compile_definitions(raytrace PUBLIC SHADECHECK_CHECK_RAYS)
 endif()

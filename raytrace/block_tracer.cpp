@@ -63,7 +63,7 @@ inline void copyHits(const LaneMask& __restrict hit, const float* __restrict fro
 
 // The AOV layers of a packet's primary hits, and background where there is none:
 // 0 everywhere, ids image::aov::noId.
-[[gnu::target_clones("avx512f", "avx2", "default")]]
+SHADECHECK_LANE_CLONES
 void recordPrimaryHits(const SurfacePacket& surfaces, const ShadePacket& shades, PacketSamples& out) {
     const LaneMask& hit = surfaces.hit;
     auto copyLayer = [&](PacketSamples::Layer layer, const LaneVectors& values) {

@@ -25,7 +25,7 @@ CameraRays::CameraRays(const scenes::Camera& camera, int width, int height)
 }
 
 // A row of the block at a time: its four columns are adjacent doubles, one vector.
-[[gnu::target_clones("avx512f", "avx2", "default")]]
+SHADECHECK_LANE_CLONES
 void CameraRays::block(int x0, int y0, PrimaryRays& rays) const {
     const int w = width(), h = height();
     const std::size_t x = static_cast<std::size_t>(x0);

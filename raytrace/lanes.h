@@ -8,6 +8,17 @@
 
 namespace shadecheck::raytrace {
 
+// The packet loops are compiled for AVX-512, AVX2 and baseline x86-64 and picked at load
+// time: every lane computes the same IEEE operations whichever runs (no FMA), so the
+// three give the same bits (shade.cpp). GCC only: clang 14, which builds the fuzzing
+// targets (scripts/fuzz), emits no resolver for a clone set defined in one file and
+// called from another, nor takes flatten beside it; there each loop is built once.
+#if defined(__clang__)
+#define SHADECHECK_LANE_CLONES
+#else
+#define SHADECHECK_LANE_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
+#endif
+
 // Rays travel in packets of 16 (rtcIntersect16): 4 x 4 neighbouring pixels.
 inline constexpr int packetLanes = 16;
 

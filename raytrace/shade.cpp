@@ -126,8 +126,8 @@ bool shadesAtHit(const EyeObject& object, TraceShading mode) {
 // Compiled three times, for AVX-512, AVX2 and baseline x86-64 (SSE2), and picked at
 // load time for the machine: wider vectors take more lanes per instruction, and every
 // lane computes the same IEEE operations whichever is picked (no FMA: contraction is
-// off), so the three give the same bits.
-[[gnu::flatten, gnu::target_clones("avx512f", "avx2", "default")]]
+// off), so the three give the same bits (SHADECHECK_LANE_CLONES, lanes.h).
+SHADECHECK_LANE_CLONES [[gnu::flatten]]
 void shadePacketAtHits(const SurfacePacket& points, const std::vector<TraceLight>& lights,
                        const std::uint8_t* visibility, ShadePacket& out) {
     PacketInputs in;

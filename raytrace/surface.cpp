@@ -50,7 +50,7 @@ void prefetchSurfaces(const EyeScene& scene, const RTCRayHit16& packet, const in
 // Three passes: what comes from the packet itself, in a vector loop; a lane at a time,
 // what each hit's object holds (scattered loads); then one vector loop for the normal.
 // Each lane computes the same IEEE operations as scalar code would (see CMakeLists.txt).
-[[gnu::target_clones("avx512f", "avx2", "default")]]
+SHADECHECK_LANE_CLONES
 void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* valid, TraceShading mode,
                    SurfacePacket& out) {
     LaneVectors face;  // Embree's Ng: the triangle's or the ellipsoid's true normal
