@@ -62,7 +62,7 @@ void addReportCommand(CLI::App& app, int& exitCode) {
         outputs.check(verify::reportPagePath(options->output), true);
         const scenes::ParseOptions parseOptions = options->parse.parseOptions();
         const std::vector<verify::SceneInput> inputs = options->parse.readSceneBatch(options->scenes);
-        options->parse.memory.check(verify::estimateVerify(inputs, settings, {.page = true}));
+        options->parse.memory.check(verify::estimateVerify(inputs, settings, {.page = true}, "report"));
         const verify::ReportExtras extras{options->sweep, options->orbitFrames, options->orbitTessellation, parseOptions};
 
         report::HtmlReport page("shadecheck report");

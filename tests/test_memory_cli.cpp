@@ -54,7 +54,7 @@ TEST(MemoryCli, EveryCommandRefusesAHugeSizeInUnderASecondWithOneLineAndNoOutput
         {"verify " + missedHighlight + size + " --json " + dir.file("v.json") + " --heatmap " + dir.file("h.png"),
          "verify"},
         {"render " + missedHighlight + size + " -o " + dir.file("r.exr") + " --png " + dir.file("r.png"), "render"},
-        {"report " + missedHighlight + size + " -o " + dir.file("page"), "verify"},
+        {"report " + missedHighlight + size + " -o " + dir.file("page"), "report"},
         {"mutate " + missedHighlight + size + " --json " + dir.file("m.json"), "mutate"},
         {"sweep " + missedHighlight + size + " --tessellation 2,4 --csv " + dir.file("s.csv"), "sweep"},
     };

@@ -123,13 +123,13 @@ MemoryEstimate estimateRender(const scenes::Scene& scene, bool raster, bool png)
 }
 
 MemoryEstimate estimateVerify(const std::vector<SceneInput>& inputs, const VerifySettings& settings,
-                              const DrawnOutputs& drawn) {
+                              const DrawnOutputs& drawn, const std::string& command) {
     std::vector<MemoryEstimate> scenes;
     std::size_t pageBytes = 0;  // what the page keeps of every scene's cases
     for (const SceneInput& input : inputs) {
         if (!input.scene) continue;
         const scenes::Scene& scene = *input.scene;
-        MemoryEstimate estimate = estimateFor(scene, "verify");
+        MemoryEstimate estimate = estimateFor(scene, command);
         addVerifyCase(estimate, modeCount(settings) * comparisonsPerCase(scene, settings), drawn);
         if (drawn.page) {
             const std::size_t kept = modeCount(settings) * report::HtmlReport::keptBytesPerCasePixel;
@@ -139,7 +139,7 @@ MemoryEstimate estimateVerify(const std::vector<SceneInput>& inputs, const Verif
         estimate.fixedBytes += raster::RasterRenderer::meshBytes(scene) + raytrace::tracerBytes(scene);
         scenes.push_back(std::move(estimate));
     }
-    if (scenes.empty()) return processAlone("verify");
+    if (scenes.empty()) return processAlone(command);
     auto largest = std::max_element(scenes.begin(), scenes.end(),
                                     [](const auto& a, const auto& b) { return a.totalBytes() < b.totalBytes(); });
     MemoryEstimate estimate = *largest;

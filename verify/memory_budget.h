@@ -58,8 +58,9 @@ struct DrawnOutputs {
 // comparison's working memory (Verifier); the page, when drawn, keeps every case.
 // The estimate is that of the scene with the largest total; a batch without a scene
 // read is the process alone.
+// command names it in the message: "verify", or "report", which is verify with its page.
 MemoryEstimate estimateVerify(const std::vector<SceneInput>& inputs, const VerifySettings& settings,
-                              const DrawnOutputs& drawn = {});
+                              const DrawnOutputs& drawn = {}, const std::string& command = "verify");
 
 // mutate: every scene's references (trace exact and each mode) held for the whole run,
 // and each mode's unmutated color, plus one case's frames at a time.
