@@ -121,17 +121,19 @@ TEST(VerifyGates, TheSpecularShareIsThePixelsOwn) {
     verify::Verifier verifier;
     verify::VerifySettings settings;
     settings.modes = {scenes::ShadingMode::phong};
-    std::vector<verify::CaseFrames> frames;
-    const std::vector<compare::SuiteCase> cases = verifier.verify(scene, settings, &frames);
+    std::optional<double> recomputed;
+    const auto recompute = [&](const compare::SuiteCase&, const verify::CaseFrames& frames) {
+        // From the frames: the excess with the allowance of 5e-7 s S.
+        compare::CompareOptions options;
+        options.specularRelativeError = shading::specularRelativeBudget(1e6);
+        recomputed = compare::metricValue(compare::compare(frames.trace, frames.raster, options), "interior.excess");
+    };
+    const std::vector<compare::SuiteCase> cases = verifier.verify(scene, settings, recompute);
     ASSERT_EQ(cases.size(), 1u);
     EXPECT_EQ(cases[0].gates.at(0).gate.value, shading::budgetFloor);
     ASSERT_EQ(cases[0].comparisons.at(0).name, "implementation");
-    // Recomputed from the frames: the excess with the allowance of 5e-7 s S.
-    compare::CompareOptions options;
-    options.specularRelativeError = shading::specularRelativeBudget(1e6);
-    const compare::Result again = compare::compare(frames[0].trace, frames[0].raster, options);
-    EXPECT_EQ(compare::metricValue(cases[0].comparisons[0].result, "interior.excess"),
-              compare::metricValue(again, "interior.excess"));
+    ASSERT_TRUE(recomputed);
+    EXPECT_EQ(compare::metricValue(cases[0].comparisons[0].result, "interior.excess"), recomputed);
 }
 
 TEST(VerifyEffects, TheRasterizerShowsAttenuationAndSpotsOnly) {
@@ -151,10 +153,15 @@ TEST(Verifier, ACaseHasItsComparisonsAndGatesInOrder) {
     settings.modes = {scenes::ShadingMode::gouraud, scenes::ShadingMode::phong};
     settings.gates = {verify::parseCommandLineGate("overall.max <= 10", compare::Verdict::warn, "--warn-gate")};
     verify::Verifier verifier;
-    std::vector<verify::CaseFrames> frames;
-    const std::vector<compare::SuiteCase> cases = verifier.verify(scene, settings, &frames);
+    std::vector<std::string> drawn;  // each case's frames are handed over as it is done
+    const auto sink = [&drawn, &scene](const compare::SuiteCase& c, const verify::CaseFrames& frames) {
+        EXPECT_EQ(frames.raster.width(), scene.width);
+        EXPECT_EQ(frames.exact.width(), scene.width);
+        drawn.push_back(c.name);
+    };
+    const std::vector<compare::SuiteCase> cases = verifier.verify(scene, settings, sink);
     ASSERT_EQ(cases.size(), 2u);
-    ASSERT_EQ(frames.size(), 2u);
+    EXPECT_EQ(drawn, (std::vector<std::string>{"gouraud", "phong"}));
     for (const compare::SuiteCase& c : cases) {
         ASSERT_EQ(c.comparisons.size(), 3u);
         EXPECT_EQ(c.comparisons[0].name, "implementation");

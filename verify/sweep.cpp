@@ -83,6 +83,7 @@ Sweep runSweep(const std::filesystem::path& scenePath, const SweepOptions& optio
             break;
         }
     }
+    if (options.checkMemory) options.checkMemory(estimateSweep(scenes));
     const std::size_t levelCount = scenes.size();
     raster::RasterRenderer raster;
     const std::size_t total = levelCount * options.modes.size();
