@@ -114,7 +114,8 @@ json sceneJson(const Scene& scene) {
             {"objects", objects},
             {"triangles", scene.triangleCount()},
             {"effects", effectsJson(scene.effects)},
-            {"expect", expectations}};
+            {"expect", expectations},
+            {"output", scene.outputName.empty() ? json(nullptr) : json(scene.outputName)}};
 }
 
 void printText(const Scene& scene, std::ostream& out) {
@@ -138,6 +139,8 @@ void printText(const Scene& scene, std::ostream& out) {
             << text(m.specular) << " emission " << text(m.emission) << " shininess " << m.shininess << "\n";
     }
     row("effects") << effectsLine(scene.effects) << "\n";
+    row("output") << (scene.outputName.empty() ? "none (render needs -o)" : scene.outputName + " (render writes it without -o)")
+                  << "\n";
     for (const Expectation& e : scene.expectations) {
         row("expect") << toString(e.mode) << " " << e.metric.text << " " << e.op.text << " "
                       << compare::parseGateBound(e.bound.text) << " (line "

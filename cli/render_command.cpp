@@ -33,6 +33,24 @@ struct RenderOptions {
     bool time = false;
 };
 
+// What render writes its frame to: a .png name is the 8-bit color, a .exr name the
+// float layers; a scene's `output` of another kind (the course writes scene1.ppm or
+// .jpg) becomes an EXR of that name with .exr: float layers are what the tools read.
+struct RenderTarget {
+    std::string file;
+    bool png = false;
+};
+
+RenderTarget targetsOf(const std::string& name, const std::string& from) {
+    const std::filesystem::path path(name);
+    if (path.extension() == ".png") return {name, true};
+    if (path.extension() == ".exr") return {name, false};
+    if (from == "--output") {
+        throw CLI::ValidationError("--output", "expected a .exr or .png file name, got '" + name + "'");
+    }
+    return {std::filesystem::path(name).replace_extension(".exr").string(), false};
+}
+
 image::Frame renderRaster(const scenes::Scene& scene, const RenderOptions& options) {
     scenes::ShadingMode mode = scene.shading;
     if (!options.shading.empty()) {
@@ -86,7 +104,9 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->capture_default_str();
     command->add_option("--shading", options->shading,
                         "flat, gouraud or phong (both engines), exact (trace only); default: the scene's");
-    command->add_option("-o,--output", options->output, "Output EXR (float channels R G B A and AOV layers)")->required();
+    command->add_option("-o,--output", options->output,
+                        "Output: a .exr (float channels R G B A and AOV layers) or a .png (8-bit color); default: the "
+                        "scene's `output` line (a .png name writes the PNG, any other an EXR of that name with .exr)");
     command->add_option("--png", options->png, "Also write the color as an 8-bit PNG");
     command->add_option("--effects", options->effects,
                         "trace: effects to simulate, of those the scene calls for: all, none, or a list of "
@@ -97,26 +117,38 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         ->capture_default_str();
     command->add_flag("--time", options->time, "Print the time of each stage");
     command->callback([options, &exitCode] {
-        if (!options->output.ends_with(".exr")) {
-            throw CLI::ValidationError("--output", "expected a .exr file name (use --png for a PNG), got '" + options->output + "'");
-        }
         bool raster = options->engine == "raster";
         if (raster && options->effects != "all") {
             throw CLI::ValidationError("--effects", "applies to --engine trace; the rasterizer simulates attenuation and spot lights only");
         }
-        image::OutputSet outputs;  // both checked before the scene is read
-        outputs.check(options->output);
+        image::OutputSet outputs;  // every path checked before anything is rendered
         outputs.check(options->png);
+        if (!options->output.empty()) outputs.check(targetsOf(options->output, "--output").file);
         scenes::Scene scene = verify::readScene(options->scene.path, options->scene.parseOptions());
-        options->scene.memory.check(verify::estimateRender(scene, raster, !options->png.empty()));
+        const bool fromScene = options->output.empty();
+        if (fromScene && scene.outputName.empty()) {
+            throw CLI::ValidationError("--output", "not given, and " + options->scene.path +
+                                                       " has no `output` line to take the name from");
+        }
+        const RenderTarget target = targetsOf(fromScene ? scene.outputName : options->output,
+                                              fromScene ? "the scene's `output`" : "--output");
+        if (fromScene) outputs.check(target.file);
+        options->scene.memory.check(verify::estimateRender(scene, raster, target.png || !options->png.empty()));
         image::Frame frame = raster ? renderRaster(scene, *options) : renderTrace(scene, *options);
         frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
         const auto compression = options->compression == "none" ? image::ExrCompression::none : image::ExrCompression::zip;
-        outputs.write(options->output, [&](const std::filesystem::path& file) { image::writeExr(frame, file, compression); });
+        outputs.write(target.file, [&](const std::filesystem::path& file) {
+            if (target.png) {
+                image::writePng(frame, file);
+            } else {
+                image::writeExr(frame, file, compression);
+            }
+        });
         if (!options->png.empty()) {
             outputs.write(options->png, [&](const std::filesystem::path& file) { image::writePng(frame, file); });
         }
         outputs.commit();
+        if (fromScene) std::cout << "wrote " << target.file << " (the scene's `output` " << scene.outputName << ")\n";
         exitCode = exitPass;
     });
 }

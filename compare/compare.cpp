@@ -36,6 +36,7 @@ ClassBreakdown measureClasses(const image::Frame& reference, const image::Frame&
     b.coverage = byClass[static_cast<std::size_t>(PixelClass::coverage)];
     b.background = byClass[static_cast<std::size_t>(PixelClass::background)];
     b.seam = byClass[static_cast<std::size_t>(PixelClass::seam)];
+    b.specularRelativeError = specularRelativeError;
     const std::vector<float> allowance = specularAllowance(reference, specularRelativeError);
     b.interiorExcess = largestExcess(planes, classes, PixelClass::interior, {}, allowance);
     const std::vector<std::uint8_t> continuous = continuousSeams(reference, test, classes);

@@ -27,6 +27,7 @@ struct ClassBreakdown {
     // nullopt when no pixel is judged (an empty class; for seams, none continuous).
     std::optional<double> interiorExcess;
     std::optional<double> seamExcess;
+    double specularRelativeError = 0.0;  // the excess's share of each pixel's lobe (CompareOptions)
     // Interior pixels measured on each shading layer's R, G, B instead of the compared
     // channels: keys "ambient", "diffuse", "specular", each present when both frames
     // carry that layer's three channels.

@@ -123,6 +123,7 @@ json toJson(const compare::Result& r) {
                         {"seam", stats(r.classes->seam)},
                         {"interior_excess", r.classes->interiorExcess ? jsonNumber(*r.classes->interiorExcess) : json(nullptr)},
                         {"seam_excess", r.classes->seamExcess ? jsonNumber(*r.classes->seamExcess) : json(nullptr)},
+                        {"specular_relative_error", jsonNumber(r.classes->specularRelativeError)},
                         {"coverage", stats(r.classes->coverage)},
                         {"background", stats(r.classes->background)},
                         {"interior_terms", terms}};

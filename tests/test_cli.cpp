@@ -193,7 +193,8 @@ TEST(CliRender, BadRequestsWriteNothingAndExitFour) {
     std::string exr = (dir.path / "out.exr").string();
     EXPECT_EQ(shadecheck("render " + quadScene + " --engine raster --shading exact -o " + exr).exitCode, 4);
     EXPECT_EQ(shadecheck("render " + quadScene + " --engine trace --effects shadows,glitter -o " + exr).exitCode, 4);
-    EXPECT_EQ(shadecheck("render " + quadScene + " -o " + (dir.path / "out.png").string()).exitCode, 4);
+    EXPECT_EQ(shadecheck("render " + quadScene + " -o " + (dir.path / "out.ppm").string()).exitCode, 4);
+    EXPECT_EQ(shadecheck("render " + quadScene).exitCode, 4);  // no -o and no `output` line
     auto bad = dir.write("bad.scene", "size 8 8\ncamera 0 0 5 0 0 0 0 1 0 45\nsphere 0 0 0\n");
     CommandResult parse = shadecheck("render " + bad + " -o " + exr);
     EXPECT_EQ(parse.exitCode, 4);
@@ -201,6 +202,35 @@ TEST(CliRender, BadRequestsWriteNothingAndExitFour) {
     std::size_t files = 0;
     for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir.path)) ++files;
     EXPECT_EQ(files, 1u);  // only bad.scene
+}
+
+// Without -o, render writes the scene's `output` as the course's programs do: a .png name
+// is the PNG, another name an EXR of that name with .exr; info names it. -o takes a .png too.
+TEST(CliRender, HonoursTheScenesOutputLine) {
+    TempDir dir("cli");
+    const std::string body = "size 32 24\ncamera 0 0 4 0 0 0 0 1 0 45\ndirectional 0 0 1 1 1 1\ndiffuse 0.5 0.5 0.5\n"
+                             "sphere 0 0 0 1\n";
+    const std::string png = (dir.path / "scene1.png").string();
+    const std::string pngScene = dir.write("png.scene", body + "output " + png + "\n");
+    CommandResult result = shadecheck("render " + pngScene);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    EXPECT_NE(result.out.find("wrote " + png), std::string::npos) << result.out;
+    std::ifstream written(png, std::ios::binary);
+    char magic[4] = {};
+    written.read(magic, 4);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+
+    const std::string ppmScene = dir.write("ppm.scene", body + "output " + (dir.path / "scene2.ppm").string() + "\n");
+    ASSERT_EQ(shadecheck("render " + ppmScene + " --engine trace").exitCode, 0);
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir.path / "scene2.exr"));
+    EXPECT_FALSE(std::filesystem::exists(dir.path / "scene2.ppm"));
+
+    EXPECT_NE(shadecheck("info " + pngScene).out.find("output       " + png), std::string::npos);
+    EXPECT_EQ(nlohmann::json::parse(shadecheck("info " + pngScene + " --json").out)["output"], png);
+
+    const std::string chosen = (dir.path / "chosen.png").string();
+    ASSERT_EQ(shadecheck("render " + pngScene + " -o " + chosen).exitCode, 0);
+    EXPECT_TRUE(std::filesystem::is_regular_file(chosen));
 }
 
 TEST(CliCompare, ExitCodesFollowTheVerdict) {

@@ -74,6 +74,9 @@ TEST(SpecularAllowance, TheExcessIsWhatTheSpecularShareDoesNotExplain) {
     EXPECT_DOUBLE_EQ(interiorExcess(reference, test, 0.0), error);
     EXPECT_NEAR(interiorExcess(reference, test, 2.5e-4), error - 1e-4, 1e-9);
     EXPECT_EQ(interiorExcess(reference, test, 1e-3), 0.0);
+    CompareOptions options;
+    options.specularRelativeError = 1e-3;
+    EXPECT_EQ(compare(reference, test, options).classes->specularRelativeError, 1e-3) << "kept for the reports";
 }
 
 // The allowance is the reference's term: a test frame whose own lobe is large earns
