@@ -8,6 +8,7 @@ add_executable(shadecheck
   render_command.cpp
   compare_command.cpp
   verify_command.cpp
+  shader_option.cpp
   mutate_command.cpp
   progress_bar.cpp
   sweep_command.cpp

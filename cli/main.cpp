@@ -14,6 +14,7 @@
 #include "cli/verify_command.h"
 #include "cli/version.h"
 #include "image/image_error.h"
+#include "raster/user_program.h"
 #include "scenes/scene_error.h"
 
 using namespace shadecheck;
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
         return code == 0 ? cli::exitPass : cli::exitInputError;
     } catch (const scenes::SceneError& error) {
         // file:line:col: message, as compilers print it, so editors can jump there.
+        std::cerr << error.what() << "\n";
+        return cli::exitInputError;
+    } catch (const raster::UserShaderError& error) {  // a user's shader (--shader): file:line: message
         std::cerr << error.what() << "\n";
         return cli::exitInputError;
     } catch (const image::FileError& error) {  // an image, or any other file, unreadable or unwritable

@@ -7,6 +7,7 @@
 #include "cli/exit_codes.h"
 #include "cli/progress_bar.h"
 #include "cli/scene_options.h"
+#include "cli/shader_option.h"
 #include "image/output_set.h"
 #include "report/suite_report.h"
 #include "scenes/tessellation.h"
@@ -26,6 +27,7 @@ struct ReportCommandOptions {
     std::optional<int> orbitFrames;
     std::optional<int> orbitTessellation;
     bool quiet = false;
+    ShaderOption shader;
 };
 
 }  // namespace
@@ -54,9 +56,12 @@ void addReportCommand(CLI::App& app, int& exitCode) {
                         "scene's): on a coarse mesh Gouraud's highlight vanishes between vertices")
         ->check(CLI::Range(1, scenes::maxTessellationLevel));
     command->add_flag("-q,--quiet", options->quiet, "Print only the closing verdict line and the report's path");
-    command->callback([options, &exitCode] {
+    options->shader.addTo(*command);
+    command->callback([options, command, &exitCode] {
         verify::VerifySettings settings;
         settings.modes = parseModesOption(options->modes);
+        const std::optional<raster::UserProgram> shader = options->shader.load(*command, options->quiet);
+        if (shader) verify::checkUserProgram(settings, *shader);
         image::OutputSet outputs;  // checked before any scene is read
         outputs.check(verify::reportPagePath(options->output), true);
         const scenes::ParseOptions parseOptions = options->parse.parseOptions();

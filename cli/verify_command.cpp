@@ -2,10 +2,12 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/effects_option.h"
 #include "cli/exit_codes.h"
 #include "cli/scene_options.h"
+#include "cli/shader_option.h"
 #include "image/output_set.h"
 #include "report/heatmap.h"
 #include "report/suite_report.h"
@@ -34,6 +36,7 @@ struct VerifyCommandOptions {
     std::string junitRoot;  // empty: the working directory
     report::HeatmapOptions heatmapOptions;
     bool quiet = false;
+    ShaderOption shader;
 };
 
 std::vector<compare::Gate> parseGates(const std::vector<std::string>& texts, compare::Verdict onBreach,
@@ -110,8 +113,11 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
                         "Write DIR/index.html: every case's frames, heat map, values under the cursor, artifact "
                         "regions and gates on one self-contained page (shadecheck report)");
     command->add_flag("-q,--quiet", options->quiet, "Print only the closing verdict line");
-    command->callback([options, &exitCode] {
-        const verify::VerifySettings settings = settingsOf(*options);
+    options->shader.addTo(*command);
+    command->callback([options, command, &exitCode] {
+        verify::VerifySettings settings = settingsOf(*options);
+        const std::optional<raster::UserProgram> shader = options->shader.load(*command, options->quiet);
+        if (shader) verify::checkUserProgram(settings, *shader);
         image::OutputSet outputs;  // every path checked before any scene is read
         for (const std::string* path : {&options->json, &options->junit, &options->heatmap, &options->diff}) {
             outputs.check(*path);

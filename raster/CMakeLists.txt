@@ -16,6 +16,8 @@ set(RASTER_GLSL_FILES
   baselineFragment=raster/shaders/baseline.frag
   fullscreenVertex=raster/shaders/fullscreen.vert
   probeFragment=raster/shaders/probe.frag
+  hw2Vertex=raster/shaders/hw2.vert
+  lectureVertex=raster/shaders/lecture.vert
 )
 add_library(raster STATIC
   gl_check.cpp
@@ -30,6 +32,8 @@ add_library(raster STATIC
   raster_renderer.cpp
   formula_probe.cpp
   mutation.cpp
+  user_program.cpp
+  user_pass.cpp
 )
 shadecheck_embed_text(TARGET raster
   HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/raster/glsl_sources.h

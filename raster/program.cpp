@@ -10,24 +10,6 @@
 namespace shadecheck::raster {
 namespace {
 
-std::string shaderLog(GLuint shader) {
-    GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-    glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
-    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
-    return log;
-}
-
-std::string programLog(GLuint program) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-    glGetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
-    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
-    return log;
-}
-
 // Mesa writes "<source string>:<line>(<column>): error: <message>", the line counted
 // in the whole text (see ShaderSource). Each such line is followed by the file, line
 // and text it names; other lines are kept as they are.
@@ -60,25 +42,47 @@ std::string indent(const std::string& log) {
 }
 
 GlObject compile(GLenum stage, const std::string& name, const ShaderSource& source) {
-    GlObject shader(GlKind::shader, glCreateShader(stage));
-    checkGl("glCreateShader");
-    const std::string text = source.text();
-    const char* pointer = text.c_str();
-    const GLint length = static_cast<GLint>(text.size());
-    glShaderSource(shader.get(), 1, &pointer, &length);
-    glCompileShader(shader.get());
+    GlObject shader = compileShader(stage, source.text());
     GLint compiled = GL_FALSE;
     glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &compiled);
-    checkGl("glCompileShader");
     if (compiled != GL_TRUE) {
         const char* stageName = stage == GL_VERTEX_SHADER ? "vertex" : "fragment";
         throw ShaderError("the " + std::string(stageName) + " shader of program '" + name +
-                          "' failed to compile:\n" + annotate(shaderLog(shader.get()), source));
+                          "' failed to compile:\n" + annotate(shaderInfoLog(shader.get()), source));
     }
     return shader;
 }
 
 }  // namespace
+
+GlObject compileShader(unsigned int stage, const std::string& text) {
+    GlObject shader(GlKind::shader, glCreateShader(stage));
+    checkGl("glCreateShader");
+    const char* pointer = text.c_str();
+    const GLint length = static_cast<GLint>(text.size());
+    glShaderSource(shader.get(), 1, &pointer, &length);
+    glCompileShader(shader.get());
+    checkGl("glCompileShader");
+    return shader;
+}
+
+std::string shaderInfoLog(unsigned int shader) {
+    GLint length = 0;
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+    return log;
+}
+
+std::string programInfoLog(unsigned int program) {
+    GLint length = 0;
+    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    glGetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+    return log;
+}
 
 GlObject buildProgram(const std::string& name, const StageSources& sources) {
     GlObject vertex = compile(GL_VERTEX_SHADER, name, sources.vertex);
@@ -92,7 +96,7 @@ GlObject buildProgram(const std::string& name, const StageSources& sources) {
     checkGl("glLinkProgram");
     if (linked != GL_TRUE) {
         // A link error names no source line (it is about the stages' interface).
-        throw ShaderError("program '" + name + "' failed to link:\n" + indent(programLog(program.get())));
+        throw ShaderError("program '" + name + "' failed to link:\n" + indent(programInfoLog(program.get())));
     }
     // The shaders may go once linked; the program keeps what it needs.
     glDetachShader(program.get(), vertex.get());

@@ -21,6 +21,13 @@ public:
 // ("phong 1d 1p 0s"). Throws ShaderError; GL errors throw std::runtime_error.
 GlObject buildProgram(const std::string& name, const StageSources& sources);
 
+// Compiles one stage's text; the caller reads GL_COMPILE_STATUS and the log (GL errors throw).
+GlObject compileShader(unsigned int stage, const std::string& text);
+
+// The driver's info log of a compiled shader or a linked program, as it wrote it.
+std::string shaderInfoLog(unsigned int shader);
+std::string programInfoLog(unsigned int program);
+
 // glGetUniformLocation that throws std::runtime_error if the uniform is not active.
 int uniformLocation(unsigned int program, const char* uniform);
 

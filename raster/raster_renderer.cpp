@@ -20,6 +20,8 @@
 #include "raster/scene_buffers.h"
 #include "raster/shader_source.h"
 #include "raster/uniform_layout.h"
+#include "raster/user_pass.h"
+#include "raster/user_program.h"
 
 namespace shadecheck::raster {
 namespace {
@@ -119,7 +121,9 @@ struct RasterRenderer::Context {
         checkGl("uploading the uniform buffers");
     }
 
-    void drawObjects(GLuint programName, const Mutation* mutation) {
+    // perObject(i) sets object i's uniforms before its draw.
+    template <typename PerObject>
+    void drawObjects(GLuint programName, const Mutation* mutation, PerObject perObject) {
         targets.bindAndClear(aovBackground());
         glUseProgram(programName);
         // An ordinary opaque GL frame: depth test, no blending, no culling (the lecture
@@ -136,8 +140,7 @@ struct RasterRenderer::Context {
         const std::vector<DrawRange>& ranges = buffers.ranges();
         for (std::size_t i = 0; i < ranges.size(); ++i) {
             if (ranges[i].indexCount == 0) continue;
-            glBindBufferRange(GL_UNIFORM_BUFFER, objectBinding, objectBuffer.get(),
-                              static_cast<GLintptr>(i * objectStride), sizeof(ObjectUniforms));
+            perObject(i);
             glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(ranges[i].indexCount), GL_UNSIGNED_INT,
                                      reinterpret_cast<const void*>(ranges[i].firstIndex * sizeof(std::uint32_t)),
                                      ranges[i].baseVertex);
@@ -149,8 +152,26 @@ struct RasterRenderer::Context {
         glUseProgram(0);
     }
 
+    void bindObjectBlock(std::size_t i) {
+        glBindBufferRange(GL_UNIFORM_BUFFER, objectBinding, objectBuffer.get(), static_cast<GLintptr>(i * objectStride),
+                          sizeof(ObjectUniforms));
+    }
+
+    // The user's program, built for the texts it was built from (one at a time).
+    GLuint userProgram(const UserProgram& user) {
+        const std::string texts = user.vertex.text + '\0' + user.fragment.text;
+        if (!userProgramName.get() || texts != userProgramTexts) {
+            userProgramName = raster::buildUserProgram(user);
+            userProgramTexts = texts;
+        }
+        return userProgramName.get();
+    }
+
     RenderTargets targets;
     SceneBuffers buffers;
+    GlObject userProgramName;
+    std::string userProgramTexts;
+    std::vector<float> depthStaging;
     std::map<ProgramKey, GlObject> programs;
     GlObject cameraBuffer;
     GlObject objectBuffer;
@@ -227,12 +248,54 @@ void RasterRenderer::draw(const scenes::Scene& scene, const ProgramKey& key, ima
     t.uploadMs = millisecondsSince(start);
 
     start = Clock::now();
-    context->drawObjects(programName, planted);
+    context->drawObjects(programName, planted, [this](std::size_t i) { context->bindObjectBlock(i); });
     t.drawMs = millisecondsSince(start);
 
     start = Clock::now();
     readAovTargets(context->targets, frame, context->readbackStaging);
     t.readbackMs = millisecondsSince(start);
+}
+
+}  // namespace shadecheck::raster
+
+namespace shadecheck::raster {
+
+void RasterRenderer::buildUserProgram(const UserProgram& program) {
+    ensureGlContext();
+    if (!context) context = std::make_unique<Context>();
+    context->userProgram(program);
+}
+
+image::Frame RasterRenderer::renderUserProgram(const scenes::Scene& scene, const UserProgram& program,
+                                               bool fillUnusedLightSlots, RasterTimings* timings) {
+    image::Frame frame = render(scene, scenes::ShadingMode::phong, timings);
+    const Clock::time_point start = Clock::now();
+    const GLuint name = context->userProgram(program);
+    setSceneUniforms(name, program, scene, fillUnusedLightSlots);
+    context->drawObjects(name, nullptr, [&](std::size_t i) {
+        setObjectUniforms(name, program, scene.camera, scene.objects[i]);
+    });
+    RenderTargets& targets = context->targets;
+    targets.read(0, context->readbackStaging);
+    targets.readDepth(context->depthStaging);
+    const int w = scene.width;
+    const int h = scene.height;
+    std::array<float*, 4> planes{frame.channel(image::aov::color[0]).data(), frame.channel(image::aov::color[1]).data(),
+                                 frame.channel(image::aov::color[2]).data(), frame.channel(image::aov::coverage).data()};
+    for (int y = 0; y < h; ++y) {
+        const std::size_t glRow = static_cast<std::size_t>(h - 1 - y) * static_cast<std::size_t>(w);  // GL's row 0 is the bottom
+        for (int x = 0; x < w; ++x) {
+            const std::size_t pixel = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+            const bool covered = context->depthStaging[glRow + static_cast<std::size_t>(x)] < 1.0f;
+            for (int c = 0; c < 3; ++c) {
+                planes[static_cast<std::size_t>(c)][pixel] = covered ? context->readbackStaging[4 * (glRow + static_cast<std::size_t>(x)) + static_cast<std::size_t>(c)] : 0.0f;
+            }
+            planes[3][pixel] = covered ? 1.0f : 0.0f;
+        }
+    }
+    frame.metadata()[std::string(image::aov::shadingKey)] = "shader " + program.fragment.path;
+    if (timings) timings->drawMs += millisecondsSince(start);
+    return frame;
 }
 
 }  // namespace shadecheck::raster

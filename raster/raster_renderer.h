@@ -10,6 +10,7 @@
 namespace shadecheck::raster {
 
 struct Mutation;
+struct UserProgram;
 
 // Wall-clock milliseconds of each stage of one render.
 struct RasterTimings {
@@ -59,6 +60,21 @@ public:
     // P and Z. Throws std::invalid_argument for a kind that is not a baseline.
     void renderBaseline(const scenes::Scene& scene, image::Frame& frame, RasterTimings* timings = nullptr,
                         ProgramKind kind = ProgramKind::baseline);
+
+    // Renders the scene's objects through a user's program (verify --shader): our Phong
+    // pass first, for the layers the program does not write (ids, N, P, Z, terms), then
+    // the program's pass with the same geometry, raster state and targets; its color
+    // replaces R G B and its depth buffer gives coverage A (not its alpha), so a vertex
+    // shader that puts vertices elsewhere shows as coverage. fillUnusedLightSlots: the
+    // differential probe (raster/user_pass.h). The program is built on first use and
+    // kept while the same one is asked for. Throws UserShaderError for a program that
+    // does not compile, link or fit its interface.
+    image::Frame renderUserProgram(const scenes::Scene& scene, const UserProgram& program,
+                                   bool fillUnusedLightSlots = false, RasterTimings* timings = nullptr);
+
+    // Builds the program (as renderUserProgram does on first use), so that its errors
+    // come before any scene is rendered.
+    void buildUserProgram(const UserProgram& program);
 
     // How many distinct programs this renderer has built (its cache's size).
     std::size_t programCount() const;

@@ -69,4 +69,12 @@ void RenderTargets::read(int attachment, std::vector<float>& rgba) const {
     checkGl("glReadPixels of color attachment " + std::to_string(attachment));
 }
 
+void RenderTargets::readDepth(std::vector<float>& depthValues) const {
+    depthValues.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer.get());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depthValues.data());
+    checkGl("glReadPixels of the depth buffer");
+}
+
 }  // namespace shadecheck::raster

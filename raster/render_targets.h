@@ -27,6 +27,9 @@ public:
     // Reads one attachment (after drawing has finished) into rgba, resized to
     // width * height * 4 and reused between calls: GL's order, row 0 at the BOTTOM.
     void read(int attachment, std::vector<float>& rgba) const;
+    // The depth buffer, as read() does (1 where nothing was drawn): the coverage of a
+    // program whose color outputs say nothing about it (a user's, verify --shader).
+    void readDepth(std::vector<float>& depth) const;
 
     int width() const { return w; }
     int height() const { return h; }

@@ -614,7 +614,10 @@ private:
             if (light.type != LightType::directional) {
                 light.position = glm::vec3(camera.view * glm::vec4(light.position, 1.0f));
             }
-            if (light.type != LightType::point) light.direction = glm::normalize(viewRotation * light.direction);
+            if (light.type != LightType::point) {
+                light.declaredDirection = viewRotation * light.direction;
+                light.direction = glm::normalize(light.declaredDirection);
+            }
             // Directions were checked when read; a position can still leave float's range
             // when the camera's translation is added.
             if (!isFinite(light.position) || !isFinite(light.direction)) {

@@ -36,6 +36,9 @@ struct Light {
     LightType type = LightType::point;
     glm::vec3 position{0.0f};   // point and spot lights
     glm::vec3 direction{0.0f};  // unit; directional: towards the light; spot: along the beam
+    // Directional and spot: the direction as declared, moved to eye space, not normalized; the
+    // hw2 shader interface hands it on so (docs/SHADER_INTERFACES.md), as the course did.
+    glm::vec3 declaredDirection{0.0f};
     glm::vec3 color{0.0f};
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // c0 c1 c2 of 1/(c0 + c1 d + c2 d^2)
     float spotCutoffDegrees = 180.0f;

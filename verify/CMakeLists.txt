@@ -5,6 +5,7 @@ add_library(verify STATIC
   gates.cpp
   scene_reading.cpp
   verifier.cpp
+  shader_check.cpp
   verify_run.cpp
   mutation_matrix.cpp
   sweep.cpp

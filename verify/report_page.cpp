@@ -8,6 +8,7 @@
 #include "report/svg_plot.h"
 #include "verify/light_orbit.h"
 #include "verify/sweep.h"
+#include "verify/verify_run.h"
 
 namespace shadecheck::verify {
 
@@ -123,9 +124,10 @@ compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<Sce
                                  std::vector<std::string>& notes, const StagedProgress& progress) {
     compare::SuiteReport suite;
     Verifier verifier;
+    if (settings.shader) verifier.rasterizer().buildUserProgram(*settings.shader);
     for (const SceneInput& input : inputs) {
-        if (!input.scene) {
-            const std::vector<compare::SuiteCase> notRun = notRunCases(input, settings.modes);
+        const std::vector<compare::SuiteCase> notRun = casesNotRun(input, settings);
+        if (!notRun.empty()) {
             addVerifiedCases(page, notRun, {});
             suite.cases.insert(suite.cases.end(), notRun.begin(), notRun.end());
             continue;

@@ -6,6 +6,7 @@
 #include "shading/precision_budget.h"
 #include "verify/clock.h"
 #include "verify/gates.h"
+#include "verify/shader_check.h"
 
 namespace shadecheck::verify {
 
@@ -45,6 +46,15 @@ compare::Result compareTimed(const image::Frame& reference, const image::Frame& 
 constexpr double visibleDifference = 1.0 / 255.0;
 
 }  // namespace
+
+void checkUserProgram(VerifySettings& settings, const raster::UserProgram& program) {
+    settings.modes = {scenes::ShadingMode::phong};
+    settings.shader = &program;
+}
+
+std::string caseName(const VerifySettings& settings, scenes::ShadingMode mode) {
+    return settings.shader ? "shader" : std::string(scenes::toString(mode));
+}
 
 SceneReferences traceReferences(const scenes::Scene& scene, const VerifySettings& settings) {
     SceneReferences references{scene.effects.restrictedTo(settings.tracedEffects),
@@ -93,11 +103,13 @@ compare::SuiteCase Verifier::verifyMode(const scenes::Scene& scene, const SceneR
 
     compare::SuiteCase c;
     c.suite = scene.sourceName;
-    c.name = std::string(scenes::toString(mode));
-    const std::string modeName = c.name;
+    c.name = caseName(settings, mode);
+    const std::string modeName(scenes::toString(mode));
+    const raster::UserProgram* shader = settings.shader;
+    const std::string tested = shader ? "shader " + shader->fragment.path : "raster " + modeName;
 
     Clock::time_point start = Clock::now();
-    image::Frame rasterFrame = raster.render(scene, mode);
+    image::Frame rasterFrame = shader ? raster.renderUserProgram(scene, *shader) : raster.render(scene, mode);
     c.timingsMs.emplace_back("raster", msSince(start));
     c.timingsMs.emplace_back("trace", trace.ms);
     c.timingsMs.emplace_back("trace exact", exact.ms);
@@ -106,9 +118,9 @@ compare::SuiteCase Verifier::verifyMode(const scenes::Scene& scene, const SceneR
     double compareMs = 0.0;
     compare::CompareOptions implementation = compareOptions(budget.value, settings.detectors);
     implementation.specularRelativeError = shading::specularRelativeBudget(scene.maxShininess());
-    c.comparisons.push_back({"implementation", "trace " + modeName, "raster " + modeName,
+    c.comparisons.push_back({"implementation", "trace " + modeName, tested,
                              compareTimed(trace.frame, rasterFrame, implementation, compareMs)});
-    c.comparisons.push_back({"model", "trace exact", "raster " + modeName,
+    c.comparisons.push_back({"model", "trace exact", tested,
                              compareTimed(exact.frame, rasterFrame, compareOptions(visibleDifference, settings.detectors),
                                           compareMs)});
     if (exactWithEffects) {
@@ -134,6 +146,7 @@ compare::SuiteCase Verifier::verifyMode(const scenes::Scene& scene, const SceneR
          {"exact with effects", exactWithEffects ? &exactWithEffects->frame : nullptr}}));
     compare::applyGates(c, expectedGates(scene, mode));
     compare::applyGates(c, settings.gates);
+    if (shader) addShaderFindings(c, scene, *shader, raster, rasterFrame, trace.frame);
 
     if (frames) frames->emplace(CaseFrames{std::move(rasterFrame), trace.frame, exact.frame});
     return c;

@@ -10,6 +10,7 @@
 #include "compare/suite.h"
 #include "image/frame.h"
 #include "raster/raster_renderer.h"
+#include "raster/user_program.h"
 #include "scenes/scene.h"
 
 namespace shadecheck::verify {
@@ -25,7 +26,17 @@ struct VerifySettings {
     // its comparison).
     std::vector<compare::Gate> gates;
     compare::DetectorOptions detectors;
+    // The shader check (`verify --shader`): each scene's raster frame comes from this
+    // user's program instead of ours, in the one mode phong (a case = scene x the
+    // program), with its findings (verify/shader_check.h). Null: our own programs.
+    const raster::UserProgram* shader = nullptr;
 };
+
+// Makes settings a shader check of program (which must outlive them): the one mode phong.
+void checkUserProgram(VerifySettings& settings, const raster::UserProgram& program);
+
+// The case name for a mode: the mode's word, or "shader" for the shader check.
+std::string caseName(const VerifySettings& settings, scenes::ShadingMode mode);
 
 // The frames of one case, for the reports that draw them.
 struct CaseFrames {

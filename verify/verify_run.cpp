@@ -24,6 +24,18 @@ std::string caseOutputPath(const std::filesystem::path& path, const std::string&
     return out.string();
 }
 
+std::vector<compare::SuiteCase> casesNotRun(const SceneInput& input, const VerifySettings& settings) {
+    std::string refusal;
+    if (input.scene && settings.shader) refusal = raster::interfaceRefusal(settings.shader->shaderInterface, *input.scene);
+    if (input.scene && refusal.empty()) return {};
+    std::vector<compare::SuiteCase> cases = notRunCases(input, settings.modes);
+    for (std::size_t m = 0; m < cases.size(); ++m) {
+        cases[m].name = caseName(settings, settings.modes[m]);
+        if (!refusal.empty()) cases[m].error = refusal;
+    }
+    return cases;
+}
+
 compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const VerifySettings& settings,
                                   const CaseDrawings& drawings, image::OutputSet& outputs) {
     compare::SuiteReport suite;
@@ -32,9 +44,11 @@ compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const V
     std::vector<std::string> paths;
     for (const SceneInput& input : inputs) paths.push_back(input.path);
     const std::size_t caseCount = inputs.size() * settings.modes.size();
+    // A user's program that does not build stops the run before any scene is rendered.
+    if (settings.shader) verifier.rasterizer().buildUserProgram(*settings.shader);
     for (const SceneInput& input : inputs) {
-        if (!input.scene) {
-            const std::vector<compare::SuiteCase> notRun = notRunCases(input, settings.modes);
+        const std::vector<compare::SuiteCase> notRun = casesNotRun(input, settings);
+        if (!notRun.empty()) {
             if (drawings.page) addVerifiedCases(*drawings.page, notRun, {});
             suite.cases.insert(suite.cases.end(), notRun.begin(), notRun.end());
             continue;

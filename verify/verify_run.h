@@ -29,6 +29,11 @@ struct CaseDrawings {
 std::string caseOutputPath(const std::filesystem::path& path, const std::string& scene, const std::string& mode,
                            const std::vector<std::string>& allScenes, std::size_t caseCount);
 
+// The cases that stand for a scene not run: one that could not be read, or one the
+// shader check's interface cannot express (raster::interfaceRefusal, as their error);
+// empty when the scene runs.
+std::vector<compare::SuiteCase> casesNotRun(const SceneInput& input, const VerifySettings& settings);
+
 // Verifies each scene read in each of settings' modes, drawing what drawings asks for
 // as each scene is done (so only one scene's frames are held); the heat maps and diffs
 // are written through outputs. A scene that could not be read is its notRunCases, and

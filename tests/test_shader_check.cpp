@@ -1,0 +1,122 @@
+// End-to-end tests of `shadecheck verify --shader`: the corpus of tests/shaders (correct
+// and buggy hw2 and lecture shaders the project wrote), each with its exit code and the
+// words its output must hold (its diagnosis, its warning or its error).
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "raster/user_program.h"
+#include "support/run_command.h"
+#include "support/temp_dir.h"
+
+namespace {
+
+using shadecheck::test_support::CommandResult;
+using shadecheck::test_support::readWholeFile;
+using shadecheck::test_support::runCommand;
+using shadecheck::test_support::TempDir;
+
+const std::string binary = SHADECHECK_BINARY;
+const std::string shaders = std::string(SHADECHECK_SOURCE_DIR) + "/tests/shaders/";
+const std::string scene = shaders + "hw2-check.scene";
+const std::string catalog = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/";
+
+struct CorpusCase {
+    std::string name;       // the test's name
+    std::string arguments;  // after `verify SCENE`
+    int exitCode;
+    std::vector<std::string> said;  // each must occur in stdout + stderr
+};
+
+void PrintTo(const CorpusCase& c, std::ostream* out) { *out << c.name; }
+
+class ShaderCorpus : public ::testing::TestWithParam<CorpusCase> {};
+
+TEST_P(ShaderCorpus, ExitCodeAndDiagnosis) {
+    const CorpusCase& c = GetParam();
+    const CommandResult result = runCommand(binary + " verify " + scene + " " + c.arguments);
+    const std::string output = result.out + result.err;
+    EXPECT_EQ(result.exitCode, c.exitCode) << output;
+    for (const std::string& words : c.said) EXPECT_NE(output.find(words), std::string::npos) << words << "\n" << output;
+}
+
+std::string shader(const std::string& file) { return "--shader " + shaders + file; }
+
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, ShaderCorpus,
+    ::testing::Values(
+        CorpusCase{"hw2_course_style", shader("hw2-loop.frag.glsl"), 0,
+                   {"interface hw2 (detected from the uniforms lightposn, lightcolor, numused, enablelighting, emission)",
+                    "no pixel changed"}},
+        CorpusCase{"hw2_transforms_in_own_vertex_shader",
+                   shader("hw2-eye-space.frag.glsl") + " --vertex " + shaders + "hw2-eye-space.vert.glsl", 0, {"pass"}},
+        CorpusCase{"lecture_mytest3", shader("lecture-mytest3.frag.glsl"), 0, {"interface lecture (detected"}},
+        CorpusCase{"lecture_forced", shader("lecture-mytest3.frag.glsl") + " --interface lecture", 0,
+                   {"interface lecture (--interface)"}},
+        CorpusCase{"hw2_undefined_uniform_warns", shader("hw2-extra-uniform.frag.glsl"), 1,
+                   {"uniform 'glossiness' is declared but the hw2 interface does not define it"}},
+        CorpusCase{"hw2_all_slots_harmless_warns", shader("hw2-all-slots.frag.glsl"), 1,
+                   {"the shader reads lights beyond numused (harmless here"}},
+        CorpusCase{"hw2_emission_missing", shader("hw2-emission-missing.frag.glsl"), 2,
+                   {"emission is missing: the error equals -1.00 x emission on every covered pixel"}},
+        CorpusCase{"hw2_diffuse_doubled", shader("hw2-diffuse-doubled.frag.glsl"), 2,
+                   {"diffuse is weighted 2.00 instead of 1"}},
+        CorpusCase{"hw2_normal_not_transformed", shader("hw2-normal-not-transformed.frag.glsl"), 2,
+                   {"is no multiple of the formula's terms", "the vectors differ"}},
+        // normalize(0) is NaN, but llvmpipe's max(NaN, 0.0) is 0: harmless on this driver.
+        CorpusCase{"hw2_lights_beyond_numused_nan_masked", shader("hw2-beyond-numused.frag.glsl"), 1,
+                   {"the shader reads lights beyond numused (harmless here"}},
+        CorpusCase{"hw2_lights_beyond_numused_visible", shader("hw2-ambient-per-slot.frag.glsl"), 2,
+                   {"the shader reads lights beyond numused (and the frame with the slots zero fails)",
+                    "ambient is weighted 10.00 instead of 1"}},
+        CorpusCase{"lecture_direction_not_normalized", shader("lecture-direction-not-normalized.frag.glsl"), 2,
+                   {"the vectors differ"}},
+        CorpusCase{"compile_error_at_the_users_line", shader("hw2-syntax-error.frag.glsl"), 4,
+                   {"hw2-syntax-error.frag.glsl:9:", "error"}},
+        CorpusCase{"glsl_120_refused_with_what_to_change", shader("legacy-120.frag.glsl"), 4,
+                   {"legacy-120.frag.glsl:8: #version 120 using gl_ModelViewMatrix, gl_NormalMatrix, gl_FragColor",
+                    "core context", "gl_FragColor -> out vec4 fragColor"}},
+        CorpusCase{"modes_do_not_apply", shader("hw2-loop.frag.glsl") + " --modes gouraud", 4, {"--modes"}}),
+    [](const ::testing::TestParamInfo<CorpusCase>& info) { return info.param.name; });
+
+TEST(ShaderCheck, SceneTheInterfaceCannotExpressIsRefused) {
+    const CommandResult result = runCommand(binary + " verify " + catalog + "analytic/sphere-point-attenuation.scene " +
+                                            shader("hw2-loop.frag.glsl"));
+    EXPECT_EQ(result.exitCode, 4) << result.out << result.err;
+    EXPECT_NE(result.out.find("the hw2 interface has no attenuation"), std::string::npos) << result.out;
+}
+
+TEST(ShaderCheck, ReportPageCarriesTheDiagnosis) {
+    TempDir dir("shadecheck-shader-report");
+    const CommandResult result = runCommand(binary + " report " + scene + " " + shader("hw2-emission-missing.frag.glsl") +
+                                            " -o " + (dir.path / "r").string());
+    EXPECT_EQ(result.exitCode, 2) << result.out << result.err;
+    const std::string page = readWholeFile(dir.path / "r" / "index.html");
+    EXPECT_NE(page.find("emission is missing"), std::string::npos);
+}
+
+TEST(ShaderCheck, JsonCarriesTheProbeAndTheNotes) {
+    TempDir dir("shadecheck-shader-json");
+    const std::string json = (dir.path / "v.json").string();
+    const CommandResult result = runCommand(binary + " verify " + scene + " " + shader("hw2-all-slots.frag.glsl") +
+                                            " --json " + json);
+    EXPECT_EQ(result.exitCode, 1) << result.out << result.err;
+    const std::string text = readWholeFile(json);
+    EXPECT_NE(text.find("probe.unused_light_slots.changed_pixels"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"shader\""), std::string::npos) << text;
+}
+
+TEST(ShaderCheck, DeclaredUniformsSkipCommentsAndSplitLists) {
+    const auto names = shadecheck::raster::declaredUniforms(
+        "// uniform vec4 commented;\nuniform vec4 ambient, diffuse;\n/* uniform int hidden; */\n"
+        "uniform vec4 lightposn[10];\nuniform highp float shininess = 1.0;\n");
+    EXPECT_EQ(names, (std::vector<std::string>{"ambient", "diffuse", "lightposn", "shininess"}));
+}
+
+TEST(ShaderCheck, DriverLogLinesGetTheUsersFile) {
+    EXPECT_EQ(shadecheck::raster::locateDriverLog("0:12(5): error: syntax error\n", "my.frag"),
+              "my.frag:12:5: error: syntax error\n");
+}
+
+}  // namespace

@@ -1,0 +1,240 @@
+#include "verify/shader_check.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <span>
+#include <vector>
+
+#include "compare/number_format.h"
+#include "image/aov.h"
+
+namespace shadecheck::verify {
+namespace {
+
+namespace aov = image::aov;
+
+// Solves the n x n system a x = b (n <= 4) by Gaussian elimination with partial
+// pivoting; false when a pivot vanishes (a column that is a combination of others).
+template <std::size_t N>
+bool solve(std::array<std::array<double, N>, N> a, std::array<double, N> b, std::size_t n, std::array<double, N>& x) {
+    for (std::size_t col = 0; col < n; ++col) {
+        std::size_t pivot = col;
+        for (std::size_t r = col + 1; r < n; ++r) if (std::abs(a[r][col]) > std::abs(a[pivot][col])) pivot = r;
+        if (std::abs(a[pivot][col]) < 1e-12 * (1.0 + std::abs(a[col][col]))) return false;
+        std::swap(a[pivot], a[col]);
+        std::swap(b[pivot], b[col]);
+        for (std::size_t r = col + 1; r < n; ++r) {
+            const double f = a[r][col] / a[col][col];
+            for (std::size_t k = col; k < n; ++k) a[r][k] -= f * a[col][k];
+            b[r] -= f * b[col];
+        }
+    }
+    for (std::size_t i = n; i-- > 0;) {
+        double sum = b[i];
+        for (std::size_t k = i + 1; k < n; ++k) sum -= a[i][k] * x[k];
+        x[i] = sum / a[i][i];
+    }
+    return true;
+}
+
+std::string factor(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", value);
+    return text;
+}
+
+// Below this RMS error (linear color) there is nothing to explain: a few budgets.
+constexpr double negligibleError = 1e-4;
+// A fitted coefficient this far from 0 names its term; within missingTolerance of -1,
+// the term is missing.
+constexpr double termThreshold = 0.02;
+constexpr double missingTolerance = 0.05;
+// The share of the error the fit must explain before it is said in terms' words.
+constexpr double explainedEnough = 0.9;
+
+// The probe's verdict: the case's own gates, the NaN from the probe, the pixels changed.
+compare::GateOutcome probeOutcome(std::size_t changed, std::size_t nonFinite, bool caseFails) {
+    compare::GateOutcome outcome;
+    outcome.gate.metric = "probe.unused_light_slots.changed_pixels";
+    outcome.gate.op = compare::GateOp::equal;
+    outcome.gate.value = 0.0;
+    outcome.gate.onBreach = compare::Verdict::warn;
+    outcome.gate.origin = "built in (--shader, hw2)";
+    outcome.measured = static_cast<double>(changed);
+    if (changed == 0) {
+        outcome.text = "probe: the hw2 light slots past numused filled with a light: no pixel changed";
+        return outcome;
+    }
+    const bool harmful = caseFails || nonFinite > 0;
+    outcome.verdict = harmful ? compare::Verdict::fail : compare::Verdict::warn;
+    outcome.text = "probe: the hw2 light slots past numused filled with a light: " + std::to_string(changed) +
+                   " pixels changed" + (nonFinite ? ", " + std::to_string(nonFinite) + " NaN or Inf values" : "") +
+                   ": the shader reads lights beyond numused" +
+                   (harmful ? " (and the frame with the slots zero fails)"
+                            : " (harmless here: the frame with the slots zero passes)");
+    return outcome;
+}
+
+}  // namespace
+
+TermFit fitTerms(const scenes::Scene& scene, const image::Frame& user, const image::Frame& tracePhong) {
+    TermFit fit;
+    const auto userA = user.channel(aov::coverage);
+    const auto traceA = tracePhong.channel(aov::coverage);
+    const auto userId = user.channel(aov::objectId);
+    const auto traceId = tracePhong.channel(aov::objectId);
+    // Columns: ambient, emission, diffuse, specular; first the sums for the normal equations.
+    constexpr std::size_t n = 4;
+    std::array<std::array<double, n>, n> ata{};
+    std::array<double, n> atb{};
+    double ee = 0.0;
+    double lobe = 0.0;
+    std::vector<std::array<double, n + 1>> rows;  // kept for the residual
+    for (int c = 0; c < 3; ++c) {
+        const auto userC = user.channel(aov::color[static_cast<std::size_t>(c)]);
+        const auto traceC = tracePhong.channel(aov::color[static_cast<std::size_t>(c)]);
+        const auto diffuse = tracePhong.channel(aov::diffuse[static_cast<std::size_t>(c)]);
+        const auto specular = tracePhong.channel(aov::specular[static_cast<std::size_t>(c)]);
+        for (std::size_t p = 0; p < userC.size(); ++p) {
+            if (userA[p] != 1.0f || traceA[p] != 1.0f || userId[p] != traceId[p] || traceId[p] < 0.0f) continue;
+            const auto id = static_cast<std::size_t>(traceId[p]);
+            if (id >= scene.objects.size()) continue;
+            const scenes::Material& m = scene.objects[id].material;
+            const double e = static_cast<double>(userC[p]) - static_cast<double>(traceC[p]);
+            if (!std::isfinite(e)) continue;
+            const std::array<double, n + 1> row{m.ambient[c], m.emission[c], diffuse[p], specular[p], e};
+            for (std::size_t i = 0; i < n; ++i) {
+                for (std::size_t k = 0; k < n; ++k) ata[i][k] += row[i] * row[k];
+                atb[i] += row[i] * e;
+            }
+            ee += e * e;
+            if (specular[p] > 1e-3f) lobe += e * e;
+            rows.push_back(row);
+        }
+    }
+    fit.samples = rows.size();
+    if (rows.empty()) return fit;
+    fit.errorRms = std::sqrt(ee / static_cast<double>(rows.size()));
+    fit.lobeShare = ee > 0.0 ? lobe / ee : 0.0;
+    if (ee == 0.0) return fit;
+    // Ambient and emission proportional everywhere (a scene with one ratio of the two, or
+    // no emission) cannot be told apart: fit their sum, or ambient alone.
+    const double cosine = ata[0][1] / std::sqrt(ata[0][0] * ata[1][1] + 1e-300);
+    std::array<double, n> x{};
+    bool solved = false;
+    if (ata[1][1] > 0.0 && ata[0][0] > 0.0 && cosine < 0.999) {
+        solved = solve<n>(ata, atb, n, x);
+    }
+    if (!solved) {
+        fit.ambientWithEmission = ata[1][1] > 0.0;
+        // Columns: ambient + emission, diffuse, specular.
+        std::array<std::array<double, 3>, 3> a{};
+        std::array<double, 3> b{};
+        for (const auto& row : rows) {
+            const std::array<double, 3> r{row[0] + row[1], row[2], row[3]};
+            for (std::size_t i = 0; i < 3; ++i) {
+                for (std::size_t k = 0; k < 3; ++k) a[i][k] += r[i] * r[k];
+                b[i] += r[i] * row[4];
+            }
+        }
+        std::array<double, 3> y{};
+        if (!solve<3>(a, b, 3, y)) return fit;
+        x = {y[0], fit.ambientWithEmission ? y[0] : 0.0, y[1], y[2]};
+    }
+    fit.ambient = x[0];
+    fit.emission = fit.ambientWithEmission || ata[1][1] == 0.0 ? 0.0 : x[1];
+    fit.diffuse = x[2];
+    fit.specular = x[3];
+    double residual = 0.0;
+    for (const auto& row : rows) {
+        const double model = fit.ambientWithEmission ? x[0] * (row[0] + row[1]) + x[2] * row[2] + x[3] * row[3]
+                                                     : x[0] * row[0] + fit.emission * row[1] + x[2] * row[2] + x[3] * row[3];
+        residual += (row[4] - model) * (row[4] - model);
+    }
+    fit.explained = 1.0 - residual / ee;
+    return fit;
+}
+
+std::string describeFit(const TermFit& fit) {
+    if (fit.samples == 0 || fit.errorRms < negligibleError) return {};
+    const std::string rms = compare::formatNumber(fit.errorRms);
+    if (fit.explained < explainedEnough) {
+        std::string text = "diagnosis: the error (RMS " + rms + ") is no multiple of the formula's terms (the best fit "
+                           "explains " + factor(100.0 * std::max(fit.explained, 0.0)) + "%): the vectors differ (N, L, E or "
+                           "H: a missing transform, a normalization, a light's position or direction)";
+        if (fit.lobeShare > 0.8) text += "; " + factor(100.0 * fit.lobeShare) + "% of it lies inside the specular lobes";
+        return text;
+    }
+    struct Term {
+        const char* name;
+        double coefficient;
+        const char* where;
+    };
+    const Term terms[] = {
+        {fit.ambientWithEmission ? "ambient + emission" : "ambient", fit.ambient, "on every covered pixel"},
+        {"emission", fit.emission, "on every covered pixel"},
+        {"diffuse", fit.diffuse, "following N.L"},
+        {"specular", fit.specular, "inside the specular lobes"},
+    };
+    std::string text;
+    for (const Term& t : terms) {
+        if (std::abs(t.coefficient) < termThreshold) continue;
+        text += text.empty() ? "diagnosis: " : "; ";
+        if (std::abs(t.coefficient + 1.0) < missingTolerance) {
+            text += std::string(t.name) + " is missing: the error equals " + factor(t.coefficient) + " x " + t.name + " " +
+                    t.where;
+        } else {
+            text += std::string(t.name) + " is weighted " + factor(1.0 + t.coefficient) + " instead of 1: the error is " +
+                    factor(t.coefficient) + " x " + t.name + " " + t.where;
+        }
+    }
+    if (text.empty()) return {};
+    return text + " (the fit explains " + factor(100.0 * fit.explained) + "% of the error, RMS " + rms + ")";
+}
+
+void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const raster::UserProgram& program,
+                       raster::RasterRenderer& raster, const image::Frame& user, const image::Frame& tracePhong) {
+    c.notes.push_back("shader " + program.fragment.path + " with " +
+                      (program.ownVertex ? program.vertex.path : "the interface's own vertex shader (" + program.vertex.path + ")") +
+                      ", " + program.interfaceChoice);
+    for (const std::string& name : program.undefinedUniforms) {
+        compare::GateOutcome outcome;
+        outcome.gate.metric = "shader.undefined_uniform";
+        outcome.gate.origin = "built in (--shader)";
+        outcome.gate.onBreach = compare::Verdict::warn;
+        outcome.verdict = compare::Verdict::warn;
+        outcome.measured = 1.0;
+        outcome.text = "uniform '" + name + "' is declared but the " + std::string(raster::toString(program.shaderInterface)) +
+                       " interface does not define it: it stays 0 (a renamed interface uniform?)";
+        c.gates.push_back(outcome);
+    }
+    const bool fails = c.verdict() == compare::Verdict::fail;
+    if (program.shaderInterface == raster::ShaderInterface::hw2 &&
+        static_cast<int>(scene.lights.size()) < raster::hw2LightSlots) {
+        const image::Frame probe = raster.renderUserProgram(scene, program, true);
+        std::size_t changed = 0;
+        std::size_t nonFinite = 0;
+        const std::array<std::span<const float>, 3> before{user.channel(aov::color[0]), user.channel(aov::color[1]),
+                                                           user.channel(aov::color[2])};
+        const std::array<std::span<const float>, 3> after{probe.channel(aov::color[0]), probe.channel(aov::color[1]),
+                                                          probe.channel(aov::color[2])};
+        for (std::size_t p = 0; p < before[0].size(); ++p) {
+            bool differs = false;
+            for (std::size_t k = 0; k < 3; ++k) {
+                // Bits, not values: NaN != NaN, and the same program gives the same bits.
+                differs = differs || std::memcmp(&before[k][p], &after[k][p], sizeof(float)) != 0;
+                nonFinite += !std::isfinite(after[k][p]);
+            }
+            changed += differs;
+        }
+        c.gates.push_back(probeOutcome(changed, nonFinite, fails));
+    }
+    if (c.verdict() != compare::Verdict::pass || fails) {
+        const std::string words = describeFit(fitTerms(scene, user, tracePhong));
+        if (!words.empty()) c.notes.push_back(words);
+    }
+}
+
+}  // namespace shadecheck::verify

@@ -1,0 +1,45 @@
+// The shader check (`verify --shader`): what verify adds to a case whose raster frame
+// came from a user's program: the interface's findings, the differential probe, and the
+// diagnosis that says which term the error follows.
+#pragma once
+
+#include <string>
+
+#include "compare/suite.h"
+#include "image/frame.h"
+#include "raster/raster_renderer.h"
+#include "raster/user_program.h"
+#include "scenes/scene.h"
+
+namespace shadecheck::verify {
+
+// The least-squares fit of the user's error (user - trace Phong, per channel, on the
+// pixels both frames cover on the same object) against the formula's terms: the
+// material's ambient and emission (constant per object) and the tracer's diffuse and
+// specular layers. error ~ a ambient + m emission + d diffuse + s specular.
+struct TermFit {
+    double ambient = 0.0;
+    double emission = 0.0;
+    double diffuse = 0.0;
+    double specular = 0.0;
+    bool ambientWithEmission = false;  // the two were collinear here: `ambient` is their sum's factor
+    double explained = 0.0;            // 1 - residual / error, squared sums
+    double errorRms = 0.0;
+    double lobeShare = 0.0;            // share of the squared error where the specular term is lit
+    std::size_t samples = 0;           // pixel channels fitted
+};
+TermFit fitTerms(const scenes::Scene& scene, const image::Frame& user, const image::Frame& tracePhong);
+
+// The fit in words, one line ("emission is missing: the error equals -1.00 x emission
+// on every covered pixel"), or "" when there is no error worth a word.
+std::string describeFit(const TermFit& fit);
+
+// What the shader check adds to case c (its gates already applied): the interface
+// choice as a note, a warning per declared uniform the interface lacks, the hw2
+// probe's outcome (slots past numused filled: warn when the image changes but the case
+// otherwise passes, fail when it also fails or the probe makes NaN), and, when the case
+// does not pass, the term diagnosis as a note.
+void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const raster::UserProgram& program,
+                       raster::RasterRenderer& raster, const image::Frame& user, const image::Frame& tracePhong);
+
+}  // namespace shadecheck::verify
