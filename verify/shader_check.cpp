@@ -1,5 +1,6 @@
 #include "verify/shader_check.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -55,7 +56,8 @@ constexpr double missingTolerance = 0.05;
 constexpr double explainedEnough = 0.9;
 
 // The probe's verdict: the case's own gates, the NaN from the probe, the pixels changed.
-compare::GateOutcome probeOutcome(std::size_t changed, std::size_t nonFinite, bool caseFails) {
+compare::GateOutcome probeOutcome(std::size_t changed, std::size_t nonFinite, const std::string& firstNonFinite,
+                                  bool caseFails) {
     compare::GateOutcome outcome;
     outcome.gate.metric = "probe.unused_light_slots.changed_pixels";
     outcome.gate.op = compare::GateOp::equal;
@@ -70,11 +72,39 @@ compare::GateOutcome probeOutcome(std::size_t changed, std::size_t nonFinite, bo
     const bool harmful = caseFails || nonFinite > 0;
     outcome.verdict = harmful ? compare::Verdict::fail : compare::Verdict::warn;
     outcome.text = "probe: the hw2 light slots past numused filled with a light: " + std::to_string(changed) +
-                   " pixels changed" + (nonFinite ? ", " + std::to_string(nonFinite) + " NaN or Inf values" : "") +
+                   " pixels changed" + (nonFinite ? ", " + std::to_string(nonFinite) + " NaN or Inf values (the first at " + firstNonFinite + ")" : "") +
                    ": the shader reads lights beyond numused" +
                    (harmful ? " (and the frame with the slots zero fails)"
                             : " (harmless here: the frame with the slots zero passes)");
     return outcome;
+}
+
+// The pixels the user's pass and ours disagree on coverage: the user's A against our
+// objectID (written where our pass drew). Rounding in a vertex shader's own matrix
+// products flips a few silhouette pixels at most; a share above this is a misplaced
+// vertex, and the term fit is then no guide (the pictures are not of the same points).
+constexpr double coverageShare = 0.01;
+
+std::string coverageDiagnosis(const image::Frame& user) {
+    const auto a = user.channel(aov::coverage);
+    const auto id = user.channel(aov::objectId);
+    std::size_t onlyYours = 0;
+    std::size_t onlyOurs = 0;
+    std::size_t ours = 0;
+    for (std::size_t p = 0; p < a.size(); ++p) {
+        const bool yours = a[p] == 1.0f;
+        const bool our = id[p] != aov::noId;
+        ours += our;
+        onlyYours += yours && !our;
+        onlyOurs += our && !yours;
+    }
+    if (static_cast<double>(onlyYours + onlyOurs) <= coverageShare * static_cast<double>(std::max<std::size_t>(ours, 1))) {
+        return {};
+    }
+    return "diagnosis: coverage differs: your program draws " + std::to_string(onlyYours) +
+           " pixels where the scene's geometry is not and leaves " + std::to_string(onlyOurs) + " of its " +
+           std::to_string(ours) + " pixels empty: the vertex shader puts vertices elsewhere (gl_Position = projection * "
+           "modelview * vec4(position, 1))";
 }
 
 }  // namespace
@@ -220,19 +250,24 @@ void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const 
                                                            user.channel(aov::color[2])};
         const std::array<std::span<const float>, 3> after{probe.channel(aov::color[0]), probe.channel(aov::color[1]),
                                                           probe.channel(aov::color[2])};
+        std::string firstNonFinite;
         for (std::size_t p = 0; p < before[0].size(); ++p) {
             bool differs = false;
             for (std::size_t k = 0; k < 3; ++k) {
                 // Bits, not values: NaN != NaN, and the same program gives the same bits.
                 differs = differs || std::memcmp(&before[k][p], &after[k][p], sizeof(float)) != 0;
-                nonFinite += !std::isfinite(after[k][p]);
+                if (!std::isfinite(after[k][p]) && nonFinite++ == 0) {
+                    const auto w = static_cast<std::size_t>(probe.width());
+                    firstNonFinite = "(" + std::to_string(p % w) + ", " + std::to_string(p / w) + ")";
+                }
             }
             changed += differs;
         }
-        c.gates.push_back(probeOutcome(changed, nonFinite, fails));
+        c.gates.push_back(probeOutcome(changed, nonFinite, firstNonFinite, fails));
     }
     if (c.verdict() != compare::Verdict::pass || fails) {
-        const std::string words = describeFit(fitTerms(scene, user, tracePhong));
+        const std::string coverage = coverageDiagnosis(user);
+        const std::string words = coverage.empty() ? describeFit(fitTerms(scene, user, tracePhong)) : coverage;
         if (!words.empty()) c.notes.push_back(words);
     }
 }
