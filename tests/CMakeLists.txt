@@ -56,6 +56,7 @@ target_link_libraries(test_sweep PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_verify_cli shadecheck)
 # verify --shader on the corpus of tests/shaders (correct and buggy user shaders).
 shadecheck_add_test(test_shader_check raster)
+shadecheck_add_test(test_shader_diagnosis verify)
 add_dependencies(test_shader_check shadecheck)
 target_link_libraries(test_verify_cli PRIVATE nlohmann_json::nlohmann_json)
 # JUnit as CI servers read it: validated against tests/junit.xsd with xmllint

@@ -52,6 +52,7 @@ INSTANTIATE_TEST_SUITE_P(
         CorpusCase{"hw2_transforms_in_own_vertex_shader",
                    shader("hw2-eye-space.frag.glsl") + " --vertex " + shaders + "hw2-eye-space.vert.glsl", 0, {"pass"}},
         CorpusCase{"lecture_mytest3", shader("lecture-mytest3.frag.glsl"), 0, {"interface lecture (detected"}},
+        CorpusCase{"lecture_compact_style", shader("lecture-compact.frag.glsl"), 0, {"interface lecture (detected"}},
         CorpusCase{"lecture_forced", shader("lecture-mytest3.frag.glsl") + " --interface lecture", 0,
                    {"interface lecture (--interface)"}},
         CorpusCase{"hw2_undefined_uniform_warns", shader("hw2-extra-uniform.frag.glsl"), 1,
@@ -88,6 +89,14 @@ TEST(ShaderCheck, SceneTheInterfaceCannotExpressIsRefused) {
                                             shader("hw2-loop.frag.glsl"));
     EXPECT_EQ(result.exitCode, 4) << result.out << result.err;
     EXPECT_NE(result.out.find("the hw2 interface has no attenuation"), std::string::npos) << result.out;
+}
+
+TEST(ShaderCheck, LectureRefusesASecondPointLight) {
+    const CommandResult result = runCommand(binary + " verify " + catalog + "analytic/three-lights-quad.scene " +
+                                            shader("lecture-mytest3.frag.glsl"));
+    EXPECT_EQ(result.exitCode, 4) << result.out << result.err;
+    EXPECT_NE(result.out.find("the lecture interface has one directional light (light0) and one point light"),
+              std::string::npos) << result.out;
 }
 
 TEST(ShaderCheck, ReportPageCarriesTheDiagnosis) {
