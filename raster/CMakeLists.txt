@@ -18,6 +18,7 @@ set(RASTER_GLSL_FILES
   probeFragment=raster/shaders/probe.frag
   hw2Vertex=raster/shaders/hw2.vert
   lectureVertex=raster/shaders/lecture.vert
+  hw2ReferenceFragment=raster/shaders/hw2_reference.frag
 )
 add_library(raster STATIC
   gl_check.cpp
@@ -34,6 +35,7 @@ add_library(raster STATIC
   mutation.cpp
   user_program.cpp
   user_pass.cpp
+  user_mutants.cpp
 )
 shadecheck_embed_text(TARGET raster
   HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/raster/glsl_sources.h

@@ -157,20 +157,19 @@ struct RasterRenderer::Context {
                           sizeof(ObjectUniforms));
     }
 
-    // The user's program, built for the texts it was built from (one at a time).
+    // The user's programs (theirs, and the diagnosis's mutants), built once per pair of texts.
     GLuint userProgram(const UserProgram& user) {
-        const std::string texts = user.vertex.text + '\0' + user.fragment.text;
-        if (!userProgramName.get() || texts != userProgramTexts) {
-            userProgramName = raster::buildUserProgram(user);
-            userProgramTexts = texts;
+        std::string texts = user.vertex.text + '\0' + user.fragment.text;
+        auto found = userPrograms.find(texts);
+        if (found == userPrograms.end()) {
+            found = userPrograms.emplace(std::move(texts), raster::buildUserProgram(user)).first;
         }
-        return userProgramName.get();
+        return found->second.get();
     }
 
     RenderTargets targets;
     SceneBuffers buffers;
-    GlObject userProgramName;
-    std::string userProgramTexts;
+    std::map<std::string, GlObject> userPrograms;
     std::vector<float> depthStaging;
     std::map<ProgramKey, GlObject> programs;
     GlObject cameraBuffer;

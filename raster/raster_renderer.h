@@ -66,8 +66,8 @@ public:
     // the program's pass with the same geometry, raster state and targets; its color
     // replaces R G B and its depth buffer gives coverage A (not its alpha), so a vertex
     // shader that puts vertices elsewhere shows as coverage. fillUnusedLightSlots: the
-    // differential probe (raster/user_pass.h). The program is built on first use and
-    // kept while the same one is asked for. Throws UserShaderError for a program that
+    // differential probe (raster/user_pass.h). Each program is built on first use and
+    // kept (by its texts) for the renderer's life. Throws UserShaderError for a program that
     // does not compile, link or fit its interface.
     image::Frame renderUserProgram(const scenes::Scene& scene, const UserProgram& program,
                                    bool fillUnusedLightSlots = false, RasterTimings* timings = nullptr);

@@ -6,7 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "image/aov.h"
+#include "raster/raster_renderer.h"
+#include "raster/user_mutants.h"
 #include "raster/user_program.h"
+#include "scenes/parser.h"
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 
@@ -42,11 +48,13 @@ TEST_P(ShaderCorpus, ExitCodeAndDiagnosis) {
 }
 
 std::string shader(const std::string& file) { return "--shader " + shaders + file; }
+// The course-style correct hw2 shader the diagnosis plants its bugs in.
+const std::string reference = "--shader " + std::string(SHADECHECK_SOURCE_DIR) + "/raster/shaders/hw2_reference.frag";
 
 INSTANTIATE_TEST_SUITE_P(
     Corpus, ShaderCorpus,
     ::testing::Values(
-        CorpusCase{"hw2_course_style", shader("hw2-loop.frag.glsl"), 0,
+        CorpusCase{"hw2_course_style", reference, 0,
                    {"interface hw2 (detected from the uniforms lightposn, lightcolor, numused, enablelighting, emission)",
                     "no pixel changed"}},
         CorpusCase{"hw2_transforms_in_own_vertex_shader",
@@ -60,11 +68,13 @@ INSTANTIATE_TEST_SUITE_P(
         CorpusCase{"hw2_all_slots_harmless_warns", shader("hw2-all-slots.frag.glsl"), 1,
                    {"the shader reads lights beyond numused (harmless here"}},
         CorpusCase{"hw2_emission_missing", shader("hw2-emission-missing.frag.glsl"), 2,
-                   {"emission is missing: the error equals -1.00 x emission on every covered pixel"}},
+                   {"emission is missing: the error equals -1.00 x emission on every covered pixel",
+                    "behaves exactly like emission-missing (emission left out of the constant part) on this scene"}},
         CorpusCase{"hw2_diffuse_doubled", shader("hw2-diffuse-doubled.frag.glsl"), 2,
                    {"diffuse is weighted 2.00 instead of 1"}},
         CorpusCase{"hw2_normal_not_transformed", shader("hw2-normal-not-transformed.frag.glsl"), 2,
-                   {"is no multiple of the formula's terms", "the vectors differ"}},
+                   {"is no multiple of the formula's terms", "the vectors differ",
+                    "behaves exactly like normal-not-transformed (the object-space normal"}},
         // normalize(0) is NaN, but llvmpipe's max(NaN, 0.0) is 0: harmless on this driver.
         CorpusCase{"hw2_lights_beyond_numused_nan_masked", shader("hw2-beyond-numused.frag.glsl"), 1,
                    {"the shader reads lights beyond numused (harmless here"}},
@@ -74,19 +84,19 @@ INSTANTIATE_TEST_SUITE_P(
         CorpusCase{"lecture_direction_not_normalized", shader("lecture-direction-not-normalized.frag.glsl"), 2,
                    {"the vectors differ"}},
         CorpusCase{"vertices_elsewhere_is_coverage",
-                   shader("hw2-loop.frag.glsl") + " --vertex " + shaders + "hw2-shifted.vert.glsl", 2,
+                   reference + " --vertex " + shaders + "hw2-shifted.vert.glsl", 2,
                    {"diagnosis: coverage differs", "the vertex shader puts vertices elsewhere"}},
         CorpusCase{"compile_error_at_the_users_line", shader("hw2-syntax-error.frag.glsl"), 4,
                    {"hw2-syntax-error.frag.glsl:9:", "error"}},
         CorpusCase{"glsl_120_refused_with_what_to_change", shader("legacy-120.frag.glsl"), 4,
                    {"legacy-120.frag.glsl:8: #version 120 using gl_ModelViewMatrix, gl_NormalMatrix, gl_FragColor",
                     "core context", "gl_FragColor -> out vec4 fragColor"}},
-        CorpusCase{"modes_do_not_apply", shader("hw2-loop.frag.glsl") + " --modes gouraud", 4, {"--modes"}}),
+        CorpusCase{"modes_do_not_apply", reference + " --modes gouraud", 4, {"--modes"}}),
     [](const ::testing::TestParamInfo<CorpusCase>& info) { return info.param.name; });
 
 TEST(ShaderCheck, SceneTheInterfaceCannotExpressIsRefused) {
     const CommandResult result = runCommand(binary + " verify " + catalog + "analytic/sphere-point-attenuation.scene " +
-                                            shader("hw2-loop.frag.glsl"));
+                                            reference);
     EXPECT_EQ(result.exitCode, 4) << result.out << result.err;
     EXPECT_NE(result.out.find("the hw2 interface has no attenuation"), std::string::npos) << result.out;
 }
@@ -117,6 +127,37 @@ TEST(ShaderCheck, JsonCarriesTheProbeAndTheNotes) {
     const std::string text = readWholeFile(json);
     EXPECT_NE(text.find("probe.unused_light_slots.changed_pixels"), std::string::npos) << text;
     EXPECT_NE(text.find("\"shader\""), std::string::npos) << text;
+}
+
+// Every student bug of the catalog changes the picture on the corpus's scene or the
+// lecture scene (so the diagnosis can tell it from a correct shader), and its edits
+// apply to hw2_reference.frag (mutantProgram throws otherwise).
+TEST(ShaderCheck, EveryCatalogMutantIsKilledOnTheCorpusScenes) {
+    namespace raster = shadecheck::raster;
+    namespace aov = shadecheck::image::aov;
+    const shadecheck::scenes::Scene scenes[] = {shadecheck::scenes::parseSceneFile(scene),
+                                                shadecheck::scenes::parseSceneFile(catalog + "lecture/mytest3.scene")};
+    raster::RasterRenderer renderer;
+    const raster::UserProgram correct = raster::loadUserProgram(
+        std::string(SHADECHECK_SOURCE_DIR) + "/raster/shaders/hw2_reference.frag", "", raster::ShaderInterface::hw2);
+    ASSERT_FALSE(raster::userMutants(raster::ShaderInterface::hw2).empty());
+    for (const raster::UserMutant& mutant : raster::userMutants(raster::ShaderInterface::hw2)) {
+        double largest = 0.0;
+        for (const auto& s : scenes) {
+            const auto a = renderer.renderUserProgram(s, correct);
+            const auto b = renderer.renderUserProgram(s, raster::mutantProgram(mutant));
+            for (std::string_view channel : aov::color) {
+                const auto x = a.channel(channel);
+                const auto y = b.channel(channel);
+                for (std::size_t p = 0; p < x.size(); ++p) {
+                    const double d = std::abs(static_cast<double>(x[p]) - static_cast<double>(y[p]));
+                    largest = std::isnan(d) ? 1.0 : std::max(largest, d);
+                }
+            }
+        }
+        // One 8-bit level: a difference a student would see, far above the budget (1e-5).
+        EXPECT_GT(largest, 1.0 / 255.0) << mutant.name;
+    }
 }
 
 TEST(ShaderCheck, DeclaredUniformsSkipCommentsAndSplitLists) {

@@ -10,6 +10,8 @@
 
 #include "compare/number_format.h"
 #include "image/aov.h"
+#include "raster/user_mutants.h"
+#include "shading/precision_budget.h"
 
 namespace shadecheck::verify {
 namespace {
@@ -105,6 +107,45 @@ std::string coverageDiagnosis(const image::Frame& user) {
            " pixels where the scene's geometry is not and leaves " + std::to_string(onlyOurs) + " of its " +
            std::to_string(ours) + " pixels empty: the vertex shader puts vertices elsewhere (gl_Position = projection * "
            "modelview * vec4(position, 1))";
+}
+
+// Whether two frames of the same scene agree within the implementation budget on every
+// pixel both cover, and cover the same pixels but for coverageShare of them.
+bool sameWithinBudget(const image::Frame& a, const image::Frame& b, double budget) {
+    const auto coverA = a.channel(aov::coverage);
+    const auto coverB = b.channel(aov::coverage);
+    std::size_t differentCoverage = 0;
+    std::size_t covered = 0;
+    for (std::size_t p = 0; p < coverA.size(); ++p) {
+        covered += coverA[p] == 1.0f;
+        differentCoverage += coverA[p] != coverB[p];
+    }
+    if (static_cast<double>(differentCoverage) > coverageShare * static_cast<double>(std::max<std::size_t>(covered, 1))) {
+        return false;
+    }
+    for (std::string_view channel : aov::color) {
+        const auto x = a.channel(channel);
+        const auto y = b.channel(channel);
+        for (std::size_t p = 0; p < x.size(); ++p) {
+            if (coverA[p] != 1.0f || coverB[p] != 1.0f) continue;
+            if (!(std::abs(static_cast<double>(x[p]) - static_cast<double>(y[p])) <= budget)) return false;
+        }
+    }
+    return true;
+}
+
+// "behaves exactly like emission-missing (...)", naming every catalog mutant whose frame
+// equals the user's within the budget on this scene; "" when none does.
+std::string knownBugs(const scenes::Scene& scene, raster::ShaderInterface shaderInterface,
+                      raster::RasterRenderer& raster, const image::Frame& user) {
+    const double budget = shading::implementationErrorBudget(scene.maxShininess(), scene.lightingScale());
+    std::string names;
+    for (const raster::UserMutant& mutant : raster::userMutants(shaderInterface)) {
+        const image::Frame frame = raster.renderUserProgram(scene, raster::mutantProgram(mutant));
+        if (!sameWithinBudget(user, frame, budget)) continue;
+        names += (names.empty() ? "" : ", ") + std::string(mutant.name) + " (" + std::string(mutant.description) + ")";
+    }
+    return names.empty() ? "" : "diagnosis: behaves exactly like " + names + " on this scene, within the budget";
 }
 
 }  // namespace
@@ -269,6 +310,8 @@ void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const 
         const std::string coverage = coverageDiagnosis(user);
         const std::string words = coverage.empty() ? describeFit(fitTerms(scene, user, tracePhong)) : coverage;
         if (!words.empty()) c.notes.push_back(words);
+        const std::string bugs = knownBugs(scene, program.shaderInterface, raster, user);
+        if (!bugs.empty()) c.notes.push_back(bugs);
     }
 }
 

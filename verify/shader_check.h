@@ -38,7 +38,8 @@ std::string describeFit(const TermFit& fit);
 // choice as a note, a warning per declared uniform the interface lacks, the hw2
 // probe's outcome (slots past numused filled: warn when the image changes but the case
 // otherwise passes, fail when it also fails or the probe makes NaN), and, when the case
-// does not pass, the term diagnosis as a note.
+// does not pass, the diagnosis as notes: coverage or the term fit, and the catalog's
+// student bugs (raster/user_mutants.h) whose frames equal the user's within the budget.
 void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const raster::UserProgram& program,
                        raster::RasterRenderer& raster, const image::Frame& user, const image::Frame& tracePhong);
 

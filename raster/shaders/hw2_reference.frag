@@ -1,6 +1,7 @@
-// A correct hw2 fragment shader, in the course's style: a helper per light, a loop to
-// numused, the point and normal transformed here (hw2's vertex shader hands them on in
-// object space).
+// hw2_reference.frag: a correct hw2 fragment shader in the course's style (a helper per
+// light, a loop to numused, the point and normal transformed here: hw2.vert hands them
+// on in object space). The diagnosis plants the catalog's student bugs in it
+// (raster/user_mutants.cpp: keep their find texts in it); tests/shaders checks it passes.
 #version 330 core
 in vec4 myvertex;
 in vec3 mynormal;
