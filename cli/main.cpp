@@ -14,6 +14,7 @@
 #include "cli/verify_command.h"
 #include "image/image_error.h"
 #include "image/provenance.h"
+#include "raster/user_program.h"
 #include "scenes/scene_error.h"
 #include "verify/memory_budget.h"
 
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
         std::cerr << error.what() << "\n";
         return cli::exitInputError;
     } catch (const verify::MemoryBudgetError& error) {  // refused before any work
+        std::cerr << error.what() << "\n";
+        return cli::exitInputError;
+    } catch (const raster::UserShaderError& error) {  // a user's shader (--shader): file:line: message
         std::cerr << error.what() << "\n";
         return cli::exitInputError;
     } catch (const image::FileError& error) {  // an image, or any other file, unreadable or unwritable

@@ -16,6 +16,9 @@ set(RASTER_GLSL_FILES
   baselineFragment=raster/shaders/baseline.frag
   fullscreenVertex=raster/shaders/fullscreen.vert
   probeFragment=raster/shaders/probe.frag
+  hw2Vertex=raster/shaders/hw2.vert
+  lectureVertex=raster/shaders/lecture.vert
+  hw2ReferenceFragment=raster/shaders/hw2_reference.frag
 )
 add_library(raster STATIC
   gl_check.cpp
@@ -30,6 +33,9 @@ add_library(raster STATIC
   raster_renderer.cpp
   formula_probe.cpp
   mutation.cpp
+  user_program.cpp
+  user_pass.cpp
+  user_mutants.cpp
 )
 shadecheck_embed_text(TARGET raster
   HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/raster/glsl_sources.h

@@ -6,6 +6,7 @@ add_library(verify STATIC
   memory_budget.cpp
   scene_reading.cpp
   verifier.cpp
+  shader_check.cpp
   verify_run.cpp
   mutation_matrix.cpp
   sweep.cpp

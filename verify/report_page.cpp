@@ -9,6 +9,7 @@
 #include "verify/light_orbit.h"
 #include "verify/provenance.h"
 #include "verify/sweep.h"
+#include "verify/verify_run.h"
 
 namespace shadecheck::verify {
 
@@ -123,9 +124,10 @@ compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<Sce
     Verifier verifier;
     suite.provenance = runProvenance();
     page.setProvenance(suite.provenance);
+    if (settings.shader) verifier.rasterizer().buildUserProgram(*settings.shader);
     for (const SceneInput& input : inputs) {
-        if (!input.scene) {
-            const std::vector<compare::SuiteCase> notRun = notRunCases(input, settings.modes);
+        const std::vector<compare::SuiteCase> notRun = casesNotRun(input, settings);
+        if (!notRun.empty()) {
             for (const compare::SuiteCase& c : notRun) addVerifiedCase(page, c, nullptr);
             suite.cases.insert(suite.cases.end(), notRun.begin(), notRun.end());
             continue;

@@ -2,11 +2,13 @@
 
 #include "compare/compare.h"
 #include "compare/finite_check.h"
+#include "image/sha256.h"
 #include "raytrace/tracer.h"
 #include "shading/precision_budget.h"
 #include "verify/clock.h"
 #include "verify/gates.h"
 #include "verify/provenance.h"
+#include "verify/shader_check.h"
 
 namespace shadecheck::verify {
 
@@ -64,6 +66,15 @@ SceneReferences traceExact(const scenes::Scene& scene, const VerifySettings& set
 
 }  // namespace
 
+void checkUserProgram(VerifySettings& settings, const raster::UserProgram& program) {
+    settings.modes = {scenes::ShadingMode::phong};
+    settings.shader = &program;
+}
+
+std::string caseName(const VerifySettings& settings, scenes::ShadingMode mode) {
+    return settings.shader ? "shader" : std::string(scenes::toString(mode));
+}
+
 SceneReferences traceReferences(const scenes::Scene& scene, const VerifySettings& settings) {
     SceneReferences references = traceExact(scene, settings);
     for (ShadingMode mode : settings.modes) {
@@ -116,12 +127,19 @@ compare::SuiteCase Verifier::verifyCase(const scenes::Scene& scene, const SceneR
 
     compare::SuiteCase c;
     c.suite = scene.sourceName;
-    c.name = std::string(scenes::toString(mode));
+    c.name = caseName(settings, mode);
     c.provenance = caseProvenance(scene, mode, raster);
-    const std::string modeName = c.name;
+    const std::string modeName(scenes::toString(mode));
+    const raster::UserProgram* shader = settings.shader;
+    const std::string tested = shader ? "shader " + shader->fragment.path : "raster " + modeName;
+    if (shader) {
+        // The user's program, not ours: the texts as read (vertex, then fragment).
+        c.provenance.set("shader.file", shader->fragment.path);
+        c.provenance.set("shader.sha256", image::sha256Hex(shader->vertex.text + shader->fragment.text));
+    }
 
     Clock::time_point start = Clock::now();
-    image::Frame rasterFrame = raster.render(scene, mode);
+    image::Frame rasterFrame = shader ? raster.renderUserProgram(scene, *shader) : raster.render(scene, mode);
     c.timingsMs.emplace_back("raster", msSince(start));
     c.timingsMs.emplace_back("trace", trace.ms);
     // Rendered once per scene; charged to the first case so that the cases' times add
@@ -134,9 +152,9 @@ compare::SuiteCase Verifier::verifyCase(const scenes::Scene& scene, const SceneR
     double compareMs = firstOfScene && effects ? effects->compareMs : 0.0;
     compare::CompareOptions implementation = compareOptions(budget.value, settings.detectors);
     implementation.specularRelativeError = shading::specularRelativeBudget(scene.maxShininess());
-    c.comparisons.push_back({"implementation", "trace " + modeName, "raster " + modeName,
+    c.comparisons.push_back({"implementation", "trace " + modeName, tested,
                              compareTimed(trace.frame, rasterFrame, implementation, compareMs)});
-    c.comparisons.push_back({"model", "trace exact", "raster " + modeName,
+    c.comparisons.push_back({"model", "trace exact", tested,
                              compareTimed(exact.frame, rasterFrame, compareOptions(visibleDifference, settings.detectors),
                                           compareMs)});
     if (effects) {
@@ -158,6 +176,7 @@ compare::SuiteCase Verifier::verifyCase(const scenes::Scene& scene, const SceneR
     c.gates.push_back(finiteFramesOutcome(findings));
     compare::applyGates(c, expectedGates(scene, mode));
     compare::applyGates(c, settings.gates);
+    if (shader) addShaderFindings(c, scene, *shader, raster, rasterFrame, trace.frame);
 
     if (sink) sink(c, CaseFrames{rasterFrame, trace.frame, exact.frame});
     return c;
