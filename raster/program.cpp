@@ -10,6 +10,17 @@
 namespace shadecheck::raster {
 namespace {
 
+// A shader's or a program's info log, without the driver's terminating NUL.
+std::string infoLog(unsigned int object, void (*getLength)(GLuint, GLenum, GLint*),
+                    void (*getLog)(GLuint, GLsizei, GLsizei*, GLchar*)) {
+    GLint length = 0;
+    getLength(object, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    getLog(object, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+    return log;
+}
+
 // Mesa writes "<source string>:<line>(<column>): error: <message>", the line counted
 // in the whole text (see ShaderSource). Each such line is followed by the file, line
 // and text it names; other lines are kept as they are.
@@ -66,23 +77,9 @@ GlObject compileShader(unsigned int stage, const std::string& text) {
     return shader;
 }
 
-std::string shaderInfoLog(unsigned int shader) {
-    GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-    glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
-    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
-    return log;
-}
+std::string shaderInfoLog(unsigned int shader) { return infoLog(shader, glGetShaderiv, glGetShaderInfoLog); }
 
-std::string programInfoLog(unsigned int program) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
-    glGetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
-    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
-    return log;
-}
+std::string programInfoLog(unsigned int program) { return infoLog(program, glGetProgramiv, glGetProgramInfoLog); }
 
 GlObject buildProgram(const std::string& name, const StageSources& sources) {
     GlObject vertex = compile(GL_VERTEX_SHADER, name, sources.vertex);

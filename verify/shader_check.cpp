@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <span>
 #include <vector>
@@ -40,12 +39,6 @@ bool solve(std::array<std::array<double, N>, N> a, std::array<double, N> b, std:
         x[i] = sum / a[i][i];
     }
     return true;
-}
-
-std::string factor(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f", value);
-    return text;
 }
 
 // Below this RMS error (linear color) there is nothing to explain: a few budgets.
@@ -233,9 +226,9 @@ std::string describeFit(const TermFit& fit) {
     const std::string rms = compare::formatNumber(fit.errorRms);
     if (fit.explained < explainedEnough) {
         std::string text = "diagnosis: the error (RMS " + rms + ") is no multiple of the formula's terms (the best fit "
-                           "explains " + factor(100.0 * std::max(fit.explained, 0.0)) + "%): the vectors differ (N, L, E or "
+                           "explains " + compare::formatFixed(100.0 * std::max(fit.explained, 0.0), 2) + "%): the vectors differ (N, L, E or "
                            "H: a missing transform, a normalization, a light's position or direction)";
-        if (fit.lobeShare > 0.8) text += "; " + factor(100.0 * fit.lobeShare) + "% of it lies inside the specular lobes";
+        if (fit.lobeShare > 0.8) text += "; " + compare::formatFixed(100.0 * fit.lobeShare, 2) + "% of it lies inside the specular lobes";
         return text;
     }
     struct Term {
@@ -254,15 +247,15 @@ std::string describeFit(const TermFit& fit) {
         if (std::abs(t.coefficient) < termThreshold) continue;
         text += text.empty() ? "diagnosis: " : "; ";
         if (std::abs(t.coefficient + 1.0) < missingTolerance) {
-            text += std::string(t.name) + " is missing: the error equals " + factor(t.coefficient) + " x " + t.name + " " +
+            text += std::string(t.name) + " is missing: the error equals " + compare::formatFixed(t.coefficient, 2) + " x " + t.name + " " +
                     t.where;
         } else {
-            text += std::string(t.name) + " is weighted " + factor(1.0 + t.coefficient) + " instead of 1: the error is " +
-                    factor(t.coefficient) + " x " + t.name + " " + t.where;
+            text += std::string(t.name) + " is weighted " + compare::formatFixed(1.0 + t.coefficient, 2) + " instead of 1: the error is " +
+                    compare::formatFixed(t.coefficient, 2) + " x " + t.name + " " + t.where;
         }
     }
     if (text.empty()) return {};
-    return text + " (the fit explains " + factor(100.0 * fit.explained) + "% of the error, RMS " + rms + ")";
+    return text + " (the fit explains " + compare::formatFixed(100.0 * fit.explained, 2) + "% of the error, RMS " + rms + ")";
 }
 
 void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const raster::UserProgram& program,
