@@ -64,15 +64,11 @@ double largestDifference(const image::Frame& unmutated, const image::Frame& muta
 // and the specular allowance, compare/gradient_excess.h). A change only on coverage
 // pixels (the tracer has no surface there to compare with) or within the slope no gate
 // can tell from the engines' own difference.
+// anywhere: largestDifference of the two frames, the answer where nothing is classified.
 double judgedChange(const image::Frame& unmutatedColor, const CaseFrames& mutated, const compare::SuiteCase& c,
-                    double specularRelativeError) {
-    const double anywhere = largestDifference(unmutatedColor, mutated.raster);
-    const auto implementation = std::find_if(c.comparisons.begin(), c.comparisons.end(),
-                                             [](const compare::NamedComparison& n) { return n.name == "implementation"; });
-    if (!std::isfinite(anywhere) || implementation == c.comparisons.end() ||
-        implementation->result.pixelClasses.empty()) {
-        return anywhere;
-    }
+                    double specularRelativeError, double anywhere) {
+    const compare::NamedComparison* implementation = c.find("implementation");
+    if (!std::isfinite(anywhere) || !implementation || implementation->result.pixelClasses.empty()) return anywhere;
     const std::vector<compare::PixelClass>& classes = implementation->result.pixelClasses;
     const std::vector<std::string> color(image::aov::color.begin(), image::aov::color.end());
     const compare::ChannelPlanes planes = compare::planesOf(unmutatedColor, mutated.raster, color);
@@ -234,10 +230,11 @@ KillMatrix runKillMatrix(const std::vector<SceneInput>& inputs, const std::vecto
                 // modes cannot change that, so they are not rendered.
                 for (std::size_t m = 0; m < references[s]->byMode.size() && !cell.kill; ++m) {
                     const auto measureChange = [&](const compare::SuiteCase& verified, const CaseFrames& frames) {
-                        cell.largestChange = std::max(cell.largestChange, largestDifference(baseline[s][m], frames.raster));
+                        const double anywhere = largestDifference(baseline[s][m], frames.raster);
+                        cell.largestChange = std::max(cell.largestChange, anywhere);
                         cell.judgedChange = std::max(
                             cell.judgedChange, judgedChange(baseline[s][m], frames, verified,
-                                                            shading::specularRelativeBudget(scene.maxShininess())));
+                                                            shading::specularRelativeBudget(scene.maxShininess()), anywhere));
                     };
                     compare::SuiteCase c = verifier.verifyMode(scene, *references[s], m, settings, measureChange);
                     if (const compare::GateOutcome* breach = firstBreach(c)) cell.kill = Kill{c.name, *breach};
