@@ -41,13 +41,12 @@ struct RenderTarget {
     bool png = false;
 };
 
-RenderTarget targetsOf(const std::string& name, const std::string& from) {
+// fromScene: the name is the scene's `output`; else it is -o's, which must be .exr or .png.
+RenderTarget targetOf(const std::string& name, bool fromScene) {
     const std::filesystem::path path(name);
     if (path.extension() == ".png") return {name, true};
     if (path.extension() == ".exr") return {name, false};
-    if (from == "--output") {
-        throw CLI::ValidationError("--output", "expected a .exr or .png file name, got '" + name + "'");
-    }
+    if (!fromScene) throw CLI::ValidationError("--output", "expected a .exr or .png file name, got '" + name + "'");
     return {std::filesystem::path(name).replace_extension(".exr").string(), false};
 }
 
@@ -123,16 +122,21 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
         }
         image::OutputSet outputs;  // every path checked before anything is rendered
         outputs.check(options->png);
-        if (!options->output.empty()) outputs.check(targetsOf(options->output, "--output").file);
-        scenes::Scene scene = verify::readScene(options->scene.path, options->scene.parseOptions());
         const bool fromScene = options->output.empty();
-        if (fromScene && scene.outputName.empty()) {
-            throw CLI::ValidationError("--output", "not given, and " + options->scene.path +
-                                                       " has no `output` line to take the name from");
+        RenderTarget target;
+        if (!fromScene) {
+            target = targetOf(options->output, false);
+            outputs.check(target.file);
         }
-        const RenderTarget target = targetsOf(fromScene ? scene.outputName : options->output,
-                                              fromScene ? "the scene's `output`" : "--output");
-        if (fromScene) outputs.check(target.file);
+        scenes::Scene scene = verify::readScene(options->scene.path, options->scene.parseOptions());
+        if (fromScene) {
+            if (scene.outputName.empty()) {
+                throw CLI::ValidationError("--output", "not given, and " + options->scene.path +
+                                                           " has no `output` line to take the name from");
+            }
+            target = targetOf(scene.outputName, true);
+            outputs.check(target.file);
+        }
         options->scene.memory.check(verify::estimateRender(scene, raster, target.png || !options->png.empty()));
         image::Frame frame = raster ? renderRaster(scene, *options) : renderTrace(scene, *options);
         frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
