@@ -125,8 +125,9 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
         }
         verify::markParetoFront(sweep, options->metric);
         std::cout << verify::formatTable(sweep, options->metric);
+        const verify::SweepRow* best =
+            options->targetError ? verify::cheapestWithin(sweep, options->metric, *options->targetError) : nullptr;
         if (options->targetError) {
-            const verify::SweepRow* best = verify::cheapestWithin(sweep, options->metric, *options->targetError);
             if (best) {
                 std::cout << "cheapest with " << options->metric << " <= " << *options->targetError << ": "
                           << scenes::toString(best->mode)
@@ -147,9 +148,7 @@ void addSweepCommand(CLI::App& app, int& exitCode) {
         }
         outputs.commit();
         // A target nothing reaches is the warning of an idiff-style gate: exit 1.
-        const bool unreached =
-            options->targetError && !verify::cheapestWithin(sweep, options->metric, *options->targetError);
-        exitCode = unreached ? exitWarn : exitPass;
+        exitCode = options->targetError && !best ? exitWarn : exitPass;
     });
 }
 
