@@ -11,6 +11,8 @@
 #include "verify/memory_budget.h"
 #include "verify/mutation_matrix.h"
 #include "verify/scene_reading.h"
+#include "verify/shader_mutation.h"
+#include "verify/shader_scenes.h"
 
 namespace shadecheck::cli {
 
@@ -21,6 +23,7 @@ struct MutateCommandOptions {
     SceneOptions parse;
     std::vector<std::string> mutants;  // empty: the whole catalog
     std::string json;
+    std::string shaderInterface;  // --interface: the shader check's catalog instead
 };
 
 }  // namespace
@@ -34,12 +37,31 @@ void addMutateCommand(CLI::App& app, int& exitCode) {
         "the live mutants (a mutant that changes no raster frame of a scene is equivalent there); exit 0 when the "
         "unmutated build passes every case and every live mutant is killed by some scene, 4 when a scene could not "
         "be read (the others still run), else 2");
-    command->add_option("scenes", options->scenes, "Scene files (with their expect lines)")->required();
+    command->add_option("scenes", options->scenes,
+                        "Scene files (with their expect lines); with --interface, default: the shader check's shipped set");
     options->parse.addParseOptionsTo(*command);
     command->add_option("--mutants", options->mutants, "Only these mutants, by name (default: the whole catalog)")
         ->delimiter(',');
     command->add_option("--json", options->json, "Write the kill matrix as JSON (schema shadecheck.mutate)");
+    command->add_option("--interface", options->shaderInterface,
+                        "Mutation testing of the shader check instead: each student bug of this interface's catalog "
+                        "(hw2 or lecture) planted in its reference shader, checked as verify --shader checks yours; "
+                        "exit 0 when the reference passes clean and every bug is caught on some scene")
+        ->check(CLI::IsMember({"hw2", "lecture"}))
+        ->excludes("--mutants")
+        ->excludes("--json");
     command->callback([options, &exitCode] {
+        if (!options->shaderInterface.empty()) {
+            const raster::ShaderInterface shaderInterface = *raster::parseShaderInterface(options->shaderInterface);
+            const std::vector<verify::SceneInput> inputs =
+                options->scenes.empty() ? verify::readShippedShaderScenes(shaderInterface, options->parse.parseOptions())
+                                        : options->parse.readSceneBatch(options->scenes);
+            const verify::ShaderKillMatrix matrix = verify::runShaderKillMatrix(shaderInterface, inputs);
+            std::cout << verify::formatShaderKillMatrix(matrix);
+            exitCode = !matrix.unread.empty() ? exitInputError : matrix.complete() ? exitPass : exitFail;
+            return;
+        }
+        if (options->scenes.empty()) throw CLI::ValidationError("scenes", "give at least one scene file (or --interface)");
         std::vector<const raster::Mutation*> mutants;
         try {
             mutants = verify::selectMutants(options->mutants);

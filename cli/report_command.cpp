@@ -39,7 +39,7 @@ void addReportCommand(CLI::App& app, int& exitCode) {
         "report",
         "Verify each scene in each shading mode (as `verify` does) and write DIR/index.html: one self-contained page "
         "with the frames, heat maps, values under the cursor, artifact regions, figures and gates");
-    command->add_option("scenes", options->scenes, "Scene files")->required();
+    command->add_option("scenes", options->scenes, "Scene files (with --shader, default: its shipped set)");
     options->parse.addParseOptionsTo(*command);
     command->add_option("-o,--output", options->output,
                         "The report's folder: DIR/index.html is written, DIR made if missing (its parent must exist)")
@@ -66,7 +66,7 @@ void addReportCommand(CLI::App& app, int& exitCode) {
         image::OutputSet outputs;  // checked before any scene is read
         outputs.check(verify::reportPagePath(options->output), true);
         const scenes::ParseOptions parseOptions = options->parse.parseOptions();
-        const std::vector<verify::SceneInput> inputs = options->parse.readSceneBatch(options->scenes);
+        const std::vector<verify::SceneInput> inputs = scenesToRun(options->parse, options->scenes, shader, options->quiet);
         options->parse.memory.check(verify::estimateVerify(inputs, settings, {.page = true}, "report"));
         const verify::ReportExtras extras{options->sweep, options->orbitFrames, options->orbitTessellation, parseOptions};
 

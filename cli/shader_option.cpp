@@ -2,6 +2,8 @@
 
 #include <iostream>
 
+#include "verify/shader_scenes.h"
+
 namespace shadecheck::cli {
 
 void ShaderOption::addTo(CLI::App& command) {
@@ -25,6 +27,19 @@ std::optional<raster::UserProgram> ShaderOption::load(const CLI::App& command, b
     raster::UserProgram program = raster::loadUserProgram(shader, vertex, raster::parseShaderInterface(shaderInterface));
     if (!quiet) std::cout << "shader: " << shader << ": " << program.interfaceChoice << "\n";
     return program;
+}
+
+std::vector<verify::SceneInput> scenesToRun(const SceneOptions& parse, const std::vector<std::string>& paths,
+                                            const std::optional<raster::UserProgram>& shader, bool quiet) {
+    if (!paths.empty()) return parse.readSceneBatch(paths);
+    if (!shader) throw CLI::ValidationError("scenes", "give at least one scene file (only --shader has a shipped set)");
+    std::vector<verify::SceneInput> inputs = verify::readShippedShaderScenes(shader->shaderInterface, parse.parseOptions());
+    if (!quiet) {
+        std::cout << "scenes: the shader check's shipped set for " << raster::toString(shader->shaderInterface) << ":";
+        for (const verify::SceneInput& input : inputs) std::cout << " " << input.path;
+        std::cout << "\n";
+    }
+    return inputs;
 }
 
 }  // namespace shadecheck::cli

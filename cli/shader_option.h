@@ -6,7 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/scene_options.h"
 #include "raster/user_program.h"
+#include "verify/scene_reading.h"
 
 namespace shadecheck::cli {
 
@@ -22,5 +24,11 @@ struct ShaderOption {
     // and image::FileError as raster::loadUserProgram does.
     std::optional<raster::UserProgram> load(const CLI::App& command, bool quiet) const;
 };
+
+// The scenes a verify or report run reads: the files given, or with a user's program and
+// none given, the shader check's shipped set for its interface (verify/shader_scenes.h),
+// said unless quiet. Throws CLI::ValidationError when there is neither.
+std::vector<verify::SceneInput> scenesToRun(const SceneOptions& parse, const std::vector<std::string>& paths,
+                                            const std::optional<raster::UserProgram>& shader, bool quiet);
 
 }  // namespace shadecheck::cli

@@ -80,7 +80,7 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
         "verify",
         "Render each scene with both engines in each shading mode; report the implementation error (raster M vs "
         "trace M) and the model error (raster M vs trace exact) by cause; gate them");
-    command->add_option("scenes", options->scenes, "Scene files")->required();
+    command->add_option("scenes", options->scenes, "Scene files (with --shader, default: its shipped set)");
     options->parse.addParseOptionsTo(*command);
     command->add_option("--modes", options->modes, "Shading modes to verify")->delimiter(',')->capture_default_str();
     command->add_option("--effects", options->effects,
@@ -124,7 +124,7 @@ void addVerifyCommand(CLI::App& app, int& exitCode) {
             outputs.check(*path);
         }
         if (!options->html.empty()) outputs.check(verify::reportPagePath(options->html), true);
-        const std::vector<verify::SceneInput> inputs = options->parse.readSceneBatch(options->scenes);
+        const std::vector<verify::SceneInput> inputs = scenesToRun(options->parse, options->scenes, shader, options->quiet);
         options->parse.memory.check(verify::estimateVerify(
             inputs, settings, {!options->heatmap.empty(), !options->diff.empty(), !options->html.empty()}));
         report::HtmlReport page("shadecheck verify");

@@ -58,6 +58,9 @@ struct SuiteReport {
     std::vector<SuiteCase> cases;
     // What produced every case of the run: the build, the machine, the engines.
     image::Provenance provenance;
+    // One line each about the run as a whole, which no one case can say (the shader
+    // check's diagnosis over all its scenes).
+    std::vector<std::string> notes;
 
     Verdict verdict() const;  // the worst case verdict; pass for no cases
     std::size_t count(Verdict verdict) const;  // the cases with that verdict

@@ -19,6 +19,7 @@ set(RASTER_GLSL_FILES
   hw2Vertex=raster/shaders/hw2.vert
   lectureVertex=raster/shaders/lecture.vert
   hw2ReferenceFragment=raster/shaders/hw2_reference.frag
+  lectureReferenceFragment=raster/shaders/lecture_reference.frag
 )
 add_library(raster STATIC
   gl_check.cpp

@@ -298,6 +298,28 @@ image::Frame RasterRenderer::renderUserProgram(const scenes::Scene& scene, const
                                                bool fillUnusedLightSlots, RasterTimings* timings) {
     image::Frame frame = render(scene, scenes::ShadingMode::phong, timings);
     const Clock::time_point start = Clock::now();
+    drawUserPass(scene, program, fillUnusedLightSlots, frame);
+    frame.metadata()[std::string(image::aov::shadingKey)] = "shader " + program.fragment.path;
+    if (timings) timings->drawMs += millisecondsSince(start);
+    return frame;
+}
+
+image::Frame RasterRenderer::renderUserColors(const scenes::Scene& scene, const UserProgram& program,
+                                              bool fillUnusedLightSlots) {
+    image::Frame frame(scene.width, scene.height);
+    for (std::string_view channel : image::aov::color) frame.addChannel(std::string(channel));
+    frame.addChannel(std::string(image::aov::coverage));
+    ensureGlContext();
+    if (!context) context = std::make_unique<Context>();
+    context->targets.resize(scene.width, scene.height);
+    context->buffers.upload(scene, false);
+    drawUserPass(scene, program, fillUnusedLightSlots, frame);
+    frame.metadata()[std::string(image::aov::shadingKey)] = "shader " + program.fragment.path;
+    return frame;
+}
+
+void RasterRenderer::drawUserPass(const scenes::Scene& scene, const UserProgram& program, bool fillUnusedLightSlots,
+                                  image::Frame& frame) {
     const GLuint name = context->userProgram(program);
     setSceneUniforms(name, program, scene, fillUnusedLightSlots);
     context->drawObjects(name, nullptr, [&](std::size_t i) {
@@ -321,9 +343,6 @@ image::Frame RasterRenderer::renderUserProgram(const scenes::Scene& scene, const
             planes[3][pixel] = covered ? 1.0f : 0.0f;
         }
     }
-    frame.metadata()[std::string(image::aov::shadingKey)] = "shader " + program.fragment.path;
-    if (timings) timings->drawMs += millisecondsSince(start);
-    return frame;
 }
 
 }  // namespace shadecheck::raster

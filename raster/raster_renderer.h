@@ -81,6 +81,12 @@ public:
     image::Frame renderUserProgram(const scenes::Scene& scene, const UserProgram& program,
                                    bool fillUnusedLightSlots = false, RasterTimings* timings = nullptr);
 
+    // The user's pass alone: a frame of R G B and coverage A only, for the diagnosis's
+    // mutants and the probe, which compare colors and need no layers (a Phong pass
+    // each would double their cost).
+    image::Frame renderUserColors(const scenes::Scene& scene, const UserProgram& program,
+                                  bool fillUnusedLightSlots = false);
+
     // Builds the program (as renderUserProgram does on first use), so that its errors
     // come before any scene is rendered.
     void buildUserProgram(const UserProgram& program);
@@ -109,6 +115,10 @@ public:
 
 private:
     void draw(const scenes::Scene& scene, const ProgramKey& key, image::Frame& frame, RasterTimings* timings);
+    // The user's program drawn over the current targets and buffers; its color into R G
+    // B, its depth's coverage into A.
+    void drawUserPass(const scenes::Scene& scene, const UserProgram& program, bool fillUnusedLightSlots,
+                      image::Frame& frame);
 
     struct Context;
     std::unique_ptr<Context> context;

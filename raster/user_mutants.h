@@ -1,5 +1,7 @@
-// The bugs students make in a hw2 fragment shader, planted in raster/shaders/hw2_reference.frag:
-// the shader diagnosis renders each and names those the user's frame behaves like.
+// The bugs students make in a course fragment shader, planted in the interface's
+// reference shader (raster/shaders/hw2_reference.frag, lecture_reference.frag): the
+// shader diagnosis renders each and names those the user's frame behaves like, and
+// `mutate --interface` proves the shipped scenes catch every one.
 #pragma once
 
 #include <span>
@@ -17,12 +19,14 @@ struct UserMutant {
     std::vector<std::pair<std::string_view, std::string_view>> edits;  // find -> replace, each must occur
 };
 
-// The catalog for an interface (hw2 only; empty for lecture).
+// The catalog for an interface.
 std::span<const UserMutant> userMutants(ShaderInterface shaderInterface);
 
-// hw2_reference.frag with the mutant's edits, with hw2's own vertex shader. Throws
-// std::logic_error naming the mutant when an edit's text does not occur (a stale
-// mutant would be the reference itself).
-UserProgram mutantProgram(const UserMutant& mutant);
+// The interface's correct reference shader with its own vertex shader.
+UserProgram referenceProgram(ShaderInterface shaderInterface);
+
+// The reference with the mutant's edits. Throws std::logic_error naming the mutant when
+// an edit's text does not occur (a stale mutant would be the reference itself).
+UserProgram mutantProgram(ShaderInterface shaderInterface, const UserMutant& mutant);
 
 }  // namespace shadecheck::raster

@@ -1,6 +1,7 @@
 #include "raster/user_program.h"
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <fstream>
 #include <regex>
@@ -112,6 +113,65 @@ void checkCoreProfile(const UserShaderFile& file) {
                           (instead.empty() ? std::string() : ": " + instead));
 }
 
+bool isWordCharacter(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
+
+// Where the scope that is open at `at` closes (the matching '}'), or text's end.
+std::size_t scopeEnd(std::string_view text, std::size_t at) {
+    int depth = 0;
+    for (std::size_t i = at; i < text.size(); ++i) {
+        if (text[i] == '{') ++depth;
+        if (text[i] == '}' && depth-- == 0) return i;
+    }
+    return text.size();
+}
+
+// Whether `at` lies in a function body: inside braces, the innermost not a struct's.
+bool inFunctionBody(std::string_view text, std::size_t at) {
+    int depth = 0;
+    std::size_t open = std::string_view::npos;
+    for (std::size_t i = at; i-- > 0;) {
+        if (text[i] == '}') ++depth;
+        if (text[i] == '{' && depth-- == 0) {
+            open = i;
+            break;
+        }
+    }
+    if (open == std::string_view::npos) return false;
+    static const std::regex structHead(R"(\bstruct\s+\w*\s*$)");
+    const std::string before(text.substr(0, open));
+    return !std::regex_search(before, structHead);
+}
+
+// Whether the use of a name at [at, at + length) reads it for sure (see uninitializedReads).
+bool surelyReads(std::string_view text, std::size_t at, std::size_t length) {
+    std::size_t after = at + length;
+    if (at >= 2 && (text.substr(at - 2, 2) == "++" || text.substr(at - 2, 2) == "--")) return true;
+    // Past a swizzle or an index: `result.rgb += `, `sum[i] += ` still read.
+    while (after < text.size()) {
+        if (std::isspace(static_cast<unsigned char>(text[after]))) {
+            ++after;
+        } else if (text[after] == '.') {
+            ++after;
+            while (after < text.size() && isWordCharacter(text[after])) ++after;
+        } else if (text[after] == '[') {
+            after = text.find(']', after);
+            after = after == std::string_view::npos ? text.size() : after + 1;
+        } else {
+            break;
+        }
+    }
+    const std::string_view next = text.substr(after, 2);
+    if (next == "++" || next == "--") return true;
+    if (next.size() == 2 && next[1] == '=' && std::string_view("+-*/%").find(next[0]) != std::string_view::npos) return true;
+    if (!next.empty() && next[0] == '=' && next != "==") return false;  // a write
+    // The statement so far: after an assignment's '=' or a return, the name is read.
+    std::size_t start = at;
+    while (start > 0 && text[start - 1] != ';' && text[start - 1] != '{' && text[start - 1] != '}') --start;
+    const std::string statement(text.substr(start, at - start));
+    static const std::regex assignedOrReturned(R"((^|[^=!<>+\-*/%])=([^=]|$)|\breturn\b)");
+    return std::regex_search(statement, assignedOrReturned);
+}
+
 bool declares(const std::vector<std::string>& names, std::string_view name) {
     return std::find(names.begin(), names.end(), name) != names.end();
 }
@@ -150,6 +210,42 @@ std::vector<std::string> declaredUniforms(std::string_view text) {
     return names;
 }
 
+std::vector<UninitializedRead> uninitializedReads(std::string_view source) {
+    const std::string code = withoutComments(source);
+    const std::string_view text(code);
+    static const std::regex declaration(R"(\b(?:float|int|uint|bool|[biu]?vec[234]|mat[234])\s+(\w+)\s*;)");
+    std::vector<UninitializedRead> reads;
+    for (auto it = std::sregex_iterator(code.begin(), code.end(), declaration); it != std::sregex_iterator(); ++it) {
+        const auto declaredAt = static_cast<std::size_t>(it->position(0));
+        if (!inFunctionBody(text, declaredAt)) continue;
+        const std::string name = (*it)[1].str();
+        const std::size_t from = declaredAt + static_cast<std::size_t>(it->length(0));
+        const std::size_t end = scopeEnd(text, from);
+        for (std::size_t at = text.find(name, from); at < end; at = text.find(name, at + 1)) {
+            const bool whole = (at == 0 || !isWordCharacter(text[at - 1])) &&
+                               (at + name.size() >= text.size() || !isWordCharacter(text[at + name.size()]));
+            if (!whole) continue;
+            if (surelyReads(text, at, name.size())) {
+                const std::size_t lineStart = text.rfind('\n', at);
+                const int column = static_cast<int>(at - (lineStart == std::string_view::npos ? 0 : lineStart + 1)) + 1;
+                reads.push_back({name, lineOf(text, at), column, lineOf(text, declaredAt)});
+            }
+            break;  // only the first use tells
+        }
+    }
+    return reads;
+}
+
+std::vector<std::string> locatedUninitializedReads(const UserShaderFile& file) {
+    std::vector<std::string> lines;
+    for (const UninitializedRead& read : uninitializedReads(file.text)) {
+        lines.push_back(file.path + ":" + std::to_string(read.line) + ":" + std::to_string(read.column) + ": '" +
+                        read.name + "' is read before it is written (declared at line " +
+                        std::to_string(read.declaredLine) + " without a value)");
+    }
+    return lines;
+}
+
 UserProgram loadUserProgram(const std::string& fragmentPath, const std::string& vertexPath,
                             std::optional<ShaderInterface> forced) {
     UserProgram program;
@@ -184,6 +280,10 @@ UserProgram loadUserProgram(const std::string& fragmentPath, const std::string& 
     if (!program.ownVertex) {
         const EmbeddedSource& own = program.shaderInterface == ShaderInterface::hw2 ? glsl::hw2Vertex : glsl::lectureVertex;
         program.vertex = {std::string(own.path), std::string(own.text)};
+    }
+    program.uninitializedReads = locatedUninitializedReads(program.fragment);
+    if (program.ownVertex) {
+        for (std::string& line : locatedUninitializedReads(program.vertex)) program.uninitializedReads.push_back(line);
     }
     for (const std::string& n : names) {
         const auto defined = interfaceUniforms(program.shaderInterface);

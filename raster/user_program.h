@@ -54,6 +54,9 @@ struct UserProgram {
     // Uniforms the program declares that the interface does not define, by name: a
     // renamed interface uniform is a likely bug (it stays zero).
     std::vector<std::string> undefinedUniforms;
+    // Locals read before they are written, in either stage of the user's own files
+    // (uninitializedReads), as "path:line:column: 'result' ...".
+    std::vector<std::string> uninitializedReads;
 };
 
 // Reads the files and picks the interface: `forced`, or detected from the uniforms the
@@ -66,6 +69,22 @@ UserProgram loadUserProgram(const std::string& fragmentPath, const std::string& 
 
 // The uniform names a GLSL text declares (comments skipped), in order.
 std::vector<std::string> declaredUniforms(std::string_view text);
+
+// A local variable declared without a value whose first use reads it: `vec4 result;`
+// then `result += ...` (GLSL leaves its value undefined: some drivers start it at 0,
+// others leave garbage). Only sure reads count: a compound assignment or ++/--, the
+// right side of an assignment, a return; a first use as a call's argument (which may
+// be an `out` parameter) or a write (`result = `, `result.x = `) does not.
+struct UninitializedRead {
+    std::string name;
+    int line = 0;    // of the read, 1-based
+    int column = 0;  // 1-based
+    int declaredLine = 0;
+};
+std::vector<UninitializedRead> uninitializedReads(std::string_view text);
+// The same as one line each: "path:line:column: 'result' is read before it is written
+// (declared at line N without a value)".
+std::vector<std::string> locatedUninitializedReads(const UserShaderFile& file);
 
 // Why the interface cannot express this scene (hw2: spot lights, attenuation, more
 // than 10 lights; lecture: more than one directional or point light, spot lights,

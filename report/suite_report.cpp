@@ -102,6 +102,7 @@ std::string formatSuiteText(const compare::SuiteReport& report) {
             out << "\n";
         }
     }
+    for (const std::string& note : report.notes) out << note << "\n";
     using compare::Verdict;
     out << upper(report.verdict()) << ": " << report.cases.size() << " cases, " << report.count(Verdict::pass)
         << " passed, " << report.count(Verdict::warn) << " warned, " << report.count(Verdict::fail) << " failed";
@@ -137,6 +138,7 @@ nlohmann::json toJson(const compare::SuiteReport& report) {
             {"version", suiteSchemaVersion},
             {"verdict", toString(report.verdict())},
             {"provenance", provenanceJson(report.provenance)},
+            {"notes", report.notes},
             {"cases", cases}};
 }
 

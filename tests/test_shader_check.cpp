@@ -50,6 +50,8 @@ TEST_P(ShaderCorpus, ExitCodeAndDiagnosis) {
 std::string shader(const std::string& file) { return "--shader " + shaders + file; }
 // The course-style correct hw2 shader the diagnosis plants its bugs in.
 const std::string reference = "--shader " + std::string(SHADECHECK_SOURCE_DIR) + "/raster/shaders/hw2_reference.frag";
+const std::string lectureReference =
+    "--shader " + std::string(SHADECHECK_SOURCE_DIR) + "/raster/shaders/lecture_reference.frag";
 
 INSTANTIATE_TEST_SUITE_P(
     Corpus, ShaderCorpus,
@@ -82,7 +84,14 @@ INSTANTIATE_TEST_SUITE_P(
                    {"the shader reads lights beyond numused (and the frame with the slots zero fails)",
                     "ambient is weighted 10.00 instead of 1"}},
         CorpusCase{"lecture_direction_not_normalized", shader("lecture-direction-not-normalized.frag.glsl"), 2,
-                   {"the vectors differ"}},
+                   {"the vectors differ", "behaves exactly like direction-not-normalized (light0's direction"}},
+        CorpusCase{"lecture_reference_passes", lectureReference, 0, {"interface lecture (detected"}},
+        CorpusCase{"hw2_accumulator_uninitialized", shader("hw2-accumulator-uninitialized.frag.glsl"), 2,
+                   {"hw2-accumulator-uninitialized.frag.glsl:23:9: 'sum' is read before it is written (declared at "
+                    "line 19 without a value): GLSL leaves its value undefined",
+                    "accumulator-not-initialized (the color sum declared without a value"}},
+        CorpusCase{"hw2_normal_divided_by_w", shader("hw2-normal-divided-by-w.frag.glsl"), 2,
+                   {"behaves exactly like normal-divided-by-w (the normal transformed as a point"}},
         CorpusCase{"vertices_elsewhere_is_coverage",
                    reference + " --vertex " + shaders + "hw2-shifted.vert.glsl", 2,
                    {"diagnosis: coverage differs", "the vertex shader puts vertices elsewhere"}},
@@ -129,34 +138,100 @@ TEST(ShaderCheck, JsonCarriesTheProbeAndTheNotes) {
     EXPECT_NE(text.find("\"shader\""), std::string::npos) << text;
 }
 
-// Every student bug of the catalog changes the picture on the corpus's scene or the
-// lecture scene (so the diagnosis can tell it from a correct shader), and its edits
-// apply to hw2_reference.frag (mutantProgram throws otherwise).
-TEST(ShaderCheck, EveryCatalogMutantIsKilledOnTheCorpusScenes) {
+// The shipped set catches every student bug of each catalog, and the references pass
+// clean there (mutate --interface: exit 0 only then).
+TEST(ShaderCheck, ShippedScenesCatchEveryHw2Bug) {
+    const CommandResult result = runCommand(binary + " mutate --interface hw2");
+    EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
+    const auto mutants = shadecheck::raster::userMutants(shadecheck::raster::ShaderInterface::hw2);
+    EXPECT_NE(result.out.find("PASS: " + std::to_string(mutants.size()) + " of " + std::to_string(mutants.size()) +
+                              " hw2 bugs caught"), std::string::npos) << result.out;
+    for (const auto& mutant : mutants) EXPECT_NE(result.out.find(std::string(mutant.name) + ": "), std::string::npos) << mutant.name;
+}
+
+TEST(ShaderCheck, ShippedScenesCatchEveryLectureBug) {
+    const CommandResult result = runCommand(binary + " mutate --interface lecture");
+    EXPECT_EQ(result.exitCode, 0) << result.out << result.err;
+    const auto mutants = shadecheck::raster::userMutants(shadecheck::raster::ShaderInterface::lecture);
+    EXPECT_NE(result.out.find("PASS: " + std::to_string(mutants.size()) + " of " + std::to_string(mutants.size()) +
+                              " lecture bugs caught"), std::string::npos) << result.out;
+    // The lecture interface has two lights: the five-light scene is not its.
+    EXPECT_EQ(result.out.find("many-lights"), std::string::npos) << result.out;
+}
+
+// On a scene where a bug cannot show, mutate says so: the mutant passes clean there.
+TEST(ShaderCheck, MutateMarksABugThatCannotShowOnTheScene) {
+    const CommandResult result =
+        runCommand(binary + " mutate --interface hw2 " + catalog + "shader/many-lights.scene");  // no emission
+    EXPECT_EQ(result.exitCode, 2) << result.out << result.err;
+    EXPECT_NE(result.out.find(".  emission-missing: NOT CAUGHT on any scene"), std::string::npos) << result.out;
+}
+
+// Every mutant's edits apply to its reference (mutantProgram throws otherwise) and the
+// mutant differs from the reference: no mutant is the reference itself.
+TEST(ShaderCheck, EveryMutantEditsItsReference) {
     namespace raster = shadecheck::raster;
-    namespace aov = shadecheck::image::aov;
-    const shadecheck::scenes::Scene scenes[] = {shadecheck::scenes::parseSceneFile(scene),
-                                                shadecheck::scenes::parseSceneFile(catalog + "lecture/mytest3.scene")};
-    raster::RasterRenderer renderer;
-    const raster::UserProgram correct = raster::loadUserProgram(
-        std::string(SHADECHECK_SOURCE_DIR) + "/raster/shaders/hw2_reference.frag", "", raster::ShaderInterface::hw2);
-    ASSERT_FALSE(raster::userMutants(raster::ShaderInterface::hw2).empty());
-    for (const raster::UserMutant& mutant : raster::userMutants(raster::ShaderInterface::hw2)) {
-        double largest = 0.0;
-        for (const auto& s : scenes) {
-            const auto a = renderer.renderUserProgram(s, correct);
-            const auto b = renderer.renderUserProgram(s, raster::mutantProgram(mutant));
-            for (std::string_view channel : aov::color) {
-                const auto x = a.channel(channel);
-                const auto y = b.channel(channel);
-                for (std::size_t p = 0; p < x.size(); ++p) {
-                    const double d = std::abs(static_cast<double>(x[p]) - static_cast<double>(y[p]));
-                    largest = std::isnan(d) ? 1.0 : std::max(largest, d);
-                }
-            }
+    for (raster::ShaderInterface i : {raster::ShaderInterface::hw2, raster::ShaderInterface::lecture}) {
+        const raster::UserProgram reference = raster::referenceProgram(i);
+        ASSERT_FALSE(raster::userMutants(i).empty());
+        for (const raster::UserMutant& mutant : raster::userMutants(i)) {
+            const raster::UserProgram program = raster::mutantProgram(i, mutant);
+            EXPECT_NE(program.fragment.text, reference.fragment.text) << mutant.name;
+            EXPECT_EQ(program.vertex.text, reference.vertex.text) << mutant.name;
         }
-        // One 8-bit level: a difference a student would see, far above the budget (1e-5).
-        EXPECT_GT(largest, 1.0 / 255.0) << mutant.name;
+    }
+}
+
+TEST(ShaderCheck, WithoutSceneTheShippedSetRunsAndTheDiagnosisCountsScenes) {
+    TempDir dir("shadecheck-shader-shipped");
+    const std::string json = (dir.path / "v.json").string();
+    const CommandResult result =
+        runCommand(binary + " verify " + shader("hw2-emission-missing.frag.glsl") + " --json " + json);
+    EXPECT_EQ(result.exitCode, 2) << result.out << result.err;
+    EXPECT_NE(result.out.find("scenes: the shader check's shipped set for hw2: scenes/catalog/shader/"), std::string::npos)
+        << result.out;
+    // Emission shows on one scene only; on the other two the bug behaves like a correct
+    // shader, and so like the mutant: 3 of 3.
+    const std::string summary = "diagnosis over the 3 scenes: behaves exactly like emission-missing (emission left out "
+                                "of the constant part) on 3 of 3 scenes";
+    EXPECT_NE(result.out.find(summary), std::string::npos) << result.out;
+    EXPECT_NE(readWholeFile(json).find(summary), std::string::npos);
+}
+
+TEST(ShaderCheck, WithoutSceneOrShaderVerifyIsAnInputError) {
+    const CommandResult result = runCommand(binary + " verify");
+    EXPECT_EQ(result.exitCode, 4) << result.out << result.err;
+    EXPECT_NE((result.out + result.err).find("give at least one scene file"), std::string::npos) << result.err;
+}
+
+TEST(ShaderCheck, UninitializedReadsAreTheSureOnes) {
+    using shadecheck::raster::uninitializedReads;
+    const auto names = [](std::string_view text) {
+        std::vector<std::string> out;
+        for (const auto& read : uninitializedReads(text)) out.push_back(read.name + "@" + std::to_string(read.line));
+        return out;
+    };
+    using V = std::vector<std::string>;
+    // Read: compound assignment, on an assignment's right, returned, incremented, swizzled.
+    EXPECT_EQ(names("void main() {\n  vec4 a;\n  a += b;\n}"), V{"a@3"});
+    EXPECT_EQ(names("void main() {\n  vec3 s;\n  c = s * 2.0;\n}"), V{"s@3"});
+    EXPECT_EQ(names("float f() {\n  float x;\n  return x;\n}"), V{"x@3"});
+    EXPECT_EQ(names("void main() { int n; n++; }"), V{"n@1"});
+    EXPECT_EQ(names("void main() { vec4 r; r.rgb += c; }"), V{"r@1"});
+    // Not read first: written, written in both branches, a member written, passed to a
+    // call (maybe an out parameter), given a value, a global or a struct member, a comment.
+    EXPECT_EQ(names("void main() { vec4 a; a = b; a += c; }"), V{});
+    EXPECT_EQ(names("void main() { vec3 d; if (w == 0.0) d = x; else d = y; e = d; }"), V{});
+    EXPECT_EQ(names("void main() { vec4 r; r.x = 1.0; }"), V{});
+    EXPECT_EQ(names("void main() { vec3 n; compute(n); }"), V{});
+    EXPECT_EQ(names("void main() { vec4 a = vec4(0); a += b; }"), V{});
+    EXPECT_EQ(names("out vec4 fragColor;\nvoid main() { fragColor = c; }"), V{});
+    EXPECT_EQ(names("struct S { vec3 p; };\nvoid main() { S s; s.p = q; }"), V{});
+    EXPECT_EQ(names("void main() {\n  // vec4 a; a += b;\n}"), V{});
+    // The corpus's correct shaders have none.
+    for (const char* file : {"lecture-mytest3.frag.glsl", "lecture-compact.frag.glsl", "hw2-eye-space.frag.glsl",
+                             "hw2-all-slots.frag.glsl"}) {
+        EXPECT_EQ(names(readWholeFile(shaders + file)), V{}) << file;
     }
 }
 

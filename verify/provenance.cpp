@@ -3,12 +3,17 @@
 #include "image/image_error.h"
 #include "image/sha256.h"
 #include "raster/mutation.h"
+#include "verify/shader_scenes.h"
 
 namespace shadecheck::verify {
 
 image::Provenance sceneProvenance(const std::string& path) {
     image::Provenance record;
     record.set("scene.file", path);
+    if (const std::optional<std::string_view> shipped = shippedSceneText(path)) {
+        record.set("scene.sha256", image::sha256Hex(*shipped));  // built in: the same bytes as the file
+        return record;
+    }
     try {
         record.set("scene.sha256", image::fileSha256(path));
     } catch (const image::FileError& error) {

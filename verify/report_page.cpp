@@ -1,5 +1,7 @@
 #include "verify/report_page.h"
 
+#include "verify/shader_check.h"
+
 #include <algorithm>
 #include <array>
 #include <sstream>
@@ -8,6 +10,7 @@
 #include "report/svg_plot.h"
 #include "verify/light_orbit.h"
 #include "verify/provenance.h"
+#include "verify/shader_check.h"
 #include "verify/sweep.h"
 #include "verify/verify_run.h"
 
@@ -118,8 +121,11 @@ std::filesystem::path writeReportPage(const report::HtmlReport& page, const std:
 }
 
 compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<SceneInput>& inputs,
-                                 const VerifySettings& settings, const ReportExtras& extras,
+                                 const VerifySettings& given, const ReportExtras& extras,
                                  std::vector<std::string>& notes, const StagedProgress& progress) {
+    KnownBugTally tally;
+    VerifySettings settings = given;
+    if (settings.shader && !settings.knownBugs) settings.knownBugs = &tally;
     compare::SuiteReport suite;
     Verifier verifier;
     suite.provenance = runProvenance();
@@ -144,6 +150,10 @@ compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<Sce
                      notes, progress);
         }
         if (extras.sweep) addSweep(page, *input.scene, input.path, settings.modes, extras.parse, progress);
+    }
+    if (settings.knownBugs == &tally) {
+        const std::string summary = tally.summary(settings.shader->shaderInterface);
+        if (!summary.empty()) suite.notes.push_back(summary);
     }
     return suite;
 }

@@ -127,18 +127,20 @@ bool sameWithinBudget(const image::Frame& a, const image::Frame& b, double budge
     return true;
 }
 
-// "behaves exactly like emission-missing (...)", naming every catalog mutant whose frame
-// equals the user's within the budget on this scene; "" when none does.
-std::string knownBugs(const scenes::Scene& scene, raster::ShaderInterface shaderInterface,
-                      raster::RasterRenderer& raster, const image::Frame& user) {
+// The catalog mutants whose frame equals the user's within the budget on this scene.
+std::vector<const raster::UserMutant*> matchingBugs(const scenes::Scene& scene, raster::ShaderInterface shaderInterface,
+                                                   raster::RasterRenderer& raster, const image::Frame& user) {
     const double budget = shading::implementationErrorBudget(scene.maxShininess(), scene.lightingScale());
-    std::string names;
+    std::vector<const raster::UserMutant*> matched;
     for (const raster::UserMutant& mutant : raster::userMutants(shaderInterface)) {
-        const image::Frame frame = raster.renderUserProgram(scene, raster::mutantProgram(mutant));
-        if (!sameWithinBudget(user, frame, budget)) continue;
-        names += (names.empty() ? "" : ", ") + std::string(mutant.name) + " (" + std::string(mutant.description) + ")";
+        const image::Frame frame = raster.renderUserColors(scene, raster::mutantProgram(shaderInterface, mutant));
+        if (sameWithinBudget(user, frame, budget)) matched.push_back(&mutant);
     }
-    return names.empty() ? "" : "diagnosis: behaves exactly like " + names + " on this scene, within the budget";
+    return matched;
+}
+
+std::string describeBug(const raster::UserMutant& mutant) {
+    return std::string(mutant.name) + " (" + std::string(mutant.description) + ")";
 }
 
 }  // namespace
@@ -258,8 +260,43 @@ std::string describeFit(const TermFit& fit) {
     return text + " (the fit explains " + compare::formatFixed(100.0 * fit.explained, 2) + "% of the error, RMS " + rms + ")";
 }
 
+void KnownBugTally::add(const std::vector<std::string>& matched, bool failed) {
+    ++scenes;
+    for (const std::string& name : matched) {
+        auto found = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == name; });
+        if (found == counts.end()) {
+            counts.emplace_back(name, 1);
+        } else {
+            ++found->second;
+        }
+        if (failed && std::find(explainFailure.begin(), explainFailure.end(), name) == explainFailure.end()) {
+            explainFailure.push_back(name);
+        }
+    }
+}
+
+std::string KnownBugTally::summary(raster::ShaderInterface shaderInterface) const {
+    std::vector<std::pair<std::string, std::size_t>> named;
+    for (const auto& [name, count] : counts) {
+        if (std::find(explainFailure.begin(), explainFailure.end(), name) != explainFailure.end()) named.emplace_back(name, count);
+    }
+    if (named.empty() || scenes < 2) return {};  // one scene: its case says it
+    std::stable_sort(named.begin(), named.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    std::string text = "diagnosis over the " + std::to_string(scenes) + " scenes: behaves exactly like ";
+    for (std::size_t i = 0; i < named.size(); ++i) {
+        std::string described = named[i].first;
+        for (const raster::UserMutant& mutant : raster::userMutants(shaderInterface)) {
+            if (mutant.name == named[i].first) described = describeBug(mutant);
+        }
+        text += (i ? "; " : "") + described + " on " + std::to_string(named[i].second) + " of " + std::to_string(scenes) +
+                " scenes";
+    }
+    return text;
+}
+
 void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const raster::UserProgram& program,
-                       raster::RasterRenderer& raster, const image::Frame& user, const image::Frame& tracePhong) {
+                       raster::RasterRenderer& raster, const image::Frame& user, const image::Frame& tracePhong,
+                       KnownBugTally* tally) {
     c.notes.push_back("shader " + program.fragment.path + " with " +
                       (program.ownVertex ? program.vertex.path : "the interface's own vertex shader (" + program.vertex.path + ")") +
                       ", " + program.interfaceChoice);
@@ -274,10 +311,23 @@ void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const 
                        " interface does not define it: it stays 0 (a renamed interface uniform?)";
         c.gates.push_back(outcome);
     }
+    for (const std::string& read : program.uninitializedReads) {
+        compare::GateOutcome outcome;
+        outcome.gate.metric = "shader.uninitialized_read";
+        outcome.gate.origin = "built in (--shader)";
+        outcome.gate.onBreach = compare::Verdict::warn;
+        outcome.verdict = compare::Verdict::warn;
+        outcome.measured = 1.0;
+        // What an undefined value becomes is the driver's: llvmpipe's optimizer may fold
+        // it (and the sum it starts) to anything, another GPU's register may hold garbage.
+        outcome.text = read + ": GLSL leaves its value undefined, so what it starts with depends on the driver and its "
+                       "optimizer (these pixels show only what this one made of it): give it a value where it is declared";
+        c.gates.push_back(outcome);
+    }
     const bool fails = c.verdict() == compare::Verdict::fail;
     if (program.shaderInterface == raster::ShaderInterface::hw2 &&
         static_cast<int>(scene.lights.size()) < raster::hw2LightSlots) {
-        const image::Frame probe = raster.renderUserProgram(scene, program, true);
+        const image::Frame probe = raster.renderUserColors(scene, program, true);
         std::size_t changed = 0;
         std::size_t nonFinite = 0;
         const std::array<std::span<const float>, 3> before{user.channel(aov::color[0]), user.channel(aov::color[1]),
@@ -299,12 +349,23 @@ void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const 
         }
         c.gates.push_back(probeOutcome(changed, nonFinite, firstNonFinite, fails));
     }
-    if (c.verdict() != compare::Verdict::pass || fails) {
+    const bool diagnose = c.verdict() != compare::Verdict::pass || fails;
+    if (diagnose) {
         const std::string coverage = coverageDiagnosis(user);
         const std::string words = coverage.empty() ? describeFit(fitTerms(scene, user, tracePhong)) : coverage;
         if (!words.empty()) c.notes.push_back(words);
-        const std::string bugs = knownBugs(scene, program.shaderInterface, raster, user);
-        if (!bugs.empty()) c.notes.push_back(bugs);
+    }
+    if (!diagnose && !tally) return;
+    const std::vector<const raster::UserMutant*> matched = matchingBugs(scene, program.shaderInterface, raster, user);
+    if (diagnose && !matched.empty()) {
+        std::string names;
+        for (const raster::UserMutant* m : matched) names += (names.empty() ? "" : ", ") + describeBug(*m);
+        c.notes.push_back("diagnosis: behaves exactly like " + names + " on this scene, within the budget");
+    }
+    if (tally) {
+        std::vector<std::string> names;
+        for (const raster::UserMutant* m : matched) names.emplace_back(m->name);
+        tally->add(names, c.verdict() == compare::Verdict::fail);
     }
 }
 

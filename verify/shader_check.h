@@ -4,6 +4,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "compare/suite.h"
 #include "image/frame.h"
@@ -34,13 +36,35 @@ TermFit fitTerms(const scenes::Scene& scene, const image::Frame& user, const ima
 // on every covered pixel"), or "" when there is no error worth a word.
 std::string describeFit(const TermFit& fit);
 
+// The catalog's student bugs whose frames equal the user's, scene by scene over a run:
+// the diagnosis names a bug with the share of scenes it explains ("behaves exactly like
+// emission-missing on 3 of 3 scenes"), which one scene alone cannot tell (a bug that
+// does not show there behaves like a correct shader).
+class KnownBugTally {
+public:
+    // One scene's matches (catalog names), and whether its case failed.
+    void add(const std::vector<std::string>& matched, bool failed);
+    // "diagnosis over the N scenes: behaves exactly like emission-missing (...) on 3 of
+    // 3 scenes; ..." for each bug that matched on a failing scene, most scenes first; ""
+    // when no scene failed or none matched where one did.
+    std::string summary(raster::ShaderInterface shaderInterface) const;
+
+private:
+    std::size_t scenes = 0;
+    std::vector<std::pair<std::string, std::size_t>> counts;  // name -> scenes matched, in first-seen order
+    std::vector<std::string> explainFailure;  // names that matched on some failing scene
+};
+
 // What the shader check adds to case c (its gates already applied): the interface
 // choice as a note, a warning per declared uniform the interface lacks, the hw2
 // probe's outcome (slots past numused filled: warn when the image changes but the case
 // otherwise passes, fail when it also fails or the probe makes NaN), and, when the case
 // does not pass, the diagnosis as notes: coverage or the term fit, and the catalog's
 // student bugs (raster/user_mutants.h) whose frames equal the user's within the budget.
+// A warning per local the program reads before writing (undefined in GLSL). tally, when
+// given, gets this scene's matching bugs whether the case fails or not.
 void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const raster::UserProgram& program,
-                       raster::RasterRenderer& raster, const image::Frame& user, const image::Frame& tracePhong);
+                       raster::RasterRenderer& raster, const image::Frame& user, const image::Frame& tracePhong,
+                       KnownBugTally* tally = nullptr);
 
 }  // namespace shadecheck::verify

@@ -176,7 +176,7 @@ compare::SuiteCase Verifier::verifyCase(const scenes::Scene& scene, const SceneR
     c.gates.push_back(finiteFramesOutcome(findings));
     compare::applyGates(c, expectedGates(scene, mode));
     compare::applyGates(c, settings.gates);
-    if (shader) addShaderFindings(c, scene, *shader, raster, rasterFrame, trace.frame);
+    if (shader) addShaderFindings(c, scene, *shader, raster, rasterFrame, trace.frame, settings.knownBugs);
 
     if (sink) sink(c, CaseFrames{rasterFrame, trace.frame, exact.frame});
     return c;

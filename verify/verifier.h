@@ -17,6 +17,8 @@
 
 namespace shadecheck::verify {
 
+class KnownBugTally;  // verify/shader_check.h
+
 struct VerifySettings {
     std::vector<scenes::ShadingMode> modes{scenes::ShadingMode::flat, scenes::ShadingMode::gouraud,
                                            scenes::ShadingMode::phong};
@@ -32,6 +34,9 @@ struct VerifySettings {
     // user's program instead of ours, in the one mode phong (a case = scene x the
     // program), with its findings (verify/shader_check.h). Null: our own programs.
     const raster::UserProgram* shader = nullptr;
+    // With shader: gets each scene's matching catalog bugs, for the diagnosis over the
+    // run (verifyScenes fills its own when null). Not owned.
+    KnownBugTally* knownBugs = nullptr;
 };
 
 // Makes settings a shader check of program (which must outlive them): the one mode phong.

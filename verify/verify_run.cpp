@@ -5,6 +5,7 @@
 #include "report/diff_frame.h"
 #include "verify/provenance.h"
 #include "verify/report_page.h"
+#include "verify/shader_check.h"
 
 namespace shadecheck::verify {
 
@@ -36,8 +37,11 @@ std::vector<compare::SuiteCase> casesNotRun(const SceneInput& input, const Verif
     return cases;
 }
 
-compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const VerifySettings& settings,
+compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const VerifySettings& given,
                                   const CaseDrawings& drawings, image::OutputSet& outputs) {
+    KnownBugTally tally;
+    VerifySettings settings = given;
+    if (settings.shader && !settings.knownBugs) settings.knownBugs = &tally;
     compare::SuiteReport suite;
     Verifier verifier;
     suite.provenance = runProvenance();
@@ -78,6 +82,10 @@ compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const V
             dropPixelClasses(c);
             suite.cases.push_back(std::move(c));
         }
+    }
+    if (settings.knownBugs == &tally) {
+        const std::string summary = tally.summary(settings.shader->shaderInterface);
+        if (!summary.empty()) suite.notes.push_back(summary);
     }
     return suite;
 }
