@@ -20,7 +20,10 @@ inline constexpr std::size_t hugePageBytes = std::size_t{2} << 20;
 // 9 ms when the process freed it a moment before (as between the frames of a sweep;
 // after a 3 s pause it is as slow as fresh memory again). Where transparent huge pages
 // are off (the kernel setting "never") the mapping simply stays on 4 KiB pages.
-// Throws std::bad_alloc when the memory cannot be had.
+// Freed blocks of 64 KiB and more are kept (up to 512 MiB) for the next block of the same
+// size, which then costs no faults at all (plane_allocator.cpp, PlaneCache); a recycled
+// block holds what its last owner wrote, so addChannelForOverwrite's pixels are as
+// unspecified as ever. Throws std::bad_alloc when the memory cannot be had.
 void* allocatePlane(std::size_t bytes);
 void deallocatePlane(void* block, std::size_t bytes) noexcept;
 

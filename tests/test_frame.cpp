@@ -92,6 +92,28 @@ TEST(Frame, LargePlanesAreFilledAndCopiedLikeSmallOnes) {
     EXPECT_EQ(moved.at("G", 512, 512), 0.0f);
 }
 
+// A freed plane's memory serves the next plane of its size (plane_allocator.cpp,
+// PlaneCache: no page faults for a run's second frame), and what its last owner wrote
+// never shows through a filled channel.
+TEST(Frame, AFreedPlaneIsReusedAndRefilled) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "the cache is off under AddressSanitizer";
+#endif
+    const float* first = nullptr;
+    {
+        Frame frame(640, 480);
+        std::span<float> plane = frame.addChannel("R");
+        std::fill(plane.begin(), plane.end(), 7.0f);
+        first = plane.data();
+    }
+    Frame next(640, 480);
+    std::span<float> plane = next.addChannel("G", 0.5f);
+    EXPECT_EQ(plane.data(), first);
+    EXPECT_TRUE(std::all_of(plane.begin(), plane.end(), [](float v) { return v == 0.5f; }));
+    Frame other(320, 240);  // another size: fresh memory, not the block in use
+    EXPECT_NE(other.addChannel("B").data(), first);
+}
+
 TEST(Frame, AddChannelForOverwriteChecksNamesAndKeepsWhatIsWritten) {
     Frame frame(1024, 1024);
     frame.addChannel("R");
