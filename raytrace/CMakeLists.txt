@@ -11,6 +11,8 @@ add_library(raytrace STATIC
   ray_check.cpp
   shade.cpp
   surface.cpp
+  ray_patch_newton.cpp
+  teapot_surface.cpp
   tracer.cpp
 )
 shadecheck_include_root(TARGET raytrace COMPONENT raytrace)

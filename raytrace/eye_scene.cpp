@@ -6,12 +6,13 @@
 
 #include "raytrace/ray_check.h"
 #include "scenes/camera.h"
+#include "scenes/teapot.h"
 
 namespace shadecheck::raytrace {
 
 namespace {
 
-EyeObject toEyeSpace(const scenes::Object& object, const glm::mat4& view) {
+EyeObject toEyeSpace(const scenes::Object& object, const scenes::Mesh& mesh, const glm::mat4& view) {
     EyeObject eye;
     eye.id = object.id;
     eye.material = object.material;
@@ -19,16 +20,16 @@ EyeObject toEyeSpace(const scenes::Object& object, const glm::mat4& view) {
     // same eye-space floats.
     const glm::mat4 modelView = scenes::modelViewMatrix(view, object.model);
     const glm::mat3 normalMatrix = scenes::normalMatrix(modelView);
-    eye.positions.reserve(object.mesh.positions.size());
-    for (glm::vec3 p : object.mesh.positions) eye.positions.push_back(glm::vec3(modelView * glm::vec4(p, 1.0f)));
+    eye.positions.reserve(mesh.positions.size());
+    for (glm::vec3 p : mesh.positions) eye.positions.push_back(glm::vec3(modelView * glm::vec4(p, 1.0f)));
     std::vector<glm::vec3> transformed;
-    transformed.reserve(object.mesh.normals.size());
-    eye.normals.reserve(object.mesh.normals.size());
-    for (glm::vec3 n : object.mesh.normals) {
+    transformed.reserve(mesh.normals.size());
+    eye.normals.reserve(mesh.normals.size());
+    for (glm::vec3 n : mesh.normals) {
         transformed.push_back(normalMatrix * n);
         eye.normals.push_back(glm::normalize(transformed.back()));
     }
-    eye.triangles = object.mesh.triangles;
+    eye.triangles = mesh.triangles;
     eye.cornerNormals.reserve(eye.triangles.size());
     for (const glm::uvec3& t : eye.triangles) {
         eye.cornerNormals.push_back({transformed[t[0]], transformed[t[1]], transformed[t[2]]});
@@ -53,7 +54,7 @@ RTCGeometry newTriangleGeometry(RTCDevice device, const EyeObject& object) {
 
 }  // namespace
 
-EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool analyticSpheres) {
+EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool trueSurfaces) {
     const glm::mat4& view = scene.camera.view;
     objects.reserve(scene.objects.size());
     // The extent of what Embree can hit: it leaves out triangles with a vertex beyond
@@ -65,8 +66,9 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
         for (float c : coordinates) largest = std::max(largest, std::abs(c));
         if (largest <= largestRayCoordinate) extent = std::max(extent, largest);
     };
+    double meshGap = 0.0;  // the largest of the refined teapots'
     for (const scenes::Object& object : scene.objects) {
-        if (analyticSpheres && object.sphere) {
+        if (trueSurfaces && object.sphere) {
             EyeObject eye;
             eye.id = object.id;
             eye.material = object.material;
@@ -74,12 +76,19 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
             const RTCBounds& b = eye.ellipsoid->eyeBounds;
             include({b.lower_x, b.lower_y, b.lower_z, b.upper_x, b.upper_y, b.upper_z});
             objects.push_back(std::move(eye));
+        } else if (trueSurfaces && object.teapotSize) {
+            const float size = *object.teapotSize;
+            objects.push_back(toEyeSpace(object, scenes::tessellateTeapot(size, exactTeapotLevel), view));
+            objects.back().teapot = makeTeapotSurface(glm::dmat4(view) * glm::dmat4(object.model), size);
+            meshGap = std::max(meshGap, objects.back().teapot->meshGap);
+            for (glm::vec3 p : objects.back().positions) include({p.x, p.y, p.z});
         } else {
-            objects.push_back(toEyeSpace(object, view));
+            objects.push_back(toEyeSpace(object, object.mesh, view));
             for (glm::vec3 p : objects.back().positions) include({p.x, p.y, p.z});
         }
     }
     if (extent > 0.0f) offset = 1e-4f * extent;
+    offset += static_cast<float>(meshGap);
 
     bvh = rtcNewScene(device.handle());
     rtcSetSceneFlags(bvh, RTC_SCENE_FLAG_ROBUST);
@@ -108,6 +117,20 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
 
 EyeScene::~EyeScene() {
     rtcReleaseScene(bvh);
+}
+
+void EyeScene::countRefinements(const RefinementCounts& counts) const {
+    if (counts.refined) refined.fetch_add(counts.refined, std::memory_order_relaxed);
+    if (counts.fallback) fallback.fetch_add(counts.fallback, std::memory_order_relaxed);
+}
+
+RefinementCounts EyeScene::refinements() const {
+    return {refined.load(std::memory_order_relaxed), fallback.load(std::memory_order_relaxed)};
+}
+
+void EyeScene::resetRefinements() const {
+    refined.store(0, std::memory_order_relaxed);
+    fallback.store(0, std::memory_order_relaxed);
 }
 
 }  // namespace shadecheck::raytrace

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "image/plane_allocator.h"
 #include "raytrace/ellipsoid.h"
 #include "raytrace/embree_device.h"
+#include "raytrace/teapot_surface.h"
 #include "scenes/scene.h"
 
 namespace shadecheck::raytrace {
@@ -40,15 +43,26 @@ struct EyeObject {
     std::vector<CornerNormals, image::PlaneAllocator<CornerNormals>> cornerNormals;
     // Set when the analytic surface replaces the tessellation (`exact` mode).
     std::optional<Ellipsoid> ellipsoid;
+    // Set for a teapot in `exact` mode: the mesh above is then the fine one
+    // (exactTeapotLevel) whose hits are refined onto the patches (surface.h).
+    std::optional<TeapotSurface> teapot;
+};
+
+// How many hits on teapots (`exact`) were refined onto the Bezier surface, and how many
+// kept their tessellated hit because Newton found no root there (teapot_surface.h).
+struct RefinementCounts {
+    std::uint64_t refined = 0;
+    std::uint64_t fallback = 0;
 };
 
 // The BVH (RTC_SCENE_FLAG_ROBUST: no rays slip through shared edges) over one
 // geometry per object, geomID = index of the object in scene.objects: triangle meshes,
-// or ellipsoid user geometry for analytic spheres when analyticSpheres is set.
+// or, when trueSurfaces is set (`exact`), ellipsoid user geometry for analytic spheres
+// and a teapot's fine tessellation with its TeapotSurface.
 class EyeScene {
 public:
     // Builds and commits the BVH; throws std::runtime_error on an Embree error.
-    EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool analyticSpheres);
+    EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool trueSurfaces);
     ~EyeScene();
     EyeScene(const EyeScene&) = delete;
     EyeScene& operator=(const EyeScene&) = delete;
@@ -62,11 +76,19 @@ public:
     // a hit point grows with its coordinates, so the offset is 1e-4 times the largest
     // eye-space coordinate of the geometry Embree can hit (PLATFORM_FACTS.md: 1e-4 on a
     // unit-sized scene gave no acne where a tnear epsilon did). That is ~1000x float's
-    // relative precision and far below any feature of the course scenes.
+    // relative precision and far below any feature of the course scenes. A refined teapot
+    // hit lies up to its meshGap below the mesh that secondary rays are tested against:
+    // that is added, so they leave from outside the mesh as from the surface.
     float rayOffset() const { return offset; }
+
+    // Counted by the tracer's threads as they refine (surface.cpp); reset per frame.
+    void countRefinements(const RefinementCounts& counts) const;
+    RefinementCounts refinements() const;
+    void resetRefinements() const;
 
 private:
     std::vector<EyeObject> objects;
+    mutable std::atomic<std::uint64_t> refined{0}, fallback{0};
     RTCScene bvh = nullptr;
     float offset = 1e-4f;
 };

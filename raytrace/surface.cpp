@@ -1,6 +1,34 @@
 #include "raytrace/surface.h"
 
+#include "raytrace/teapot_surface.h"
+
 namespace shadecheck::raytrace {
+
+namespace {
+
+// `exact` on a teapot: each hit on its fine mesh moved onto the Bezier patches, with
+// the patches' normal (teapot_surface.h). A hit Newton finds no root for keeps the
+// tessellated point and interpolated normal, and is counted (EyeScene::refinements).
+void refineTeapotHits(const EyeScene& scene, const RTCRayHit16& packet, SurfacePacket& out) {
+    RefinementCounts counts;
+    for (int i = 0; i < packetLanes; ++i) {
+        if (!out.object[i] || !out.object[i]->teapot) continue;
+        const glm::dvec3 origin(packet.ray.org_x[i], packet.ray.org_y[i], packet.ray.org_z[i]);
+        const glm::dvec3 direction(packet.ray.dir_x[i], packet.ray.dir_y[i], packet.ray.dir_z[i]);
+        const auto hit = refineTeapotHit(*out.object[i]->teapot, origin, direction, out.primID[i], out.u[i], out.v[i]);
+        if (!hit) {
+            ++counts.fallback;
+            continue;
+        }
+        ++counts.refined;
+        out.position.set(i, glm::vec3(hit->position));
+        out.normal.set(i, glm::vec3(hit->normal));
+        out.geometricNormal.set(i, glm::vec3(hit->normal));
+    }
+    scene.countRefinements(counts);
+}
+
+}  // namespace
 
 SurfacePoint SurfacePacket::at(int i) const {
     SurfacePoint point;
@@ -141,6 +169,7 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
         out.normal.set(i, normal);
         out.geometricNormal.set(i, select(analytic.on[i] != 0, normal, facing));
     }
+    if (mode == TraceShading::exact) refineTeapotHits(scene, packet, out);
 }
 
 }  // namespace shadecheck::raytrace

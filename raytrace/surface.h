@@ -53,7 +53,9 @@ struct SurfacePacket {
 //   screen position, so the two engines interpolate the same weights. (Gouraud shades
 //   with vertex normals; this one is for reflection rays and the N layer.)
 // - flat: the provoking (last) vertex's normal, as GL's `flat` qualifier takes it;
-// - an ellipsoid (exact): the analytic normal Embree's user geometry returned as Ng.
+// - an ellipsoid (exact): the analytic normal Embree's user geometry returned as Ng;
+// - a teapot (exact): the hit refined onto its Bezier patches (teapot_surface.h):
+//   position and normal (also geometricNormal) are the surface's, primID, u, v the mesh's.
 // geometricNormal orients the triangle's or ellipsoid's true normal to the side of the
 // shading normal: secondary rays leave from that side (see block_tracer.cpp).
 void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* valid, TraceShading mode,

@@ -13,6 +13,8 @@
 #include "raytrace/fp_mode.h"
 #include "raytrace/frame_loop.h"
 #include "raytrace/lights.h"
+#include "raytrace/teapot_surface.h"
+#include "scenes/teapot.h"
 
 namespace shadecheck::raytrace {
 
@@ -96,6 +98,7 @@ image::Frame Tracer::render(TraceStats* stats) const {
 
 void Tracer::render(image::Frame& frame, TraceStats* stats) const {
     auto start = std::chrono::steady_clock::now();
+    impl->bvh->resetRefinements();
     RayCounts counts = renderFrame(*impl->bvh, impl->camera, impl->lights, impl->settings, impl->arena, frame);
     impl->device.throwIfFailed("tracing");
     double traceMs = millisecondsSince(start);
@@ -107,11 +110,18 @@ void Tracer::render(image::Frame& frame, TraceStats* stats) const {
     meta[std::string(image::aov::sceneKey)] = impl->sceneName;
     meta[std::string(raysKey)] = "primary=" + std::to_string(counts.primary) + " shadow=" +
                                  std::to_string(counts.shadow) + " reflection=" + std::to_string(counts.reflection);
+    const RefinementCounts refinements = impl->bvh->refinements();
+    if (refinements.refined + refinements.fallback > 0) {
+        meta[std::string(refinementKey)] = "refined=" + std::to_string(refinements.refined) +
+                                           " fallback=" + std::to_string(refinements.fallback);
+    }
     if (stats) {
         stats->simulated = impl->simulated;
         stats->primaryRays = counts.primary;
         stats->shadowRays = counts.shadow;
         stats->reflectionRays = counts.reflection;
+        stats->refinedHits = refinements.refined;
+        stats->refinementFallbacks = refinements.fallback;
         stats->buildMs = impl->buildMs;
         stats->traceMs = traceMs;
     }
@@ -152,6 +162,14 @@ std::size_t tracerBytes(const scenes::Scene& scene) {
         bytes += vertices * 2 * sizeof(glm::vec3) + triangles * (sizeof(glm::uvec3) + sizeof(EyeObject::CornerNormals));
         bytes += (vertices + 1) * sizeof(glm::vec3) + triangles * sizeof(glm::uvec3);
         bytes += triangles * bvhBytesPerTriangle;
+        // `exact` traces a teapot's fine tessellation instead (teapot_surface.h): counted
+        // too, as a verify run traces both.
+        if (object.teapotSize) {
+            const std::size_t fine = scenes::teapotTriangleCount(exactTeapotLevel);
+            const std::size_t fineVertices = 32 * (exactTeapotLevel + 1) * (exactTeapotLevel + 1);
+            bytes += fineVertices * 3 * sizeof(glm::vec3) + fine * (2 * sizeof(glm::uvec3) + sizeof(EyeObject::CornerNormals));
+            bytes += fine * bvhBytesPerTriangle;
+        }
     }
     return bytes;
 }

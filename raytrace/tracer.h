@@ -14,7 +14,8 @@
 namespace shadecheck::raytrace {
 
 // The raster modes' exact counterparts, plus `exact`: the true surface (analytic
-// spheres and ellipsoids, interpolated normals on meshes), the reference for model error.
+// spheres and ellipsoids, the teapot's Bezier patches, interpolated normals on other
+// meshes), the reference for model error.
 enum class TraceShading { flat, gouraud, phong, exact };
 
 std::string_view toString(TraceShading shading);
@@ -42,6 +43,10 @@ struct TraceStats {
     // One per mirror bounce: from each hit with a nonzero specular color, while the
     // path has fewer than maxdepth segments; 0 without reflection.
     std::uint64_t reflectionRays = 0;
+    // `exact` on a teapot: hits refined onto its Bezier patches, and those that kept
+    // the tessellated hit (Newton found no root: the mesh's silhouette or open edges).
+    std::uint64_t refinedHits = 0;
+    std::uint64_t refinementFallbacks = 0;
     double buildMs = 0.0;  // BVH build
     double traceMs = 0.0;  // rays and shading
 };
@@ -49,6 +54,8 @@ struct TraceStats {
 // Frame metadata the tracer adds beside image/aov.h's keys: the rays cast, as
 // "primary=N shadow=N reflection=N".
 inline constexpr std::string_view raysKey = "shadecheck:trace.rays";
+// And, in `exact` mode with a teapot, "refined=N fallback=N" (TraceStats).
+inline constexpr std::string_view refinementKey = "shadecheck:trace.refinement";
 
 // A scene prepared for tracing: eye-space geometry and its BVH, lights with the
 // effects decided. Build once, render many times (benchmarks, sweeps); render() may be
@@ -93,7 +100,7 @@ std::size_t tracerBytes(const scenes::Scene& scene);
 //   lights that reach the point; the mirror term specular * I_R is in the specular
 //   layer, so the layers add up to the color (to rounding).
 // - N: the normal the mode shades with (interpolated and renormalized; flat: the
-//   provoking vertex's; exact on an ellipsoid: the analytic one); P: the hit point,
+//   provoking vertex's; exact on an ellipsoid or a teapot: the analytic one); P: the hit point,
 //   origin + t * direction; Z = -P.z, the depth GL clips against [zNear, zFar].
 // - primID: the triangle's index in its object's mesh (0 on an exact ellipsoid);
 //   objectID: Object::id. Background: A = 0, ids -1, everything else 0.

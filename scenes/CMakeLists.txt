@@ -11,6 +11,8 @@ add_library(scenes STATIC
   expect.cpp
   tessellation.cpp
   teapot.cpp
+  teapot_patches.cpp
+  bezier_patch.cpp
   obj_loader.cpp
 )
 shadecheck_include_root(TARGET scenes COMPONENT scenes)

@@ -447,7 +447,7 @@ private:
     void readTeapot(CommandReader& reader) {
         reader.expectArguments({"size"});
         float size = reader.positive(0);
-        addObject(reader, ShapeKind::teapot);
+        addObject(reader, ShapeKind::teapot).teapotSize = size;
         deferred.push_back({scene.objects.size() - 1, size});
     }
 

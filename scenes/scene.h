@@ -79,6 +79,9 @@ struct Object {
     Material material;
     Mesh mesh;
     std::optional<AnalyticSphere> sphere;
+    // A `teapot size`: the tracer's `exact` mode traces its Bezier patches
+    // (scenes/teapot_patches.h) at this size instead of its tessellation.
+    std::optional<float> teapotSize;
     SourceLocation location;  // the line that declared it (the first, for a run of `tri`)
 };
 

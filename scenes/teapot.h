@@ -1,4 +1,5 @@
 // The Utah teapot: Newell's 32 bicubic Bezier patches, tessellated as glutSolidTeapot.
+// (The patches themselves, for tracing the true surface: scenes/teapot_patches.h.)
 #pragma once
 
 #include <cstddef>

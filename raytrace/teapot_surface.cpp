@@ -1,0 +1,129 @@
+#include "raytrace/teapot_surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <ostream>
+
+#include "raytrace/ray_patch_newton.h"
+
+namespace shadecheck::raytrace {
+
+namespace {
+
+// How far a root may lie outside [0, 1]^2 and still count as on its patch: the
+// polynomial's extension there departs from the neighbour by O(slack * seam angle).
+constexpr double onPatchSlack = 1e-7;
+
+// The largest distance between tessellateTeapot(size 2, level)'s triangles and the
+// surface, in Newell's units (size 2 is Newell's own scale): sampled at each triangle's
+// edge midpoints and centroid, where a quadratic sag peaks, and doubled for what lies between.
+double newellMeshGap(int level) {
+    static std::mutex lock;
+    static std::map<int, double> known;
+    std::lock_guard<std::mutex> guard(lock);
+    if (auto found = known.find(level); found != known.end()) return found->second;
+    const double n = level;
+    double gap = 0.0;
+    const glm::dvec2 samples[4] = {{0.5, 0.0}, {0.5, 0.5}, {0.0, 0.5}, {1.0 / 3.0, 1.0 / 3.0}};
+    for (int p = 0; p < scenes::teapotPatchCount; ++p) {
+        const scenes::ControlNet& net = scenes::teapotControlNet(p);
+        auto at = [&](double j, double i) { return scenes::evaluatePatch(net, j / n, i / n).position; };
+        for (int i = 0; i < level; ++i) {
+            for (int j = 0; j < level; ++j) {
+                // Triangles (a, b, c) and (a, c, d) of quad (i, j), as teapot.h lays them out.
+                const glm::dvec2 a(j, i), b(j + 1, i), c(j + 1, i + 1), d(j, i + 1);
+                const glm::dvec2 corners[2][3] = {{a, b, c}, {a, c, d}};
+                for (const auto& t : corners) {
+                    const glm::dvec3 p0 = at(t[0].x, t[0].y), p1 = at(t[1].x, t[1].y), p2 = at(t[2].x, t[2].y);
+                    for (glm::dvec2 w : samples) {
+                        const glm::dvec3 onMesh = (1.0 - w.x - w.y) * p0 + w.x * p1 + w.y * p2;
+                        const glm::dvec2 uv = (1.0 - w.x - w.y) * t[0] + w.x * t[1] + w.y * t[2];
+                        gap = std::max(gap, glm::length(onMesh - at(uv.x, uv.y)));
+                    }
+                }
+            }
+        }
+    }
+    return known[level] = 2.0 * gap;
+}
+
+// Where Newton continues after a root outside its patch: on the neighbour's shared edge,
+// at the crossing's along-edge parameter. nullopt for an open or collapsed edge.
+std::optional<scenes::PatchCoordinates> across(const scenes::PatchCoordinates& outside) {
+    using scenes::PatchEdge;
+    // The edge crossed furthest.
+    const double over[4] = {-outside.v, outside.v - 1.0, -outside.u, outside.u - 1.0};
+    const int crossed = static_cast<int>(std::max_element(over, over + 4) - over);
+    const auto edge = static_cast<PatchEdge>(crossed);
+    auto next = scenes::teapotNeighbour(outside.patch, edge);
+    if (!next) return std::nullopt;
+    double s = std::clamp(edge == PatchEdge::v0 || edge == PatchEdge::v1 ? outside.u : outside.v, 0.0, 1.0);
+    if (next->reversed) s = 1.0 - s;
+    switch (next->edge) {
+    case PatchEdge::v0: return scenes::PatchCoordinates{next->patch, s, 0.0};
+    case PatchEdge::v1: return scenes::PatchCoordinates{next->patch, s, 1.0};
+    case PatchEdge::u0: return scenes::PatchCoordinates{next->patch, 0.0, s};
+    case PatchEdge::u1: return scenes::PatchCoordinates{next->patch, 1.0, s};
+    }
+    return std::nullopt;
+}
+
+bool onPatch(double u, double v) {
+    return u >= -onPatchSlack && u <= 1.0 + onPatchSlack && v >= -onPatchSlack && v <= 1.0 + onPatchSlack;
+}
+
+}  // namespace
+
+TeapotSurface makeTeapotSurface(const glm::dmat4& modelView, float size, int level) {
+    TeapotSurface s;
+    s.level = level;
+    s.newellToEye = modelView * scenes::newellToTeapot(size);
+    s.eyeToNewell = glm::inverse(s.newellToEye);
+    s.normalToEye = glm::transpose(glm::dmat3(s.eyeToNewell));
+    // A length l in Newell's frame is at most |A|_F l in eye space (A the linear part).
+    const glm::dmat3 a(s.newellToEye);
+    const double frobenius = std::sqrt(glm::dot(a[0], a[0]) + glm::dot(a[1], a[1]) + glm::dot(a[2], a[2]));
+    s.meshGap = frobenius * newellMeshGap(level);
+    return s;
+}
+
+std::optional<RefinedHit> refineTeapotHit(const TeapotSurface& surface, glm::dvec3 origin, glm::dvec3 direction,
+                                          unsigned primID, double b1, double b2) {
+    // The map is affine, so the ray's parameter t is the same in both frames.
+    const glm::dvec3 o = glm::dvec3(surface.eyeToNewell * glm::dvec4(origin, 1.0));
+    const glm::dvec3 d = glm::dmat3(surface.eyeToNewell) * direction;
+    scenes::PatchCoordinates at = scenes::teapotPatchCoordinates(surface.level, primID, b1, b2);
+    int iterations = 0;
+    for (int patch = 0; patch < 3; ++patch) {
+        const scenes::ControlNet& net = scenes::teapotControlNet(at.patch);
+        const auto root = solveRayPatch(net, o, d, at.u, at.v, surface.tolerance);
+        if (!root) return std::nullopt;
+        iterations += root->iterations;
+        if (!onPatch(root->u, root->v)) {
+            auto next = across({at.patch, root->u, root->v});
+            if (!next) return std::nullopt;
+            at = *next;
+            continue;
+        }
+        const scenes::PatchSample s = scenes::evaluatePatch(net, root->u, root->v);
+        RefinedHit hit;
+        hit.t = root->t;
+        hit.position = glm::dvec3(surface.newellToEye * glm::dvec4(s.position, 1.0));
+        hit.normal = glm::normalize(surface.normalToEye * scenes::outwardNormal(s, root->u, root->v));
+        hit.where = {at.patch, root->u, root->v};
+        hit.iterations = iterations;
+        return hit;
+    }
+    return std::nullopt;
+}
+
+std::ostream& operator<<(std::ostream& out, const RefinedHit& hit) {
+    return out << "t = " << hit.t << " at (" << hit.position.x << ", " << hit.position.y << ", " << hit.position.z
+               << ") normal (" << hit.normal.x << ", " << hit.normal.y << ", " << hit.normal.z << ") on patch "
+               << hit.where.patch << " (u, v) = (" << hit.where.u << ", " << hit.where.v << ") after "
+               << hit.iterations << " steps";
+}
+
+}  // namespace shadecheck::raytrace
