@@ -16,9 +16,10 @@ namespace {
 // polynomial's extension there departs from the neighbour by O(slack * seam angle).
 constexpr double onPatchSlack = 1e-7;
 
-// The largest distance between tessellateTeapot(size 2, level)'s triangles and the
-// surface, in Newell's units (size 2 is Newell's own scale): sampled at each triangle's
-// edge midpoints and centroid, where a quadratic sag peaks, and doubled for what lies between.
+// A bound on the distance between tessellateTeapot(size 2, level)'s triangles and the
+// surface, in Newell's units (size 2 is Newell's own scale): the sag along the surface
+// normal at each triangle's edge midpoints (and centroid), times 4/3 + 1/6 for what lies
+// between (docs/PRECISION.md, "The true teapot"). Level 32: 1.9e-3 (the spout's base).
 double newellMeshGap(int level) {
     static std::mutex lock;
     static std::map<int, double> known;
@@ -29,24 +30,27 @@ double newellMeshGap(int level) {
     const glm::dvec2 samples[4] = {{0.5, 0.0}, {0.5, 0.5}, {0.0, 0.5}, {1.0 / 3.0, 1.0 / 3.0}};
     for (int p = 0; p < scenes::teapotPatchCount; ++p) {
         const scenes::ControlNet& net = scenes::teapotControlNet(p);
-        auto at = [&](double j, double i) { return scenes::evaluatePatch(net, j / n, i / n).position; };
+        auto at = [&](glm::dvec2 grid) { return scenes::evaluatePatch(net, grid.x / n, grid.y / n); };
         for (int i = 0; i < level; ++i) {
             for (int j = 0; j < level; ++j) {
                 // Triangles (a, b, c) and (a, c, d) of quad (i, j), as teapot.h lays them out.
                 const glm::dvec2 a(j, i), b(j + 1, i), c(j + 1, i + 1), d(j, i + 1);
                 const glm::dvec2 corners[2][3] = {{a, b, c}, {a, c, d}};
                 for (const auto& t : corners) {
-                    const glm::dvec3 p0 = at(t[0].x, t[0].y), p1 = at(t[1].x, t[1].y), p2 = at(t[2].x, t[2].y);
+                    const glm::dvec3 p0 = at(t[0]).position, p1 = at(t[1]).position, p2 = at(t[2]).position;
                     for (glm::dvec2 w : samples) {
                         const glm::dvec3 onMesh = (1.0 - w.x - w.y) * p0 + w.x * p1 + w.y * p2;
-                        const glm::dvec2 uv = (1.0 - w.x - w.y) * t[0] + w.x * t[1] + w.y * t[2];
-                        gap = std::max(gap, glm::length(onMesh - at(uv.x, uv.y)));
+                        const scenes::PatchSample s = at((1.0 - w.x - w.y) * t[0] + w.x * t[1] + w.y * t[2]);
+                        const glm::dvec3 normal = glm::cross(s.du, s.dv);
+                        const double length = glm::length(normal);
+                        // At a collapsed edge the sag is measured where the normal exists.
+                        if (length > 0.0) gap = std::max(gap, std::abs(glm::dot(onMesh - s.position, normal)) / length);
                     }
                 }
             }
         }
     }
-    return known[level] = 2.0 * gap;
+    return known[level] = 1.5 * gap;
 }
 
 // Where Newton continues after a root outside its patch: on the neighbour's shared edge,
@@ -70,6 +74,22 @@ std::optional<scenes::PatchCoordinates> across(const scenes::PatchCoordinates& o
     return std::nullopt;
 }
 
+// The most a ~linear map stretches a length: its largest singular value, sqrt of the
+// largest eigenvalue of A^T A, by power iteration (the matrix is 3x3; 64 steps settle
+// it to double precision for any gap between eigenvalues above 1 in 1e3), plus 1e-6.
+double largestStretch(const glm::dmat3& a) {
+    const glm::dmat3 ata = glm::transpose(a) * a;
+    glm::dvec3 x(0.6, 0.7, 0.4);
+    double eigenvalue = 0.0;
+    for (int k = 0; k < 64; ++k) {
+        const glm::dvec3 y = ata * x;
+        eigenvalue = glm::length(y);
+        if (!(eigenvalue > 0.0)) return 0.0;
+        x = y / eigenvalue;
+    }
+    return std::sqrt(eigenvalue) * (1.0 + 1e-6);
+}
+
 bool onPatch(double u, double v) {
     return u >= -onPatchSlack && u <= 1.0 + onPatchSlack && v >= -onPatchSlack && v <= 1.0 + onPatchSlack;
 }
@@ -82,10 +102,7 @@ TeapotSurface makeTeapotSurface(const glm::dmat4& modelView, float size, int lev
     s.newellToEye = modelView * scenes::newellToTeapot(size);
     s.eyeToNewell = glm::inverse(s.newellToEye);
     s.normalToEye = glm::transpose(glm::dmat3(s.eyeToNewell));
-    // A length l in Newell's frame is at most |A|_F l in eye space (A the linear part).
-    const glm::dmat3 a(s.newellToEye);
-    const double frobenius = std::sqrt(glm::dot(a[0], a[0]) + glm::dot(a[1], a[1]) + glm::dot(a[2], a[2]));
-    s.meshGap = frobenius * newellMeshGap(level);
+    s.meshGap = largestStretch(glm::dmat3(s.newellToEye)) * newellMeshGap(level);
     return s;
 }
 
