@@ -13,6 +13,7 @@ add_library(raytrace STATIC
   surface.cpp
   ray_patch_newton.cpp
   teapot_surface.cpp
+  teapot_geometry.cpp
   tracer.cpp
 )
 shadecheck_include_root(TARGET raytrace COMPONENT raytrace)

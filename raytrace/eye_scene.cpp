@@ -5,6 +5,7 @@
 #include <initializer_list>
 
 #include "raytrace/ray_check.h"
+#include "raytrace/teapot_geometry.h"
 #include "scenes/camera.h"
 #include "scenes/teapot.h"
 
@@ -66,7 +67,6 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
         for (float c : coordinates) largest = std::max(largest, std::abs(c));
         if (largest <= largestRayCoordinate) extent = std::max(extent, largest);
     };
-    double meshGap = 0.0;  // the largest of the refined teapots'
     for (const scenes::Object& object : scene.objects) {
         if (trueSurfaces && object.sphere) {
             EyeObject eye;
@@ -78,17 +78,20 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
             objects.push_back(std::move(eye));
         } else if (trueSurfaces && object.teapotSize) {
             const float size = *object.teapotSize;
-            objects.push_back(toEyeSpace(object, scenes::tessellateTeapot(size, exactTeapotLevel), view));
-            objects.back().teapot = makeTeapotSurface(glm::dmat4(view) * glm::dmat4(object.model), size);
-            meshGap = std::max(meshGap, objects.back().teapot->meshGap);
-            for (glm::vec3 p : objects.back().positions) include({p.x, p.y, p.z});
+            EyeObject eye = toEyeSpace(object, scenes::tessellateTeapot(size, exactTeapotLevel), view);
+            eye.teapot = makeTeapotSurface(glm::dmat4(view) * glm::dmat4(object.model), size);
+            // Inflated by its gap to the surface, the mesh encloses it: every ray that
+            // meets the surface meets the mesh first, nearby (teapot_geometry.h).
+            const auto inflation = static_cast<float>(eye.teapot->meshGap);
+            for (std::size_t i = 0; i < eye.positions.size(); ++i) eye.positions[i] += inflation * eye.normals[i];
+            for (glm::vec3 p : eye.positions) include({p.x, p.y, p.z});
+            objects.push_back(std::move(eye));
         } else {
             objects.push_back(toEyeSpace(object, object.mesh, view));
             for (glm::vec3 p : objects.back().positions) include({p.x, p.y, p.z});
         }
     }
     if (extent > 0.0f) offset = 1e-4f * extent;
-    offset += static_cast<float>(meshGap);
 
     bvh = rtcNewScene(device.handle());
     rtcSetSceneFlags(bvh, RTC_SCENE_FLAG_ROBUST);
@@ -99,6 +102,7 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
             geometry = newEllipsoidGeometry(device.handle(), &*object.ellipsoid);
         } else if (!object.triangles.empty()) {
             geometry = newTriangleGeometry(device.handle(), object);
+            if (object.teapot) setTeapotFilters(geometry, &*object.teapot);
         } else {
             continue;  // an object without triangles (an empty OBJ) is never hit
         }

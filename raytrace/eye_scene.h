@@ -44,7 +44,8 @@ struct EyeObject {
     // Set when the analytic surface replaces the tessellation (`exact` mode).
     std::optional<Ellipsoid> ellipsoid;
     // Set for a teapot in `exact` mode: the mesh above is then the fine one
-    // (exactTeapotLevel) whose hits are refined onto the patches (surface.h).
+    // (exactTeapotLevel), inflated by TeapotSurface::meshGap, whose hits are refined onto
+    // the patches (teapot_geometry.h, surface.h).
     std::optional<TeapotSurface> teapot;
 };
 
@@ -76,9 +77,9 @@ public:
     // a hit point grows with its coordinates, so the offset is 1e-4 times the largest
     // eye-space coordinate of the geometry Embree can hit (PLATFORM_FACTS.md: 1e-4 on a
     // unit-sized scene gave no acne where a tnear epsilon did). That is ~1000x float's
-    // relative precision and far below any feature of the course scenes. A refined teapot
-    // hit lies up to its meshGap below the mesh that secondary rays are tested against:
-    // that is added, so they leave from outside the mesh as from the surface.
+    // relative precision and far below any feature of the course scenes. (A teapot's
+    // inflated mesh, which sticks out beyond this offset, has hits only on its surface:
+    // the one a ray leaves from lies behind it, teapot_geometry.h.)
     float rayOffset() const { return offset; }
 
     // Counted by the tracer's threads as they refine (surface.cpp); reset per frame.

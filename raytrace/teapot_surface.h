@@ -24,9 +24,8 @@ struct TeapotSurface {
     glm::dmat3 normalToEye{1.0};    // inverse transpose of newellToEye's 3x3 part
     // Newton's |F| goal in Newell's units (the teapot is 6.5 of them long): 1e-12 of them.
     double tolerance = 1e-12;
-    // A bound on how far the level's mesh lies from the surface, in eye space: secondary
-    // rays leave the refined point at least this far out, or they could hit the mesh
-    // the tracer tests them against just above the true surface (eye_scene.h).
+    // A bound on how far the level's mesh lies from the surface, in eye space: the mesh
+    // inflated by it encloses the surface (eye_scene.cpp).
     double meshGap = 0.0;
 };
 

@@ -128,10 +128,11 @@ TEST(TracerTeapot, PhongOnTheMeshConvergesToExactAsTheLevelGrows) {
     }
 }
 
-// Where the eye looks just past the lid onto the rim's inner lip, a shadow ray that
-// leaves 1e-3 size off the surface runs that far beside the primary ray and can clip the
-// lid's edge: a grazing occluder, 2 pixels of this frame (docs/PRECISION.md, "The true
-// teapot"). Acne from the surface around the point would darken hundreds.
+// Secondary rays leave 1e-4 of the scene's extent off the refined point; the inflated
+// mesh around it sticks out further, but its hits behind the ray's origin are filtered
+// out (teapot_geometry.h). Where the eye looks just past the lid onto the rim's inner
+// lip, the shadow ray, that far beside the primary ray, may still clip the lid's edge:
+// a grazing occluder. Acne from the surface around the point would darken hundreds.
 TEST(TracerTeapot, NoShadowAcneFromTheRefinedPoints) {
     const scenes::Scene scene = parse(teapotUnderEyeLight);
     ASSERT_TRUE(scene.effects.shadows);
@@ -150,6 +151,7 @@ TEST(TracerTeapot, NoShadowAcneFromTheRefinedPoints) {
     }
     EXPECT_GT(facing, 3000u);
     EXPECT_LE(darkened * 1000, facing) << darkened << " of " << facing << " pixels facing the light are shadowed";
+    std::printf("%zu of %zu pixels facing the light at the eye are shadowed\n", darkened, facing);
 }
 
 TEST(TracerTeapot, BitIdenticalAcrossRunsAndThreadCounts) {
