@@ -1,5 +1,6 @@
 #include "raytrace/ray_patch_newton.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -26,9 +27,21 @@ std::optional<RayPatchRoot> solveRayPatch(const scenes::ControlNet& net, glm::dv
         if (!(std::abs(det) > 1e-14 * glm::length(d) * glm::length(n)) || !(glm::length(n) > 0.0))
             return std::nullopt;
         const glm::dvec3 r = -f;
-        x.t += glm::dot(r, n) / det;
-        x.u += -glm::dot(d, glm::cross(r, s.dv)) / det;
-        x.v += -glm::dot(d, glm::cross(s.du, r)) / det;
+        double dt = glm::dot(r, n) / det;
+        double du = -glm::dot(d, glm::cross(r, s.dv)) / det;
+        double dv = -glm::dot(d, glm::cross(s.du, r)) / det;
+        // Damped: a step of more than maxNewtonStride in u or v is shortened to it, so that
+        // a far guess (a grazing ray meets the surface well past the mesh) creeps towards
+        // the root instead of jumping across the patch. Near the root steps are tiny and
+        // this never acts: there it is Newton's quadratic convergence.
+        const double stride = std::max(std::abs(du), std::abs(dv));
+        if (stride > maxNewtonStride) {
+            const double shorten = maxNewtonStride / stride;
+            dt *= shorten, du *= shorten, dv *= shorten;
+        }
+        x.t += dt;
+        x.u += du;
+        x.v += dv;
         ++x.iterations;
         if (!std::isfinite(x.t) || !(std::abs(x.u - 0.5) <= 1.5) || !(std::abs(x.v - 0.5) <= 1.5)) return std::nullopt;
     }

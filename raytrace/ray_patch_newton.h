@@ -20,11 +20,14 @@ struct RayPatchRoot {
 };
 
 // The most Newton steps tried: quadratic convergence from the fine tessellation's guess
-// needs 2-4 (docs/PRECISION.md, "The true teapot"); more means no root nearby.
-inline constexpr int maxNewtonSteps = 12;
+// needs 2-4 (docs/PRECISION.md, "The true teapot"); a grazing ray's far guess creeps in
+// by at most maxNewtonStride a step first. More means no root nearby.
+inline constexpr int maxNewtonSteps = 24;
+inline constexpr double maxNewtonStride = 0.125;
 
 // Newton's method on F(t, u, v) = o + t d - S(u, v) from (u0, v0), t0 the projection
-// of S(u0, v0) onto the ray. Converged when |F| <= tolerance (units of o). nullopt when
+// of S(u0, v0) onto the ray, each step at most maxNewtonStride in u and v.
+// Converged when |F| <= tolerance (units of o). nullopt when
 // it does not converge in maxNewtonSteps, the Jacobian is singular (a grazing ray) or a
 // step leaves the patch's neighbourhood (|u|, |v| beyond 1 outside [0, 1]).
 std::optional<RayPatchRoot> solveRayPatch(const scenes::ControlNet& net, glm::dvec3 o, glm::dvec3 d, double u0,

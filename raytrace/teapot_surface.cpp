@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 #include <ostream>
+#include <vector>
 
 #include "raytrace/ray_patch_newton.h"
 
@@ -90,6 +91,64 @@ double largestStretch(const glm::dmat3& a) {
     return std::sqrt(eigenvalue) * (1.0 + 1e-6);
 }
 
+// The level's grid points S(j/n, i/n) of every patch in Newell's frame: the plain
+// (not inflated) mesh, searched for a better guess when Newton fails (grazingGuess).
+const std::vector<glm::dvec3>& newellGrid(int level) {
+    static std::mutex lock;
+    static std::map<int, std::vector<glm::dvec3>> known;
+    std::lock_guard<std::mutex> guard(lock);
+    auto& grid = known[level];
+    if (grid.empty()) {
+        for (int p = 0; p < scenes::teapotPatchCount; ++p)
+            for (int i = 0; i <= level; ++i)
+                for (int j = 0; j <= level; ++j)
+                    grid.push_back(scenes::evaluatePatch(scenes::teapotControlNet(p), double(j) / level, double(i) / level).position);
+    }
+    return grid;
+}
+
+// A grazing ray enters the inflated mesh up to gap / sin(angle) before it meets the
+// surface, and Newton from there can oscillate across the fold where the ray is
+// tangent. The plain mesh's crossing lies past the fold, near the root: the triangles
+// within `window` quads of the guess are intersected (Moller-Trumbore), and the crossing
+// nearest the guess along the ray is the new guess.
+std::optional<scenes::PatchCoordinates> grazingGuess(int level, const scenes::PatchCoordinates& at, glm::dvec3 o,
+                                                     glm::dvec3 d, double t0) {
+    constexpr int window = 8;
+    const std::vector<glm::dvec3>& grid = newellGrid(level);
+    const int side = level + 1;
+    auto point = [&](int i, int j) { return grid[static_cast<std::size_t>((at.patch * side + i) * side + j)]; };
+    const int i0 = std::clamp(static_cast<int>(at.v * level), 0, level - 1);
+    const int j0 = std::clamp(static_cast<int>(at.u * level), 0, level - 1);
+    std::optional<scenes::PatchCoordinates> best;
+    double bestDistance = 0.0;
+    for (int i = std::max(0, i0 - window); i <= std::min(level - 1, i0 + window); ++i) {
+        for (int j = std::max(0, j0 - window); j <= std::min(level - 1, j0 + window); ++j) {
+            // teapot.h's quad (i, j): triangles (a, b, c) and (a, c, d), in (u, v) and space.
+            const glm::dvec2 a(j, i), b(j + 1, i), c(j + 1, i + 1), e(j, i + 1);
+            const glm::dvec2 corners[2][3] = {{a, b, c}, {a, c, e}};
+            for (const auto& tri : corners) {
+                const glm::dvec3 p0 = point(int(tri[0].y), int(tri[0].x)), p1 = point(int(tri[1].y), int(tri[1].x)),
+                                 p2 = point(int(tri[2].y), int(tri[2].x));
+                const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0, q = glm::cross(d, e2);
+                const double det = glm::dot(e1, q);
+                if (!(std::abs(det) > 0.0)) continue;
+                const glm::dvec3 s = o - p0;
+                const double b1 = glm::dot(s, q) / det;
+                const glm::dvec3 r = glm::cross(s, e1);
+                const double b2 = glm::dot(d, r) / det;
+                if (b1 < 0.0 || b2 < 0.0 || b1 + b2 > 1.0) continue;
+                const double distance = std::abs(glm::dot(e2, r) / det - t0);
+                if (best && distance >= bestDistance) continue;
+                const glm::dvec2 uv = ((1.0 - b1 - b2) * tri[0] + b1 * tri[1] + b2 * tri[2]) / double(level);
+                best = scenes::PatchCoordinates{at.patch, uv.x, uv.y};
+                bestDistance = distance;
+            }
+        }
+    }
+    return best;
+}
+
 bool onPatch(double u, double v) {
     return u >= -onPatchSlack && u <= 1.0 + onPatchSlack && v >= -onPatchSlack && v <= 1.0 + onPatchSlack;
 }
@@ -115,7 +174,12 @@ std::optional<RefinedHit> refineTeapotHit(const TeapotSurface& surface, glm::dve
     int iterations = 0;
     for (int patch = 0; patch < 3; ++patch) {
         const scenes::ControlNet& net = scenes::teapotControlNet(at.patch);
-        const auto root = solveRayPatch(net, o, d, at.u, at.v, surface.tolerance);
+        auto root = solveRayPatch(net, o, d, at.u, at.v, surface.tolerance);
+        if (!root && patch == 0) {
+            const double t0 = glm::dot(scenes::evaluatePatch(net, at.u, at.v).position - o, d) / glm::dot(d, d);
+            if (const auto guess = grazingGuess(surface.level, at, o, d, t0))
+                root = solveRayPatch(net, o, d, guess->u, guess->v, surface.tolerance);
+        }
         if (!root) return std::nullopt;
         iterations += root->iterations;
         if (!onPatch(root->u, root->v)) {

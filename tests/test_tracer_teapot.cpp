@@ -10,8 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "image/aov.h"
+#include "raytrace/camera_rays.h"
+#include "raytrace/teapot_surface.h"
 #include "raytrace/tracer.h"
+#include "scenes/camera.h"
 #include "scenes/parser.h"
+#include "support/bezier_crossings.h"
 
 namespace {
 
@@ -152,6 +156,47 @@ TEST(TracerTeapot, NoShadowAcneFromTheRefinedPoints) {
     EXPECT_GT(facing, 3000u);
     EXPECT_LE(darkened * 1000, facing) << darkened << " of " << facing << " pixels facing the light are shadowed";
     std::printf("%zu of %zu pixels facing the light at the eye are shadowed\n", darkened, facing);
+}
+
+// Every pixel of an exact frame against a brute-force solve of its camera ray (Bezier
+// subdivision, no mesh, no Newton): the same pixels covered, silhouettes included, and
+// the same depth to 1e-6 of the teapot's size (plus the float rounding of the Z layer).
+TEST(TracerTeapot, EveryPixelIsTheBruteForceSurfaceHit) {
+    const scenes::Scene scene = parse(R"(
+size 96 72
+camera 0.3 1.2 3.2  0 0.1 0  0 1 0  40
+light 0 1 1 0   1 1 1 1
+diffuse 0.5 0.5 0.5 1
+rotate 0 1 0 30
+teapot 1.1
+)");
+    const image::Frame frame = render(scene, TraceShading::exact);
+    const scenes::Object& teapot = scene.objects[0];
+    const raytrace::TeapotSurface surface = raytrace::makeTeapotSurface(
+        glm::dmat4(scene.camera.view) * glm::dmat4(teapot.model), *teapot.teapotSize);
+    std::vector<scenes::ControlNet> nets;
+    for (int p = 0; p < scenes::teapotPatchCount; ++p) {
+        scenes::ControlNet net = scenes::teapotControlNet(p);
+        for (glm::dvec3& q : net) q = glm::dvec3(surface.newellToEye * glm::dvec4(q, 1.0));
+        nets.push_back(net);
+    }
+    const raytrace::CameraRays camera(scene.camera, scene.width, scene.height);
+    const double size = 3.2 * *teapot.teapotSize;  // its length, spout to handle
+    std::size_t covered = 0;
+    for (int y = 0; y < scene.height; ++y) {
+        for (int x = 0; x < scene.width; ++x) {
+            const glm::dvec3 d(camera.direction(x, y));  // z = -1: t is the depth
+            const auto crossings = test_support::bezierCrossings(nets, glm::dvec3(0.0), d, camera.tnear(), 1e-10 * size);
+            const bool hit = !crossings.empty() && crossings.front() <= camera.tfar();
+            EXPECT_EQ(frame.at(image::aov::coverage, x, y) != 0.0f, hit) << x << "," << y;
+            if (hit != (frame.at(image::aov::coverage, x, y) != 0.0f)) continue;
+            if (!hit) continue;
+            ++covered;
+            const double depth = frame.at(image::aov::depth, x, y);
+            EXPECT_NEAR(depth, crossings.front(), 1e-6 * size + 1.2e-7 * depth) << x << "," << y;
+        }
+    }
+    EXPECT_GT(covered, 1500u);
 }
 
 TEST(TracerTeapot, BitIdenticalAcrossRunsAndThreadCounts) {
