@@ -20,7 +20,7 @@ constexpr double onPatchSlack = 1e-7;
 // A bound on the distance between tessellateTeapot(size 2, level)'s triangles and the
 // surface, in Newell's units (size 2 is Newell's own scale): the sag along the surface
 // normal at each triangle's edge midpoints (and centroid), times 4/3 + 1/6 for what lies
-// between (docs/PRECISION.md, "The true teapot"). Level 32: 1.9e-3 (the spout's base).
+// between (docs/PRECISION.md, "The true teapot"). Level 32: 2.4e-3 (the spout's base).
 double newellMeshGap(int level) {
     static std::mutex lock;
     static std::map<int, double> known;

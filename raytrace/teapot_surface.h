@@ -11,9 +11,10 @@
 namespace shadecheck::raytrace {
 
 // The tessellation level Embree intersects in `exact` mode before each hit is refined.
-// Level 32 (65536 triangles): its hits start Newton within ~1e-4 of the root in (u, v),
-// where it converges in 2-3 steps, and the mesh lies within ~3e-4 size of the surface,
-// under a hundredth of a pixel for the course's scenes (docs/PRECISION.md, "The true teapot").
+// Level 32 (65536 triangles): its hits start Newton close enough that 97% of the
+// lecture scene's converge in 2-3 steps, and the mesh lies within 1.2e-3 of the size of
+// the surface, so inflating it by that stays a thin shell; a finer level would cost BVH
+// build time for no accuracy (the root is the same). docs/PRECISION.md, "11. The true teapot".
 inline constexpr int exactTeapotLevel = 32;
 
 // A `teapot size` under its modelview, kept in double.
