@@ -102,7 +102,8 @@ std::size_t tracerBytes(const scenes::Scene& scene);
 // - N: the normal the mode shades with (interpolated and renormalized; flat: the
 //   provoking vertex's; exact on an ellipsoid or a teapot: the analytic one); P: the hit point,
 //   origin + t * direction; Z = -P.z, the depth GL clips against [zNear, zFar].
-// - primID: the triangle's index in its object's mesh (0 on an exact ellipsoid);
+// - primID: the triangle's index in its object's mesh (0 on an exact ellipsoid; on an
+//   exact teapot, in the level-32 mesh whose hit was refined, teapot_surface.h);
 //   objectID: Object::id. Background: A = 0, ids -1, everything else 0.
 // In gouraud and flat modes the color and layers are the vertex values (interpolated,
 // or the provoking vertex's); shadows are still decided at the hit point.
