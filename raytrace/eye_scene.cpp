@@ -5,13 +5,15 @@
 #include <initializer_list>
 
 #include "raytrace/ray_check.h"
+#include "raytrace/teapot_geometry.h"
 #include "scenes/camera.h"
+#include "scenes/teapot.h"
 
 namespace shadecheck::raytrace {
 
 namespace {
 
-EyeObject toEyeSpace(const scenes::Object& object, const glm::mat4& view) {
+EyeObject toEyeSpace(const scenes::Object& object, const scenes::Mesh& mesh, const glm::mat4& view) {
     EyeObject eye;
     eye.id = object.id;
     eye.material = object.material;
@@ -19,16 +21,16 @@ EyeObject toEyeSpace(const scenes::Object& object, const glm::mat4& view) {
     // same eye-space floats.
     const glm::mat4 modelView = scenes::modelViewMatrix(view, object.model);
     const glm::mat3 normalMatrix = scenes::normalMatrix(modelView);
-    eye.positions.reserve(object.mesh.positions.size());
-    for (glm::vec3 p : object.mesh.positions) eye.positions.push_back(glm::vec3(modelView * glm::vec4(p, 1.0f)));
+    eye.positions.reserve(mesh.positions.size());
+    for (glm::vec3 p : mesh.positions) eye.positions.push_back(glm::vec3(modelView * glm::vec4(p, 1.0f)));
     std::vector<glm::vec3> transformed;
-    transformed.reserve(object.mesh.normals.size());
-    eye.normals.reserve(object.mesh.normals.size());
-    for (glm::vec3 n : object.mesh.normals) {
+    transformed.reserve(mesh.normals.size());
+    eye.normals.reserve(mesh.normals.size());
+    for (glm::vec3 n : mesh.normals) {
         transformed.push_back(normalMatrix * n);
         eye.normals.push_back(glm::normalize(transformed.back()));
     }
-    eye.triangles = object.mesh.triangles;
+    eye.triangles = mesh.triangles;
     eye.cornerNormals.reserve(eye.triangles.size());
     for (const glm::uvec3& t : eye.triangles) {
         eye.cornerNormals.push_back({transformed[t[0]], transformed[t[1]], transformed[t[2]]});
@@ -53,7 +55,7 @@ RTCGeometry newTriangleGeometry(RTCDevice device, const EyeObject& object) {
 
 }  // namespace
 
-EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool analyticSpheres) {
+EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool trueSurfaces) {
     const glm::mat4& view = scene.camera.view;
     objects.reserve(scene.objects.size());
     // The extent of what Embree can hit: it leaves out triangles with a vertex beyond
@@ -66,7 +68,7 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
         if (largest <= largestRayCoordinate) extent = std::max(extent, largest);
     };
     for (const scenes::Object& object : scene.objects) {
-        if (analyticSpheres && object.sphere) {
+        if (trueSurfaces && object.sphere) {
             EyeObject eye;
             eye.id = object.id;
             eye.material = object.material;
@@ -74,8 +76,18 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
             const RTCBounds& b = eye.ellipsoid->eyeBounds;
             include({b.lower_x, b.lower_y, b.lower_z, b.upper_x, b.upper_y, b.upper_z});
             objects.push_back(std::move(eye));
+        } else if (trueSurfaces && object.teapotSize) {
+            const float size = *object.teapotSize;
+            EyeObject eye = toEyeSpace(object, scenes::tessellateTeapot(size, exactTeapotLevel), view);
+            eye.teapot = makeTeapotSurface(glm::dmat4(view) * glm::dmat4(object.model), size);
+            // Inflated by its gap to the surface, the mesh encloses it: every ray that
+            // meets the surface meets the mesh first, nearby (teapot_geometry.h).
+            const auto inflation = static_cast<float>(eye.teapot->meshGap);
+            for (std::size_t i = 0; i < eye.positions.size(); ++i) eye.positions[i] += inflation * eye.normals[i];
+            for (glm::vec3 p : eye.positions) include({p.x, p.y, p.z});
+            objects.push_back(std::move(eye));
         } else {
-            objects.push_back(toEyeSpace(object, view));
+            objects.push_back(toEyeSpace(object, object.mesh, view));
             for (glm::vec3 p : objects.back().positions) include({p.x, p.y, p.z});
         }
     }
@@ -90,6 +102,7 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
             geometry = newEllipsoidGeometry(device.handle(), &*object.ellipsoid);
         } else if (!object.triangles.empty()) {
             geometry = newTriangleGeometry(device.handle(), object);
+            if (object.teapot) setTeapotFilters(geometry, &*object.teapot);
         } else {
             continue;  // an object without triangles (an empty OBJ) is never hit
         }
@@ -108,6 +121,20 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
 
 EyeScene::~EyeScene() {
     rtcReleaseScene(bvh);
+}
+
+void EyeScene::countRefinements(const RefinementCounts& counts) const {
+    if (counts.refined) refined.fetch_add(counts.refined, std::memory_order_relaxed);
+    if (counts.fallback) fallback.fetch_add(counts.fallback, std::memory_order_relaxed);
+}
+
+RefinementCounts EyeScene::refinements() const {
+    return {refined.load(std::memory_order_relaxed), fallback.load(std::memory_order_relaxed)};
+}
+
+void EyeScene::resetRefinements() const {
+    refined.store(0, std::memory_order_relaxed);
+    fallback.store(0, std::memory_order_relaxed);
 }
 
 }  // namespace shadecheck::raytrace
