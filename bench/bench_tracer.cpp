@@ -1,7 +1,8 @@
 // Tracer throughput on a ~1M-triangle sphere at 1024x1024 (issue 4, item 10): raw
 // rtcIntersect16 on the tracer's own BVH and camera rays with no shading, beside the
 // full shaded frame (every AOV written) without and with shadow rays, in one run.
-// Target: the shaded frame at >= 70% of the raw ray rate.
+// Target: the shaded frame at >= 70% of the raw ray rate; and (issue 18) the gouraud
+// and flat frames within 1.3x of phong's (BM_VertexModesVersusPhong, shadows off).
 //
 //   cmake -S . -B build-release -DCMAKE_BUILD_TYPE=Release && cmake --build build-release --target bench_tracer
 //   build-release/bench/bench_tracer
@@ -197,15 +198,65 @@ void BM_ShadedVersusRaw(benchmark::State& state) {
     state.counters["threads"] = threads;
 }
 
+// Issue 18, item 3: gouraud and flat within 1.3x of phong. Each iteration traces the
+// phong, gouraud and flat frames back to back (the drift between rows, as above, would
+// move separate rows against each other); gouraud_vs_phong and flat_vs_phong are the
+// medians over the iterations of each frame's time over the phong frame's beside it.
+void BM_VertexModesVersusPhong(benchmark::State& state) {
+    const int threads = static_cast<int>(state.range(0));
+    const bool shadows = state.range(1) != 0;
+    using raytrace::TraceShading;
+    static std::map<std::tuple<TraceShading, bool, int>, std::unique_ptr<Shaded>> cache;
+    auto tracer = [&](TraceShading mode) -> Shaded& {
+        auto& entry = cache[{mode, shadows, threads}];
+        if (!entry) entry = std::make_unique<Shaded>(mode, shadows, threads);
+        return *entry;
+    };
+    Shaded& phong = tracer(TraceShading::phong);
+    Shaded& gouraud = tracer(TraceShading::gouraud);
+    Shaded& flat = tracer(TraceShading::flat);
+    std::vector<double> phongMs, gouraudMs, flatMs, gouraudRatio, flatRatio;
+    auto timeFrame = [](Shaded& s) {
+        const auto start = std::chrono::steady_clock::now();
+        s.tracer.render(s.frame, nullptr);
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    };
+    for (auto _ : state) {
+        phongMs.push_back(timeFrame(phong));
+        gouraudMs.push_back(timeFrame(gouraud));
+        flatMs.push_back(timeFrame(flat));
+        gouraudRatio.push_back(gouraudMs.back() / phongMs.back());
+        flatRatio.push_back(flatMs.back() / phongMs.back());
+        state.SetIterationTime((phongMs.back() + gouraudMs.back() + flatMs.back()) * 1e-3);
+    }
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    state.counters["phong_ms"] = median(phongMs);
+    state.counters["gouraud_ms"] = median(gouraudMs);
+    state.counters["flat_ms"] = median(flatMs);
+    state.counters["gouraud_vs_phong"] = median(gouraudRatio);
+    state.counters["flat_vs_phong"] = median(flatRatio);
+    state.counters["threads"] = threads;
+    state.counters["shadows"] = shadows ? 1 : 0;
+}
+
 void BM_ShadedPhong(benchmark::State& state) { shaded(state, raytrace::TraceShading::phong, false); }
 void BM_ShadedGouraud(benchmark::State& state) { shaded(state, raytrace::TraceShading::gouraud, false); }
+void BM_ShadedFlat(benchmark::State& state) { shaded(state, raytrace::TraceShading::flat, false); }
 void BM_ShadedPhongShadows(benchmark::State& state) { shaded(state, raytrace::TraceShading::phong, true); }
 
 BENCHMARK(BM_RawIntersect16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_ShadedPhong)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_ShadedGouraud)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_ShadedFlat)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_ShadedPhongShadows)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_ShadedVersusRaw)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime()->MinTime(4.0);
+// {threads, shadows}
+BENCHMARK(BM_VertexModesVersusPhong)
+    ->Args({1, 0})->Args({2, 0})->Args({2, 1})
+    ->Unit(benchmark::kMillisecond)->UseManualTime()->MinTime(4.0);
 
 }  // namespace
 
