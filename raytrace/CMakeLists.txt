@@ -12,6 +12,7 @@ add_library(raytrace STATIC
   shade.cpp
   surface.cpp
   tracer.cpp
+  vertex_shades.cpp
 )
 shadecheck_include_root(TARGET raytrace COMPONENT raytrace)
 # The loops over a packet's lanes (the shared formulas in shade.cpp, the surface

@@ -94,10 +94,12 @@ void recordPrimaryHits(const SurfacePacket& surfaces, const ShadePacket& shades,
 
 }  // namespace
 
-BlockTracer::BlockTracer(const EyeScene& scene, const std::vector<TraceLight>& lights, const TraceSettings& settings)
+BlockTracer::BlockTracer(const EyeScene& scene, const std::vector<TraceLight>& lights, const TraceSettings& settings,
+                         VertexShades* vertexShades)
     : scene(scene), lights(lights), settings(settings),
       levels(static_cast<std::size_t>(settings.maxDepth < 1 ? 1 : settings.maxDepth) * lanes),
-      visibility(lights.size() * lanes, 1) {}
+      visibility(lights.size() * lanes, 1), vertexShades(vertexShades),
+      vertexScratch(vertexShades ? vertexShades->makeScratch() : VertexShades::Scratch{}) {}
 
 void BlockTracer::castShadows(const SurfacePacket& points, RayCounts& counts) {
     // Shadow rays of one packet leave neighbouring surface points for the same light:
@@ -157,6 +159,7 @@ void BlockTracer::castPrimary(const PrimaryRays& rays, float tnear, float tfar, 
     rtcIntersect16(hits.valid, scene.handle(), &context, &hits.packet);
     counts.primary += static_cast<std::uint64_t>(cast);
     prefetchSurfaces(scene, hits.packet, hits.valid);
+    if (vertexShades) vertexShades->prefetchTriangles(hits.packet, hits.valid);
 }
 
 void BlockTracer::finish(PrimaryHits& hits, PacketSamples& out, RayCounts& counts) {
@@ -184,7 +187,8 @@ void BlockTracer::finish(PrimaryHits& hits, PacketSamples& out, RayCounts& count
         if (settings.shadows) castShadows(surfaces, counts);
 
         // Phong and exact shade at the hit: the whole packet at once. Gouraud and flat
-        // shade a triangle's vertices, lane by lane.
+        // take a triangle's vertices' light, lane by lane: a primary hit from the
+        // frame's shared vertex shades (raytrace/vertex_shades.h), any other shading them.
         const std::uint8_t* visible = settings.shadows ? visibility.data() : nullptr;
         const bool allAtHit = settings.mode == TraceShading::phong || settings.mode == TraceShading::exact;
         bool atHit[lanes];
@@ -194,11 +198,18 @@ void BlockTracer::finish(PrimaryHits& hits, PacketSamples& out, RayCounts& count
             anyAtHit = anyAtHit || atHit[i];
         }
         if (anyAtHit) shadePacketAtHits(surfaces, lights, visible, shades);
+        VertexShades* shared = depth == 0 && !allAtHit ? vertexShades : nullptr;
+        if (shared) shared->prefetchVertices(surfaces);
         for (int i = 0; i < lanes && !allAtHit; ++i) {
             if (surfaces.hit.on[i] == 0 || atHit[i]) continue;
-            shades.set(i, shade(surfaces.at(i), lights,
-                                visible ? visible + static_cast<std::size_t>(i) * lights.size() : nullptr,
-                                settings.mode));
+            const std::uint8_t* visibleHere = visible ? visible + static_cast<std::size_t>(i) * lights.size() : nullptr;
+            Shade fromVertices;
+            if (shared && shared->shadeHit(*surfaces.object[i], surfaces.primID[i], surfaces.u[i], surfaces.v[i],
+                                           settings.mode, visibleHere, vertexScratch, fromVertices)) {
+                shades.set(i, fromVertices);
+            } else {
+                shades.set(i, shade(surfaces.at(i), lights, visibleHere, settings.mode));
+            }
         }
         if (depth == 0) recordPrimaryHits(surfaces, shades, out);
         if (settings.reflection) {

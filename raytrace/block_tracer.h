@@ -14,6 +14,7 @@
 #include "raytrace/shade.h"
 #include "raytrace/surface.h"
 #include "raytrace/tracer.h"
+#include "raytrace/vertex_shades.h"
 
 namespace shadecheck::raytrace {
 
@@ -39,7 +40,10 @@ public:
     static constexpr int lanes = packetLanes;  // raytrace/shade.h: a packet is shaded at once
     static_assert(lanes == PacketSamples::lanes);
 
-    BlockTracer(const EyeScene& scene, const std::vector<TraceLight>& lights, const TraceSettings& settings);
+    // vertexShades: the frame's shared vertex light for gouraud and flat primary hits;
+    // null: each hit shades its triangle's vertices itself (the plain path).
+    BlockTracer(const EyeScene& scene, const std::vector<TraceLight>& lights, const TraceSettings& settings,
+                VertexShades* vertexShades = nullptr);
 
     // A packet of primary rays, cast, whose hits wait to be shaded.
     struct PrimaryHits {
@@ -74,6 +78,8 @@ private:
     ShadePacket shades;                       // and their shades
     std::vector<Level> levels;                // maxDepth * lanes
     std::vector<std::uint8_t> visibility;     // lanes * lights, 1 = lit
+    VertexShades* vertexShades;
+    VertexShades::Scratch vertexScratch;
 };
 
 }  // namespace shadecheck::raytrace

@@ -31,7 +31,8 @@ static_assert(tileWidth % AovStrip::width == 0);
 }  // namespace
 
 RayCounts renderFrame(const EyeScene& scene, const CameraRays& camera, const std::vector<TraceLight>& lights,
-                      const TraceSettings& settings, tbb::task_arena& arena, image::Frame& frame) {
+                      const TraceSettings& settings, tbb::task_arena& arena, image::Frame& frame,
+                      VertexShades* vertexShades) {
     const int width = camera.width();
     const int height = camera.height();
     if (frame.width() != width || frame.height() != height) {
@@ -43,10 +44,11 @@ RayCounts renderFrame(const EyeScene& scene, const CameraRays& camera, const std
     const int tilesX = (width + tileWidth - 1) / tileWidth;
     const int tilesY = (height + tileHeight - 1) / tileHeight;
     std::atomic<std::uint64_t> primary{0}, shadow{0}, reflection{0};
+    if (vertexShades) vertexShades->beginFrame();
 
     auto renderTiles = [&](const tbb::blocked_range<int>& range) {
         ScopedFlushDenormals flush;
-        BlockTracer tracer(scene, lights, settings);
+        BlockTracer tracer(scene, lights, settings, vertexShades);
         RayCounts counts;
         AovStrip strip;
         PrimaryRays rays;

@@ -10,6 +10,7 @@
 #include "raytrace/camera_rays.h"
 #include "raytrace/eye_scene.h"
 #include "raytrace/lights.h"
+#include "raytrace/vertex_shades.h"
 
 namespace shadecheck::raytrace {
 
@@ -20,7 +21,10 @@ namespace shadecheck::raytrace {
 // new arena lazily; in a probe on this 2-core VM the worker did as little as 12% of
 // the work with a fresh arena per frame and 49% with one arena kept across frames
 // (it varied with the machine's load; the kept arena never did worse).
+// vertexShades (null: the plain path) is made ready for this frame (beginFrame) and
+// shared by the threads: see raytrace/vertex_shades.h.
 RayCounts renderFrame(const EyeScene& scene, const CameraRays& camera, const std::vector<TraceLight>& lights,
-                      const TraceSettings& settings, tbb::task_arena& arena, image::Frame& frame);
+                      const TraceSettings& settings, tbb::task_arena& arena, image::Frame& frame,
+                      VertexShades* vertexShades = nullptr);
 
 }  // namespace shadecheck::raytrace

@@ -47,17 +47,35 @@ glm::vec3 ambientLayer(const scenes::Material& m) {
     return sh::shadedColor(m.ambient, m.emission, sh::noLight());
 }
 
-// What a vertex shader (gouraud, flat) or fragment shader (phong) computes at one point.
-Shade shadeAt(const std::vector<TraceLight>& lights, const std::uint8_t* visible, const scenes::Material& m,
-              glm::vec3 position, glm::vec3 normal, glm::vec3 viewer) {
-    glm::vec3 toEye = glm::normalize(viewer - position);
-    sh::LightTerms terms = directLight(lights, visible, m, position, normal, toEye);
+// The shade of a point from its light's sums: what the fragment shader writes.
+Shade shadeFromTerms(const scenes::Material& m, const sh::LightTerms& terms) {
     Shade s;
     s.color = sh::shadedColor(m.ambient, m.emission, terms);
     s.ambient = ambientLayer(m);
     s.diffuse = terms.diffuse;
     s.specular = terms.specular;
     return s;
+}
+
+// The light's sums at one point: what a vertex shader (gouraud, flat) or fragment
+// shader (phong) computes there.
+sh::LightTerms lightAt(const std::vector<TraceLight>& lights, const std::uint8_t* visible, const scenes::Material& m,
+                       glm::vec3 position, glm::vec3 normal, glm::vec3 viewer) {
+    return directLight(lights, visible, m, position, normal, glm::normalize(viewer - position));
+}
+
+LightParts partsOf(const sh::LightTerms& terms) {
+    LightParts parts;
+    parts.diffuse = terms.diffuse;
+    parts.specular = terms.specular;
+    return parts;
+}
+
+sh::LightTerms termsOf(const LightParts& parts) {
+    sh::LightTerms terms;
+    terms.diffuse = parts.diffuse;
+    terms.specular = parts.specular;
+    return terms;
 }
 
 // ---------------------------------------------------------------------------------
@@ -195,24 +213,39 @@ void ShadePacket::set(int i, const Shade& shade) {
     specular.set(i, shade.specular);
 }
 
-Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,
-            TraceShading mode) {
-    const EyeObject& object = *point.object;
-    const scenes::Material& m = object.material;
-    if (shadesAtHit(object, mode)) {
-        return shadeAt(lights, visible, m, point.position, point.normal, point.viewer);
+void shadeVertex(const std::vector<TraceLight>& lights, bool perLight, const scenes::Material& m,
+                 glm::vec3 position, glm::vec3 normal, glm::vec3 viewer, LightParts* slots) {
+    if (!perLight) {
+        slots[0] = partsOf(lightAt(lights, nullptr, m, position, normal, viewer));
+        return;
     }
-    const glm::uvec3 tri = object.triangles[point.primID];
-    if (mode == TraceShading::flat) {
-        return shadeAt(lights, visible, m, object.positions[tri[2]], object.normals[tri[2]], point.viewer);
+    // addLight(noLight, l) is addTerms(noLight, blinnPhong(l)): this light's term as
+    // directLight would add it, kept apart for sumVisible to add.
+    const glm::vec3 toEye = glm::normalize(viewer - position);
+    for (std::size_t l = 0; l < lights.size(); ++l) {
+        slots[l] = partsOf(sh::blinnPhong(sampleLight(lights[l], position), normal, toEye, m.diffuse, m.specular,
+                                          m.shininess));
     }
+}
+
+LightParts sumVisible(const LightParts* perLight, std::size_t count, const std::uint8_t* visible) {
+    // directLight's loop, with each light's blinnPhong already computed.
+    sh::LightTerms total = sh::noLight();
+    for (std::size_t l = 0; l < count; ++l) {
+        if (visible && !visible[l]) continue;
+        total = sh::addTerms(total, termsOf(perLight[l]));
+    }
+    return partsOf(total);
+}
+
+Shade shadeFromVertices(const scenes::Material& m, TraceShading mode, float u, float v, const LightParts corners[3]) {
+    if (mode == TraceShading::flat) return shadeFromTerms(m, termsOf(corners[2]));
     // gouraud: weights (1-u-v, u, v) on vertices 0, 1, 2.
-    const float w[3] = {1.0f - point.u - point.v, point.u, point.v};
+    const float w[3] = {1.0f - u - v, u, v};
     Shade result;
     for (int k = 0; k < 3; ++k) {
-        Shade vertex = shadeAt(lights, visible, m, object.positions[tri[k]], object.normals[tri[k]], point.viewer);
-        result.diffuse += w[k] * vertex.diffuse;
-        result.specular += w[k] * vertex.specular;
+        result.diffuse += w[k] * corners[k].diffuse;
+        result.specular += w[k] * corners[k].specular;
     }
     // Ambient and emission are one color per object: no interpolation to round it.
     result.ambient = ambientLayer(m);
@@ -225,6 +258,23 @@ Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, co
     parts.specular = result.specular;
     result.color = sh::shadedColor(result.ambient, glm::vec3(0.0f), parts);
     return result;
+}
+
+Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,
+            TraceShading mode) {
+    const EyeObject& object = *point.object;
+    const scenes::Material& m = object.material;
+    if (shadesAtHit(object, mode)) {
+        return shadeFromTerms(m, lightAt(lights, visible, m, point.position, point.normal, point.viewer));
+    }
+    // The formula at each vertex the mode reads (flat: the provoking one only).
+    const glm::uvec3 tri = object.triangles[point.primID];
+    LightParts corners[3];
+    for (int k = mode == TraceShading::flat ? 2 : 0; k < 3; ++k) {
+        corners[k] = partsOf(lightAt(lights, visible, m, object.positions[tri[k]], object.normals[tri[k]],
+                                     point.viewer));
+    }
+    return shadeFromVertices(m, mode, point.u, point.v, corners);
 }
 
 glm::vec3 limitRadiance(glm::vec3 radiance) {

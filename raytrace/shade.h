@@ -1,6 +1,7 @@
 // The shared Blinn-Phong formula (shading/blinn_phong.glsl) applied to one hit, per mode.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,29 @@ struct Shade {
 // a property of the hit point (one shadow ray per light per shaded point).
 Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,
             TraceShading mode);
+
+// A point's diffuse and specular sums over lights (the formula's LightTerms, which only
+// shade.cpp may name: it is the one file that compiles the formulas).
+struct LightParts {
+    glm::vec3 diffuse{0.0f};
+    glm::vec3 specular{0.0f};
+};
+
+// What the vertex shader of gouraud and flat computes at one mesh vertex (eye-space
+// position, unit normal, E towards viewer), before shadows: with perLight, slot l is
+// light l's terms alone (lights.size() slots), for sumVisible to add those that reach a
+// hit; without, slot 0 is the sum over every light, as shade() adds them unshadowed.
+void shadeVertex(const std::vector<TraceLight>& lights, bool perLight, const scenes::Material& m,
+                 glm::vec3 position, glm::vec3 normal, glm::vec3 viewer, LightParts* slots);
+
+// The sum of the per-light terms of the lights with visible[l] != 0 (visible == nullptr:
+// all), in light order: the same additions, in the same order, as shade() makes.
+LightParts sumVisible(const LightParts* perLight, std::size_t count, const std::uint8_t* visible);
+
+// A gouraud or flat hit's shade from its triangle's vertices' light, corners[k] at
+// vertex k: gouraud weighs them (1-u-v, u, v), flat takes the provoking corners[2].
+// shade() ends in it, so that a caller with the corners at hand gets shade()'s bits.
+Shade shadeFromVertices(const scenes::Material& m, TraceShading mode, float u, float v, const LightParts corners[3]);
 
 // A packet's shades, as structures of arrays.
 struct ShadePacket {

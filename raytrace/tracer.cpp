@@ -13,6 +13,7 @@
 #include "raytrace/fp_mode.h"
 #include "raytrace/frame_loop.h"
 #include "raytrace/lights.h"
+#include "raytrace/vertex_shades.h"
 
 namespace shadecheck::raytrace {
 
@@ -53,7 +54,14 @@ struct Tracer::Impl {
           // maxdepth counts ray segments, the primary one included: maxdepth 1 is no
           // reflection (SCENE_LANGUAGE.md, "Effects"), the default 5 is four bounces.
           settings{options.shading, simulated.shadows, simulated.reflection,
-                   simulated.reflection ? scene.maxDepth : 1} {}
+                   simulated.reflection ? scene.maxDepth : 1},
+          vertexShades(sharesVertexShades(options.shading)
+                           ? std::make_unique<VertexShades>(*bvh, lights, simulated.shadows)
+                           : nullptr) {}
+
+    static bool sharesVertexShades(TraceShading mode) {
+        return mode == TraceShading::gouraud || mode == TraceShading::flat;
+    }
 
     // The build runs in Embree's own task arena on all cores, whatever options.threads
     // says: the only build-thread setting Embree has is process-wide (EmbreeDevice),
@@ -77,6 +85,8 @@ struct Tracer::Impl {
     double buildMs = 0.0;  // declared before bvh: buildScene() sets it while bvh is initialized
     std::unique_ptr<EyeScene> bvh;  // destroyed before device, which it needs
     TraceSettings settings;
+    // Kept across frames, so that a frame reuses its memory (fresh pages are slow here).
+    std::unique_ptr<VertexShades> vertexShades;
 };
 
 Tracer::Tracer(const scenes::Scene& scene, const TraceOptions& options)
@@ -96,7 +106,8 @@ image::Frame Tracer::render(TraceStats* stats) const {
 
 void Tracer::render(image::Frame& frame, TraceStats* stats) const {
     auto start = std::chrono::steady_clock::now();
-    RayCounts counts = renderFrame(*impl->bvh, impl->camera, impl->lights, impl->settings, impl->arena, frame);
+    RayCounts counts = renderFrame(*impl->bvh, impl->camera, impl->lights, impl->settings, impl->arena, frame,
+                                   impl->vertexShades.get());
     impl->device.throwIfFailed("tracing");
     double traceMs = millisecondsSince(start);
 
@@ -145,7 +156,9 @@ image::Provenance provenance(const TraceOptions& options) {
 
 std::size_t tracerBytes(const scenes::Scene& scene) {
     std::size_t bytes = 0;
+    std::size_t allVertices = 0;
     for (const scenes::Object& object : scene.objects) {
+        allVertices += object.mesh.positions.size();
         const std::size_t vertices = object.mesh.positions.size();
         const std::size_t triangles = object.mesh.triangles.size();
         // EyeObject: positions, normals, triangles, corner normals; Embree: vertices, indices.
@@ -153,6 +166,8 @@ std::size_t tracerBytes(const scenes::Scene& scene) {
         bytes += (vertices + 1) * sizeof(glm::vec3) + triangles * sizeof(glm::uvec3);
         bytes += triangles * bvhBytesPerTriangle;
     }
+    // Gouraud and flat keep each vertex's light for the frame.
+    bytes += VertexShades::bytes(allVertices, scene.lights.size(), scene.effects.shadows);
     return bytes;
 }
 

@@ -1,0 +1,228 @@
+// raytrace::VertexShades, the gouraud and flat hits' vertex light shaded once a frame,
+// against the plain path (raytrace::shade of each lane, its triangle's vertices shaded
+// for it): the same bits, hit by hit and frame by frame, on every catalog scene and on
+// scenes with every light kind, shadows and mirror reflection, for 1 and 2 threads and
+// frame after frame.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <tbb/task_arena.h>
+
+#include "image/aov.h"
+#include "image/png_io.h"
+#include "raytrace/block_tracer.h"
+#include "raytrace/camera_rays.h"
+#include "raytrace/embree_device.h"
+#include "raytrace/eye_scene.h"
+#include "raytrace/fp_mode.h"
+#include "raytrace/frame_loop.h"
+#include "raytrace/lights.h"
+#include "raytrace/shade.h"
+#include "raytrace/vertex_shades.h"
+#include "scenes/parser.h"
+#include "support/same_bits.h"
+
+namespace {
+
+using namespace shadecheck;
+using raytrace::TraceShading;
+using shadecheck::test_support::sameBits;
+
+const std::filesystem::path catalog = std::filesystem::path(SHADECHECK_SOURCE_DIR) / "scenes" / "catalog";
+
+// Every light kind the tracer has: directional, point and spot, attenuated (the scene
+// has attenuation, so every point and spot light is), with shadows, mirror reflection
+// off the floor and the spheres, and three objects.
+const char* everyLightKind = R"(
+size 120 90
+camera 0 -4 3  0 0 0.3  0 0 1  45
+maxdepth 3
+shadows on
+tessellation 5
+directional -0.3 -0.5 1  0.3 0.3 0.4
+point 1 -1 3  0.8 0.8 0.8
+attenuation 1 0.2 0.1
+point -1.5 1 1.5  0.6 0.4 0.2
+spot 0 -2 3  0 0.5 -1  35 8  0.9 0.9 0.7
+ambient 0.05 0.05 0.05
+diffuse 0.4 0.4 0.4
+specular 0.4 0.4 0.4
+shininess 30
+vertex -3 -3 0
+vertex +3 -3 0
+vertex +3 +3 0
+vertex -3 +3 0
+tri 0 1 2
+tri 0 2 3
+diffuse 0.6 0.2 0.2
+shininess 80
+pushTransform
+translate -0.6 0 0.5
+scale 0.5 0.3 0.5
+sphere 0 0 0 1
+popTransform
+diffuse 0.2 0.6 0.2
+specular 0 0 0
+sphere 0.7 0.3 0.45 0.45
+)";
+
+// The same without attenuation: the unattenuated point and spot kinds.
+std::string withoutAttenuation() {
+    std::string text = everyLightKind;
+    text.replace(text.find("attenuation 1 0.2 0.1\n"), std::string("attenuation 1 0.2 0.1\n").size(), "");
+    return text;
+}
+
+// The tracer's parts for a scene, as Tracer puts them together (raytrace/tracer.cpp).
+struct TracedScene {
+    explicit TracedScene(scenes::Scene parsed)
+        : scene(std::move(parsed)), simulated(scene.effects),
+          camera(scene.camera, scene.width, scene.height), lights(raytrace::prepareLights(scene.lights, simulated)),
+          bvh([&] {
+              raytrace::ScopedFlushDenormals flush;
+              return std::make_unique<raytrace::EyeScene>(device, scene, false);
+          }()) {}
+
+    raytrace::TraceSettings settings(TraceShading mode) const {
+        return {mode, simulated.shadows, simulated.reflection, simulated.reflection ? scene.maxDepth : 1};
+    }
+
+    image::Frame render(TraceShading mode, int threads, raytrace::VertexShades* shared) const {
+        image::Frame frame = image::aov::makeRenderFrame(scene.width, scene.height);
+        tbb::task_arena arena(threads);
+        raytrace::renderFrame(*bvh, camera, lights, settings(mode), arena, frame, shared);
+        return frame;
+    }
+
+    scenes::Scene scene;
+    scenes::Effects simulated;
+    raytrace::EmbreeDevice device;
+    raytrace::CameraRays camera;
+    std::vector<raytrace::TraceLight> lights;
+    std::unique_ptr<raytrace::EyeScene> bvh;
+};
+
+void expectIdentical(const image::Frame& a, const image::Frame& b) {
+    ASSERT_EQ(a.channelNames(), b.channelNames());
+    for (const std::string& name : a.channelNames()) {
+        auto x = a.channel(name), y = b.channel(name);
+        ASSERT_EQ(std::memcmp(x.data(), y.data(), x.size_bytes()), 0) << "channel " << name << " differs";
+    }
+}
+
+std::size_t coveredPixels(const image::Frame& f) {
+    std::size_t n = 0;
+    for (float a : f.channel(image::aov::coverage)) n += a > 0.0f;
+    return n;
+}
+
+// The shared vertex shades give the plain path's frame, bit for bit, for 1 and 2
+// threads, and again on the next frames (each frame shades its vertices anew).
+void expectSharedEqualsPlain(const TracedScene& s, std::size_t perLightLimit = raytrace::VertexShades::perLightLimitBytes) {
+    for (TraceShading mode : {TraceShading::gouraud, TraceShading::flat}) {
+        SCOPED_TRACE(std::string(raytrace::toString(mode)));
+        const image::Frame plain = s.render(mode, 1, nullptr);
+        raytrace::VertexShades shared(*s.bvh, s.lights, s.simulated.shadows, perLightLimit);
+        for (int threads : {1, 2, 2}) {
+            SCOPED_TRACE("threads " + std::to_string(threads));
+            expectIdentical(s.render(mode, threads, &shared), plain);
+        }
+    }
+}
+
+TEST(VertexShades, EveryCatalogSceneGivesThePlainPathsFrame) {
+    int scenesTried = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(catalog)) {
+        if (entry.path().extension() != ".scene" || entry.path().parent_path().filename() == "exceptions") continue;
+        SCOPED_TRACE(entry.path().string());
+        const TracedScene s(scenes::parseSceneFile(entry.path()));
+        expectSharedEqualsPlain(s);
+        ++scenesTried;
+        if (HasFailure()) return;
+    }
+    EXPECT_GT(scenesTried, 30);
+}
+
+TEST(VertexShades, EveryLightKindShadowsAndMirrorsGiveThePlainPathsFrame) {
+    for (const std::string& text : {std::string(everyLightKind), withoutAttenuation()}) {
+        const TracedScene s(scenes::parseSceneText(text, "lights.scene", "."));
+        ASSERT_TRUE(s.simulated.shadows && s.simulated.reflection && s.simulated.spotLights);
+        using Kind = raytrace::TraceLight::Kind;
+        const bool attenuated = s.simulated.attenuation;
+        SCOPED_TRACE(attenuated ? "attenuated" : "unattenuated");
+        ASSERT_EQ(s.lights.size(), 4u);  // in the sum's order: directional, point, spot
+        EXPECT_EQ(s.lights[0].kind, Kind::directional);
+        EXPECT_EQ(s.lights[1].kind, attenuated ? Kind::attenuatedPoint : Kind::point);
+        EXPECT_EQ(s.lights[3].kind, attenuated ? Kind::attenuatedSpot : Kind::spot);
+        const image::Frame plain = s.render(TraceShading::gouraud, 1, nullptr);
+        ASSERT_GT(coveredPixels(plain), 5000u);
+        // Each light's terms kept apart (the default), and the sum only, where a hit
+        // that some light misses takes the plain path.
+        expectSharedEqualsPlain(s);
+        expectSharedEqualsPlain(s, 0);
+    }
+}
+
+// Hit by hit: every triangle of a mesh, random barycentrics and random visibility, in
+// both layouts, against shade() of the same point.
+TEST(VertexShades, EachHitEqualsTheScalarShade) {
+    const TracedScene s(scenes::parseSceneText(everyLightKind, "lights.scene", "."));
+    std::mt19937 rng(20261220u);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (std::size_t limit : {raytrace::VertexShades::perLightLimitBytes, std::size_t{0}}) {
+        raytrace::VertexShades shared(*s.bvh, s.lights, true, limit);
+        raytrace::VertexShades::Scratch scratch = shared.makeScratch();
+        int sharedHits = 0, plainHits = 0;
+        for (int frame = 0; frame < 2; ++frame) {
+            shared.beginFrame();
+            for (std::size_t o = 0; o < s.bvh->objectCount(); ++o) {
+                const raytrace::EyeObject& object = s.bvh->object(static_cast<unsigned>(o));
+                for (unsigned t = 0; t < object.triangles.size(); ++t) {
+                    raytrace::SurfacePoint point;
+                    point.object = &object;
+                    point.primID = t;
+                    point.u = unit(rng) * 0.5f;
+                    point.v = unit(rng) * 0.5f;
+                    std::vector<std::uint8_t> visible(s.lights.size());
+                    for (std::uint8_t& v : visible) v = unit(rng) < 0.7f ? 1 : 0;
+                    for (TraceShading mode : {TraceShading::gouraud, TraceShading::flat}) {
+                        const raytrace::Shade expected = raytrace::shade(point, s.lights, visible.data(), mode);
+                        raytrace::Shade got;
+                        if (!shared.shadeHit(object, t, point.u, point.v, mode, visible.data(), scratch, got)) {
+                            ++plainHits;
+                            continue;
+                        }
+                        ++sharedHits;
+                        ASSERT_TRUE(sameBits(got.color, expected.color)) << "object " << o << " triangle " << t;
+                        ASSERT_TRUE(sameBits(got.ambient, expected.ambient));
+                        ASSERT_TRUE(sameBits(got.diffuse, expected.diffuse));
+                        ASSERT_TRUE(sameBits(got.specular, expected.specular));
+                    }
+                }
+            }
+        }
+        EXPECT_GT(sharedHits, 100);
+        // The sum-only layout hands a hit that some light misses to the plain path.
+        if (limit == 0) EXPECT_GT(plainHits, 100); else EXPECT_EQ(plainHits, 0);
+    }
+}
+
+// Gouraud and flat as the tracer renders them, to look at: $TMPDIR/shadecheck-vertex-shades.
+TEST(VertexShades, WritePngsToLookAt) {
+    const std::filesystem::path out = std::filesystem::temp_directory_path() / "shadecheck-vertex-shades";
+    std::filesystem::create_directories(out);
+    const TracedScene s(scenes::parseSceneText(everyLightKind, "lights.scene", "."));
+    raytrace::VertexShades shared(*s.bvh, s.lights, s.simulated.shadows);
+    for (TraceShading mode : {TraceShading::gouraud, TraceShading::flat}) {
+        image::writePng(s.render(mode, 2, &shared), out / (std::string(raytrace::toString(mode)) + ".png"));
+    }
+}
+
+}  // namespace
