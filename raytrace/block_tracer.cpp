@@ -187,28 +187,24 @@ void BlockTracer::finish(PrimaryHits& hits, PacketSamples& out, RayCounts& count
         if (settings.shadows) castShadows(surfaces, counts);
 
         // Phong and exact shade at the hit: the whole packet at once. Gouraud and flat
-        // take a triangle's vertices' light, lane by lane: a primary hit from the
-        // frame's shared vertex shades (raytrace/vertex_shades.h), any other shading them.
+        // take a triangle's vertices' light: a primary hit from the frame's shared
+        // vertex shades (raytrace/vertex_shades.h), any other lane by lane, shade()
+        // shading the vertices (or, on an ellipsoid, the hit) itself.
         const std::uint8_t* visible = settings.shadows ? visibility.data() : nullptr;
-        const bool allAtHit = settings.mode == TraceShading::phong || settings.mode == TraceShading::exact;
-        bool atHit[lanes];
-        bool anyAtHit = allAtHit;
-        for (int i = 0; i < lanes && !allAtHit; ++i) {
-            atHit[i] = surfaces.hit.on[i] != 0 && shadesAtHit(*surfaces.object[i], settings.mode);
-            anyAtHit = anyAtHit || atHit[i];
-        }
-        if (anyAtHit) shadePacketAtHits(surfaces, lights, visible, shades);
-        VertexShades* shared = depth == 0 && !allAtHit ? vertexShades : nullptr;
-        if (shared) shared->prefetchVertices(surfaces);
-        for (int i = 0; i < lanes && !allAtHit; ++i) {
-            if (surfaces.hit.on[i] == 0 || atHit[i]) continue;
-            const std::uint8_t* visibleHere = visible ? visible + static_cast<std::size_t>(i) * lights.size() : nullptr;
-            Shade fromVertices;
-            if (shared && shared->shadeHit(*surfaces.object[i], surfaces.primID[i], surfaces.u[i], surfaces.v[i],
-                                           settings.mode, visibleHere, vertexScratch, fromVertices)) {
-                shades.set(i, fromVertices);
-            } else {
-                shades.set(i, shade(surfaces.at(i), lights, visibleHere, settings.mode));
+        if (settings.mode == TraceShading::phong || settings.mode == TraceShading::exact) {
+            shadePacketAtHits(surfaces, lights, visible, shades);
+        } else {
+            LaneMask fromVertices;
+            for (int& on : fromVertices.on) on = 0;
+            if (depth == 0 && vertexShades) {
+                vertexShades->prefetchVertices(surfaces);
+                vertexShades->shadePacket(surfaces, settings.mode, visible, vertexScratch, shades, fromVertices);
+            }
+            for (int i = 0; i < lanes; ++i) {
+                if (surfaces.hit.on[i] == 0 || fromVertices.on[i] != 0) continue;
+                shades.set(i, shade(surfaces.at(i), lights,
+                                    visible ? visible + static_cast<std::size_t>(i) * lights.size() : nullptr,
+                                    settings.mode));
             }
         }
         if (depth == 0) recordPrimaryHits(surfaces, shades, out);

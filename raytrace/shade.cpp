@@ -43,15 +43,16 @@ sh::LightTerms directLight(const std::vector<TraceLight>& lights, const std::uin
 // The ambient layer: emission + ambient as the formula adds them with no light, as the
 // rasterizer's shaders write it (limited to largestRadiance: two material colors near
 // float's maximum add up to infinity).
-glm::vec3 ambientLayer(const scenes::Material& m) {
-    return sh::shadedColor(m.ambient, m.emission, sh::noLight());
+glm::vec3 ambientLayer(glm::vec3 ambient, glm::vec3 emission) {
+    return sh::shadedColor(ambient, emission, sh::noLight());
 }
 
-// The shade of a point from its light's sums: what the fragment shader writes.
-Shade shadeFromTerms(const scenes::Material& m, const sh::LightTerms& terms) {
+// The shade of a point from its light's sums: what the fragment shader writes (flat:
+// the provoking vertex's sums).
+Shade shadeFromTerms(glm::vec3 ambient, glm::vec3 emission, const sh::LightTerms& terms) {
     Shade s;
-    s.color = sh::shadedColor(m.ambient, m.emission, terms);
-    s.ambient = ambientLayer(m);
+    s.color = sh::shadedColor(ambient, emission, terms);
+    s.ambient = ambientLayer(ambient, emission);
     s.diffuse = terms.diffuse;
     s.specular = terms.specular;
     return s;
@@ -76,6 +77,27 @@ sh::LightTerms termsOf(const LightParts& parts) {
     terms.diffuse = parts.diffuse;
     terms.specular = parts.specular;
     return terms;
+}
+
+// gouraud: the vertices' light weighed (1-u-v, u, v) on vertices 0, 1, 2.
+Shade gouraudFromVertices(glm::vec3 ambient, glm::vec3 emission, float u, float v, const LightParts corners[3]) {
+    const float w[3] = {1.0f - u - v, u, v};
+    Shade result;
+    for (int k = 0; k < 3; ++k) {
+        result.diffuse += w[k] * corners[k].diffuse;
+        result.specular += w[k] * corners[k].specular;
+    }
+    // Ambient and emission are one color per object: no interpolation to round it.
+    result.ambient = ambientLayer(ambient, emission);
+    // The color is the sum of the interpolated parts, as GL's fragment shader adds them
+    // (raster/shaders/surface.frag), not the interpolated sum: the formula limits each
+    // sum to largestRadiance, which is not linear, so where a vertex's sum reaches the
+    // limit, limiting before interpolating would differ from GL by up to the limit.
+    sh::LightTerms parts;
+    parts.diffuse = result.diffuse;
+    parts.specular = result.specular;
+    result.color = sh::shadedColor(result.ambient, glm::vec3(0.0f), parts);
+    return result;
 }
 
 // ---------------------------------------------------------------------------------
@@ -239,25 +261,42 @@ LightParts sumVisible(const LightParts* perLight, std::size_t count, const std::
 }
 
 Shade shadeFromVertices(const scenes::Material& m, TraceShading mode, float u, float v, const LightParts corners[3]) {
-    if (mode == TraceShading::flat) return shadeFromTerms(m, termsOf(corners[2]));
-    // gouraud: weights (1-u-v, u, v) on vertices 0, 1, 2.
-    const float w[3] = {1.0f - u - v, u, v};
-    Shade result;
-    for (int k = 0; k < 3; ++k) {
-        result.diffuse += w[k] * corners[k].diffuse;
-        result.specular += w[k] * corners[k].specular;
+    return mode == TraceShading::flat ? shadeFromTerms(m.ambient, m.emission, termsOf(corners[2]))
+                                      : gouraudFromVertices(m.ambient, m.emission, u, v, corners);
+}
+
+// Compiled three times, as shadePacketAtHits; every lane makes shadeFromVertices'
+// operations (the same inline functions), so the bits are the same.
+SHADECHECK_LANE_CLONES [[gnu::flatten]]
+void shadePacketFromVertices(const SurfacePacket& points, TraceShading mode, const VertexLightPacket& corners,
+                             ShadePacket& out) {
+    static const scenes::Material noMaterial;
+    LaneVectors ambient, emission;
+    for (int i = 0; i < packetLanes; ++i) {
+        // As in shadePacketAtHits: a material by pointer, none where no lane hit.
+        const EyeObject* object = points.sole ? points.sole : points.object[i];
+        const scenes::Material& m = *(object ? &object->material : &noMaterial);
+        ambient.set(i, m.ambient);
+        emission.set(i, m.emission);
     }
-    // Ambient and emission are one color per object: no interpolation to round it.
-    result.ambient = ambientLayer(m);
-    // The color is the sum of the interpolated parts, as GL's fragment shader adds them
-    // (raster/shaders/surface.frag), not the interpolated sum: the formula limits each
-    // sum to largestRadiance, which is not linear, so where a vertex's sum reaches the
-    // limit, limiting before interpolating would differ from GL by up to the limit.
-    sh::LightTerms parts;
-    parts.diffuse = result.diffuse;
-    parts.specular = result.specular;
-    result.color = sh::shadedColor(result.ambient, glm::vec3(0.0f), parts);
-    return result;
+    // Two loops, not one with the mode inside: each is straight-line code.
+    if (mode == TraceShading::flat) {
+        for (int i = 0; i < packetLanes; ++i) {
+            sh::LightTerms provoking;
+            provoking.diffuse = corners.diffuse[2].at(i);
+            provoking.specular = corners.specular[2].at(i);
+            out.set(i, shadeFromTerms(ambient.at(i), emission.at(i), provoking));
+        }
+    } else {
+        for (int i = 0; i < packetLanes; ++i) {
+            LightParts c[3];
+            for (int k = 0; k < 3; ++k) {
+                c[k].diffuse = corners.diffuse[k].at(i);
+                c[k].specular = corners.specular[k].at(i);
+            }
+            out.set(i, gouraudFromVertices(ambient.at(i), emission.at(i), points.u[i], points.v[i], c));
+        }
+    }
 }
 
 Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,
@@ -265,7 +304,7 @@ Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, co
     const EyeObject& object = *point.object;
     const scenes::Material& m = object.material;
     if (shadesAtHit(object, mode)) {
-        return shadeFromTerms(m, lightAt(lights, visible, m, point.position, point.normal, point.viewer));
+        return shadeFromTerms(m.ambient, m.emission, lightAt(lights, visible, m, point.position, point.normal, point.viewer));
     }
     // The formula at each vertex the mode reads (flat: the provoking one only).
     const glm::uvec3 tri = object.triangles[point.primID];

@@ -63,6 +63,18 @@ struct ShadePacket {
     void set(int i, const Shade& shade);
 };
 
+// The light at the three vertices of each lane's triangle, corner k at vertex k.
+struct VertexLightPacket {
+    LaneVectors diffuse[3], specular[3];
+};
+
+// shadeFromVertices for the 16 lanes at once, as one vectorized loop: out lane i =
+// shadeFromVertices(material_i, mode, points.u[i], points.v[i], corners of lane i) bit
+// for bit, material_i that of points.object[i] (none at a lane without a hit, whose
+// result is for the caller to drop). Finite corners give finite values on every lane.
+void shadePacketFromVertices(const SurfacePacket& points, TraceShading mode, const VertexLightPacket& corners,
+                             ShadePacket& out);
+
 // The lanes of one packet at once, for the modes that shade at the hit point (phong,
 // exact; any mode on an ellipsoid): out lane i = shade(points.at(i), lights, visible_i,
 // mode) bit for bit for each hit lane whose object shadesAtHit in this mode, where

@@ -103,21 +103,33 @@ void VertexShades::vertexSlots(std::size_t index, unsigned vertex, LightParts* i
     }
 }
 
-bool VertexShades::shadeHit(const EyeObject& object, unsigned primID, float u, float v, TraceShading mode,
-                            const std::uint8_t* visible, Scratch& scratch, Shade& out) {
-    const bool allVisible =
-        !visible || std::all_of(visible, visible + lights.size(), [](std::uint8_t reaches) { return reaches != 0; });
-    if (!perLight && !allVisible) return false;
-    const std::size_t index = static_cast<std::size_t>(&object - &scene.object(0));  // objects are one vector
-    const glm::uvec3 tri = object.triangles[primID];
-    LightParts corners[3];
-    for (int k = mode == TraceShading::flat ? 2 : 0; k < 3; ++k) {
-        LightParts* vertex = scratch.slots.data() + static_cast<std::size_t>(k) * slotCount;
-        vertexSlots(index, tri[k], vertex);
-        corners[k] = perLight ? sumVisible(vertex, lights.size(), visible) : vertex[0];
+void VertexShades::shadePacket(const SurfacePacket& hits, TraceShading mode, const std::uint8_t* visibility,
+                               Scratch& scratch, ShadePacket& out, LaneMask& shaded) {
+    VertexLightPacket corners;
+    for (int i = 0; i < packetLanes; ++i) {
+        shaded.on[i] = 0;
+        for (int k = 0; k < 3; ++k) {  // what a lane left out computes on: no light
+            corners.diffuse[k].set(i, glm::vec3(0.0f));
+            corners.specular[k].set(i, glm::vec3(0.0f));
+        }
+        if (hits.hit.on[i] == 0 || shadesAtHit(*hits.object[i], mode)) continue;
+        const std::uint8_t* visible = visibility ? visibility + static_cast<std::size_t>(i) * lights.size() : nullptr;
+        const bool allVisible = !visible || std::all_of(visible, visible + lights.size(),
+                                                        [](std::uint8_t reaches) { return reaches != 0; });
+        if (!perLight && !allVisible) continue;
+        const EyeObject& object = *hits.object[i];
+        const std::size_t index = static_cast<std::size_t>(&object - &scene.object(0));  // objects are one vector
+        const glm::uvec3 tri = object.triangles[hits.primID[i]];
+        for (int k = mode == TraceShading::flat ? 2 : 0; k < 3; ++k) {
+            LightParts* vertex = scratch.slots.data() + static_cast<std::size_t>(k) * slotCount;
+            vertexSlots(index, tri[k], vertex);
+            const LightParts corner = perLight ? sumVisible(vertex, lights.size(), visible) : vertex[0];
+            corners.diffuse[k].set(i, corner.diffuse);
+            corners.specular[k].set(i, corner.specular);
+        }
+        shaded.on[i] = 1;
     }
-    out = shadeFromVertices(object.material, mode, u, v, corners);
-    return true;
+    shadePacketFromVertices(hits, mode, corners, out);
 }
 
 }  // namespace shadecheck::raytrace

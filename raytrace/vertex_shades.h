@@ -63,11 +63,12 @@ public:
     };
     Scratch makeScratch() const;
 
-    // Sets out to shade(point, lights, visible, mode) for a primary hit on triangle primID
-    // of object (a mesh) at barycentrics (u, v), mode gouraud or flat; returns false,
-    // out untouched, where the hit must take the plain path instead.
-    bool shadeHit(const EyeObject& object, unsigned primID, float u, float v, TraceShading mode,
-                  const std::uint8_t* visible, Scratch& scratch, Shade& out);
+    // Shades the packet's primary hits on meshes in mode gouraud or flat (visibility:
+    // lanes * lights, 1 = lit, or nullptr: all lit): out lane i = shade(hits.at(i),
+    // lights, visible_i, mode) bit for bit where shaded.on[i] is set; the other lanes
+    // (misses, hits that must take the plain path) are the caller's to fill.
+    void shadePacket(const SurfacePacket& hits, TraceShading mode, const std::uint8_t* visibility, Scratch& scratch,
+                     ShadePacket& out, LaneMask& shaded);
 
 private:
     // The slots of vertex `vertex` of object `index` into `into`: this frame's, stored or

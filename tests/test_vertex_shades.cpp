@@ -5,6 +5,7 @@
 // frame after frame.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -170,47 +171,84 @@ TEST(VertexShades, EveryLightKindShadowsAndMirrorsGiveThePlainPathsFrame) {
     }
 }
 
-// Hit by hit: every triangle of a mesh, random barycentrics and random visibility, in
-// both layouts, against shade() of the same point.
+// Packet by packet: hits on every triangle of the scene at random barycentrics, a
+// quarter of the lanes without a hit, random visibility, in both layouts, each packet
+// over several objects and over one (SurfacePacket::sole), against shade() of each hit.
 TEST(VertexShades, EachHitEqualsTheScalarShade) {
     const TracedScene s(scenes::parseSceneText(everyLightKind, "lights.scene", "."));
+    std::vector<raytrace::SurfacePoint> points;
     std::mt19937 rng(20261220u);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (std::size_t o = 0; o < s.bvh->objectCount(); ++o) {
+        const raytrace::EyeObject& object = s.bvh->object(static_cast<unsigned>(o));
+        for (unsigned t = 0; t < object.triangles.size(); ++t) {
+            raytrace::SurfacePoint point;
+            point.object = &object;
+            point.primID = t;
+            point.u = unit(rng) * 0.5f;
+            point.v = unit(rng) * 0.5f;
+            points.push_back(point);
+        }
+    }
+    const std::size_t lightCount = s.lights.size();
     for (std::size_t limit : {raytrace::VertexShades::perLightLimitBytes, std::size_t{0}}) {
+        SCOPED_TRACE(limit == 0 ? "the sum over all lights only" : "each light's terms");
         raytrace::VertexShades shared(*s.bvh, s.lights, true, limit);
         raytrace::VertexShades::Scratch scratch = shared.makeScratch();
         int sharedHits = 0, plainHits = 0;
         for (int frame = 0; frame < 2; ++frame) {
             shared.beginFrame();
-            for (std::size_t o = 0; o < s.bvh->objectCount(); ++o) {
-                const raytrace::EyeObject& object = s.bvh->object(static_cast<unsigned>(o));
-                for (unsigned t = 0; t < object.triangles.size(); ++t) {
-                    raytrace::SurfacePoint point;
-                    point.object = &object;
-                    point.primID = t;
-                    point.u = unit(rng) * 0.5f;
-                    point.v = unit(rng) * 0.5f;
-                    std::vector<std::uint8_t> visible(s.lights.size());
-                    for (std::uint8_t& v : visible) v = unit(rng) < 0.7f ? 1 : 0;
+            for (bool oneObject : {false, true}) {
+                std::shuffle(points.begin(), points.end(), rng);
+                if (oneObject) {
+                    std::stable_partition(points.begin(), points.end(),
+                                          [&](const auto& p) { return p.object == &s.bvh->object(0); });
+                }
+                for (std::size_t first = 0; first + raytrace::packetLanes <= points.size();
+                     first += raytrace::packetLanes) {
+                    raytrace::SurfacePacket packet;
+                    const raytrace::EyeObject* sole = points[first].object;
+                    for (int i = 0; i < raytrace::packetLanes; ++i) {
+                        const raytrace::SurfacePoint& p = points[first + static_cast<std::size_t>(i)];
+                        sole = p.object == sole ? sole : nullptr;
+                        if (unit(rng) < 0.75f) packet.set(i, p); else packet.setMiss(i);
+                    }
+                    packet.sole = oneObject ? sole : nullptr;
+                    if (oneObject && !sole) continue;  // past the first object's triangles
+                    std::vector<std::uint8_t> visibility(raytrace::packetLanes * lightCount);
+                    for (std::uint8_t& v : visibility) v = unit(rng) < 0.8f ? 1 : 0;
                     for (TraceShading mode : {TraceShading::gouraud, TraceShading::flat}) {
-                        const raytrace::Shade expected = raytrace::shade(point, s.lights, visible.data(), mode);
-                        raytrace::Shade got;
-                        if (!shared.shadeHit(object, t, point.u, point.v, mode, visible.data(), scratch, got)) {
-                            ++plainHits;
-                            continue;
+                        raytrace::ShadePacket shades;
+                        raytrace::LaneMask shaded;
+                        shared.shadePacket(packet, mode, visibility.data(), scratch, shades, shaded);
+                        for (int i = 0; i < raytrace::packetLanes; ++i) {
+                            if (packet.hit.on[i] == 0) {
+                                EXPECT_EQ(shaded.on[i], 0);
+                                continue;
+                            }
+                            if (shaded.on[i] == 0) {
+                                ++plainHits;
+                                continue;
+                            }
+                            ++sharedHits;
+                            const raytrace::Shade expected =
+                                raytrace::shade(packet.at(i), s.lights, visibility.data() + i * lightCount, mode);
+                            ASSERT_TRUE(sameBits(shades.color.at(i), expected.color)) << "lane " << i;
+                            ASSERT_TRUE(sameBits(shades.ambient.at(i), expected.ambient)) << "lane " << i;
+                            ASSERT_TRUE(sameBits(shades.diffuse.at(i), expected.diffuse)) << "lane " << i;
+                            ASSERT_TRUE(sameBits(shades.specular.at(i), expected.specular)) << "lane " << i;
                         }
-                        ++sharedHits;
-                        ASSERT_TRUE(sameBits(got.color, expected.color)) << "object " << o << " triangle " << t;
-                        ASSERT_TRUE(sameBits(got.ambient, expected.ambient));
-                        ASSERT_TRUE(sameBits(got.diffuse, expected.diffuse));
-                        ASSERT_TRUE(sameBits(got.specular, expected.specular));
                     }
                 }
             }
         }
-        EXPECT_GT(sharedHits, 100);
-        // The sum-only layout hands a hit that some light misses to the plain path.
-        if (limit == 0) EXPECT_GT(plainHits, 100); else EXPECT_EQ(plainHits, 0);
+        EXPECT_GT(sharedHits, 500);
+        // The sum-only layout leaves a hit that some light misses to the plain path.
+        if (limit == 0) {
+            EXPECT_GT(plainHits, 500);
+        } else {
+            EXPECT_EQ(plainHits, 0);
+        }
     }
 }
 
