@@ -100,6 +100,13 @@ Shade gouraudFromVertices(glm::vec3 ambient, glm::vec3 emission, float u, float 
     return result;
 }
 
+// A gouraud or flat hit's shade from its triangle's vertices' light, corners[k] at
+// vertex k: shade()'s last step, and shadePacketFromVertices' for each lane.
+Shade shadeFromVertices(const scenes::Material& m, TraceShading mode, float u, float v, const LightParts corners[3]) {
+    return mode == TraceShading::flat ? shadeFromTerms(m.ambient, m.emission, termsOf(corners[2]))
+                                      : gouraudFromVertices(m.ambient, m.emission, u, v, corners);
+}
+
 // ---------------------------------------------------------------------------------
 // A packet's lanes as structures of arrays: GCC vectorizes a loop over the lanes whose
 // body is the formula (inlined, straight-line: shading/blinn_phong.glsl's rules) when
@@ -260,13 +267,8 @@ LightParts sumVisible(const LightParts* perLight, std::size_t count, const std::
     return partsOf(total);
 }
 
-Shade shadeFromVertices(const scenes::Material& m, TraceShading mode, float u, float v, const LightParts corners[3]) {
-    return mode == TraceShading::flat ? shadeFromTerms(m.ambient, m.emission, termsOf(corners[2]))
-                                      : gouraudFromVertices(m.ambient, m.emission, u, v, corners);
-}
-
-// Compiled three times, as shadePacketAtHits; every lane makes shadeFromVertices'
-// operations (the same inline functions), so the bits are the same.
+// Compiled three times, as shadePacketAtHits; each lane calls what shadeFromVertices
+// calls, shadeFromTerms or gouraudFromVertices, so the bits are the same.
 SHADECHECK_LANE_CLONES [[gnu::flatten]]
 void shadePacketFromVertices(const SurfacePacket& points, TraceShading mode, const VertexLightPacket& corners,
                              ShadePacket& out) {
@@ -304,7 +306,8 @@ Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, co
     const EyeObject& object = *point.object;
     const scenes::Material& m = object.material;
     if (shadesAtHit(object, mode)) {
-        return shadeFromTerms(m.ambient, m.emission, lightAt(lights, visible, m, point.position, point.normal, point.viewer));
+        return shadeFromTerms(m.ambient, m.emission,
+                              lightAt(lights, visible, m, point.position, point.normal, point.viewer));
     }
     // The formula at each vertex the mode reads (flat: the provoking one only).
     const glm::uvec3 tri = object.triangles[point.primID];

@@ -52,11 +52,6 @@ void shadeVertex(const std::vector<TraceLight>& lights, bool perLight, const sce
 // all), in light order: the same additions, in the same order, as shade() makes.
 LightParts sumVisible(const LightParts* perLight, std::size_t count, const std::uint8_t* visible);
 
-// A gouraud or flat hit's shade from its triangle's vertices' light, corners[k] at
-// vertex k: gouraud weighs them (1-u-v, u, v), flat takes the provoking corners[2].
-// shade() ends in it, so that a caller with the corners at hand gets shade()'s bits.
-Shade shadeFromVertices(const scenes::Material& m, TraceShading mode, float u, float v, const LightParts corners[3]);
-
 // A packet's shades, as structures of arrays.
 struct ShadePacket {
     LaneVectors color, ambient, diffuse, specular;
@@ -68,10 +63,11 @@ struct VertexLightPacket {
     LaneVectors diffuse[3], specular[3];
 };
 
-// shadeFromVertices for the 16 lanes at once, as one vectorized loop: out lane i =
-// shadeFromVertices(material_i, mode, points.u[i], points.v[i], corners of lane i) bit
-// for bit, material_i that of points.object[i] (none at a lane without a hit, whose
-// result is for the caller to drop). Finite corners give finite values on every lane.
+// A packet's gouraud or flat hits shaded from their vertices' light, as one vectorized
+// loop (mode gouraud weighs the corners (1-u-v, u, v), flat takes the provoking
+// corners[2]): lane i is what shade() makes of those corners, bit for bit, with
+// points.object[i]'s material (none at a lane without a hit, whose result is for the
+// caller to drop); the tests hold it to shade() lane by lane.
 void shadePacketFromVertices(const SurfacePacket& points, TraceShading mode, const VertexLightPacket& corners,
                              ShadePacket& out);
 

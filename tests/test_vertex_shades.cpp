@@ -126,7 +126,8 @@ std::size_t coveredPixels(const image::Frame& f) {
 
 // The shared vertex shades give the plain path's frame, bit for bit, for 1 and 2
 // threads, and again on the next frames (each frame shades its vertices anew).
-void expectSharedEqualsPlain(const TracedScene& s, std::size_t perLightLimit = raytrace::VertexShades::perLightLimitBytes) {
+void expectSharedEqualsPlain(const TracedScene& s,
+                             std::size_t perLightLimit = raytrace::VertexShades::perLightLimitBytes) {
     for (TraceShading mode : {TraceShading::gouraud, TraceShading::flat}) {
         SCOPED_TRACE(std::string(raytrace::toString(mode)));
         const image::Frame plain = s.render(mode, 1, nullptr);
