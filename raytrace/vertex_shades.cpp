@@ -77,6 +77,10 @@ void VertexShades::prefetchVertices(const SurfacePacket& hits) const {
     }
 }
 
+std::size_t VertexShades::verticesShadedThisFrame() const {
+    return static_cast<std::size_t>(std::count(stamps.begin(), stamps.end(), 2 * frame + 1));
+}
+
 VertexShades::Scratch VertexShades::makeScratch() const {
     Scratch scratch;
     scratch.slots.resize(3 * slotCount);

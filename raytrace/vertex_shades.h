@@ -57,6 +57,10 @@ public:
     void prefetchTriangles(const RTCRayHit16& packet, const int* valid) const;
     void prefetchVertices(const SurfacePacket& hits) const;
 
+    // How many vertices this frame's light has been stored for (a pass over all: for
+    // tests, which check that a frame took this path).
+    std::size_t verticesShadedThisFrame() const;
+
     // A thread's room for the vertices it shades itself.
     struct Scratch {
         std::vector<LightParts> slots;

@@ -124,17 +124,21 @@ std::size_t coveredPixels(const image::Frame& f) {
     return n;
 }
 
-// The shared vertex shades give the plain path's frame, bit for bit, for 1 and 2
-// threads, and again on the next frames (each frame shades its vertices anew).
-void expectSharedEqualsPlain(const TracedScene& s,
+// The shared vertex shades give the plain path's frame, bit for bit, on frames traced
+// with each of `threadCounts` in turn (a repeated count: the next frame, which shades
+// its vertices anew).
+void expectSharedEqualsPlain(const TracedScene& s, std::vector<int> threadCounts,
                              std::size_t perLightLimit = raytrace::VertexShades::perLightLimitBytes) {
     for (TraceShading mode : {TraceShading::gouraud, TraceShading::flat}) {
         SCOPED_TRACE(std::string(raytrace::toString(mode)));
         const image::Frame plain = s.render(mode, 1, nullptr);
         raytrace::VertexShades shared(*s.bvh, s.lights, s.simulated.shadows, perLightLimit);
-        for (int threads : {1, 2, 2}) {
+        for (int threads : threadCounts) {
             SCOPED_TRACE("threads " + std::to_string(threads));
             expectIdentical(s.render(mode, threads, &shared), plain);
+            if (coveredPixels(plain) > 0) {
+                EXPECT_GT(shared.verticesShadedThisFrame(), 0u);
+            }
         }
     }
 }
@@ -145,7 +149,7 @@ TEST(VertexShades, EveryCatalogSceneGivesThePlainPathsFrame) {
         if (entry.path().extension() != ".scene" || entry.path().parent_path().filename() == "exceptions") continue;
         SCOPED_TRACE(entry.path().string());
         const TracedScene s(scenes::parseSceneFile(entry.path()));
-        expectSharedEqualsPlain(s);
+        expectSharedEqualsPlain(s, {1, 2});
         ++scenesTried;
         if (HasFailure()) return;
     }
@@ -167,8 +171,8 @@ TEST(VertexShades, EveryLightKindShadowsAndMirrorsGiveThePlainPathsFrame) {
         ASSERT_GT(coveredPixels(plain), 5000u);
         // Each light's terms kept apart (the default), and the sum only, where a hit
         // that some light misses takes the plain path.
-        expectSharedEqualsPlain(s);
-        expectSharedEqualsPlain(s, 0);
+        expectSharedEqualsPlain(s, {1, 2, 2, 1});
+        expectSharedEqualsPlain(s, {1, 2, 2, 1}, 0);
     }
 }
 
@@ -212,7 +216,11 @@ TEST(VertexShades, EachHitEqualsTheScalarShade) {
                     for (int i = 0; i < raytrace::packetLanes; ++i) {
                         const raytrace::SurfacePoint& p = points[first + static_cast<std::size_t>(i)];
                         sole = p.object == sole ? sole : nullptr;
-                        if (unit(rng) < 0.75f) packet.set(i, p); else packet.setMiss(i);
+                        if (unit(rng) < 0.75f) {
+                            packet.set(i, p);
+                        } else {
+                            packet.setMiss(i);
+                        }
                     }
                     packet.sole = oneObject ? sole : nullptr;
                     if (oneObject && !sole) continue;  // past the first object's triangles
