@@ -72,7 +72,7 @@ void VertexShades::prefetchVertices(const SurfacePacket& hits) const {
         const glm::uvec3 tri = object.triangles[hits.primID[i]];
         for (int k = 0; k < 3; ++k) {
             __builtin_prefetch(&stamps[first + tri[k]]);
-            __builtin_prefetch(&slots[(first + tri[k]) * slotCount]);
+            __builtin_prefetch(slots.data() + (first + tri[k]) * slotCount);
         }
     }
 }

@@ -20,8 +20,8 @@ namespace shadecheck::raytrace {
 // The plain path, shade() of each lane, computes the formula at its triangle's three
 // vertices (flat: one), so a vertex is shaded once for every pixel around it. Here each
 // vertex a frame's primary hits touch is shaded once (shadeVertex) and kept for the
-// frame; a hit then adds up its lights and interpolates (shadeFromVertices), the same
-// calls on the same values as shade() makes, so the same bits.
+// frame; a hit then adds up its lights and interpolates (shadePacketFromVertices), the
+// same operations on the same values as shade() makes, so the same bits.
 // Only primary hits: they see the eye at the origin, the viewer a vertex's E assumes
 // here; a mirror hit's viewer is its own, and it takes the plain path.
 //
@@ -39,7 +39,8 @@ class VertexShades {
 public:
     static constexpr std::size_t perLightLimitBytes = std::size_t{256} << 20;
 
-    // perLightLimit: the most bytes kept per light (tests lower it to try the sum only).
+    // perLightLimit: the most bytes that keeping each light's terms apart may take
+    // (tests lower it to try the sum-only layout).
     VertexShades(const EyeScene& scene, const std::vector<TraceLight>& lights, bool shadows,
                  std::size_t perLightLimit = perLightLimitBytes);
 
@@ -49,11 +50,11 @@ public:
     // Before each frame, from one thread: every vertex is due to be shaded again.
     void beginFrame();
 
-    // Asks the cache for what shadeHit will read, without waiting for it, in two steps
+    // Asks the cache for what shadePacket will read, without waiting for it, in two steps
     // as the reads depend on each other: the hit triangles' vertex indices as soon as a
     // packet is cast (the next packet's cast overlaps the fetch), then those vertices'
     // stamps and light just before the packet's hits are shaded, all lanes' at once
-    // (perf: shadeHit and vertexSlots stalled on these loads, one lane after another).
+    // (perf: the lanes' loop stalled on these loads, one lane after another).
     void prefetchTriangles(const RTCRayHit16& packet, const int* valid) const;
     void prefetchVertices(const SurfacePacket& hits) const;
 

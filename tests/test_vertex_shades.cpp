@@ -176,6 +176,16 @@ TEST(VertexShades, EveryLightKindShadowsAndMirrorsGiveThePlainPathsFrame) {
     }
 }
 
+// No light at all, shadows on: no terms to keep per light, the ambient and emission only.
+TEST(VertexShades, NoLightGivesThePlainPathsFrame) {
+    const TracedScene s(scenes::parseSceneText(
+        "size 64 48\ncamera 0 0 4  0 0 0  0 1 0  40\nshadows on\nmaxdepth 1\nambient 0.2 0.1 0.1\n"
+        "emission 0.05 0.05 0\nsphere 0 0 0 1\n",
+        "dark.scene", "."));
+    ASSERT_TRUE(s.lights.empty() && s.simulated.shadows);
+    expectSharedEqualsPlain(s, {1, 2});
+}
+
 // Packet by packet: hits on every triangle of the scene at random barycentrics, a
 // quarter of the lanes without a hit, random visibility, in both layouts, each packet
 // over several objects and over one (SurfacePacket::sole), against shade() of each hit.
