@@ -14,6 +14,7 @@
 #include "raytrace/frame_loop.h"
 #include "raytrace/lights.h"
 #include "raytrace/teapot_surface.h"
+#include "raytrace/vertex_shades.h"
 #include "scenes/teapot.h"
 
 namespace shadecheck::raytrace {
@@ -55,7 +56,14 @@ struct Tracer::Impl {
           // maxdepth counts ray segments, the primary one included: maxdepth 1 is no
           // reflection (SCENE_LANGUAGE.md, "Effects"), the default 5 is four bounces.
           settings{options.shading, simulated.shadows, simulated.reflection,
-                   simulated.reflection ? scene.maxDepth : 1} {}
+                   simulated.reflection ? scene.maxDepth : 1},
+          vertexShades(sharesVertexShades(options.shading)
+                           ? std::make_unique<VertexShades>(*bvh, lights, simulated.shadows)
+                           : nullptr) {}
+
+    static bool sharesVertexShades(TraceShading mode) {
+        return mode == TraceShading::gouraud || mode == TraceShading::flat;
+    }
 
     // The build runs in Embree's own task arena on all cores, whatever options.threads
     // says: the only build-thread setting Embree has is process-wide (EmbreeDevice),
@@ -79,6 +87,8 @@ struct Tracer::Impl {
     double buildMs = 0.0;  // declared before bvh: buildScene() sets it while bvh is initialized
     std::unique_ptr<EyeScene> bvh;  // destroyed before device, which it needs
     TraceSettings settings;
+    // Kept across frames, so that a frame reuses its memory (fresh pages are slow here).
+    std::unique_ptr<VertexShades> vertexShades;
 };
 
 Tracer::Tracer(const scenes::Scene& scene, const TraceOptions& options)
@@ -99,7 +109,8 @@ image::Frame Tracer::render(TraceStats* stats) const {
 void Tracer::render(image::Frame& frame, TraceStats* stats) const {
     auto start = std::chrono::steady_clock::now();
     impl->bvh->resetRefinements();
-    RayCounts counts = renderFrame(*impl->bvh, impl->camera, impl->lights, impl->settings, impl->arena, frame);
+    RayCounts counts = renderFrame(*impl->bvh, impl->camera, impl->lights, impl->settings, impl->arena, frame,
+                                   impl->vertexShades.get());
     impl->device.throwIfFailed("tracing");
     double traceMs = millisecondsSince(start);
 
@@ -155,7 +166,9 @@ image::Provenance provenance(const TraceOptions& options) {
 
 std::size_t tracerBytes(const scenes::Scene& scene) {
     std::size_t bytes = 0;
+    std::size_t allVertices = 0;
     for (const scenes::Object& object : scene.objects) {
+        allVertices += object.mesh.positions.size();
         const std::size_t vertices = object.mesh.positions.size();
         const std::size_t triangles = object.mesh.triangles.size();
         // EyeObject: positions, normals, triangles, corner normals; Embree: vertices, indices.
@@ -171,6 +184,8 @@ std::size_t tracerBytes(const scenes::Scene& scene) {
             bytes += fine * bvhBytesPerTriangle;
         }
     }
+    // Gouraud and flat keep each vertex's light for the frame.
+    bytes += VertexShades::bytes(allVertices, scene.lights.size(), scene.effects.shadows);
     return bytes;
 }
 
