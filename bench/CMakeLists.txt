@@ -9,4 +9,5 @@ add_executable(bench_tracer bench_tracer.cpp)
 # links Embree and TBB itself.
 target_link_libraries(bench_tracer PRIVATE raytrace shading embree TBB::tbb benchmark::benchmark)
 add_executable(bench_compare bench_compare.cpp)
-target_link_libraries(bench_compare PRIVATE compare report benchmark::benchmark)
+# It renders the lecture scene for the rows that compare as verify does (issue 18).
+target_link_libraries(bench_compare PRIVATE compare report raster raytrace scenes shading benchmark::benchmark)

@@ -10,13 +10,16 @@
 // with a steady clock, so its time includes its process start (a few ms), as a CI gate
 // running it would pay.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <tuple>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -31,6 +34,10 @@
 #include "report/text_report.h"
 #include "image/exr_io.h"
 #include "image/png_io.h"
+#include "raster/raster_renderer.h"
+#include "raytrace/tracer.h"
+#include "scenes/parser.h"
+#include "shading/precision_budget.h"
 
 namespace {
 
@@ -185,9 +192,105 @@ void BM_StatisticsInMemory(benchmark::State& state) {
     }
 }
 
+// Issue 18 item 1: compare as verify runs it, on rendered frames with every layer (ids,
+// depth, normals, the shading terms), pixel classes and detectors included. The lecture
+// scene is rendered once (raster in the mode, trace in the mode, trace exact) and each
+// iteration makes verify's two comparisons of one case: implementation (trace mode
+// against raster) and model (trace exact against raster), with verify's options.
+// Target: at most 10 ms for the pair at 640x480.
+struct RenderedCase {
+    compare::CompareOptions implementation;
+    compare::CompareOptions model;
+    image::Frame trace;
+    image::Frame exact;
+    image::Frame raster;
+};
+
+scenes::ShadingMode modeOf(std::int64_t arg) {
+    return std::array{scenes::ShadingMode::flat, scenes::ShadingMode::gouraud, scenes::ShadingMode::phong}.at(
+        static_cast<std::size_t>(arg));
+}
+
+const RenderedCase& renderedCase(scenes::ShadingMode mode, int caseWidth, int caseHeight) {
+    static std::map<std::tuple<scenes::ShadingMode, int, int>, RenderedCase> cases;
+    auto key = std::tuple{mode, caseWidth, caseHeight};
+    if (auto found = cases.find(key); found != cases.end()) return found->second;
+    static raster::RasterRenderer rasterizer;
+    scenes::Scene scene = scenes::parseSceneFile(fs::path(SHADECHECK_SOURCE_DIR) / "scenes/catalog/lecture/mytest3.scene");
+    scene.width = caseWidth;
+    scene.height = caseHeight;
+    auto traced = [&](raytrace::TraceShading shading) {
+        raytrace::TraceOptions options;
+        options.shading = shading;
+        options.allowedEffects = raster::RasterRenderer::renderedEffects();
+        return raytrace::Tracer(scene, options).render();
+    };
+    // verify's options (verify/verifier.cpp): the budget's floor and its specular part for
+    // the implementation error, one 8-bit level for the model error.
+    compare::CompareOptions implementation;
+    implementation.thresholds.fail = implementation.thresholds.warn =
+        shading::implementationBudgetFloor(scene.lightingScale());
+    implementation.specularRelativeError = shading::specularRelativeBudget(scene.maxShininess());
+    compare::CompareOptions model;
+    model.thresholds.fail = model.thresholds.warn = 1.0 / 255.0;
+    RenderedCase c{implementation, model, traced(raytrace::traceShadingFor(mode)),
+                   traced(raytrace::TraceShading::exact), rasterizer.render(scene, mode)};
+    return cases.emplace(key, std::move(c)).first->second;
+}
+
+// CPU time of the whole process (every thread), in milliseconds: on a machine shared
+// with other work the wall time includes waiting for a core, this does not.
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+void BM_CompareCase(benchmark::State& state) {
+    const RenderedCase& c = renderedCase(modeOf(state.range(0)), 640, 480);
+    double cpuMs = 0.0;
+    for (auto _ : state) {
+        const double cpu = processCpuMs();
+        compare::Result implementation = compare::compare(c.trace, c.raster, c.implementation);
+        compare::Result model = compare::compare(c.exact, c.raster, c.model);
+        cpuMs += processCpuMs() - cpu;
+        benchmark::DoNotOptimize(implementation.overall.mean);
+        benchmark::DoNotOptimize(model.overall.mean);
+    }
+    state.counters["process_cpu_ms"] = cpuMs / static_cast<double>(state.iterations());
+}
+
+// At 3840x2160, model error (trace exact against raster), classes and detectors
+// included, beside the statistics alone on the same frames in the same iterations.
+// Target: ratio (explained / statistics_ms) at most 2.
+void BM_Compare4KExplainedBesideStatistics(benchmark::State& state) {
+    const RenderedCase& c = renderedCase(modeOf(state.range(0)), 3840, 2160);
+    compare::CompareOptions statistics = c.model;
+    statistics.explain = false;
+    double explainedMs = 0.0, statisticsMs = 0.0;
+    for (auto _ : state) {
+        Clock::time_point start = Clock::now();
+        compare::Result explained = compare::compare(c.exact, c.raster, c.model);
+        const double elapsed = secondsSince(start);
+        state.SetIterationTime(elapsed);
+        explainedMs += elapsed * 1e3;
+        start = Clock::now();
+        compare::Result alone = compare::compare(c.exact, c.raster, statistics);
+        statisticsMs += secondsSince(start) * 1e3;
+        benchmark::DoNotOptimize(explained.overall.mean);
+        benchmark::DoNotOptimize(alone.overall.mean);
+    }
+    const double n = static_cast<double>(state.iterations());
+    state.counters["explained_ms"] = explainedMs / n;
+    state.counters["statistics_ms"] = statisticsMs / n;
+    state.counters["ratio"] = explainedMs / statisticsMs;
+}
+
 BENCHMARK(BM_SideBySide)->Arg(0)->Arg(1)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShadecheckCompareSerialRead)->Arg(0)->Arg(1)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StatisticsInMemory)->Iterations(5)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompareCase)->DenseRange(0, 2)->MinTime(1.0)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Compare4KExplainedBesideStatistics)->Arg(1)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 // oiiotool's figure lines; ours printed by formatText in the same words.
 std::map<std::string, std::string> figures(const std::string& text) {

@@ -23,11 +23,19 @@
 // draw stage. cpu_ratio, cpu_ratio_ids and cpu_ratio_inputs are the same ratios of
 // process CPU time (every llvmpipe thread included). On a shared machine the wall times move with the load; the
 // ratios, from interleaved frames, move less, and the CPU-time ratios least.
+//
+// The target (issue 18) is ratio_inputs <= 1.2, printed after the runs as one row per
+// benchmark with ratio beside it. Not ratio: the bare draw interpolates nothing, and
+// what Phong's frame costs beyond ratio_inputs' bare draw is llvmpipe's per-triangle
+// setup of the two interpolated vec3s (bare_inputs_ms / bare_ms), which any shader that
+// reads a position and a normal pays and which is not ours to remove.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "image/aov.h"
@@ -79,6 +87,14 @@ double processCpuMs() {
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
+
+// The target row: ratio_inputs, and the plain ratio beside it, per benchmark.
+struct TargetRow {
+    double ratioInputs = 0.0;
+    double ratio = 0.0;
+};
+std::map<std::string, TargetRow> targetRows;
+constexpr double ratioInputsTarget = 1.2;
 
 // One bare draw's totals over the iterations (see the counters above).
 struct BareTotals {
@@ -138,6 +154,9 @@ void frameBeside(benchmark::State& state, const scenes::Scene& scene, scenes::Sh
         state.counters["ratio" + suffix] = frameMs / bare.ms;
         state.counters["draw_ratio" + suffix] = drawMs / bare.drawMs;
         state.counters["cpu_ratio" + suffix] = cpuMs / bare.cpuMs;
+        TargetRow& row = targetRows[state.name()];
+        if (bare.kind == raster::ProgramKind::baselinePhongInputs) row.ratioInputs = frameMs / bare.ms;
+        if (bare.kind == raster::ProgramKind::baseline) row.ratio = frameMs / bare.ms;
     }
     state.counters["upload_ms"] = uploadMs / n;
     state.counters["readback_ms"] = readbackMs / n;
@@ -156,4 +175,17 @@ BENCHMARK_CAPTURE(sphere, flat, scenes::ShadingMode::flat)->UseManualTime()->Uni
 BENCHMARK_CAPTURE(sphere, gouraud, scenes::ShadingMode::gouraud)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(4.0);
 BENCHMARK_CAPTURE(sphere, phong, scenes::ShadingMode::phong)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(4.0);
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    std::printf("\ntarget: ratio_inputs <= %.1f (frame / bare draw with Phong's inputs); ratio (frame / bare draw) "
+                "beside it, its extra being llvmpipe's per-triangle varying setup\n",
+                ratioInputsTarget);
+    for (const auto& [name, row] : targetRows) {
+        std::printf("  %-24s ratio_inputs %5.2f %-6s ratio %5.2f\n", name.c_str(), row.ratioInputs,
+                    row.ratioInputs <= ratioInputsTarget ? "(met)" : "(OVER)", row.ratio);
+    }
+    return 0;
+}

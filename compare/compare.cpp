@@ -37,7 +37,7 @@ ClassBreakdown measureClasses(const image::Frame& reference, const image::Frame&
     b.background = byClass[static_cast<std::size_t>(PixelClass::background)];
     b.seam = byClass[static_cast<std::size_t>(PixelClass::seam)];
     b.specularRelativeError = specularRelativeError;
-    const std::vector<float> allowance = specularAllowance(reference, specularRelativeError);
+    const SpecularAllowance allowance(reference, specularRelativeError);
     b.interiorExcess = largestExcess(planes, classes, PixelClass::interior, {}, allowance);
     const std::vector<std::uint8_t> continuous = continuousSeams(reference, test, classes);
     b.seamExcess =
@@ -51,10 +51,7 @@ ClassBreakdown measureClasses(const image::Frame& reference, const image::Frame&
         if (!hasLayer(reference, channels) || !hasLayer(test, channels)) continue;
         std::vector<std::string> names(channels.begin(), channels.end());
         ChannelPlanes termPlanes = planesOf(reference, test, names);
-        // Measuring every class and keeping interior costs a little time but no code.
-        b.interiorTerms.emplace(
-            name, measureByClass(termPlanes, thresholds, classes,
-                                 threads)[static_cast<std::size_t>(PixelClass::interior)]);
+        b.interiorTerms.emplace(name, measureClass(termPlanes, thresholds, classes, PixelClass::interior, threads));
     }
     return b;
 }

@@ -14,17 +14,6 @@ namespace shadecheck::compare {
 
 namespace {
 
-std::vector<double> luminanceOf(const image::Frame& frame,
-                                const std::array<std::string_view, 3>& layer = image::aov::specular) {
-    if (!frame.hasChannel(layer[0]) || !frame.hasChannel(layer[1]) || !frame.hasChannel(layer[2])) return {};
-    std::span<const float> r = frame.channel(layer[0]);
-    std::span<const float> g = frame.channel(layer[1]);
-    std::span<const float> b = frame.channel(layer[2]);
-    std::vector<double> y(r.size());
-    for (std::size_t i = 0; i < r.size(); ++i) y[i] = specularLuminance(r[i], g[i], b[i]);
-    return y;
-}
-
 // A frame's id planes, looked up once rather than per pixel.
 struct IdPlanes {
     std::span<const float> coverage, object, primitive;
@@ -60,8 +49,11 @@ void validate(const DetectorOptions& o) {
     if (o.minRegionPixels < 1) throw std::invalid_argument("minimum region size must be >= 1");
 }
 
-double specularLuminance(double r, double g, double b) {
-    return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+Luminance::Luminance(const image::Frame& frame, const std::array<std::string_view, 3>& layer) {
+    if (!frame.hasChannel(layer[0]) || !frame.hasChannel(layer[1]) || !frame.hasChannel(layer[2])) return;
+    r = frame.channel(layer[0]);
+    g = frame.channel(layer[1]);
+    b = frame.channel(layer[2]);
 }
 
 double peakSpecularLuminance(const image::Frame& frame) {
@@ -110,12 +102,16 @@ DetectorInput makeDetectorInput(const image::Frame& reference, const image::Fram
     if (classes.size() != reference.pixelCount()) {
         throw std::invalid_argument("detectors: one pixel class per pixel expected");
     }
-    DetectorInput input{reference, test, classes, luminanceOf(reference), luminanceOf(test), {}, {}};
-    input.referenceDiffuse = luminanceOf(reference, image::aov::diffuse);
-    input.testDiffuse = luminanceOf(test, image::aov::diffuse);
+    DetectorInput input{reference,
+                        test,
+                        classes,
+                        Luminance(reference, image::aov::specular),
+                        Luminance(test, image::aov::specular),
+                        Luminance(reference, image::aov::diffuse),
+                        Luminance(test, image::aov::diffuse)};
     if (input.referenceDiffuse.empty() || input.testDiffuse.empty()) {  // both or neither
-        input.referenceDiffuse.clear();
-        input.testDiffuse.clear();
+        input.referenceDiffuse = {};
+        input.testDiffuse = {};
     }
     return input;
 }
@@ -126,18 +122,26 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
 }
 
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
-                         const DetectorOptions& options, std::span<const double> reference,
-                         std::span<const double> test) {
+                         const DetectorOptions& options, const Luminance& reference, const Luminance& test) {
+    const Components components = connectedComponents(mask, input.reference.width(), input.reference.height());
+    const std::vector<std::uint8_t> all(static_cast<std::size_t>(components.count), 1);
+    return regionsOf(components, all, input, options, reference, test);
+}
+
+DetectorResult regionsOf(const Components& components, std::span<const std::uint8_t> kept,
+                         const DetectorInput& input, const DetectorOptions& options, const Luminance& reference,
+                         const Luminance& test) {
+    if (kept.size() != static_cast<std::size_t>(components.count)) {
+        throw std::invalid_argument("regionsOf: one entry per component expected");
+    }
     const int width = input.reference.width();
-    const int height = input.reference.height();
-    Components components = connectedComponents(mask, width, height);
     IdPlanes referenceIds(input.reference);
     IdPlanes testIds(input.test);
     std::vector<Region> all(static_cast<std::size_t>(components.count));
     std::vector<bool> started(all.size(), false);
     for (std::size_t i = 0; i < components.labels.size(); ++i) {
         int label = components.labels[i];
-        if (label < 0) continue;
+        if (label < 0 || !kept[static_cast<std::size_t>(label)]) continue;
         Region& r = all[static_cast<std::size_t>(label)];
         int x = static_cast<int>(i % width);
         int y = static_cast<int>(i / width);
@@ -163,7 +167,9 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
         testIds.addTo(r.primitives, i);
     }
     DetectorResult result;
-    for (Region& r : all) {
+    for (std::size_t label = 0; label < all.size(); ++label) {
+        if (!kept[label]) continue;
+        Region& r = all[label];
         if (r.pixels < options.minRegionPixels) {
             ++result.ignoredRegions;
             result.ignoredPixels += r.pixels;

@@ -1,13 +1,16 @@
 // What every artifact detector shares: its options, its input and the regions it reports.
 #pragma once
 
+#include <array>
 #include <compare>
 #include <cstddef>
 #include <cstdint>
 #include <ostream>
 #include <span>
+#include <string_view>
 #include <vector>
 
+#include "compare/components.h"
 #include "compare/pixel_classes.h"
 #include "image/frame.h"
 
@@ -47,7 +50,21 @@ void validate(const DetectorOptions& options);
 
 // Rec. 709 luminance of the specular layer, linear: Y = 0.2126 R + 0.7152 G + 0.0722 B
 // (the same weights serve the diffuse layer).
-double specularLuminance(double r, double g, double b);
+inline double specularLuminance(double r, double g, double b) { return 0.2126 * r + 0.7152 * g + 0.0722 * b; }
+
+// One frame's luminance of a layer (three planes, R, G, B), computed where it is read:
+// a plane of doubles would cost 8 bytes of fresh memory per pixel, which is slower here
+// than the five operations (PLATFORM_FACTS.md). Empty when the frame lacks the layer.
+struct Luminance {
+    std::span<const float> r, g, b;
+
+    Luminance() = default;
+    Luminance(const image::Frame& frame, const std::array<std::string_view, 3>& layer);
+
+    bool empty() const { return r.empty(); }
+    std::size_t size() const { return r.size(); }
+    double operator[](std::size_t i) const { return specularLuminance(r[i], g[i], b[i]); }
+};
 
 // The largest specular luminance over the frame's covered pixels (A >= 0.5): the peak
 // of its brightest highlight, 0 when it has none. The frame needs A and specular.R/G/B.
@@ -98,10 +115,10 @@ struct DetectorInput {
     const image::Frame& reference;
     const image::Frame& test;
     std::span<const PixelClass> classes;
-    std::vector<double> referenceSpecular;  // Yr per pixel
-    std::vector<double> testSpecular;       // Yt per pixel
-    std::vector<double> referenceDiffuse;   // diffuse luminance per pixel; empty without the layer
-    std::vector<double> testDiffuse;
+    Luminance referenceSpecular;  // Yr per pixel
+    Luminance testSpecular;       // Yt per pixel
+    Luminance referenceDiffuse;   // diffuse luminance per pixel; empty without the layer in both frames
+    Luminance testDiffuse;
 
     // Interior or edge: covered by the same object in both frames. Detectors look only
     // there; coverage differences are the coverage class's business.
@@ -123,7 +140,11 @@ DetectorInput makeDetectorInput(const image::Frame& reference, const image::Fram
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
                          const DetectorOptions& options);
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
-                         const DetectorOptions& options, std::span<const double> reference,
-                         std::span<const double> test);
+                         const DetectorOptions& options, const Luminance& reference, const Luminance& test);
+// The same for a mask that is the union of some of `components` (kept[label] nonzero),
+// without labelling it again: its components are exactly those, in the same order.
+DetectorResult regionsOf(const Components& components, std::span<const std::uint8_t> kept,
+                         const DetectorInput& input, const DetectorOptions& options, const Luminance& reference,
+                         const Luminance& test);
 
 }  // namespace shadecheck::compare

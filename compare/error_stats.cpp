@@ -313,15 +313,19 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
     tally.fail += fail;
 }
 
+// The label of pixels no statistic covers (measureClass's other classes).
+constexpr std::size_t unmeasured = static_cast<std::size_t>(-1);
+
 // Calls run(label, begin, end) for each maximal stretch of pixels in [begin, end) with
-// the same label (a whole frame, or a row's stretch of a class), in scan order.
+// the same label (a whole frame, or a row's stretch of a class), in scan order, except
+// the stretches labelled unmeasured.
 template <typename LabelOf, typename Run>
 void forEachRun(std::size_t begin, std::size_t end, LabelOf labelOf, Run run) {
     while (begin < end) {
         std::size_t label = labelOf(begin);
         std::size_t stop = begin + 1;
         while (stop < end && labelOf(stop) == label) ++stop;
-        run(label, begin, stop);
+        if (label != unmeasured) run(label, begin, stop);
         begin = stop;
     }
 }
@@ -434,7 +438,7 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
                 for (std::size_t j = 0; j < count; ++j) {
                     const std::size_t i = t0 + j;
                     const std::size_t l = labelOf(i);
-                    if (!collect[l] || !candidates[l].holds(errorF[j]) || !p.finite(i)) continue;
+                    if (l == unmeasured || !collect[l] || !candidates[l].holds(errorF[j]) || !p.finite(i)) continue;
                     double e = p.pixelError(i);
                     if (RankHistogram::bucketOf(e) == where[l].bucket) {
                         blockValues[b * labels + l].push_back(e);
@@ -529,6 +533,16 @@ std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& plan
     std::array<ErrorStats, pixelClassCount> result;
     std::move(stats.begin(), stats.end(), result.begin());
     return result;
+}
+
+ErrorStats measureClass(const ChannelPlanes& planes, const Thresholds& thresholds, std::span<const PixelClass> classes,
+                        PixelClass only, unsigned threads) {
+    std::size_t n = static_cast<std::size_t>(planes.width) * planes.height;
+    if (classes.size() != n) {
+        throw std::invalid_argument("measureClass: one class per pixel expected");
+    }
+    auto labelOf = [classes, only](std::size_t i) { return classes[i] == only ? std::size_t{0} : unmeasured; };
+    return measureAny(planes, thresholds, 1, labelOf, threads)[0];
 }
 
 }  // namespace shadecheck::compare

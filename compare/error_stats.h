@@ -104,4 +104,9 @@ std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& plan
                                                        std::span<const PixelClass> classes,
                                                        unsigned threads = 0);
 
+// measureByClass(...)[only], measuring only that class: the same figures, bit for bit
+// (sums run over the same stretches of the class), for a quarter of the work.
+ErrorStats measureClass(const ChannelPlanes& planes, const Thresholds& thresholds, std::span<const PixelClass> classes,
+                        PixelClass only, unsigned threads = 0);
+
 }  // namespace shadecheck::compare

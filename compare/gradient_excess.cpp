@@ -1,6 +1,7 @@
 #include "compare/gradient_excess.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -12,10 +13,10 @@ namespace {
 
 bool onSurface(PixelClass c) { return c == PixelClass::interior || c == PixelClass::edge || c == PixelClass::seam; }
 
-}  // namespace
-
-std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
-                                    std::span<const std::uint8_t> judged, std::span<const float> allowance) {
+// Allowance: std::span<const float> or SpecularAllowance, the same values either way.
+template <typename Allowance>
+std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+                                        std::span<const std::uint8_t> judged, const Allowance& allowance) {
     const double fraction = interiorSlopeFraction;
     const int width = planes.width;
     const int height = planes.height;
@@ -49,6 +50,29 @@ std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const
     return largest;
 }
 
+}  // namespace
+
+std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+                                    std::span<const std::uint8_t> judged, std::span<const float> allowance) {
+    return largestExcessWith(planes, classes, of, judged, allowance);
+}
+
+std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+                                    std::span<const std::uint8_t> judged, const SpecularAllowance& allowance) {
+    return largestExcessWith(planes, classes, of, judged, allowance);
+}
+
+SpecularAllowance::SpecularAllowance(const image::Frame& reference, double relativeError)
+    : relativeError(relativeError) {
+    if (relativeError <= 0.0) return;
+    for (std::string_view c : image::aov::specular) {
+        if (!reference.hasChannel(c)) return;
+    }
+    r = reference.channel(image::aov::specular[0]);
+    g = reference.channel(image::aov::specular[1]);
+    b = reference.channel(image::aov::specular[2]);
+}
+
 std::vector<float> specularAllowance(const image::Frame& reference, double relativeError) {
     if (relativeError <= 0.0) return {};
     for (std::string_view c : image::aov::specular) {
@@ -76,12 +100,17 @@ std::vector<std::uint8_t> continuousSeams(const image::Frame& reference, const i
         auto shading = frame->metadata().find(std::string(image::aov::shadingKey));
         if (shading != frame->metadata().end() && shading->second == "flat") return {};
     }
+    std::array<std::span<const float>, 3> referenceNormal, testNormal;
+    for (std::size_t c = 0; c < 3; ++c) {
+        referenceNormal[c] = reference.channel(image::aov::normal[c]);
+        testNormal[c] = test.channel(image::aov::normal[c]);
+    }
     std::vector<std::uint8_t> continuous(classes.size(), 0);
     for (std::size_t i = 0; i < classes.size(); ++i) {
         if (classes[i] != PixelClass::seam) continue;
         bool close = true;
-        for (std::string_view n : image::aov::normal) {
-            close &= std::fabs(test.channel(n)[i] - reference.channel(n)[i]) <= continuousNormal;  // NaN: not close
+        for (std::size_t c = 0; c < 3; ++c) {
+            close &= std::fabs(testNormal[c][i] - referenceNormal[c][i]) <= continuousNormal;  // NaN: not close
         }
         continuous[i] = close;
     }

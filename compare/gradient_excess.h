@@ -4,13 +4,16 @@
 // neighbours times that fraction; only what exceeds it is the formula's error.
 #pragma once
 
-#include <optional>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "compare/error_stats.h"
 #include "compare/pixel_classes.h"
+#include "image/frame.h"
 
 namespace shadecheck::compare {
 
@@ -41,6 +44,24 @@ std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const
 // specular.R, .G, .B): what a term computed to that relative precision may be off by.
 // Empty when relativeError is 0 or the reference has no specular layer.
 std::vector<float> specularAllowance(const image::Frame& reference, double relativeError);
+
+// The same allowance computed where it is read, the same floats as specularAllowance's
+// (a plane of them would cost fresh memory, slower here than the arithmetic).
+struct SpecularAllowance {
+    std::span<const float> r, g, b;  // empty: no allowance
+    double relativeError = 0.0;
+
+    SpecularAllowance(const image::Frame& reference, double relativeError);
+    bool empty() const { return r.empty(); }
+    float operator[](std::size_t i) const {
+        const double term = std::max({r[i], g[i], b[i]});
+        return std::isfinite(term) && term > 0.0 ? static_cast<float>(relativeError * term) : 0.0f;
+    }
+};
+
+// largestExcess with the allowance computed in place.
+std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+                                    std::span<const std::uint8_t> judged, const SpecularAllowance& allowance);
 
 // The seam pixels whose shading is continuous across their edge: both frames carry N
 // and agree on it to within continuousNormal. Empty without N in both frames, and for

@@ -13,7 +13,7 @@ namespace {
 // Flags the highlights of `present` (connected sets of significant pixels) over which
 // `absent` carries less than the ratio of their specular energy.
 DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& options,
-                            const std::vector<double>& present, const std::vector<double>& absent) {
+                            const Luminance& present, const Luminance& absent) {
     std::vector<std::uint8_t> highlight(present.size(), 0);
     for (std::size_t i = 0; i < highlight.size(); ++i) {
         highlight[i] = input.eligible(i) && present[i] >= options.highlightThreshold;
@@ -27,14 +27,10 @@ DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& o
             absentEnergy[static_cast<std::size_t>(label)] += absent[i];
         }
     }
-    std::vector<std::uint8_t> flagged(present.size(), 0);
-    for (std::size_t i = 0; i < flagged.size(); ++i) {
-        if (int label = highlights.labels[i]; label >= 0) {
-            auto l = static_cast<std::size_t>(label);
-            flagged[i] = absentEnergy[l] < options.highlightRatio * presentEnergy[l];
-        }
-    }
-    return regionsOf(flagged, input, options);
+    // A highlight is flagged whole, so the flagged mask's components are the flagged highlights.
+    std::vector<std::uint8_t> flagged(presentEnergy.size(), 0);
+    for (std::size_t l = 0; l < flagged.size(); ++l) flagged[l] = absentEnergy[l] < options.highlightRatio * presentEnergy[l];
+    return regionsOf(highlights, flagged, input, options, input.referenceSpecular, input.testSpecular);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "compare/light_pools.h"
 
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <span>
 #include <vector>
@@ -18,7 +19,7 @@ namespace {
 // The connected sets where `present` exceeds `absent` by the threshold, flagged when
 // `absent` carries less than `ratio` of `present`'s energy over the set.
 DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& options,
-                           const std::vector<double>& present, const std::vector<double>& absent) {
+                           const Luminance& present, const Luminance& absent) {
     if (present.empty() || absent.empty()) return {};
     const int width = input.reference.width();
     const int height = input.reference.height();
@@ -27,8 +28,12 @@ DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& op
     // One object at a time: a pool on the floor and a brighter patch on the teapot beside
     // it are two sets, each with its own maximum.
     std::set<float> objects;
+    std::optional<float> last;  // neighbours mostly show one object: a set insertion per pixel cost more than the rest
     for (std::size_t i = 0; i < present.size(); ++i) {
-        if (input.eligible(i)) objects.insert(object[i]);
+        if (input.eligible(i) && (!last || object[i] != *last)) {
+            objects.insert(object[i]);
+            last = object[i];
+        }
     }
     for (float id : objects) {
         auto onObject = [&](std::size_t i) { return input.eligible(i) && object[i] == id; };
@@ -79,19 +84,10 @@ DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& op
     return regionsOf(flagged, input, options, input.referenceDiffuse, input.testDiffuse);
 }
 
-std::vector<double> colorLuminance(const image::Frame& frame) {
-    std::span<const float> r = frame.channel(image::aov::color[0]);
-    std::span<const float> g = frame.channel(image::aov::color[1]);
-    std::span<const float> b = frame.channel(image::aov::color[2]);
-    std::vector<double> y(r.size());
-    for (std::size_t i = 0; i < y.size(); ++i) y[i] = specularLuminance(r[i], g[i], b[i]);
-    return y;
-}
-
 // Regions of a color difference, energies of the color luminance.
 DetectorResult detectColorChange(const DetectorInput& input, const DetectorOptions& options, bool darker) {
-    const std::vector<double> reference = colorLuminance(input.reference);
-    const std::vector<double> test = colorLuminance(input.test);
+    const Luminance reference(input.reference, image::aov::color);
+    const Luminance test(input.test, image::aov::color);
     std::vector<std::uint8_t> flagged(reference.size(), 0);
     for (std::size_t i = 0; i < flagged.size(); ++i) {
         const double change = darker ? test[i] - reference[i] : reference[i] - test[i];

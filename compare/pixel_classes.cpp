@@ -64,6 +64,86 @@ bool onBoundary(const Surfaces& s, int x, int y, int width, int height) {
     return false;
 }
 
+void checkClassifiable(const image::Frame& reference, const image::Frame& test) {
+    if (reference.width() != test.width() || reference.height() != test.height()) {
+        throw std::invalid_argument("classifyPixels: frames differ in size");
+    }
+    if (!canClassify(reference, test)) {
+        throw std::invalid_argument("classifyPixels: both frames need A, objectID and primID");
+    }
+}
+
+// One frame's id planes read in place: what Surfaces holds, without its copies (fresh
+// memory is slow here, PLATFORM_FACTS.md: the copies cost more than the classification).
+struct SurfacePlanes {
+    const float* coverage;
+    const float* object;
+    const float* primitive;
+    const float* depth;  // nullptr: the frame has no Z
+
+    explicit SurfacePlanes(const image::Frame& frame)
+        : coverage(frame.channel(image::aov::coverage).data()),
+          object(frame.channel(image::aov::objectId).data()),
+          primitive(frame.channel(image::aov::primitiveId).data()),
+          depth(frame.hasChannel(image::aov::depth) ? frame.channel(image::aov::depth).data() : nullptr) {}
+
+    bool covered(std::size_t i) const { return coverage[i] >= 0.5f; }  // NaN: uncovered
+    float objectAt(std::size_t i) const { return covered(i) ? object[i] : image::aov::noId; }
+    float primitiveAt(std::size_t i) const { return covered(i) ? primitive[i] : image::aov::noId; }
+
+    // !Surfaces::sameSurface(a, b), without branches so that the row loops below
+    // vectorize: bitwise | and & on bools evaluate every operand.
+    template <bool HasDepth>
+    bool differs(std::size_t a, std::size_t b) const {
+        const bool ca = covered(a);
+        bool result = (ca != covered(b)) | (objectAt(a) != objectAt(b));
+        if constexpr (HasDepth) {
+            const float near = std::min(depth[a], depth[b]);
+            result |= ca & (std::fabs(depth[a] - depth[b]) > depthJump * near);
+        }
+        return result;
+    }
+};
+
+// mark[i] |= 1 for every pixel with an 8-neighbour that shows another surface
+// (onBoundary), from the pairs of neighbours, each looked at once: per row the
+// horizontal pairs, and towards the next row the vertical and both diagonal ones. The
+// pairs go into row buffers padded by one at each end, so that each pixel then ORs its
+// pairs at fixed offsets: loops without branches.
+template <bool HasDepth>
+void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t height, std::uint8_t* mark) {
+    std::vector<std::uint8_t> pairs(4 * (width + 2), 0);
+    std::uint8_t* across = pairs.data() + 1;                // (x, y)-(x+1, y) at across[x]
+    std::uint8_t* down = across + (width + 2);              // (x, y)-(x, y+1)
+    std::uint8_t* downRight = down + (width + 2);           // (x, y)-(x+1, y+1)
+    std::uint8_t* downLeft = downRight + (width + 2);       // (x+1, y)-(x, y+1) at downLeft[x]
+    for (std::size_t y = 0; y < height; ++y) {
+        const std::size_t row = y * width;
+        for (std::size_t x = 0; x + 1 < width; ++x) across[x] = s.differs<HasDepth>(row + x, row + x + 1);
+        across[width - 1] = 0;
+        std::uint8_t* here = mark + row;
+        for (std::size_t x = 0; x < width; ++x) here[x] |= across[x] | across[x - 1];
+        if (y + 1 == height) break;
+        const std::size_t below = row + width;
+        for (std::size_t x = 0; x < width; ++x) down[x] = s.differs<HasDepth>(row + x, below + x);
+        for (std::size_t x = 0; x + 1 < width; ++x) {
+            downRight[x] = s.differs<HasDepth>(row + x, below + x + 1);
+            downLeft[x] = s.differs<HasDepth>(row + x + 1, below + x);
+        }
+        downRight[width - 1] = downLeft[width - 1] = 0;
+        std::uint8_t* next = mark + below;
+        for (std::size_t x = 0; x < width; ++x) {
+            here[x] |= down[x] | downRight[x] | downLeft[x - 1];
+            next[x] |= down[x] | downRight[x - 1] | downLeft[x];
+        }
+    }
+}
+
+void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t height, std::uint8_t* mark) {
+    if (s.depth != nullptr) markBoundaries<true>(s, width, height, mark);
+    else markBoundaries<false>(s, width, height, mark);
+}
+
 }  // namespace
 
 std::string_view toString(PixelClass pixelClass) {
@@ -95,13 +175,8 @@ SurfaceMatch surfaceMatchOf(const image::Frame& reference, const image::Frame& t
     return isExact(reference) != isExact(test) ? SurfaceMatch::trueSurface : SurfaceMatch::sameMesh;
 }
 
-std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match) {
-    if (reference.width() != test.width() || reference.height() != test.height()) {
-        throw std::invalid_argument("classifyPixels: frames differ in size");
-    }
-    if (!canClassify(reference, test)) {
-        throw std::invalid_argument("classifyPixels: both frames need A, objectID and primID");
-    }
+std::vector<PixelClass> classifyPixelsPlain(const image::Frame& reference, const image::Frame& test, SurfaceMatch match) {
+    checkClassifiable(reference, test);
     const int width = reference.width();
     const int height = reference.height();
     Surfaces ref = surfacesOf(reference);
@@ -124,6 +199,37 @@ std::vector<PixelClass> classifyPixels(const image::Frame& reference, const imag
             }
             classes[i] = c;
         }
+    }
+    return classes;
+}
+
+std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match) {
+    checkClassifiable(reference, test);
+    const auto width = static_cast<std::size_t>(reference.width());
+    const auto height = static_cast<std::size_t>(reference.height());
+    const SurfacePlanes ref(reference);
+    const SurfacePlanes tst(test);
+    // The classes' own memory holds the boundary marks first (trueSurface only).
+    std::vector<PixelClass> classes(reference.pixelCount(), PixelClass::interior);
+    static_assert(sizeof(PixelClass) == 1 && static_cast<int>(PixelClass::interior) == 0);
+    auto* mark = reinterpret_cast<std::uint8_t*>(classes.data());
+    if (match == SurfaceMatch::trueSurface) {
+        markBoundaries(ref, width, height, mark);
+        markBoundaries(tst, width, height, mark);
+    }
+    for (std::size_t i = 0; i < classes.size(); ++i) {
+        const bool refCovered = ref.covered(i);
+        PixelClass c;
+        if (!refCovered && !tst.covered(i)) {
+            c = PixelClass::background;
+        } else if (refCovered != tst.covered(i) || ref.objectAt(i) != tst.objectAt(i)) {
+            c = PixelClass::coverage;
+        } else if (match == SurfaceMatch::sameMesh) {
+            c = ref.primitiveAt(i) == tst.primitiveAt(i) ? PixelClass::interior : PixelClass::seam;
+        } else {
+            c = mark[i] ? PixelClass::edge : PixelClass::interior;
+        }
+        classes[i] = c;
     }
     return classes;
 }

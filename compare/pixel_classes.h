@@ -60,4 +60,9 @@ bool canClassify(const image::Frame& reference, const image::Frame& test);
 // without it has none.
 std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match);
 
+// The same classes computed the plain way, each pixel from copies of both frames' ids
+// and its own 8 neighbours: the reference the tests hold classifyPixels to, bit for bit.
+std::vector<PixelClass> classifyPixelsPlain(const image::Frame& reference, const image::Frame& test,
+                                            SurfaceMatch match);
+
 }  // namespace shadecheck::compare

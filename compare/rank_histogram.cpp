@@ -7,18 +7,19 @@
 namespace shadecheck::compare {
 
 namespace {
-constexpr std::size_t bucketCount = std::size_t{1} << 17;  // the sign bit is always 0
+constexpr std::size_t countedBuckets = RankHistogram::lastCounted - RankHistogram::firstCounted + 1;
 }
 
-RankHistogram::RankHistogram() : counts(bucketCount, 0) {}
+RankHistogram::RankHistogram() : counts(1 + countedBuckets, 0) {}
 
 RankHistogram::Position RankHistogram::locate(std::size_t k) const {
     std::size_t total = 0;
     for (std::uint32_t c : counts) total += c;
     if (k < 1 || k > total) throw std::out_of_range("RankHistogram::locate: rank out of range");
-    std::size_t below = 0;
-    for (std::uint32_t b = 0; b < bucketCount; ++b) {
-        if (below + counts[b] >= k) return {b, k - below};
+    if (k <= counts[0]) return {bucketOf(0.0), k};
+    std::size_t below = counts[0];
+    for (std::size_t b = 1; b < counts.size(); ++b) {
+        if (below + counts[b] >= k) return {static_cast<std::uint32_t>(firstCounted + b - 1), k - below};
         below += counts[b];
     }
     throw std::logic_error("RankHistogram::locate: counts do not add up");

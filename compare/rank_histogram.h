@@ -12,21 +12,34 @@ namespace shadecheck::compare {
 // 11 exponent bits, 6 mantissa bits) name an ordered bucket of relative width 1/64. The
 // k-th smallest of N values is found in two passes: count values per bucket (pass 1),
 // find the bucket holding rank k, then collect only that bucket's values (pass 2) and
-// select within them. Memory is 512 KiB of counts plus one bucket's values, instead of
-// N doubles (66 MB for a 4K frame, which these VMs take 100+ ms to fault in). The result
-// is exact: the same value a sort of all N would give.
+// select within them. The result is exact: the same value a sort of all N would give.
+//
+// The values are differences of two finite floats, |t - r| in double: 0, or between the
+// smallest float step 2^-149 and twice the largest float, below 2^129. Only those
+// buckets are counted: 17,792 and one for 0, 71 KiB of counts instead of the 512 KiB
+// that every double would need, and a comparison keeps nine histograms (fresh memory
+// costs about 7 us per 4 KiB page here, PLATFORM_FACTS.md).
 class RankHistogram {
 public:
     RankHistogram();
 
-    // value >= 0 and finite. Inline: it runs once or twice per pixel.
+    // The bucket of a value (any double >= 0): its top 18 bits. Inline: it runs once or
+    // twice per pixel.
     static std::uint32_t bucketOf(double value) {
         return static_cast<std::uint32_t>(std::bit_cast<std::uint64_t>(value) >> 46);
     }
+    // The first and last buckets of nonzero float differences: 2^-149 has the biased
+    // exponent 1023 - 149 = 874, and every double below 2^129 one of at most 1151.
+    static constexpr std::uint32_t firstCounted = std::uint32_t{874} << 6;
+    static constexpr std::uint32_t lastCounted = (std::uint32_t{1151} << 6) | 63;
 
-    // One increment and nothing else: it runs once per pixel (a running total would put
-    // a dependency chain through memory into that loop; locate adds the counts instead).
-    void add(double value) { ++counts[bucketOf(value)]; }
+    // value: 0 or a nonzero difference of two finite floats (above). One increment and a
+    // select, nothing else: it runs once per pixel (a running total would put a
+    // dependency chain through memory into that loop; locate adds the counts instead).
+    void add(double value) {
+        const std::uint32_t bucket = bucketOf(value);
+        ++counts[bucket >= firstCounted ? bucket - firstCounted + 1 : 0];
+    }
 
     // Where rank k (1-based, 1 <= k <= number of values added) lies: its bucket, and its
     // rank among that bucket's values (1-based). Throws std::out_of_range for another k.
@@ -37,7 +50,8 @@ public:
     Position locate(std::size_t k) const;
 
 private:
-    std::vector<std::uint32_t> counts;  // N <= Frame::maxPixels = 2^25 fits
+    // [0]: the value 0; [1 + b - firstCounted]: bucket b. N <= Frame::maxPixels = 2^25 fits.
+    std::vector<std::uint32_t> counts;
 };
 
 // The rankInBucket-th smallest of values (pass 2's collection). values is reordered.

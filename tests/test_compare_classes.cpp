@@ -1,6 +1,9 @@
 // Tests of error by cause: interior, seam, edge, coverage and background pixels, per-class and
 // per-shading-term statistics, on synthetic render frames whose classes are known.
+#include <cstdint>
 #include <limits>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -297,6 +300,52 @@ TEST(CompareClasses, TheTextReportLeadsWithTheInterior) {
     EXPECT_LT(edge, overall);
     EXPECT_NE(text.find("max 0.0078125 @ (3, 3, G)"), std::string::npos) << text;
     EXPECT_NE(text.find("\n    diffuse: 190 pixels"), std::string::npos) << text;
+}
+
+// A frame of random ids over few objects and primitives, coverage with NaN and
+// half-covered values, depth with jumps, NaN and infinities (or no Z at all): what the
+// fast classifier must class exactly as the plain one does.
+Frame randomIds(int width, int height, std::uint32_t seed, bool withDepth) {
+    Frame f(width, height);
+    for (std::string_view c : {image::aov::coverage, image::aov::objectId, image::aov::primitiveId}) f.addChannel(std::string(c));
+    if (withDepth) f.addChannel(std::string(image::aov::depth));
+    const float special[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                             -std::numeric_limits<float>::infinity(), 0.0f, -0.0f, 0.5f};
+    auto next = [&seed] { return seed = seed * 1664525u + 1013904223u, seed >> 8; };
+    for (std::size_t i = 0; i < f.pixelCount(); ++i) {
+        // Runs of the same surface, as renders have, with changes now and then.
+        const bool change = next() % 5 == 0 || i == 0;
+        f.channel("A")[i] = change ? special[next() % 6] + (next() % 2) : (i > 0 ? f.channel("A")[i - 1] : 1.0f);
+        f.channel("objectID")[i] = change ? static_cast<float>(next() % 3) : f.channel("objectID")[i - 1];
+        f.channel("primID")[i] = next() % 4 == 0 ? static_cast<float>(next() % 5) : (i > 0 ? f.channel("primID")[i - 1] : 0.0f);
+        if (next() % 50 == 0) f.channel("primID")[i] = special[next() % 6];
+        if (withDepth) {
+            float z = 1.0f + static_cast<float>(next() % 100) * (next() % 3 == 0 ? 0.01f : 0.0001f);
+            if (next() % 40 == 0) z = special[next() % 6];
+            f.channel("Z")[i] = z;
+        }
+    }
+    return f;
+}
+
+TEST(ClassifyPixels, TheFastPathClassesEveryPixelAsThePlainOneDoes) {
+    const std::pair<int, int> sizes[] = {{1, 1}, {1, 7}, {7, 1}, {2, 2}, {17, 13}, {64, 3}, {33, 65}, {127, 31}};
+    std::uint32_t seed = 11;
+    for (const auto& [width, height] : sizes) {
+        for (bool withDepth : {false, true}) {
+            const Frame reference = randomIds(width, height, seed, withDepth);
+            const Frame test = randomIds(width, height, seed + 1, withDepth && seed % 3 != 0);  // some without Z
+            seed += 2;
+            for (SurfaceMatch match : {SurfaceMatch::sameMesh, SurfaceMatch::trueSurface}) {
+                const std::vector<PixelClass> fast = classifyPixels(reference, test, match);
+                const std::vector<PixelClass> plain = classifyPixelsPlain(reference, test, match);
+                EXPECT_EQ(fast, plain) << width << "x" << height << (withDepth ? " with Z" : "") << " match "
+                                       << static_cast<int>(match);
+                // Against itself too: the same frame is all interior, background and edges.
+                EXPECT_EQ(classifyPixels(reference, reference, match), classifyPixelsPlain(reference, reference, match));
+            }
+        }
+    }
 }
 
 }  // namespace

@@ -1,6 +1,11 @@
 // Tests of the artifact detectors (missed and smeared highlights, faceting) and of the
 // connected components under them, on synthetic render frames with known artifacts.
+#include <bit>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -8,6 +13,8 @@
 
 #include "compare/compare.h"
 #include "compare/components.h"
+#include "compare/detector.h"
+#include "compare/pixel_classes.h"
 #include "compare/metrics.h"
 #include "image/aov.h"
 #include "report/json_report.h"
@@ -383,6 +390,85 @@ TEST(CompareComponents, EightConnectedAndNumberedInScanOrder) {
                                           0, -1, -1, -1, 1,  //
                                           -1, -1, 2, -1, -1}));
     EXPECT_THROW(connectedComponents(mask, 4, 3), std::invalid_argument);
+}
+
+// Two Regions, every field, energies bit for bit.
+void expectSameRegions(const DetectorResult& a, const DetectorResult& b) {
+    ASSERT_EQ(a.regions.size(), b.regions.size());
+    for (std::size_t k = 0; k < a.regions.size(); ++k) {
+        const Region& x = a.regions[k];
+        const Region& y = b.regions[k];
+        EXPECT_EQ(std::tie(x.minX, x.minY, x.maxX, x.maxY, x.pixels), std::tie(y.minX, y.minY, y.maxX, y.maxY, y.pixels)) << k;
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(x.energyLost), std::bit_cast<std::uint64_t>(y.energyLost)) << x;
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(x.energyAdded), std::bit_cast<std::uint64_t>(y.energyAdded)) << x;
+        EXPECT_EQ(x.peakReferenceSpecular, y.peakReferenceSpecular) << x;
+        EXPECT_EQ(x.peakTestSpecular, y.peakTestSpecular) << x;
+        EXPECT_EQ(x.primitives, y.primitives) << x;
+    }
+    EXPECT_EQ(a.pixels, b.pixels);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.energyLost), std::bit_cast<std::uint64_t>(b.energyLost));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.energyAdded), std::bit_cast<std::uint64_t>(b.energyAdded));
+    EXPECT_EQ(a.ignoredRegions, b.ignoredRegions);
+    EXPECT_EQ(a.ignoredPixels, b.ignoredPixels);
+}
+
+// The highlight detectors keep whole components and report them without labelling the
+// kept ones again: that must be what the plain way, labelling their union, reports.
+TEST(CompareRegions, KeptComponentsAreTheRegionsOfTheirUnion) {
+    Frame reference = quadrants();
+    Frame test = quadrants();
+    std::uint32_t state = 5;
+    auto next = [&state] {
+        state = state * 1664525u + 1013904223u;
+        return state >> 8;
+    };
+    std::vector<std::uint8_t> mask(reference.pixelCount(), 0);
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        mask[i] = next() % 3 == 0;
+        for (std::string_view c : image::aov::specular) {
+            reference.channel(c)[i] = static_cast<float>(next() % 1000) / 999.0f;
+            test.channel(c)[i] = static_cast<float>(next() % 1000) / 999.0f;
+        }
+        if (next() % 11 == 0) reference.channel("A")[i] = 0.0f;  // background: no primitive
+    }
+    const std::vector<PixelClass> classes = classifyPixels(reference, test, SurfaceMatch::sameMesh);
+    const DetectorInput input = makeDetectorInput(reference, test, classes);
+    const Components components = connectedComponents(mask, 40, 40);
+    ASSERT_GT(components.count, 20);
+    std::vector<std::uint8_t> kept(static_cast<std::size_t>(components.count));
+    for (std::uint8_t& k : kept) k = next() % 2;
+    std::vector<std::uint8_t> keptMask(mask.size(), 0);
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        keptMask[i] = components.labels[i] >= 0 && kept[static_cast<std::size_t>(components.labels[i])];
+    }
+    DetectorOptions options;
+    options.minRegionPixels = 3;
+    expectSameRegions(regionsOf(components, kept, input, options, input.referenceSpecular, input.testSpecular),
+                      regionsOf(keptMask, input, options));
+    EXPECT_THROW(regionsOf(components, std::vector<std::uint8_t>(1), input, options, input.referenceSpecular,
+                           input.testSpecular),
+                 std::invalid_argument);
+}
+
+// The luminance the detectors read is computed where it is read: the same doubles as
+// specularLuminance of the planes, NaN and infinities included.
+TEST(CompareRegions, LuminanceIsSpecularLuminanceOfThePlanes) {
+    Frame f = quadrants();
+    const float values[] = {0.0f, -0.0f, 0.25f, 1e30f, -3.0f, std::numeric_limits<float>::quiet_NaN(),
+                            std::numeric_limits<float>::infinity(), std::numeric_limits<float>::denorm_min()};
+    for (std::size_t i = 0; i < f.pixelCount(); ++i) {
+        set(f, "specular.R", static_cast<int>(i % 40), static_cast<int>(i / 40), values[i % 8]);
+        set(f, "specular.G", static_cast<int>(i % 40), static_cast<int>(i / 40), values[(i / 8) % 8]);
+        set(f, "specular.B", static_cast<int>(i % 40), static_cast<int>(i / 40), values[(i / 64) % 8]);
+    }
+    const Luminance y(f, image::aov::specular);
+    ASSERT_EQ(y.size(), f.pixelCount());
+    for (std::size_t i = 0; i < f.pixelCount(); ++i) {
+        const double plain =
+            specularLuminance(f.channel("specular.R")[i], f.channel("specular.G")[i], f.channel("specular.B")[i]);
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(y[i]), std::bit_cast<std::uint64_t>(plain)) << i;
+    }
+    EXPECT_TRUE(Luminance(image::Frame(2, 2), image::aov::specular).empty());
 }
 
 void setDiffuse(Frame& frame, int x, int y, float value) {

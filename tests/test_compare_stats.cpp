@@ -2,12 +2,15 @@
 // gate metrics and reports, on small synthetic frames whose figures are known exactly.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -724,6 +727,106 @@ TEST(CompareReadPair, ReadsBothAndReportsTheReferencesErrorFirst) {
     EXPECT_EQ(errorOf(missing, alsoMissing), missing.string());  // both bad: the reference's
     std::filesystem::remove(a);
     std::filesystem::remove(b);
+}
+
+// Every figure of two ErrorStats, bit for bit.
+void expectSameStats(const ErrorStats& a, const ErrorStats& b, const std::string& where) {
+    auto same = [](const std::optional<double>& x, const std::optional<double>& y) {
+        return x.has_value() == y.has_value() && (!x || std::bit_cast<std::uint64_t>(*x) == std::bit_cast<std::uint64_t>(*y));
+    };
+    EXPECT_EQ(a.pixels, b.pixels) << where;
+    EXPECT_EQ(a.nonFinitePixels, b.nonFinitePixels) << where;
+    EXPECT_TRUE(same(a.mean, b.mean) && same(a.rms, b.rms) && same(a.psnr, b.psnr) && same(a.peak, b.peak) &&
+                same(a.p99, b.p99) && same(a.warnPercent, b.warnPercent) && same(a.failPercent, b.failPercent))
+        << where << ": " << a << " against " << b;
+    EXPECT_EQ(a.warnPixels, b.warnPixels) << where;
+    EXPECT_EQ(a.failPixels, b.failPixels) << where;
+    ASSERT_EQ(a.max.has_value(), b.max.has_value()) << where;
+    if (a.max) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(a.max->error), std::bit_cast<std::uint64_t>(b.max->error)) << where;
+        EXPECT_EQ(a.max->x, b.max->x) << where;
+        EXPECT_EQ(a.max->y, b.max->y) << where;
+        EXPECT_EQ(a.max->channel, b.max->channel) << where;
+    }
+    ASSERT_EQ(a.firstNonFinite.has_value(), b.firstNonFinite.has_value()) << where;
+    if (a.firstNonFinite) {
+        EXPECT_EQ(a.firstNonFinite->x, b.firstNonFinite->x) << where;
+        EXPECT_EQ(a.firstNonFinite->y, b.firstNonFinite->y) << where;
+    }
+}
+
+// measureClass measures one class alone: every figure must be that class's figure of
+// measureByClass, on frames with NaN, infinities, empty classes and sizes that fill no
+// block or tile evenly, for any thread count.
+TEST(CompareStats, MeasureClassIsMeasureByClassOfThatClass) {
+    const std::pair<int, int> sizes[] = {{1, 1}, {3, 1}, {17, 13}, {257, 3}, {700, 400}};
+    std::uint32_t state = 99;
+    auto next = [&state] {
+        state = state * 1664525u + 1013904223u;
+        return state >> 8;
+    };
+    for (const auto& [width, height] : sizes) {
+        Frame ref(width, height);
+        Frame test(width, height);
+        for (const char* c : {"R", "G", "B"}) {
+            std::span<float> a = ref.addChannel(c);
+            std::span<float> b = test.addChannel(c);
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                a[i] = static_cast<float>(next()) / 16777216.0f;
+                b[i] = next() % 3 == 0 ? a[i] : a[i] + std::ldexp(static_cast<float>(next() % 1000), -int(next() % 30));
+                if (next() % 97 == 0) b[i] = next() % 2 ? nan : std::numeric_limits<float>::infinity();
+            }
+        }
+        // Classes in runs, seam never used: an empty class.
+        std::vector<PixelClass> classes(ref.pixelCount());
+        PixelClass current = PixelClass::interior;
+        for (PixelClass& c : classes) {
+            if (next() % 7 == 0) current = static_cast<PixelClass>(next() % 4);
+            c = current;
+        }
+        const ChannelPlanes planes = planesOf(ref, test, {"R", "G", "B"});
+        Thresholds thresholds;
+        thresholds.warn = 1e-4;
+        thresholds.fail = 1e-3;
+        thresholds.failRelative = width % 2 ? 0.0 : 0.01;
+        const auto all = measureByClass(planes, thresholds, classes, 1);
+        for (unsigned threads : {1u, 2u, 3u}) {
+            for (std::size_t c = 0; c < pixelClassCount; ++c) {
+                const auto of = static_cast<PixelClass>(c);
+                expectSameStats(measureClass(planes, thresholds, classes, of, threads), all[c],
+                                std::to_string(width) + "x" + std::to_string(height) + " " + std::string(toString(of)) +
+                                    ", " + std::to_string(threads) + " threads");
+            }
+        }
+    }
+}
+
+// The histogram counts only the buckets a float difference can reach: its ends (the
+// smallest step 2^-149, twice the largest float) must still be ranked as a sort ranks them.
+TEST(CompareStats, P99AtTheEndsOfTheFloatRangeIsTheSortsValue) {
+    const float tiny = std::numeric_limits<float>::denorm_min();
+    const float huge = std::numeric_limits<float>::max();
+    for (float step : {tiny, 3 * tiny, huge}) {
+        Frame ref = flat(10, 10, 0.0f, {"R"});
+        Frame test = flat(10, 10, 0.0f, {"R"});
+        std::span<float> r = ref.channel("R");
+        std::span<float> t = test.channel("R");
+        std::vector<double> errors;
+        for (std::size_t i = 0; i < r.size(); ++i) {
+            // Mostly 0, some steps of `step`, some differences of twice it (-huge to huge).
+            if (i % 3 == 0) t[i] = step;
+            if (i % 7 == 0) {
+                r[i] = -step;
+                t[i] = step;
+            }
+            errors.push_back(std::fabs(static_cast<double>(t[i]) - static_cast<double>(r[i])));
+        }
+        std::sort(errors.begin(), errors.end());
+        const ErrorStats s = compare(ref, test).overall;
+        ASSERT_TRUE(s.p99) << s;
+        EXPECT_EQ(*s.p99, errors[(99 * errors.size() + 99) / 100 - 1]) << step;
+        EXPECT_EQ(s.max->error, 2.0 * static_cast<double>(step));
+    }
 }
 
 TEST(CompareReports, DeterministicResultsForAnyThreadCount) {

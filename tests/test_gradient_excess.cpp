@@ -1,10 +1,13 @@
 // The error beyond what the picture explains (compare/gradient_excess.h): the slope of the
 // reference and, with CompareOptions::specularRelativeError, a share of each pixel's own
 // specular term.
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -86,6 +89,33 @@ TEST(SpecularAllowance, ComesFromTheReferenceNotTheTest) {
     Frame test = flatSurface(0.9f);
     addToColor(test, 4, 4, 2e-4f);
     EXPECT_GT(interiorExcess(reference, test, 1e-2), 1.9e-4);
+}
+
+// The allowance computed in place gives the floats of the plain plane, and so the same
+// excess, for terms that are zero, negative, tiny, huge, NaN or infinite.
+TEST(SpecularAllowance, InPlaceIsThePlanesFloatsBitForBit) {
+    Frame reference = flatSurface(0.0f);
+    Frame test = flatSurface(0.0f);
+    const float values[] = {0.0f, -0.5f, 0.25f, 3e38f, std::numeric_limits<float>::denorm_min(),
+                            std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 1.0f};
+    for (std::size_t i = 0; i < reference.pixelCount(); ++i) {
+        reference.channel("specular.R")[i] = values[i % 8];
+        reference.channel("specular.G")[i] = values[(i / 8) % 8];
+        reference.channel("specular.B")[i] = values[(i + 3) % 8];
+        for (std::string_view c : image::aov::color) test.channel(c)[i] = 0.5f + 1e-3f * static_cast<float>(i % 5);
+    }
+    for (double relativeError : {0.0, 1e-7, 0.5}) {
+        const std::vector<float> plane = specularAllowance(reference, relativeError);
+        const SpecularAllowance inPlace(reference, relativeError);
+        ASSERT_EQ(inPlace.empty(), plane.empty()) << relativeError;
+        for (std::size_t i = 0; i < plane.size(); ++i) {
+            EXPECT_EQ(std::bit_cast<std::uint32_t>(inPlace[i]), std::bit_cast<std::uint32_t>(plane[i])) << i;
+        }
+        const std::vector<PixelClass> classes = classifyPixels(reference, test, SurfaceMatch::sameMesh);
+        const ChannelPlanes planes = planesOf(reference, test, {"R", "G", "B"});
+        EXPECT_EQ(largestExcess(planes, classes, PixelClass::interior, {}, inPlace),
+                  largestExcess(planes, classes, PixelClass::interior, {}, plane));
+    }
 }
 
 TEST(SpecularAllowance, ANegativeOrNonFiniteShareIsRejected) {
