@@ -104,7 +104,7 @@ struct BareTotals {
     double ms = 0, drawMs = 0, cpuMs = 0;
 };
 
-void frameBeside(benchmark::State& state, const scenes::Scene& scene, scenes::ShadingMode mode) {
+void frameBeside(benchmark::State& state, const std::string& name, const scenes::Scene& scene, scenes::ShadingMode mode) {
     raster::RasterRenderer& r = renderer();
     auto newFrame = [&] { return shadecheck::image::aov::makeRenderFrame(scene.width, scene.height); };
     shadecheck::image::Frame frame = newFrame();
@@ -154,7 +154,7 @@ void frameBeside(benchmark::State& state, const scenes::Scene& scene, scenes::Sh
         state.counters["ratio" + suffix] = frameMs / bare.ms;
         state.counters["draw_ratio" + suffix] = drawMs / bare.drawMs;
         state.counters["cpu_ratio" + suffix] = cpuMs / bare.cpuMs;
-        TargetRow& row = targetRows[state.name()];
+        TargetRow& row = targetRows[name];
         if (bare.kind == raster::ProgramKind::baselinePhongInputs) row.ratioInputs = frameMs / bare.ms;
         if (bare.kind == raster::ProgramKind::baseline) row.ratio = frameMs / bare.ms;
     }
@@ -163,8 +163,12 @@ void frameBeside(benchmark::State& state, const scenes::Scene& scene, scenes::Sh
     state.counters["triangles"] = static_cast<double>(scene.triangleCount());
 }
 
-void lecture(benchmark::State& state, scenes::ShadingMode mode) { frameBeside(state, lectureScene(), mode); }
-void sphere(benchmark::State& state, scenes::ShadingMode mode) { frameBeside(state, millionTriangleSphere(), mode); }
+void lecture(benchmark::State& state, scenes::ShadingMode mode) {
+    frameBeside(state, "lecture/" + std::string(scenes::toString(mode)), lectureScene(), mode);
+}
+void sphere(benchmark::State& state, scenes::ShadingMode mode) {
+    frameBeside(state, "sphere/" + std::string(scenes::toString(mode)), millionTriangleSphere(), mode);
+}
 
 }  // namespace
 
