@@ -52,6 +52,8 @@ find_package(embree 3 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# image/exr_io.cpp inflates ZIP chunks with libdeflate: 2-3x zlib's speed on whole buffers.
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 include(scripts/embed_text.cmake)
 include(scripts/include_roots.cmake)

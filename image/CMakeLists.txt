@@ -16,7 +16,8 @@ add_library(image STATIC
 )
 shadecheck_include_root(TARGET image COMPONENT image)
 target_link_libraries(image PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
-target_link_libraries(image PRIVATE OpenEXR::OpenEXRCore ZLIB::ZLIB)  # exr_io.cpp: scanline files through OpenEXRCore
+# exr_io.cpp: scanline files through OpenEXRCore, their ZIP chunks inflated by libdeflate
+target_link_libraries(image PRIVATE OpenEXR::OpenEXRCore PkgConfig::LIBDEFLATE)
 
 # The build's facts for the provenance record (provenance.cpp), regenerated at every
 # build so that the commit is current (scripts/build_facts.cmake). The flags are those

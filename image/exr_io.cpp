@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <new>
 #include <optional>
 #include <stdexcept>
@@ -27,8 +28,8 @@
 #include <ImfOutputFile.h>
 #include <ImfStdIO.h>
 #include <ImfStringAttribute.h>
+#include <libdeflate.h>
 #include <openexr.h>
-#include <zlib.h>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -345,9 +346,12 @@ private:
     exr_context_t context = nullptr;
 };
 
-// ZIP and ZIPS chunks, undone as OpenEXRCore undoes them (zlib's uncompress, then
-// OpenEXR's byte predictor, then the interleave of the two halves; ImfZip.cpp and Core's
-// internal_zip.c). Ours because of the predictor: Core runs it one byte at a time
+// ZIP and ZIPS chunks, undone as OpenEXRCore undoes them (inflate of the zlib stream,
+// then OpenEXR's byte predictor, then the interleave of the two halves; ImfZip.cpp and
+// Core's internal_zip.c). The inflate is libdeflate's, which decodes a whole buffer at
+// 2-3 times zlib's speed (inflate dominated a 4K ZIP comparison); the bytes are the
+// same, as for any correct inflate, and the tests hold the frames to OpenEXR's own
+// InputFile bit for bit. Ours because of the predictor: Core runs it one byte at a time
 // through a loop-carried dependency, about 2 cycles a byte, 100 ms of a 4K RGB float
 // frame here; as a running sum 16 bytes at a time it takes a fifth of that. The bytes
 // are the same: integer arithmetic modulo 256.
@@ -394,8 +398,13 @@ void interleavePairs(std::uint8_t* out, const std::uint8_t* first, const std::ui
 // channels are all FLOAT, read on a little-endian machine: a chunk's bytes are then
 // exactly our floats, row by row and channel by channel, and writing them in place
 // saves Core's copy (about 20 ms of CPU per 4K RGB file here).
+struct FreeDecompressor {
+    void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
+};
+
 struct ZipTarget {
-    std::vector<std::uint8_t> scratch;  // zlib's output
+    std::vector<std::uint8_t> scratch;  // the inflated chunk
+    std::unique_ptr<libdeflate_decompressor, FreeDecompressor> inflater;  // made at the first chunk
     bool direct = false;
     std::span<float* const> planes;     // direct only, like the fields below
     std::size_t width = 0;
@@ -445,11 +454,12 @@ exr_result_t undoZip(exr_decode_pipeline_t* pipeline) {
     } catch (const std::bad_alloc&) {
         return EXR_ERR_OUT_OF_MEMORY;  // no exception may cross Core's C frames
     }
-    uLongf size = unpacked;
-    int status = uncompress(scratch.data(), &size, in, static_cast<uLong>(packed));
-    if (status != Z_OK || size != unpacked) {
-        return status == Z_MEM_ERROR ? EXR_ERR_OUT_OF_MEMORY : EXR_ERR_CORRUPT_CHUNK;
-    }
+    if (!target.inflater) target.inflater.reset(libdeflate_alloc_decompressor());
+    if (!target.inflater) return EXR_ERR_OUT_OF_MEMORY;
+    std::size_t size = 0;
+    const libdeflate_result status =
+        libdeflate_zlib_decompress(target.inflater.get(), in, packed, scratch.data(), unpacked, &size);
+    if (status != LIBDEFLATE_SUCCESS || size != unpacked) return EXR_ERR_CORRUPT_CHUNK;
     undoZipPredictor(scratch.data(), unpacked);
     // The first half holds the even bytes, the second the odd ones; with an odd count
     // the first half has the extra (last) byte.
