@@ -5,13 +5,15 @@
 #include <span>
 #include <vector>
 
+#include "compare/pixel_buffer.h"
+
 namespace shadecheck::compare {
 
 struct Components {
     // Row-major, one per pixel: -1 where the mask is 0, else the component's number.
     // Components are numbered 0, 1, ... in scan order of their first pixel (row by row
     // from the top), so the numbering is deterministic.
-    std::vector<int> labels;
+    PixelBuffer<int> labels;
     int count = 0;
 };
 

@@ -14,7 +14,7 @@ namespace {
 // `absent` carries less than the ratio of their specular energy.
 DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& options,
                             const Luminance& present, const Luminance& absent) {
-    std::vector<std::uint8_t> highlight(present.size(), 0);
+    PixelBuffer<std::uint8_t> highlight(present.size(), 0);
     for (std::size_t i = 0; i < highlight.size(); ++i) {
         highlight[i] = input.eligible(i) && present[i] >= options.highlightThreshold;
     }

@@ -24,7 +24,7 @@ DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& op
     const int width = input.reference.width();
     const int height = input.reference.height();
     const std::span<const float> object = input.reference.channel(image::aov::objectId);
-    std::vector<std::uint8_t> flagged(present.size(), 0);
+    PixelBuffer<std::uint8_t> flagged(present.size(), 0);
     // One object at a time: a pool on the floor and a brighter patch on the teapot beside
     // it are two sets, each with its own maximum.
     std::set<float> objects;
@@ -37,7 +37,7 @@ DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& op
     }
     for (float id : objects) {
         auto onObject = [&](std::size_t i) { return input.eligible(i) && object[i] == id; };
-        std::vector<std::uint8_t> candidate(present.size(), 0);
+        PixelBuffer<std::uint8_t> candidate(present.size(), 0);
         for (std::size_t i = 0; i < candidate.size(); ++i) {
             candidate[i] = onObject(i) && present[i] - absent[i] >= options.poolThreshold;
         }
@@ -88,7 +88,7 @@ DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& op
 DetectorResult detectColorChange(const DetectorInput& input, const DetectorOptions& options, bool darker) {
     const Luminance reference(input.reference, image::aov::color);
     const Luminance test(input.test, image::aov::color);
-    std::vector<std::uint8_t> flagged(reference.size(), 0);
+    PixelBuffer<std::uint8_t> flagged(reference.size(), 0);
     for (std::size_t i = 0; i < flagged.size(); ++i) {
         const double change = darker ? test[i] - reference[i] : reference[i] - test[i];
         flagged[i] = input.eligible(i) && change >= options.effectThreshold;

@@ -386,7 +386,7 @@ TEST(CompareComponents, EightConnectedAndNumberedInScanOrder) {
                                             0, 0, 1, 0, 0};
     Components c = connectedComponents(mask, 5, 3);
     EXPECT_EQ(c.count, 3);
-    EXPECT_EQ(c.labels, (std::vector<int>{-1, 0, -1, -1, 1,  //
+    EXPECT_EQ(std::vector<int>(c.labels.begin(), c.labels.end()), (std::vector<int>{-1, 0, -1, -1, 1,  //
                                           0, -1, -1, -1, 1,  //
                                           -1, -1, 2, -1, -1}));
     EXPECT_THROW(connectedComponents(mask, 4, 3), std::invalid_argument);
