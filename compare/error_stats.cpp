@@ -241,6 +241,7 @@ void sumRun(Sums& sums, const Planes<Fixed>& p, std::size_t begin, std::size_t e
         sum.assign(channels, 0.0);
         sumSquares.assign(channels, 0.0);
     }
+    std::size_t zeros = 0;  // counted here, not in the histogram (RankHistogram::addZeros)
     for (std::size_t i = begin; i < end; ++i) {
         if (!p.finite(i)) continue;
         double pixelError = 0.0;
@@ -250,8 +251,10 @@ void sumRun(Sums& sums, const Planes<Fixed>& p, std::size_t begin, std::size_t e
             sumSquares[c] += d * d;
             pixelError = std::max(pixelError, d);
         }
-        sums.errors.add(pixelError);
+        if (pixelError == 0.0) ++zeros;
+        else sums.errors.add(pixelError);
     }
+    sums.errors.addZeros(zeros);
     for (std::size_t c = 0; c < channels; ++c) {
         sums.sum[c] += sum[c];
         sums.sumSquares[c] += sumSquares[c];

@@ -25,6 +25,18 @@ std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<c
         for (int x = 0; x < width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * width + x;
             if (classes[i] != of || (!judged.empty() && !judged[i])) continue;
+            // The neighbours on a surface, found once for every channel (maxima do not
+            // depend on the order they are taken in).
+            std::array<std::size_t, 8> neighbours;
+            std::size_t count = 0;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+                    const std::size_t j = static_cast<std::size_t>(ny) * width + nx;
+                    if (onSurface(classes[j])) neighbours[count++] = j;
+                }
+            }
             double error = 0.0;
             double step = 0.0;
             for (std::size_t c = 0; c < planes.names.size(); ++c) {
@@ -32,15 +44,9 @@ std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<c
                 const double t = planes.test[c][i];
                 if (!std::isfinite(r) || !std::isfinite(t)) return std::nullopt;
                 error = std::max(error, std::fabs(t - r));
-                for (int dy = -1; dy <= 1; ++dy) {
-                    for (int dx = -1; dx <= 1; ++dx) {
-                        const int nx = x + dx, ny = y + dy;
-                        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
-                        const std::size_t j = static_cast<std::size_t>(ny) * width + nx;
-                        if (!onSurface(classes[j])) continue;
-                        const double neighbour = planes.reference[c][j];
-                        if (std::isfinite(neighbour)) step = std::max(step, std::fabs(neighbour - r));
-                    }
+                for (std::size_t k = 0; k < count; ++k) {
+                    const double neighbour = planes.reference[c][neighbours[k]];
+                    if (std::isfinite(neighbour)) step = std::max(step, std::fabs(neighbour - r));
                 }
             }
             const double own = allowance.empty() ? 0.0 : allowance[i];

@@ -40,6 +40,9 @@ public:
         const std::uint32_t bucket = bucketOf(value);
         ++counts[bucket >= firstCounted ? bucket - firstCounted + 1 : 0];
     }
+    // `count` values 0 at once: a frame's background is a long run of them, whose
+    // increments of one counter would form a chain through memory.
+    void addZeros(std::size_t count) { counts[0] += static_cast<std::uint32_t>(count); }
 
     // Where rank k (1-based, 1 <= k <= number of values added) lies: its bucket, and its
     // rank among that bucket's values (1-based). Throws std::out_of_range for another k.
