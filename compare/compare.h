@@ -51,12 +51,12 @@ Result compare(const image::Frame& reference, const image::Frame& test,
                const CompareOptions& options = {});
 
 // What compare() allocates per pixel beside the two frames, at its peak, for a caller's
-// memory budget: with explain, the detectors' luminance planes (DetectorInput: four
-// doubles), a light-pool detector's two more, its masks, component labels (int) and
-// flood-fill stack (size_t), and the Result's pixel class byte (its only per-pixel part,
-// resultBytesPerPixel); statistics alone need no per-pixel memory.
+// memory budget: with explain, a light-pool detector's two masks, its component labels
+// (int) and flood-fill stack (size_t), and the Result's pixel class byte (its only
+// per-pixel part, resultBytesPerPixel); the detectors read luminance from the frames'
+// planes (detector.h, Luminance), and statistics alone need no per-pixel memory.
 inline constexpr std::size_t workingBytesPerPixel(bool explain) {
-    return explain ? 6 * sizeof(double) + 2 + sizeof(int) + sizeof(std::size_t) + 1 : 0;
+    return explain ? 2 + sizeof(int) + sizeof(std::size_t) + 1 : 0;
 }
 inline constexpr std::size_t resultBytesPerPixel = sizeof(PixelClass);
 
