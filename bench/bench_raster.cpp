@@ -91,6 +91,7 @@ double processCpuMs() {
 // The target row: ratio_inputs, and the plain ratio beside it, per benchmark.
 struct TargetRow {
     double ratioInputs = 0.0;
+    double cpuRatioInputs = 0.0;  // the same of CPU time, steadier on a shared machine
     double ratio = 0.0;
 };
 std::map<std::string, TargetRow> targetRows;
@@ -155,7 +156,10 @@ void frameBeside(benchmark::State& state, const std::string& name, const scenes:
         state.counters["draw_ratio" + suffix] = drawMs / bare.drawMs;
         state.counters["cpu_ratio" + suffix] = cpuMs / bare.cpuMs;
         TargetRow& row = targetRows[name];
-        if (bare.kind == raster::ProgramKind::baselinePhongInputs) row.ratioInputs = frameMs / bare.ms;
+        if (bare.kind == raster::ProgramKind::baselinePhongInputs) {
+            row.ratioInputs = frameMs / bare.ms;
+            row.cpuRatioInputs = cpuMs / bare.cpuMs;
+        }
         if (bare.kind == raster::ProgramKind::baseline) row.ratio = frameMs / bare.ms;
     }
     state.counters["upload_ms"] = uploadMs / n;
@@ -188,8 +192,9 @@ int main(int argc, char** argv) {
                 "beside it, its extra being llvmpipe's per-triangle varying setup\n",
                 ratioInputsTarget);
     for (const auto& [name, row] : targetRows) {
-        std::printf("  %-24s ratio_inputs %5.2f %-6s ratio %5.2f\n", name.c_str(), row.ratioInputs,
-                    row.ratioInputs <= ratioInputsTarget ? "(met)" : "(OVER)", row.ratio);
+        std::printf("  %-24s ratio_inputs %5.2f %-6s ratio %5.2f   cpu_ratio_inputs %5.2f\n", name.c_str(),
+                    row.ratioInputs, row.ratioInputs <= ratioInputsTarget ? "(met)" : "(OVER)", row.ratio,
+                    row.cpuRatioInputs);
     }
     return 0;
 }

@@ -87,9 +87,16 @@ struct SurfacePlanes {
           primitive(frame.channel(image::aov::primitiveId).data()),
           depth(frame.hasChannel(image::aov::depth) ? frame.channel(image::aov::depth).data() : nullptr) {}
 
+    // The ids are loaded whatever the coverage, so that the selects need no branch.
     bool covered(std::size_t i) const { return coverage[i] >= 0.5f; }  // NaN: uncovered
-    float objectAt(std::size_t i) const { return covered(i) ? object[i] : image::aov::noId; }
-    float primitiveAt(std::size_t i) const { return covered(i) ? primitive[i] : image::aov::noId; }
+    float objectAt(std::size_t i) const {
+        const float id = object[i];
+        return covered(i) ? id : image::aov::noId;
+    }
+    float primitiveAt(std::size_t i) const {
+        const float id = primitive[i];
+        return covered(i) ? id : image::aov::noId;
+    }
 
     // !Surfaces::sameSurface(a, b), without branches so that the row loops below
     // vectorize: bitwise | and & on bools evaluate every operand.
@@ -98,8 +105,9 @@ struct SurfacePlanes {
         const bool ca = covered(a);
         bool result = (ca != covered(b)) | (objectAt(a) != objectAt(b));
         if constexpr (HasDepth) {
-            const float near = std::min(depth[a], depth[b]);
-            result |= ca & (std::fabs(depth[a] - depth[b]) > depthJump * near);
+            const float da = depth[a], db = depth[b];
+            const float near = db < da ? db : da;  // std::min(da, db), NaN included
+            result |= ca & (std::fabs(da - db) > depthJump * near);
         }
         return result;
     }
@@ -136,6 +144,26 @@ void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t heigh
             here[x] |= down[x] | downRight[x] | downLeft[x - 1];
             next[x] |= down[x] | downRight[x - 1] | downLeft[x];
         }
+    }
+}
+
+// out[i] = the class of pixel i (classifyPixelsPlain's chain of tests), with `split`
+// the surface test that tells interior from `splitClass` (seam or edge). out may hold
+// what split reads at i.
+template <typename Split>
+void decideClasses(const SurfacePlanes& ref, const SurfacePlanes& tst, PixelClass splitClass, std::size_t pixels,
+                   Split split, std::uint8_t* out) {
+    const auto background = static_cast<std::uint8_t>(PixelClass::background);
+    const auto coverage = static_cast<std::uint8_t>(PixelClass::coverage);
+    const auto interior = static_cast<std::uint8_t>(PixelClass::interior);
+    const auto other = static_cast<std::uint8_t>(splitClass);
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const bool refCovered = ref.covered(i);
+        const bool testCovered = tst.covered(i);
+        const bool neither = !refCovered & !testCovered;
+        const bool differ = (refCovered != testCovered) | (ref.objectAt(i) != tst.objectAt(i));
+        const std::uint8_t inner = split(i) ? other : interior;
+        out[i] = neither ? background : differ ? coverage : inner;
     }
 }
 
@@ -217,19 +245,12 @@ std::vector<PixelClass> classifyPixels(const image::Frame& reference, const imag
         markBoundaries(ref, width, height, mark);
         markBoundaries(tst, width, height, mark);
     }
-    for (std::size_t i = 0; i < classes.size(); ++i) {
-        const bool refCovered = ref.covered(i);
-        PixelClass c;
-        if (!refCovered && !tst.covered(i)) {
-            c = PixelClass::background;
-        } else if (refCovered != tst.covered(i) || ref.objectAt(i) != tst.objectAt(i)) {
-            c = PixelClass::coverage;
-        } else if (match == SurfaceMatch::sameMesh) {
-            c = ref.primitiveAt(i) == tst.primitiveAt(i) ? PixelClass::interior : PixelClass::seam;
-        } else {
-            c = mark[i] ? PixelClass::edge : PixelClass::interior;
-        }
-        classes[i] = c;
+    if (match == SurfaceMatch::sameMesh) {
+        decideClasses(ref, tst, PixelClass::seam, classes.size(), [&](std::size_t i) {
+            return ref.primitiveAt(i) != tst.primitiveAt(i);
+        }, mark);
+    } else {
+        decideClasses(ref, tst, PixelClass::edge, classes.size(), [&](std::size_t i) { return mark[i] != 0; }, mark);
     }
     return classes;
 }
