@@ -1,6 +1,7 @@
 #include "compare/gradient_excess.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -12,10 +13,10 @@ namespace {
 
 bool onSurface(PixelClass c) { return c == PixelClass::interior || c == PixelClass::edge || c == PixelClass::seam; }
 
-}  // namespace
-
-std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
-                                    std::span<const std::uint8_t> judged, std::span<const float> allowance) {
+// Allowance: std::span<const float> or SpecularAllowance, the same values either way.
+template <typename Allowance>
+std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+                                        std::span<const std::uint8_t> judged, const Allowance& allowance) {
     const double fraction = interiorSlopeFraction;
     const int width = planes.width;
     const int height = planes.height;
@@ -24,6 +25,18 @@ std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const
         for (int x = 0; x < width; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * width + x;
             if (classes[i] != of || (!judged.empty() && !judged[i])) continue;
+            // The neighbours on a surface, found once for every channel (maxima do not
+            // depend on the order they are taken in).
+            std::array<std::size_t, 8> neighbours;
+            std::size_t count = 0;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+                    const std::size_t j = static_cast<std::size_t>(ny) * width + nx;
+                    if (onSurface(classes[j])) neighbours[count++] = j;
+                }
+            }
             double error = 0.0;
             double step = 0.0;
             for (std::size_t c = 0; c < planes.names.size(); ++c) {
@@ -31,15 +44,9 @@ std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const
                 const double t = planes.test[c][i];
                 if (!std::isfinite(r) || !std::isfinite(t)) return std::nullopt;
                 error = std::max(error, std::fabs(t - r));
-                for (int dy = -1; dy <= 1; ++dy) {
-                    for (int dx = -1; dx <= 1; ++dx) {
-                        const int nx = x + dx, ny = y + dy;
-                        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
-                        const std::size_t j = static_cast<std::size_t>(ny) * width + nx;
-                        if (!onSurface(classes[j])) continue;
-                        const double neighbour = planes.reference[c][j];
-                        if (std::isfinite(neighbour)) step = std::max(step, std::fabs(neighbour - r));
-                    }
+                for (std::size_t k = 0; k < count; ++k) {
+                    const double neighbour = planes.reference[c][neighbours[k]];
+                    if (std::isfinite(neighbour)) step = std::max(step, std::fabs(neighbour - r));
                 }
             }
             const double own = allowance.empty() ? 0.0 : allowance[i];
@@ -47,6 +54,29 @@ std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const
         }
     }
     return largest;
+}
+
+}  // namespace
+
+std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+                                    std::span<const std::uint8_t> judged, std::span<const float> allowance) {
+    return largestExcessWith(planes, classes, of, judged, allowance);
+}
+
+std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+                                    std::span<const std::uint8_t> judged, const SpecularAllowance& allowance) {
+    return largestExcessWith(planes, classes, of, judged, allowance);
+}
+
+SpecularAllowance::SpecularAllowance(const image::Frame& reference, double relativeError)
+    : relativeError(relativeError) {
+    if (relativeError <= 0.0) return;
+    for (std::string_view c : image::aov::specular) {
+        if (!reference.hasChannel(c)) return;
+    }
+    r = reference.channel(image::aov::specular[0]);
+    g = reference.channel(image::aov::specular[1]);
+    b = reference.channel(image::aov::specular[2]);
 }
 
 std::vector<float> specularAllowance(const image::Frame& reference, double relativeError) {
@@ -76,12 +106,17 @@ std::vector<std::uint8_t> continuousSeams(const image::Frame& reference, const i
         auto shading = frame->metadata().find(std::string(image::aov::shadingKey));
         if (shading != frame->metadata().end() && shading->second == "flat") return {};
     }
+    std::array<std::span<const float>, 3> referenceNormal, testNormal;
+    for (std::size_t c = 0; c < 3; ++c) {
+        referenceNormal[c] = reference.channel(image::aov::normal[c]);
+        testNormal[c] = test.channel(image::aov::normal[c]);
+    }
     std::vector<std::uint8_t> continuous(classes.size(), 0);
     for (std::size_t i = 0; i < classes.size(); ++i) {
         if (classes[i] != PixelClass::seam) continue;
         bool close = true;
-        for (std::string_view n : image::aov::normal) {
-            close &= std::fabs(test.channel(n)[i] - reference.channel(n)[i]) <= continuousNormal;  // NaN: not close
+        for (std::size_t c = 0; c < 3; ++c) {
+            close &= std::fabs(testNormal[c][i] - referenceNormal[c][i]) <= continuousNormal;  // NaN: not close
         }
         continuous[i] = close;
     }

@@ -64,6 +64,114 @@ bool onBoundary(const Surfaces& s, int x, int y, int width, int height) {
     return false;
 }
 
+void checkClassifiable(const image::Frame& reference, const image::Frame& test) {
+    if (reference.width() != test.width() || reference.height() != test.height()) {
+        throw std::invalid_argument("classifyPixels: frames differ in size");
+    }
+    if (!canClassify(reference, test)) {
+        throw std::invalid_argument("classifyPixels: both frames need A, objectID and primID");
+    }
+}
+
+// One frame's id planes read in place: what Surfaces holds, without its copies (fresh
+// memory is slow here, PLATFORM_FACTS.md: the copies cost more than the classification).
+struct SurfacePlanes {
+    const float* coverage;
+    const float* object;
+    const float* primitive;
+    const float* depth;  // nullptr: the frame has no Z
+
+    explicit SurfacePlanes(const image::Frame& frame)
+        : coverage(frame.channel(image::aov::coverage).data()),
+          object(frame.channel(image::aov::objectId).data()),
+          primitive(frame.channel(image::aov::primitiveId).data()),
+          depth(frame.hasChannel(image::aov::depth) ? frame.channel(image::aov::depth).data() : nullptr) {}
+
+    // The ids are loaded whatever the coverage, so that the selects need no branch.
+    bool covered(std::size_t i) const { return coverage[i] >= 0.5f; }  // NaN: uncovered
+    float objectAt(std::size_t i) const {
+        const float id = object[i];
+        return covered(i) ? id : image::aov::noId;
+    }
+    float primitiveAt(std::size_t i) const {
+        const float id = primitive[i];
+        return covered(i) ? id : image::aov::noId;
+    }
+
+    // !Surfaces::sameSurface(a, b), without branches so that the row loops below
+    // vectorize: bitwise | and & on bools evaluate every operand.
+    template <bool HasDepth>
+    bool differs(std::size_t a, std::size_t b) const {
+        const bool ca = covered(a);
+        bool result = (ca != covered(b)) | (objectAt(a) != objectAt(b));
+        if constexpr (HasDepth) {
+            const float da = depth[a], db = depth[b];
+            const float near = db < da ? db : da;  // std::min(da, db), NaN included
+            result |= ca & (std::fabs(da - db) > depthJump * near);
+        }
+        return result;
+    }
+};
+
+// mark[i] |= 1 for every pixel with an 8-neighbour that shows another surface
+// (onBoundary), from the pairs of neighbours, each looked at once: per row the
+// horizontal pairs, and towards the next row the vertical and both diagonal ones. The
+// pairs go into row buffers padded by one at each end, so that each pixel then ORs its
+// pairs at fixed offsets: loops without branches.
+template <bool HasDepth>
+void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t height, std::uint8_t* mark) {
+    std::vector<std::uint8_t> pairs(4 * (width + 2), 0);
+    std::uint8_t* across = pairs.data() + 1;                // (x, y)-(x+1, y) at across[x]
+    std::uint8_t* down = across + (width + 2);              // (x, y)-(x, y+1)
+    std::uint8_t* downRight = down + (width + 2);           // (x, y)-(x+1, y+1)
+    std::uint8_t* downLeft = downRight + (width + 2);       // (x+1, y)-(x, y+1) at downLeft[x]
+    for (std::size_t y = 0; y < height; ++y) {
+        const std::size_t row = y * width;
+        for (std::size_t x = 0; x + 1 < width; ++x) across[x] = s.differs<HasDepth>(row + x, row + x + 1);
+        across[width - 1] = 0;
+        std::uint8_t* here = mark + row;
+        for (std::size_t x = 0; x < width; ++x) here[x] |= across[x] | across[x - 1];
+        if (y + 1 == height) break;
+        const std::size_t below = row + width;
+        for (std::size_t x = 0; x < width; ++x) down[x] = s.differs<HasDepth>(row + x, below + x);
+        for (std::size_t x = 0; x + 1 < width; ++x) {
+            downRight[x] = s.differs<HasDepth>(row + x, below + x + 1);
+            downLeft[x] = s.differs<HasDepth>(row + x + 1, below + x);
+        }
+        downRight[width - 1] = downLeft[width - 1] = 0;
+        std::uint8_t* next = mark + below;
+        for (std::size_t x = 0; x < width; ++x) {
+            here[x] |= down[x] | downRight[x] | downLeft[x - 1];
+            next[x] |= down[x] | downRight[x - 1] | downLeft[x];
+        }
+    }
+}
+
+// out[i] = the class of pixel i (classifyPixelsPlain's chain of tests), with `split`
+// the surface test that tells interior from `splitClass` (seam or edge). out may hold
+// what split reads at i.
+template <typename Split>
+void decideClasses(const SurfacePlanes& ref, const SurfacePlanes& tst, PixelClass splitClass, std::size_t pixels,
+                   Split split, std::uint8_t* out) {
+    const auto background = static_cast<std::uint8_t>(PixelClass::background);
+    const auto coverage = static_cast<std::uint8_t>(PixelClass::coverage);
+    const auto interior = static_cast<std::uint8_t>(PixelClass::interior);
+    const auto other = static_cast<std::uint8_t>(splitClass);
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const bool refCovered = ref.covered(i);
+        const bool testCovered = tst.covered(i);
+        const bool neither = !refCovered & !testCovered;
+        const bool differ = (refCovered != testCovered) | (ref.objectAt(i) != tst.objectAt(i));
+        const std::uint8_t inner = split(i) ? other : interior;
+        out[i] = neither ? background : differ ? coverage : inner;
+    }
+}
+
+void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t height, std::uint8_t* mark) {
+    if (s.depth != nullptr) markBoundaries<true>(s, width, height, mark);
+    else markBoundaries<false>(s, width, height, mark);
+}
+
 }  // namespace
 
 std::string_view toString(PixelClass pixelClass) {
@@ -95,13 +203,8 @@ SurfaceMatch surfaceMatchOf(const image::Frame& reference, const image::Frame& t
     return isExact(reference) != isExact(test) ? SurfaceMatch::trueSurface : SurfaceMatch::sameMesh;
 }
 
-std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match) {
-    if (reference.width() != test.width() || reference.height() != test.height()) {
-        throw std::invalid_argument("classifyPixels: frames differ in size");
-    }
-    if (!canClassify(reference, test)) {
-        throw std::invalid_argument("classifyPixels: both frames need A, objectID and primID");
-    }
+std::vector<PixelClass> classifyPixelsPlain(const image::Frame& reference, const image::Frame& test, SurfaceMatch match) {
+    checkClassifiable(reference, test);
     const int width = reference.width();
     const int height = reference.height();
     Surfaces ref = surfacesOf(reference);
@@ -124,6 +227,30 @@ std::vector<PixelClass> classifyPixels(const image::Frame& reference, const imag
             }
             classes[i] = c;
         }
+    }
+    return classes;
+}
+
+std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match) {
+    checkClassifiable(reference, test);
+    const auto width = static_cast<std::size_t>(reference.width());
+    const auto height = static_cast<std::size_t>(reference.height());
+    const SurfacePlanes ref(reference);
+    const SurfacePlanes tst(test);
+    // The classes' own memory holds the boundary marks first (trueSurface only).
+    std::vector<PixelClass> classes(reference.pixelCount(), PixelClass::interior);
+    static_assert(sizeof(PixelClass) == 1 && static_cast<int>(PixelClass::interior) == 0);
+    auto* mark = reinterpret_cast<std::uint8_t*>(classes.data());
+    if (match == SurfaceMatch::trueSurface) {
+        markBoundaries(ref, width, height, mark);
+        markBoundaries(tst, width, height, mark);
+    }
+    if (match == SurfaceMatch::sameMesh) {
+        decideClasses(ref, tst, PixelClass::seam, classes.size(), [&](std::size_t i) {
+            return ref.primitiveAt(i) != tst.primitiveAt(i);
+        }, mark);
+    } else {
+        decideClasses(ref, tst, PixelClass::edge, classes.size(), [&](std::size_t i) { return mark[i] != 0; }, mark);
     }
     return classes;
 }
