@@ -128,9 +128,16 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
                          const DetectorOptions& options, std::span<const double> reference,
                          std::span<const double> test) {
+    return regionsOf(connectedComponents(mask, input.reference.width(), input.reference.height()), input, options,
+                     reference, test);
+}
+
+DetectorResult regionsOf(const Components& components, const DetectorInput& input, const DetectorOptions& options,
+                         std::span<const double> reference, std::span<const double> test) {
+    if (components.labels.size() != input.reference.pixelCount()) {
+        throw std::invalid_argument("regionsOf: one label per pixel expected");
+    }
     const int width = input.reference.width();
-    const int height = input.reference.height();
-    Components components = connectedComponents(mask, width, height);
     IdPlanes referenceIds(input.reference);
     IdPlanes testIds(input.test);
     std::vector<Region> all(static_cast<std::size_t>(components.count));

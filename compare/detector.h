@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "compare/components.h"
 #include "compare/pixel_classes.h"
 #include "image/frame.h"
 
@@ -125,5 +126,10 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
                          const DetectorOptions& options, std::span<const double> reference,
                          std::span<const double> test);
+// The regions of pixels already grouped: groups.labels[i] is pixel i's region (-1 for
+// none), the regions numbered in scan order of their first pixel (as connectedComponents
+// numbers its components); a region need not be connected.
+DetectorResult regionsOf(const Components& groups, const DetectorInput& input, const DetectorOptions& options,
+                         std::span<const double> reference, std::span<const double> test);
 
 }  // namespace shadecheck::compare

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <span>
 #include <vector>
 
@@ -27,6 +28,20 @@ double step(const ColorPlanes& color, std::size_t p, std::size_t q) {
         largest = std::max(largest, std::fabs(static_cast<double>(c[p]) - c[q]));
     }
     return largest;
+}
+
+// The flagged pixels grouped by the test's object: one faceted surface per object, however
+// many of its triangle edges step, numbered in scan order of each object's first flagged pixel.
+Components byObject(std::span<const std::uint8_t> mask, std::span<const float> object) {
+    Components groups{std::vector<int>(mask.size(), -1), 0};
+    std::map<float, int> numberOf;
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        if (!mask[i]) continue;
+        const auto [at, added] = numberOf.try_emplace(object[i], groups.count);
+        if (added) ++groups.count;
+        groups.labels[i] = at->second;
+    }
+    return groups;
 }
 
 }  // namespace
@@ -69,7 +84,7 @@ DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions&
             if (y + 1 < height) consider(p, p + rowStride, rowStride, y > 0, y + 2 < height);
         }
     }
-    return regionsOf(mask, input, options);
+    return regionsOf(byObject(mask, object), input, options, input.referenceSpecular, input.testSpecular);
 }
 
 }  // namespace shadecheck::compare

@@ -23,7 +23,9 @@ namespace shadecheck::compare {
 // the silhouette, steps as much beside the edge as across it: the slope term keeps it
 // out; facets of triangles under 2 pixels across go with it), and a real edge in the reference (a
 // shadow, a texture) cancels out in the subtraction. Only the test's primitives
-// matter: the reference may be an exact surface with no triangles at all.
+// matter: the reference may be an exact surface with no triangles at all. The flagged
+// pixels of one test object make one region, the object's faceted surface (its facets
+// are one finding, not dozens), whether or not they touch.
 DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions& options);
 
 }  // namespace shadecheck::compare

@@ -222,17 +222,16 @@ TEST(CompareDetectors, FacetingAtTheTestsPrimitiveBoundaries) {
     Result r = compare(pair.reference, pair.test);
     ASSERT_TRUE(r.artifacts);
     const DetectorResult& faceting = r.artifacts->faceting;
-    ASSERT_EQ(faceting.count(), 2u);
+    // Both steps (x = 9 | 10 and 19 | 20) are on object 0: one faceted surface, not two.
+    ASSERT_EQ(faceting.count(), 1u);
     EXPECT_EQ(faceting.regions[0].minX, 9);
-    EXPECT_EQ(faceting.regions[0].maxX, 10);
+    EXPECT_EQ(faceting.regions[0].maxX, 20);
     EXPECT_EQ(faceting.regions[0].minY, 0);
     EXPECT_EQ(faceting.regions[0].maxY, 9);
-    EXPECT_EQ(faceting.regions[0].pixels, 20u);
-    EXPECT_EQ(faceting.regions[1].minX, 19);
-    EXPECT_EQ(faceting.regions[1].maxX, 20);
+    EXPECT_EQ(faceting.regions[0].pixels, 40u);
     EXPECT_EQ(faceting.pixels, 40u);
-    EXPECT_EQ(faceting.regions[0].primitives, (std::vector<PrimitiveId>{{0, 0}, {0, 1}}));
-    EXPECT_EQ(metricValue(r, "faceting.count"), 2.0);
+    EXPECT_EQ(faceting.regions[0].primitives, (std::vector<PrimitiveId>{{0, 0}, {0, 1}, {0, 2}}));
+    EXPECT_EQ(metricValue(r, "faceting.count"), 1.0);
     EXPECT_EQ(metricValue(r, "faceting.pixels"), 40.0);
     EXPECT_EQ(metricValue(r, "faceting.energy_lost"), 0.0);  // no specular in this pair
 }
@@ -252,7 +251,31 @@ TEST(CompareDetectors, StepsTheReferenceHasTooAreNotFaceting) {
     }
     EXPECT_EQ(compare(almost.reference, almost.test, o).artifacts->faceting.count(), 0u);
     o.detectors.facetStep = 0.1999;
-    EXPECT_EQ(compare(almost.reference, almost.test, o).artifacts->faceting.count(), 2u);
+    EXPECT_EQ(compare(almost.reference, almost.test, o).artifacts->faceting.pixels, 40u);
+}
+
+// Two objects, each flat shaded over two triangles: a faceted surface each, numbered in
+// scan order of their first flagged pixel.
+TEST(CompareDetectors, FacetingIsOneRegionPerObject) {
+    FacetPair pair([](int x) { return 0.2f + 0.4f * static_cast<float>(x) / 29.0f; });
+    for (int y = 0; y < 10; ++y) {
+        for (int x = 0; x < 30; ++x) {
+            for (Frame* f : {&pair.reference, &pair.test}) set(*f, "objectID", x, y, y < 5 ? 3.0f : 1.0f);
+        }
+    }
+    const Result r = compare(pair.reference, pair.test);
+    const DetectorResult& faceting = r.artifacts->faceting;
+    ASSERT_EQ(faceting.count(), 2u);
+    EXPECT_EQ(faceting.regions[0].minY, 0);
+    EXPECT_EQ(faceting.regions[0].maxY, 4);
+    EXPECT_EQ(faceting.regions[0].primitives.front().object, 3);
+    EXPECT_EQ(faceting.regions[1].minY, 5);
+    EXPECT_EQ(faceting.regions[1].maxY, 9);
+    EXPECT_EQ(faceting.regions[1].primitives.front().object, 1);
+    for (const Region& region : faceting.regions) {
+        EXPECT_EQ(region.minX, 9);
+        EXPECT_EQ(region.maxX, 20);
+    }
 }
 
 // Gouraud over a coarse mesh near a silhouette: the color runs steeply (0.05 a pixel)
