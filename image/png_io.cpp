@@ -15,6 +15,7 @@
 
 #include <stb_image.h>
 #include <stb_image_write.h>
+#include <zlib.h>
 
 #include "image/exr_io.h"
 #include "image/file_access.h"
@@ -198,22 +199,108 @@ void writePng(const Frame& frame, const fs::path& path) {
     writePngRgb8(frame.width(), frame.height(), rgb, path);
 }
 
-std::vector<std::uint8_t> encodePngRgb8(int width, int height, std::span<const std::uint8_t> rgb) {
+namespace {
+
+void checkRgb8(int width, int height, std::span<const std::uint8_t> rgb, const char* what) {
     // stb takes the row stride as an int: width * 3 must fit.
     if (width <= 0 || height <= 0 || width > INT_MAX / 3 ||
         rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3) {
-        throw std::invalid_argument("writePngRgb8: " + std::to_string(rgb.size()) +
-                                    " levels for " + std::to_string(width) + "x" +
-                                    std::to_string(height) + " RGB pixels");
+        throw std::invalid_argument(std::string(what) + ": " + std::to_string(rgb.size()) + " levels for " +
+                                    std::to_string(width) + "x" + std::to_string(height) + " RGB pixels");
     }
+}
+
+void appendBigEndian(std::vector<std::uint8_t>& out, std::uint32_t value) {
+    for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(value >> shift));
+}
+
+// A PNG chunk: length, type, data, CRC-32 of type and data (PNG spec, section 5.3).
+void appendChunk(std::vector<std::uint8_t>& out, const char (&type)[5], std::span<const std::uint8_t> data) {
+    appendBigEndian(out, static_cast<std::uint32_t>(data.size()));
+    const std::size_t start = out.size();
+    out.insert(out.end(), type, type + 4);
+    out.insert(out.end(), data.begin(), data.end());
+    const uLong crc = crc32(0L, out.data() + start, static_cast<uInt>(out.size() - start));
+    appendBigEndian(out, static_cast<std::uint32_t>(crc));
+}
+
+// The PNG filter of one byte (PNG spec, section 9.2): a the byte to the left (one pixel,
+// 3 bytes, back), b the one above, c above-left; Paeth predicts whichever of a, b, c is
+// nearest to a + b - c.
+std::uint8_t predicted(int filter, int a, int b, int c) {
+    switch (filter) {
+        case 1: return static_cast<std::uint8_t>(a);
+        case 2: return static_cast<std::uint8_t>(b);
+        case 3: return static_cast<std::uint8_t>((a + b) / 2);
+        case 4: {
+            const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+            return static_cast<std::uint8_t>(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
+        }
+        default: return 0;
+    }
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodePngRgb8(int width, int height, std::span<const std::uint8_t> rgb) {
+    checkRgb8(width, height, rgb, "writePngRgb8");
+    // Each row takes the filter whose output has the smallest sum of |signed byte|
+    // (libpng's heuristic, stb's too), then zlib at level 9: about half the size of
+    // stb's own deflate on renders and heat maps.
+    const std::size_t stride = static_cast<std::size_t>(width) * 3;
+    std::vector<std::uint8_t> filtered;
+    filtered.reserve((stride + 1) * static_cast<std::size_t>(height));
+    std::vector<std::uint8_t> candidate(stride), best(stride);
+    for (int y = 0; y < height; ++y) {
+        const std::uint8_t* row = rgb.data() + static_cast<std::size_t>(y) * stride;
+        const std::uint8_t* above = y > 0 ? row - stride : nullptr;
+        long bestCost = -1;
+        int bestFilter = 0;
+        for (int filter = 0; filter <= 4; ++filter) {
+            long cost = 0;
+            for (std::size_t i = 0; i < stride; ++i) {
+                const int a = i >= 3 ? row[i - 3] : 0, b = above ? above[i] : 0, c = above && i >= 3 ? above[i - 3] : 0;
+                candidate[i] = static_cast<std::uint8_t>(row[i] - predicted(filter, a, b, c));
+                cost += std::abs(static_cast<int>(static_cast<std::int8_t>(candidate[i])));
+            }
+            if (bestCost < 0 || cost < bestCost) {
+                bestCost = cost;
+                bestFilter = filter;
+                best.swap(candidate);
+            }
+        }
+        filtered.push_back(static_cast<std::uint8_t>(bestFilter));
+        filtered.insert(filtered.end(), best.begin(), best.end());
+    }
+    uLongf compressedSize = compressBound(static_cast<uLong>(filtered.size()));
+    std::vector<std::uint8_t> compressed(compressedSize);
+    if (compress2(compressed.data(), &compressedSize, filtered.data(), static_cast<uLong>(filtered.size()), 9) != Z_OK) {
+        throw std::runtime_error("cannot encode PNG");
+    }
+    compressed.resize(compressedSize);
+
+    std::vector<std::uint8_t> png(pngMagic.begin(), pngMagic.end());
+    std::vector<std::uint8_t> header;
+    appendBigEndian(header, static_cast<std::uint32_t>(width));
+    appendBigEndian(header, static_cast<std::uint32_t>(height));
+    header.insert(header.end(), {8, 2, 0, 0, 0});  // 8 bits, truecolor, deflate, adaptive filters, no interlace
+    appendChunk(png, "IHDR", header);
+    appendChunk(png, "IDAT", compressed);
+    appendChunk(png, "IEND", {});
+    return png;
+}
+
+std::vector<std::uint8_t> encodeJpegRgb8(int width, int height, std::span<const std::uint8_t> rgb, int quality) {
+    checkRgb8(width, height, rgb, "encodeJpegRgb8");
+    if (quality < 1 || quality > 100) throw std::invalid_argument("encodeJpegRgb8: quality must be 1..100");
     std::vector<std::uint8_t> encoded;
     auto append = [](void* context, void* data, int size) {
         auto& bytes = *static_cast<std::vector<std::uint8_t>*>(context);
         const auto* first = static_cast<const std::uint8_t*>(data);
         bytes.insert(bytes.end(), first, first + size);
     };
-    if (!stbi_write_png_to_func(append, &encoded, width, height, 3, rgb.data(), width * 3)) {
-        throw std::runtime_error("cannot encode PNG");
+    if (!stbi_write_jpg_to_func(append, &encoded, width, height, 3, rgb.data(), quality)) {
+        throw std::runtime_error("cannot encode JPEG");
     }
     return encoded;
 }

@@ -29,6 +29,11 @@ void writePngRgb8(int width, int height, std::span<const std::uint8_t> rgb,
 // writePngRgb8 does, std::runtime_error if encoding fails.
 std::vector<std::uint8_t> encodePngRgb8(int width, int height, std::span<const std::uint8_t> rgb);
 
+// The same levels as a baseline JPEG of the given quality (1..100), lossy: for pictures
+// only looked at, such as the report's animation frames. Throws as encodePngRgb8 does,
+// and std::invalid_argument for a quality outside 1..100.
+std::vector<std::uint8_t> encodeJpegRgb8(int width, int height, std::span<const std::uint8_t> rgb, int quality);
+
 // Reads an OpenEXR file (via readExr), a PNG or a JPEG, recognized by magic number,
 // not by extension. PNG and JPEG give channels R, G, B (R = G = B for greyscale) and A
 // if the file has alpha, each exactly level / 255 (level / 65535 for 16-bit PNGs):

@@ -263,6 +263,35 @@ TEST_F(PngIo, Reads16BitPngsAsLevelOver65535) {
     EXPECT_NE(frame.at("R", 1, 0), 0.0f);  // an 8-bit read would have lost level 1
 }
 
+// Our encoder (per-row filters, zlib) against stb's decoder: the levels come back exactly,
+// for noise (no filter helps), gradients (Sub, Up, Average, Paeth help) and flat rows,
+// and odd sizes; a smooth picture is far smaller than its raw levels.
+TEST_F(PngIo, EncodedPngsDecodeToTheirLevels) {
+    for (const auto& [width, height] : {std::pair{1, 1}, std::pair{7, 3}, std::pair{64, 48}, std::pair{257, 5}}) {
+        SCOPED_TRACE(std::to_string(width) + "x" + std::to_string(height));
+        Bytes pixels = noise(width, height, 3);
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                unsigned char* p = &pixels[(static_cast<std::size_t>(y) * width + x) * 3];
+                if (y % 4 == 1) p[0] = p[1] = p[2] = static_cast<unsigned char>(x * 3);      // a ramp along the row
+                if (y % 4 == 2) p[0] = p[1] = p[2] = static_cast<unsigned char>(y * 5);      // flat
+                if (y % 4 == 3) p[0] = static_cast<unsigned char>(x + y), p[1] = 40, p[2] = static_cast<unsigned char>(x * y);
+            }
+        }
+        const std::vector<std::uint8_t> png = encodePngRgb8(width, height, pixels);
+        int w = 0, h = 0, channels = 0;
+        unsigned char* decoded = stbi_load_from_memory(png.data(), static_cast<int>(png.size()), &w, &h, &channels, 3);
+        ASSERT_NE(nullptr, decoded) << stbi_failure_reason();
+        EXPECT_EQ(width, w);
+        EXPECT_EQ(height, h);
+        EXPECT_TRUE(std::equal(pixels.begin(), pixels.end(), decoded));
+        stbi_image_free(decoded);
+    }
+    Bytes smooth;
+    for (int i = 0; i < 256 * 256; ++i) smooth.insert(smooth.end(), {static_cast<unsigned char>(i % 256), static_cast<unsigned char>(i / 256), 90});
+    EXPECT_LT(encodePngRgb8(256, 256, smooth).size(), smooth.size() / 50);
+}
+
 TEST_F(PngIo, ReadsJpeg) {
     const int width = 16, height = 16;
     Bytes pixels;
