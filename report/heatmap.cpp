@@ -28,13 +28,6 @@ constexpr Rgb8 legendColor{0, 0, 0};
 
 int ceilDiv(int a, int b) { return (a + b - 1) / b; }
 
-std::vector<Rgb8> colorTable() {
-    std::vector<Rgb8> table(heatmapColorSteps + 1);
-    for (int i = 0; i <= heatmapColorSteps; ++i) {
-        table[static_cast<std::size_t>(i)] = image::colormap(static_cast<double>(i) / heatmapColorSteps);
-    }
-    return table;
-}
 
 Rgb8 colorAt(const std::vector<Rgb8>& table, double t) {
     return table[static_cast<std::size_t>(std::lround(t * heatmapColorSteps))];
@@ -144,7 +137,7 @@ Heatmap renderHeatmap(const compare::Result& result, const image::Frame& referen
 
     Heatmap heatmap{Canvas(canvasWidth, legend.bottom, legendColor), layout};
     Canvas& canvas = heatmap.picture;
-    const std::vector<Rgb8> table = colorTable();
+    const std::vector<Rgb8> table = heatmapColorTable();
     drawHeat(canvas, layout, errors, coveredInEither(reference, test), result.width, table);
     if (result.artifacts) drawRegions(canvas, layout, *result.artifacts);
     const Rect& bar = layout.colorBar;
@@ -153,6 +146,25 @@ Heatmap renderHeatmap(const compare::Result& result, const image::Frame& referen
         canvas.fill({bar.x + column, bar.y, 1, bar.height}, colorAt(table, t));
     }
     drawLegend(canvas, legend, layout.scale);
+    return heatmap;
+}
+
+std::vector<Rgb8> heatmapColorTable() {
+    std::vector<Rgb8> table(heatmapColorSteps + 1);
+    for (int i = 0; i <= heatmapColorSteps; ++i) {
+        table[static_cast<std::size_t>(i)] = image::colormap(static_cast<double>(i) / heatmapColorSteps);
+    }
+    return table;
+}
+
+Heatmap renderHeatArea(const compare::Result& result, const image::Frame& reference, const image::Frame& test,
+                       const HeatmapOptions& options) {
+    const std::vector<double> errors = pixelErrors(result, reference, test);
+    HeatmapLayout layout;
+    layout.scale = heatScale(errors, options);
+    layout.image = {0, 0, result.width, result.height};
+    Heatmap heatmap{Canvas(result.width, result.height, legendColor), layout};
+    drawHeat(heatmap.picture, layout, errors, coveredInEither(reference, test), result.width, heatmapColorTable());
     return heatmap;
 }
 

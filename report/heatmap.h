@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <vector>
 
 #include "compare/result.h"
 #include "image/frame.h"
@@ -40,6 +41,15 @@ struct Heatmap {
 // options or frames that do not match the result (pixelErrors).
 Heatmap renderHeatmap(const compare::Result& result, const image::Frame& reference,
                       const image::Frame& test, const HeatmapOptions& options = {});
+
+// The colors of the heat scale's steps, colormap(i / heatmapColorSteps) for i = 0 ..
+// heatmapColorSteps (heat_scale.h): what the heat map draws, for a page that draws it too.
+std::vector<image::Rgb8> heatmapColorTable();
+
+// The heat area alone, one picture pixel per frame pixel (zoom 1), without outlines,
+// labels or legend: for a viewer that scales it and draws those itself (the HTML report).
+Heatmap renderHeatArea(const compare::Result& result, const image::Frame& reference, const image::Frame& test,
+                       const HeatmapOptions& options = {});
 
 // renderHeatmap written as an 8-bit RGB PNG, atomically: image::ImageError naming png
 // when it cannot be written, and then no file (nor a partial one) is left there.

@@ -238,6 +238,11 @@ std::vector<std::uint16_t> halves(std::span<const float> values) {
     return out;
 }
 
+// The bytes one plane takes packed (packHalfPlanes) and compressed on its own.
+std::size_t compressedSize(const std::vector<std::uint16_t>& plane, int width, int height) {
+    return zlibCompress(packHalfPlanes(width, height, std::span(&plane, 1))).size();
+}
+
 // The 8-bit picture of a layer's R, G, B ("" the color's).
 std::vector<std::uint8_t> colorLevels(const image::Frame& frame, const std::string& layer) {
     const std::string prefix = layer.empty() ? "" : layer + ".";
@@ -306,6 +311,28 @@ std::string fillTemplate(std::string_view page, const std::map<std::string, std:
 
 }  // namespace
 
+HtmlReport::Lesson HtmlReport::lessonOf(const compare::Result& result) {
+    // What a region teaches, most first: a missed highlight (the lecture's Gouraud
+    // artifact), then a missed light pool, then any other region; within a rank, a case
+    // that shows fewer kinds of region (Gouraud's missed highlight alone, rather than
+    // flat shading's with its facets), then the most energy lost. A case without
+    // regions teaches nothing.
+    Lesson best;
+    if (!result.artifacts) return best;
+    const compare::Artifacts& a = *result.artifacts;
+    const std::pair<const compare::DetectorResult*, int> ranked[] = {
+        {&a.missedHighlight, 3}, {&a.missedLightPool, 2}, {&a.smearedHighlight, 1}, {&a.smearedLightPool, 1},
+        {&a.faceting, 1}};
+    int kinds = 0;
+    for (const auto& [found, rank] : ranked) kinds += found->count() > 0;
+    for (const auto& [found, rank] : ranked) {
+        for (const compare::Region& region : found->regions) {
+            if (std::isfinite(region.energyLost)) best = std::max(best, Lesson{rank, -kinds, region.energyLost});
+        }
+    }
+    return best;
+}
+
 HtmlReport::HtmlReport(std::string title) : title(std::move(title)) {}
 
 HtmlReport::Suite& HtmlReport::suiteNamed(const std::string& name) {
@@ -325,21 +352,41 @@ std::size_t HtmlReport::addBlob(std::string description, std::string payload) {
     return blobs.size() - 1;
 }
 
-std::size_t HtmlReport::addPlanesBlob(const image::Frame& frame, const std::vector<std::string>& channels) {
+std::size_t HtmlReport::addPlanesBlob(const image::Frame& frame, const std::vector<std::string>& channels,
+                                      const image::Frame* base, std::size_t baseBlob) {
     std::vector<std::vector<std::uint16_t>> planes;
     json planeList = json::array();
+    bool based = false;
     for (const std::string& name : channels) {
-        planes.push_back(halves(frame.channel(name)));
-        planeList.push_back({{"name", name}, {"type", "half"}});
+        std::vector<std::uint16_t> plane = halves(frame.channel(name));
+        json entry = {{"name", name}, {"type", "half"}};
+        // A test frame close to its reference (Phong against trace exact) is cheaper as
+        // its difference from the reference's halves: mostly 0 and +-1 instead of a
+        // shading gradient; one far from it (flat) is not. Whichever compresses smaller
+        // on its own is stored.
+        if (base && base->hasChannel(name)) {
+            std::vector<std::uint16_t> residual = halves(base->channel(name));
+            for (std::size_t i = 0; i < plane.size(); ++i) residual[i] = static_cast<std::uint16_t>(plane[i] - residual[i]);
+            if (compressedSize(residual, frame.width(), frame.height()) <
+                compressedSize(plane, frame.width(), frame.height())) {
+                plane.swap(residual);
+                entry["predictor"] = "reference";
+                based = true;
+            }
+        }
+        planes.push_back(std::move(plane));
+        planeList.push_back(std::move(entry));
     }
-    const json description = {
+    json description = {
         {"encoding", "planes"}, {"width", frame.width()}, {"height", frame.height()}, {"planes", planeList}};
+    if (based) description["base"] = baseBlob;
     return addBlob(description.dump(), base64(zlibCompress(packHalfPlanes(frame.width(), frame.height(), planes))));
 }
 
 void HtmlReport::addCase(const compare::SuiteCase& suiteCase) {
     json c = caseJson(suiteCase);
     c["frames"] = nullptr;
+    lessons.push_back({});
     suiteNamed(suiteCase.suite).cases.push_back(cases.size());
     cases.push_back(jsonText(c, -1));
     verdicts.push_back(suiteCase.verdict());
@@ -347,7 +394,7 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase) {
 }
 
 void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame& reference, const image::Frame& test,
-                         std::string_view shown) {
+                         std::string_view shown, const image::Frame* withEffects) {
     const compare::NamedComparison* comparison = suiteCase.find(shown);
     if (!comparison) {
         throw std::invalid_argument("HtmlReport: case " + suiteCase.suite + " [" + suiteCase.name +
@@ -364,8 +411,9 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame
     frames["testName"] = comparison->testName;
     frames["width"] = w;
     frames["height"] = h;
-    frames["reference"] = addPlanesBlob(reference, shownChannels(reference));
-    frames["test"] = addPlanesBlob(test, shownChannels(test));
+    const std::size_t referenceBlob = addPlanesBlob(reference, shownChannels(reference));
+    frames["reference"] = referenceBlob;
+    frames["test"] = addPlanesBlob(test, shownChannels(test), &reference, referenceBlob);
 
     // The error (max over the compared channels of |test - reference|) as halves: their
     // 11 significant bits keep 3 digits at every magnitude, 1e-6 as well as 0.3. Then
@@ -382,22 +430,17 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame
     const json errorDescription = {{"encoding", "planes"}, {"width", w}, {"height", h}, {"planes", planeList}};
     frames["error"] = addBlob(errorDescription.dump(), base64(zlibCompress(packed)));
 
-    // The heat map's heat area (the legend is drawn by the page, in text), its outlines
-    // included: zoom x zoom canvas pixels per frame pixel.
-    const Heatmap heatmap = renderHeatmap(result, reference, test);
-    const Rect& area = heatmap.layout.image;
-    std::vector<std::uint8_t> heat(static_cast<std::size_t>(area.width) * static_cast<std::size_t>(area.height) * 3);
-    std::span<const std::uint8_t> levels = heatmap.picture.levels();
-    for (int y = 0; y < area.height; ++y) {
-        const auto source = levels.begin() + static_cast<std::ptrdiff_t>(y) * heatmap.picture.width() * 3;
-        std::copy(source, source + static_cast<std::ptrdiff_t>(area.width) * 3,
-                  heat.begin() + static_cast<std::ptrdiff_t>(y) * area.width * 3);
+    // The heat map: with the class plane, the page draws it from the error plane (its
+    // scale here, palette "heat" the colors); without, where "no surface" needs A, as a
+    // PNG of the heat area, one pixel per frame pixel. Either way the page scales it and
+    // draws the legend, the outlines and the labels itself, crisp at any zoom.
+    const HeatScale scale = heatScale(errors);
+    frames["heatmap"] = {{"minError", jsonNumber(scale.minError)}, {"maxError", jsonNumber(scale.maxError)}};
+    if (result.pixelClasses.empty()) {
+        const Heatmap heatmap = renderHeatArea(result, reference, test);
+        frames["heatmap"]["blob"] = addBlob(json{{"encoding", "png"}}.dump(),
+                                            base64(image::encodePngRgb8(w, h, heatmap.picture.levels())));
     }
-    frames["heatmap"] = {{"blob", addBlob(json{{"encoding", "png"}}.dump(),
-                                          base64(image::encodePngRgb8(area.width, area.height, heat)))},
-                         {"zoom", heatmap.layout.zoom},
-                         {"minError", jsonNumber(heatmap.layout.scale.minError)},
-                         {"maxError", jsonNumber(heatmap.layout.scale.maxError)}};
 
     json regions = json::array();
     for (const auto& [name, found] : compare::regionKinds(result)) {
@@ -407,6 +450,19 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame
         }
     }
     frames["regions"] = regions;
+    frames["effects"] = nullptr;
+    if (withEffects) {
+        const compare::NamedComparison* effects = suiteCase.find("effects");
+        if (!effects) throw std::invalid_argument("HtmlReport: a frame with effects but no comparison 'effects'");
+        if (withEffects->width() != w || withEffects->height() != h) {
+            throw std::invalid_argument("HtmlReport: the frame with effects is not the case's size");
+        }
+        // A picture only: the readout's values are the compared frames'.
+        frames["effects"] = {{"blob", addBlob(json{{"encoding", "png"}}.dump(),
+                                              base64(image::encodePngRgb8(w, h, colorLevels(*withEffects, ""))))},
+                             {"name", effects->referenceName}};
+    }
+    lessons.push_back(lessonOf(result));
 
     json c = caseJson(suiteCase);
     c["frames"] = frames;
@@ -425,43 +481,68 @@ std::size_t HtmlReport::addAnimation(const std::string& suite, std::string anima
                                      std::vector<AnimationTrack> tracks) {
     if (tracks.empty()) throw std::invalid_argument("HtmlReport: an animation needs at least one track");
     Suite& s = suiteNamed(suite);
-    s.animations.push_back({std::move(animationTitle), std::move(caption), std::move(tracks), 0, 0, std::nullopt, {}, {}});
+    s.animations.push_back({std::move(animationTitle), std::move(caption), std::move(tracks), 0, 0, 0, 0, std::nullopt, {}, {}});
     const auto suiteIndex = static_cast<std::size_t>(&s - suites.data());
     animationIndex.emplace_back(suiteIndex, s.animations.size() - 1);
     return animationIndex.size() - 1;
 }
 
-void HtmlReport::setAnimationFocus(std::size_t animation, int x0, int y0, int x1, int y1) {
+HtmlReport::Animation& HtmlReport::animationAt(std::size_t animation) {
     if (animation >= animationIndex.size()) throw std::invalid_argument("HtmlReport: no such animation");
-    if (x1 < x0 || y1 < y0) throw std::invalid_argument("HtmlReport: an empty focus box");
-    suites[animationIndex[animation].first].animations[animationIndex[animation].second].focus =
-        std::array<int, 4>{x0, y0, x1, y1};
+    return suites[animationIndex[animation].first].animations[animationIndex[animation].second];
+}
+
+void HtmlReport::setAnimationCaption(std::size_t animation, std::string caption) {
+    animationAt(animation).caption = std::move(caption);
+}
+
+void HtmlReport::setAnimationCrop(std::size_t animation, int x0, int y0, int x1, int y1) {
+    Animation& a = animationAt(animation);
+    if (!a.frames.empty()) throw std::invalid_argument("HtmlReport: an animation's crop must come before its frames");
+    if (x0 < 0 || y0 < 0 || x1 < x0 || y1 < y0) throw std::invalid_argument("HtmlReport: an empty crop box");
+    a.crop = std::array<int, 4>{x0, y0, x1, y1};
 }
 
 void HtmlReport::addAnimationFrame(std::size_t animation, std::span<const image::Frame* const> pictures,
                                    std::string caption) {
-    if (animation >= animationIndex.size()) throw std::invalid_argument("HtmlReport: no such animation");
-    Animation& a = suites[animationIndex[animation].first].animations[animationIndex[animation].second];
+    Animation& a = animationAt(animation);
     if (pictures.size() != a.tracks.size()) {
         throw std::invalid_argument("HtmlReport: " + std::to_string(pictures.size()) + " pictures for " +
                                     std::to_string(a.tracks.size()) + " tracks");
     }
     for (const image::Frame* picture : pictures) {
         if (!picture) throw std::invalid_argument("HtmlReport: a null picture");
-        if (a.width == 0) {
-            a.width = picture->width();
-            a.height = picture->height();
+        if (a.frameWidth == 0) {
+            a.frameWidth = picture->width();
+            a.frameHeight = picture->height();
+            const std::array<int, 4> box = a.crop.value_or(std::array<int, 4>{0, 0, a.frameWidth - 1, a.frameHeight - 1});
+            if (box[2] >= a.frameWidth || box[3] >= a.frameHeight) {
+                throw std::invalid_argument("HtmlReport: the crop box reaches outside the pictures");
+            }
+            a.crop = box;
+            a.width = box[2] - box[0] + 1;
+            a.height = box[3] - box[1] + 1;
         }
-        if (picture->width() != a.width || picture->height() != a.height) {
+        if (picture->width() != a.frameWidth || picture->height() != a.frameHeight) {
             throw std::invalid_argument("HtmlReport: the pictures of an animation must have one size");
         }
     }
     std::vector<std::size_t> frame;
+    const auto [x0, y0, x1, y1] = *a.crop;
     for (std::size_t t = 0; t < pictures.size(); ++t) {
         const image::Frame& picture = *pictures[t];
-        frame.push_back(addBlob(json{{"encoding", "png"}}.dump(),
-                                base64(image::encodePngRgb8(picture.width(), picture.height(),
-                                                            colorLevels(picture, a.tracks[t].layer)))));
+        const std::vector<std::uint8_t> levels = colorLevels(picture, a.tracks[t].layer);
+        std::vector<std::uint8_t> cropped;
+        cropped.reserve(static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height) * 3);
+        for (int y = y0; y <= y1; ++y) {
+            const auto row = levels.begin() + (static_cast<std::ptrdiff_t>(y) * picture.width() + x0) * 3;
+            cropped.insert(cropped.end(), row, row + static_cast<std::ptrdiff_t>(a.width) * 3);
+        }
+        frame.push_back(a.tracks[t].jpeg
+                            ? addBlob(json{{"encoding", "jpeg"}}.dump(),
+                                      base64(image::encodeJpegRgb8(a.width, a.height, cropped, animationJpegQuality)))
+                            : addBlob(json{{"encoding", "png"}}.dump(),
+                                      base64(image::encodePngRgb8(a.width, a.height, cropped))));
     }
     a.frames.push_back(std::move(frame));
     a.captions.push_back(std::move(caption));
@@ -509,7 +590,7 @@ std::string HtmlReport::html() const {
                                   {"tracks", tracks},
                                   {"width", a.width},
                                   {"height", a.height},
-                                  {"focus", a.focus ? json(*a.focus) : json(nullptr)},
+                                  {"crop", a.crop ? json(*a.crop) : json(nullptr)},
                                   {"frames", a.frames},
                                   {"captions", a.captions}});
         }
@@ -519,7 +600,10 @@ std::string HtmlReport::html() const {
     // and outlines match it: the colormap sampled for a CSS gradient, the special ones.
     json gradient = json::array();
     for (int i = 0; i <= 16; ++i) gradient.push_back(hex(image::colormap(i / 16.0)));
+    json heat = json::array();
+    for (const image::Rgb8& color : heatmapColorTable()) heat.push_back(hex(color));
     const json palette = {{"gradient", gradient},
+                          {"heat", heat},
                           {"background", hex(heatmapBackgroundColor)},
                           {"nonFinite", hex(image::colormapNanColor)},
                           {"missed", hex(missedHighlightColor)},
@@ -535,8 +619,11 @@ std::string HtmlReport::html() const {
     caseArray += "]";
     json blobList = json::array();
     for (const Blob& b : blobs) blobList.push_back(json::parse(b.description));
+    // The page opens on the case that teaches most (lessonOf), the first of equals.
+    const auto firstCase = static_cast<std::size_t>(std::max_element(lessons.begin(), lessons.end()) - lessons.begin());
     const json head = {{"title", title},       {"verdict", toString(worst)}, {"counts", counts},
-                       {"suites", suiteList},  {"palette", palette},         {"blobs", blobList}};
+                       {"suites", suiteList},  {"palette", palette},         {"blobs", blobList},
+                       {"firstCase", lessons.empty() ? 0 : firstCase}};
     // The cases' text is already JSON: spliced in rather than parsed and dumped again.
     std::string data = jsonText(head, -1);
     data.insert(data.size() - 1, ",\"cases\":" + caseArray);

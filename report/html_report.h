@@ -32,27 +32,38 @@ namespace shadecheck::report {
 // Each suite (verify: one scene) can carry SVG figures and animations.
 //
 // Encoded size per case of W x H pixels: each frame's R, G, B and present terms as
-// half floats (2 bytes each), the error and pixel class planes, the heat map's PNG;
-// planes are delta-coded along rows and split into low and high bytes before zlib, so
-// that smooth shading and empty background cost little. A frame repeated across cases
-// (verify's trace exact, the reference of every mode) is stored once.
+// half floats (2 bytes each), the error and pixel class planes, the heat map's PNG (one
+// pixel per frame pixel: the page draws outlines, labels and legend itself); planes are
+// delta-coded along rows and split into low and high bytes before zlib, so that smooth
+// shading and empty background cost little, and a test plane close to the reference's
+// is stored as its difference from it. A frame repeated across cases (verify's trace
+// exact, the reference of every mode) is stored once. The page opens on the case that
+// teaches most (lessonOf).
 // One track of an animation: its pictures are drawn from a layer's R, G, B channels
 // ("" for the color itself, "specular" for specular.R/G/B, ...).
 struct AnimationTrack {
     std::string name;
     std::string layer;
+    // Stored as JPEG (quality animationJpegQuality) instead of PNG: a third of the bytes
+    // for renders that are only looked at; PNG keeps sharp, mostly black pictures (a
+    // specular term alone) exact and as small.
+    bool jpeg = false;
 };
+inline constexpr int animationJpegQuality = 85;
 
 class HtmlReport {
 public:
     explicit HtmlReport(std::string title);
 
     // Adds a case with the frames its comparison `shown` measured. They are encoded at
-    // once, so they need not outlive the call. Throws std::invalid_argument when the
-    // case has no comparison named `shown`, or the frames do not match its result
-    // (size, compared channels).
+    // once, so they need not outlive the call. withEffects, when given, is the frame
+    // with the effects its reference leaves out (the case's comparison "effects" names
+    // it): shown as a picture beside them, with a line on what they change. Throws
+    // std::invalid_argument when the case has no comparison named `shown` (or none named
+    // "effects" for withEffects), or the frames do not match its result (size, compared
+    // channels).
     void addCase(const compare::SuiteCase& suiteCase, const image::Frame& reference, const image::Frame& test,
-                 std::string_view shown = "model");
+                 std::string_view shown = "model", const image::Frame* withEffects = nullptr);
     // A case without frames: its statistics and gates only.
     void addCase(const compare::SuiteCase& suiteCase);
 
@@ -82,10 +93,16 @@ public:
     void addAnimationFrame(std::size_t animation, std::span<const image::Frame* const> pictures,
                            std::string caption);
 
-    // Where the animation's pictures show what matters (x0, y0, x1, y1, inclusive, in
-    // picture pixels): the page opens it zoomed to frame that box (at most 4x). Throws
-    // std::invalid_argument for a bad index or an empty box.
-    void setAnimationFocus(std::size_t animation, int x0, int y0, int x1, int y1);
+    // Replaces the animation's caption (one computed from its frames, once they are in).
+    // Throws std::invalid_argument for a bad index.
+    void setAnimationCaption(std::size_t animation, std::string caption);
+
+    // The part of every picture the animation keeps (x0, y0, x1, y1, inclusive, in
+    // picture pixels): where what matters is, stored at its own resolution and shown
+    // whole. Must come before the first frame. Throws std::invalid_argument for a bad
+    // index, an empty box or frames already added; addAnimationFrame throws when the
+    // box reaches outside the pictures.
+    void setAnimationCrop(std::size_t animation, int x0, int y0, int x1, int y1);
 
     std::size_t caseCount() const { return cases.size(); }
 
@@ -107,9 +124,11 @@ private:
         std::string title;
         std::string caption;
         std::vector<AnimationTrack> tracks;
-        int width = 0;  // of every picture; 0 before the first frame
+        int width = 0;  // of every stored (cropped) picture; 0 before the first frame
         int height = 0;
-        std::optional<std::array<int, 4>> focus;
+        int frameWidth = 0;  // of the pictures given
+        int frameHeight = 0;
+        std::optional<std::array<int, 4>> crop;  // the whole picture unless set
         std::vector<std::vector<std::size_t>> frames;  // blob per track, per frame
         std::vector<std::string> captions;
     };
@@ -121,12 +140,29 @@ private:
     };
 
     Suite& suiteNamed(const std::string& name);
+    // The animation addAnimation numbered so; throws std::invalid_argument for a bad index.
+    Animation& animationAt(std::size_t animation);
     // Stores a blob once: an identical one added before is reused. Returns its index.
     std::size_t addBlob(std::string description, std::string base64);
-    std::size_t addPlanesBlob(const image::Frame& frame, const std::vector<std::string>& channels);
+    // The frame's channels as half planes; with a base frame (stored as blob baseBlob),
+    // each plane cheaper as its difference from the base's is stored so.
+    std::size_t addPlanesBlob(const image::Frame& frame, const std::vector<std::string>& channels,
+                              const image::Frame* base = nullptr, std::size_t baseBlob = 0);
 
     std::string title;
+    // How instructive a case is, to pick the one the page opens on: (rank of the most
+    // telling region's kind, minus the number of kinds of region, its energy lost),
+    // compared lexicographically; all 0 for none.
+    struct Lesson {
+        int rank = 0;
+        int fewerKinds = 0;
+        double energyLost = 0.0;
+        auto operator<=>(const Lesson&) const = default;
+    };
+    static Lesson lessonOf(const compare::Result& result);
+
     std::vector<std::string> cases;  // each case's JSON text
+    std::vector<Lesson> lessons;     // per case
     std::vector<compare::Verdict> verdicts;
     image::Provenance runRecord;
     std::vector<std::pair<std::string, image::Provenance>> caseRecords;  // "suite [name]", its record

@@ -240,6 +240,31 @@ TEST(Heatmap, RegionsAreOutlinedInTheirDetectorsColor) {
     EXPECT_EQ(h.picture.at(5 * z - 1, 10 * z - 2), (Rgb8{0, 0, 0}));  // label box corner
 }
 
+// The report's heat area: one pixel per frame pixel, the heat map's colors, no outline
+// even where a region's ring would be.
+TEST(Heatmap, HeatAreaAloneIsTheFramesSizeWithoutOutlines) {
+    Frame ref = rgb(40, 40, 0.5f);
+    Frame test = rgb(40, 40, 0.5f);
+    set(test, "R", 7, 11, 0.6f);
+    const Result result = withRegions(ref, test);
+    Result plain = result;
+    plain.artifacts.reset();
+    const Heatmap whole = renderHeatmap(plain, ref, test);  // no outline, no label
+    const Heatmap area = renderHeatArea(result, ref, test);
+    ASSERT_EQ(40, area.picture.width());
+    ASSERT_EQ(40, area.picture.height());
+    EXPECT_EQ(1, area.layout.zoom);
+    for (int y = 0; y < 40; ++y) {
+        for (int x = 0; x < 40; ++x) {
+            ASSERT_EQ(heatAt(whole, x, y), area.picture.at(x, y)) << x << ", " << y;
+            ASSERT_NE(missedHighlightColor, area.picture.at(x, y)) << x << ", " << y;
+            ASSERT_NE(facetingColor, area.picture.at(x, y)) << x << ", " << y;
+        }
+    }
+    EXPECT_EQ(heatmapBackgroundColor, area.picture.at(4, 11)) << "where the ring is drawn on the heat map";
+    EXPECT_NE(heatmapBackgroundColor, area.picture.at(7, 11));
+}
+
 TEST(Heatmap, SpecialColorsStandApartFromTheMap) {
     // At least 0.1 apart in OKLab from every color the map can give (0.1 is about the
     // distance from mid grey to a muted purple of the same lightness).

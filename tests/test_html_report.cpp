@@ -16,6 +16,7 @@
 #include "compare/compare.h"
 #include "compare/suite.h"
 #include "image/aov.h"
+#include "report/heat_scale.h"
 #include "report/html_report.h"
 
 namespace shadecheck::report {
@@ -214,8 +215,10 @@ std::string blobText(const std::string& page, std::size_t id) {
     return between(page, "<script type=\"application/octet-stream\" id=\"blob-" + std::to_string(id) + "\">", "</script>");
 }
 
-// The page script's decoding, in C++: inflate, then per half plane undo the row deltas.
-std::vector<std::vector<std::uint16_t>> decodePlanes(const std::string& page, const json& description, std::size_t id) {
+// The page script's decoding, in C++: inflate, then per half plane undo the row deltas
+// and, for a plane coded against the base blob's, add the base's plane.
+std::vector<std::vector<std::uint16_t>> decodePlanes(const std::string& page, const json& blobs, std::size_t id) {
+    const json& description = blobs[id];
     const std::size_t n = description["width"].get<std::size_t>() * description["height"].get<std::size_t>();
     const std::size_t w = description["width"].get<std::size_t>();
     std::size_t expected = 0;
@@ -227,11 +230,19 @@ std::vector<std::vector<std::uint16_t>> decodePlanes(const std::string& page, co
     for (const json& p : description["planes"]) {
         std::vector<std::uint16_t> plane(n);
         if (p["type"] == "half") {
+            std::vector<std::uint16_t> from(n, 0);
+            if (p.value("predictor", "") == "reference") {
+                const std::size_t base = description["base"].get<std::size_t>();
+                const auto basePlanes = decodePlanes(page, blobs, base);
+                for (std::size_t b = 0; b < basePlanes.size(); ++b) {
+                    if (blobs[base]["planes"][b]["name"] == p["name"]) from = basePlanes[b];
+                }
+            }
             for (std::size_t row = 0; row < n; row += w) {
                 std::uint16_t h = 0;
                 for (std::size_t i = row; i < row + w; ++i) {
                     h = static_cast<std::uint16_t>(h + raw[at + i] + (raw[at + n + i] << 8));
-                    plane[i] = h;
+                    plane[i] = static_cast<std::uint16_t>(h + from[i]);
                 }
             }
             at += 2 * n;
@@ -259,7 +270,7 @@ TEST(HtmlReport, FramesDecodeToTheirHalfValues) {
         const std::size_t id = frames[key].get<std::size_t>();
         const json& description = data["blobs"][id];
         ASSERT_EQ("planes", description["encoding"]);
-        const auto planes = decodePlanes(page, description, id);
+        const auto planes = decodePlanes(page, data["blobs"], id);
         ASSERT_EQ(12u, planes.size()) << "R G B and the three terms";
         for (std::size_t p = 0; p < planes.size(); ++p) {
             const std::string name = description["planes"][p]["name"];
@@ -271,7 +282,7 @@ TEST(HtmlReport, FramesDecodeToTheirHalfValues) {
     }
     // The error plane is max |test - reference| over R, G, B; the class plane follows.
     const std::size_t errorId = frames["error"].get<std::size_t>();
-    const auto error = decodePlanes(page, data["blobs"][errorId], errorId);
+    const auto error = decodePlanes(page, data["blobs"], errorId);
     ASSERT_EQ(2u, error.size());
     const std::size_t spot = 3 * width + 5, plain = 6 * width + 2, outside = 0;
     EXPECT_NEAR(0.89, halfValue(error[0][spot]), 1e-3);
@@ -279,6 +290,59 @@ TEST(HtmlReport, FramesDecodeToTheirHalfValues) {
     EXPECT_EQ(0.0f, halfValue(error[0][outside]));
     EXPECT_EQ(static_cast<std::uint16_t>(PixelClass::interior), error[1][spot]);
     EXPECT_EQ(static_cast<std::uint16_t>(PixelClass::background), error[1][outside]) << "no surface at the corner";
+}
+
+TEST(HtmlReport, ATestCloseToItsReferenceIsStoredAsItsDifference) {
+    const Frame reference = render(true, 0.0f);
+    Frame test = render(true, 0.0f);
+    test.channel("R")[3 * width + 5] += 1e-3f;  // one pixel off, as Phong is from trace exact
+    HtmlReport report("t");
+    report.addCase(caseOf("s.scene", "phong", reference, test), reference, test);
+    const std::string page = report.html();
+    const json data = pageData(page);
+    const json& frames = data["cases"][0]["frames"];
+    const std::size_t id = frames["test"].get<std::size_t>();
+    const json& description = data["blobs"][id];
+    EXPECT_EQ(frames["reference"], description["base"]);
+    const auto planes = decodePlanes(page, data["blobs"], id);
+    for (std::size_t p = 0; p < planes.size(); ++p) {
+        const std::string name = description["planes"][p]["name"];
+        EXPECT_EQ("reference", description["planes"][p].value("predictor", "")) << name;
+        std::span<const float> values = test.channel(name);
+        for (std::size_t i = 0; i < values.size(); ++i) ASSERT_EQ(halfBits(values[i]), planes[p][i]) << name << " " << i;
+    }
+    // The reference itself is coded on its own.
+    EXPECT_FALSE(data["blobs"][frames["reference"].get<std::size_t>()].contains("base"));
+}
+
+TEST(HtmlReport, OpensOnTheCaseThatTeachesMost) {
+    // Case 0 misses nothing; case 1 misses the highlight and steps in color across a
+    // primitive boundary (flat shading: two kinds of region); case 2 misses the same
+    // highlight alone; case 3 was not run: the page opens on case 2.
+    const Frame reference = render(true, 0.0f), same = render(true, 0.0f), missed = render(false, 0.0f);
+    Frame faceted = render(false, 0.0f);
+    for (int y = 1; y <= 6; ++y) {
+        for (int x = 6; x <= 10; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * width + x;
+            faceted.channel("primID")[i] = 1.0f;
+            for (std::string_view c : image::aov::color) faceted.channel(c)[i] += 0.2f;
+        }
+    }
+    HtmlReport report("t");
+    report.addCase(caseOf("s.scene", "phong", reference, same), reference, same);
+    const SuiteCase flat = caseOf("s.scene", "flat", reference, faceted);
+    ASSERT_EQ(1u, flat.comparisons[0].result.artifacts->faceting.count());
+    ASSERT_EQ(1u, flat.comparisons[0].result.artifacts->missedHighlight.count());
+    report.addCase(flat, reference, faceted);
+    report.addCase(caseOf("s.scene", "gouraud", reference, missed), reference, missed);
+    SuiteCase notRun;
+    notRun.suite = "other.scene";
+    notRun.name = "flat";
+    report.addCase(notRun);
+    EXPECT_EQ(2, pageData(report.html())["firstCase"]);
+    HtmlReport plain("t");
+    plain.addCase(caseOf("s.scene", "phong", reference, same), reference, same);
+    EXPECT_EQ(0, pageData(plain.html())["firstCase"]) << "nothing to teach: the first case";
 }
 
 TEST(HtmlReport, CaseCarriesRegionsGatesStatisticsAndHeatMap) {
@@ -303,19 +367,40 @@ TEST(HtmlReport, CaseCarriesRegionsGatesStatisticsAndHeatMap) {
     EXPECT_EQ("overall", rows[0][0]);
     EXPECT_EQ("interior", rows[1][0]);
     EXPECT_EQ(1, c["comparisons"][0]["artifacts"]["missed"]["count"]);
-    // The heat map: a PNG of the frame's size times its zoom.
+    // The heat map: drawn by the page from the error plane, its scale and the heat
+    // colors (the C++ heat map's table); a PNG only for frames without pixel classes.
     const json& heat = c["frames"]["heatmap"];
-    const std::size_t heatId = heat["blob"].get<std::size_t>();
-    EXPECT_EQ("png", data["blobs"][heatId]["encoding"]);
-    const std::vector<std::uint8_t> png = fromBase64(blobText(page, heatId));
+    EXPECT_FALSE(heat.contains("blob"));
+    EXPECT_EQ(1.0, heat["maxError"]);
+    EXPECT_EQ(1e-4, heat["minError"]);
+    ASSERT_EQ(static_cast<std::size_t>(heatmapColorSteps + 1), data["palette"]["heat"].size());
+    EXPECT_EQ(data["palette"]["heat"][512], data["palette"]["gradient"][8]) << "colormap(0.5) both ways";
+    EXPECT_EQ(data["palette"]["missed"], "#00ffff");
+}
+
+// Frames without ids have no pixel classes: the heat map comes as a PNG of the frame's
+// size, the heat area alone (report/heatmap.h, renderHeatArea).
+TEST(HtmlReport, WithoutPixelClassesTheHeatMapIsAPng) {
+    Frame reference(width, height), test(width, height);
+    for (const char* c : {"R", "G", "B"}) {
+        reference.addChannel(c, 0.5f);
+        test.addChannel(c, 0.25f);
+    }
+    SuiteCase c;
+    c.suite = "s.scene";
+    c.name = "images";
+    c.comparisons.push_back({"model", "a.exr", "b.exr", compare::compare(reference, test, {})});
+    HtmlReport report("t");
+    report.addCase(c, reference, test);
+    const std::string page = report.html();
+    const json data = pageData(page);
+    const json& heat = data["cases"][0]["frames"]["heatmap"];
+    ASSERT_TRUE(heat.contains("blob"));
+    const std::vector<std::uint8_t> png = fromBase64(blobText(page, heat["blob"].get<std::size_t>()));
     ASSERT_GT(png.size(), 24u);
     EXPECT_EQ(0, std::memcmp(png.data(), "\x89PNG", 4));
-    auto be32 = [&](std::size_t at) {
-        return (png[at] << 24) | (png[at + 1] << 16) | (png[at + 2] << 8) | png[at + 3];
-    };
-    EXPECT_EQ(width * heat["zoom"].get<int>(), be32(16));
-    EXPECT_EQ(height * heat["zoom"].get<int>(), be32(20));
-    EXPECT_EQ(data["palette"]["missed"], "#00ffff");
+    EXPECT_EQ(width, png[19]);
+    EXPECT_EQ(height, png[23]);
 }
 
 TEST(HtmlReport, ARepeatedReferenceIsStoredOnce) {
@@ -401,10 +486,35 @@ TEST(HtmlReport, AnimationsKeepTheirFramesInOrder) {
     const Frame other = image::aov::makeRenderFrame(width + 1, height);
     const Frame* wrongSize[] = {&a, &other};
     EXPECT_THROW(report.addAnimationFrame(animation, wrongSize, ""), std::invalid_argument);
+    EXPECT_THROW(report.setAnimationCrop(animation, 0, 0, 3, 3), std::invalid_argument) << "after its frames";
     Frame bare(width, height);
     for (const char* c : {"R", "G", "B"}) bare.addChannel(c);
     const Frame* noSpecular[] = {&a, &bare};
     EXPECT_THROW(report.addAnimationFrame(animation, noSpecular, ""), std::invalid_argument);
+}
+
+TEST(HtmlReport, AnAnimationKeepsItsCropOnly) {
+    const Frame a = render(true, 0.0f);
+    HtmlReport report("t");
+    const std::size_t animation = report.addAnimation("s.scene", "orbit", "", {{"specular", "specular"}});
+    report.setAnimationCrop(animation, 4, 2, 7, 5);  // the spot
+    const Frame* pictures[] = {&a};
+    report.addAnimationFrame(animation, pictures, "");
+    const std::string page = report.html();
+    const json data = pageData(page);
+    const json& anim = data["suites"][0]["animations"][0];
+    EXPECT_EQ(4, anim["width"]);
+    EXPECT_EQ(4, anim["height"]);
+    EXPECT_EQ(json::array({4, 2, 7, 5}), anim["crop"]);
+    // The stored picture is the crop: a PNG 4 x 4 (its IHDR's width and height).
+    const std::vector<std::uint8_t> png = fromBase64(blobText(page, anim["frames"][0][0].get<std::size_t>()));
+    ASSERT_GT(png.size(), 24u);
+    EXPECT_EQ(4, png[19]);
+    EXPECT_EQ(4, png[23]);
+    const std::size_t outside = report.addAnimation("s.scene", "too far", "", {{"color", ""}});
+    report.setAnimationCrop(outside, 0, 0, width, height - 1);
+    EXPECT_THROW(report.addAnimationFrame(outside, pictures, ""), std::invalid_argument);
+    EXPECT_THROW(report.setAnimationCrop(outside, 3, 0, 2, 1), std::invalid_argument);
 }
 
 TEST(HtmlReport, RefusesWhatItCannotDraw) {

@@ -1,9 +1,11 @@
 // Tests of the light orbit (verify/light_orbit.h): the arc's angles, what each
 // kind of light keeps and what turns, and the renders along it.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
@@ -142,6 +144,70 @@ TEST(LightOrbit, RendersEveryFrameInEveryModeAndTheHighlightMoves) {
     const auto& first = seen.front().renders[1].second.channel("specular.R");
     const auto& last = seen.back().renders[1].second.channel("specular.R");
     EXPECT_FALSE(std::equal(first.begin(), first.end(), last.begin()));
+}
+
+TEST(LightOrbit, CandidateLevelsAreTheScenesAndCoarserOnes) {
+    scenes::Scene scene;
+    scene.tessellationLevel = 12;
+    scenes::Object sphere;
+    sphere.kind = scenes::ShapeKind::sphere;
+    scene.objects.push_back(sphere);
+    EXPECT_EQ((std::vector<int>{12, 8, 6, 4, 3, 2}), orbitLevelCandidates(scene));
+    EXPECT_EQ((std::vector<int>{}), finerOrbitLevels(scene));
+    scene.tessellationLevel = 3;
+    EXPECT_EQ((std::vector<int>{3, 2}), orbitLevelCandidates(scene));
+    EXPECT_EQ((std::vector<int>{4, 6, 8, 12}), finerOrbitLevels(scene));
+    scene.objects.clear();  // nothing tessellated: the level changes nothing
+    EXPECT_EQ((std::vector<int>{3}), orbitLevelCandidates(scene));
+    EXPECT_EQ((std::vector<int>{}), finerOrbitLevels(scene));
+}
+
+// The choice is the candidate whose Gouraud peaks spread most, measured on the orbit at
+// that level: the same peaks a plain render of that orbit gives.
+TEST(LightOrbit, ChoosesTheLevelWhereGouraudsPeakVariesMost) {
+    const std::string path = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/lecture/mytest3.scene";
+    scenes::ParseOptions parse;
+    parse.width = 64;
+    parse.height = 48;
+    const auto sceneAt = [&](int level) {
+        scenes::ParseOptions at = parse;
+        at.tessellationLevel = level;
+        return scenes::parseSceneFile(path, at);
+    };
+    const LightOrbit probe{9, 75.0};
+    const OrbitLevelChoice choice = chooseOrbitLevel({12, 4, 2}, sceneAt, probe);
+    ASSERT_EQ(3u, choice.gouraudPeaks.size());
+    double widest = 0.0;
+    for (const auto& [level, range] : choice.gouraudPeaks) widest = std::max(widest, range.spread());
+    const auto chosen = std::find_if(choice.gouraudPeaks.begin(), choice.gouraudPeaks.end(),
+                                     [&](const auto& entry) { return entry.first == choice.level; });
+    ASSERT_NE(choice.gouraudPeaks.end(), chosen);
+    EXPECT_EQ(widest, chosen->second.spread());
+    for (const auto& [level, range] : choice.gouraudPeaks) {
+        std::vector<double> peaks;
+        renderLightOrbit(sceneAt(level), probe, {scenes::ShadingMode::gouraud}, false,
+                         [&](const OrbitFrame& frame) { peaks.push_back(frame.peakSpecular[0]); });
+        EXPECT_EQ(rangeOf(peaks).low, range.low) << "level " << level;
+        EXPECT_EQ(rangeOf(peaks).high, range.high) << "level " << level;
+    }
+    ASSERT_TRUE(choice.highlights.has_value());
+    EXPECT_LE((*choice.highlights)[0], (*choice.highlights)[2]);
+    EXPECT_LT((*choice.highlights)[2], 64);
+    EXPECT_THROW(chooseOrbitLevel({}, sceneAt, probe), std::invalid_argument);
+}
+
+TEST(LightOrbit, SummarySaysWhatThePeaksShow) {
+    const std::string pops = orbitSummary({0.02, 0.98}, {0.97, 1.0}, PeakRange{0.98, 1.0}, 0.05);
+    EXPECT_NE(std::string::npos, pops.find("Gouraud's peak specular is 0.02-0.98, Phong's 0.97-1.00, the true surface's 0.98-1.00"))
+        << pops;
+    EXPECT_NE(std::string::npos, pops.find("flares up")) << pops;
+    const std::string never = orbitSummary({0.0, 0.01}, {0.9, 0.95}, std::nullopt, 0.05);
+    EXPECT_NE(std::string::npos, never.find("never shows")) << never;
+    const std::string steady = orbitSummary({0.45, 0.52}, {0.53, 0.57}, std::nullopt, 0.05);
+    EXPECT_NE(std::string::npos, steady.find("changes little")) << steady;
+    EXPECT_EQ(std::string::npos, steady.find("flares")) << steady;
+    EXPECT_DOUBLE_EQ(0.0, rangeOf({}).spread());
+    EXPECT_DOUBLE_EQ(0.5, rangeOf({0.7, 0.2, 0.4}).spread());
 }
 
 TEST(LightOrbit, SceneWithoutLightsIsRefused) {

@@ -4,7 +4,9 @@
 // zoomed to, the animation stepped) and dumps the DOM, where the check writes its
 // verdict; Chromium's log must hold no console message (the page logs nothing unless
 // something failed). A screenshot is saved for people to look at. Skipped when Chromium
-// is not installed (Debian package `chromium`, scripts/packages.txt).
+// is not installed (Debian package `chromium`, scripts/packages.txt). A second test clicks
+// through the lecture's report with tests/browser/click_through.mjs (node, Debian package
+// `nodejs`).
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -117,6 +119,54 @@ TEST(ReportInBrowser, LoadsWithoutErrorsAndPassesItsSelfCheck) {
     ASSERT_GT(png.size(), 8u);
     EXPECT_EQ("\x89PNG", png.substr(0, 4));
     std::cout << "screenshot: " << screenshot.string() << "\n";
+}
+
+// node, where the click-through script (tests/browser/click_through.mjs) runs: on the PATH.
+std::optional<fs::path> findNode() {
+    const char* path = std::getenv("PATH");
+    std::stringstream dirs(path ? path : "");
+    std::string dir;
+    while (std::getline(dirs, dir, ':')) {
+        const fs::path candidate = fs::path(dir) / "node";
+        std::error_code error;
+        if (fs::is_regular_file(candidate, error) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+    }
+    return std::nullopt;
+}
+
+// The lecture scene and the artifact scenes, as the demo reports them (fewer orbit
+// frames), clicked through at 1920 x 1080 as a person would: the first view, a region,
+// Swap, Flicker, zoom, the orbit (the script's checks, its screenshots in the output
+// folder). The page opens on the case that teaches most: Gouraud missing the coarse
+// sphere's highlight, and loads within 2 s.
+TEST(ReportInBrowser, ClickThroughTheLecturesReport) {
+    const std::optional<fs::path> browser = findChromium();
+    if (!browser) GTEST_SKIP() << "chromium is not installed (Debian package 'chromium'): the page was not opened";
+    const std::optional<fs::path> node = findNode();
+    if (!node) GTEST_SKIP() << "node is not installed (Debian package 'nodejs'): the page was not clicked through";
+
+    const fs::path folder = output / "click-through";
+    fs::remove_all(folder);
+    fs::create_directories(folder);
+    const CommandResult report =
+        runCommand(binary + " report " + catalog + "lecture/mytest3.scene " + catalog + "artifacts/*.scene " +
+                   "--orbit-light 8 -q -o '" + folder.string() + "'");
+    ASSERT_LE(report.exitCode, 2) << report.out << report.err;
+    const std::string script = std::string(SHADECHECK_SOURCE_DIR) + "/tests/browser/click_through.mjs";
+    const CommandResult clicked = runCommand("'" + node->string() + "' --experimental-websocket '" + script + "' '" +
+                                             browser->string() + "' '" + (folder / "index.html").string() + "' '" +
+                                             folder.string() + "' 1920x1080");
+    std::ofstream(folder / "click-through.json") << clicked.out;
+    EXPECT_EQ(0, clicked.exitCode) << clicked.out << clicked.err;
+    EXPECT_NE(std::string::npos, clicked.out.find("\"suite\":\"" + catalog + "artifacts/missed-highlight.scene\",\"name\":\"gouraud\""))
+        << clicked.out;
+    const std::size_t at = clicked.out.find("\"readyInPageMs\":");
+    ASSERT_NE(std::string::npos, at) << clicked.out;
+    EXPECT_LT(std::stod(clicked.out.substr(at + 16)), 2000.0) << "the page took too long to show its first case";
+    for (const char* shot : {"1-first-view.png", "2-region.png", "3-swap.png", "4-zoom.png", "5-orbit.png"}) {
+        EXPECT_TRUE(fs::exists(folder / shot)) << shot;
+    }
+    std::cout << "screenshots: " << folder.string() << "\n";
 }
 
 }  // namespace

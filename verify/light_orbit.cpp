@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "compare/detector.h"
+#include "compare/number_format.h"
 #include "image/aov.h"
 #include "raster/raster_renderer.h"
 #include "raytrace/tracer.h"
@@ -17,6 +18,16 @@
 namespace shadecheck::verify {
 
 namespace {
+
+// Grows box (x0, y0, x1, y1, inclusive; none yet: nullopt) to take in another.
+void growBox(std::optional<std::array<int, 4>>& box, const std::array<int, 4>& more) {
+    if (!box) {
+        box = more;
+        return;
+    }
+    auto& b = *box;
+    b = {std::min(b[0], more[0]), std::min(b[1], more[1]), std::max(b[2], more[2]), std::max(b[3], more[3])};
+}
 
 // Grows box (x0, y0, x1, y1) by the pixels of frame whose specular luminance reaches
 // highlightLevel.
@@ -28,13 +39,7 @@ void addHighlights(const image::Frame& frame, std::optional<std::array<int, 4>>&
         for (int x = 0; x < frame.width(); ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(frame.width()) +
                                   static_cast<std::size_t>(x);
-            if (compare::specularLuminance(r[i], g[i], b[i]) < highlightLevel) continue;
-            if (!box) box = std::array<int, 4>{x, y, x, y};
-            auto& [x0, y0, x1, y1] = *box;
-            x0 = std::min(x0, x);
-            y0 = std::min(y0, y);
-            x1 = std::max(x1, x);
-            y1 = std::max(y1, y);
+            if (compare::specularLuminance(r[i], g[i], b[i]) >= highlightLevel) growBox(box, {x, y, x, y});
         }
     }
 }
@@ -106,6 +111,77 @@ void renderLightOrbit(const scenes::Scene& scene, const LightOrbit& orbit,
         sink(frame);
         if (progress) progress(static_cast<std::size_t>(i + 1), static_cast<std::size_t>(orbit.frames));
     }
+}
+
+PeakRange rangeOf(const std::vector<double>& values) {
+    if (values.empty()) return {};
+    const auto [low, high] = std::minmax_element(values.begin(), values.end());
+    return {*low, *high};
+}
+
+std::vector<int> orbitLevelCandidates(const scenes::Scene& scene) {
+    std::vector<int> levels{scene.tessellationLevel};
+    if (!scene.tessellationApplies()) return levels;
+    for (int level : {16, 12, 8, 6, 4, 3, 2}) {
+        if (level < scene.tessellationLevel) levels.push_back(level);
+    }
+    return levels;
+}
+
+std::vector<int> finerOrbitLevels(const scenes::Scene& scene) {
+    std::vector<int> levels;
+    if (!scene.tessellationApplies()) return levels;
+    for (int level : {4, 6, 8, 12}) {
+        if (level > scene.tessellationLevel) levels.push_back(level);
+    }
+    return levels;
+}
+
+OrbitLevelChoice chooseOrbitLevel(const std::vector<int>& candidates,
+                                  const std::function<scenes::Scene(int level)>& sceneAt, const LightOrbit& probe) {
+    if (candidates.empty()) throw std::invalid_argument("chooseOrbitLevel: no candidate level");
+    OrbitLevelChoice choice;
+    double widest = -1.0;
+    for (int level : candidates) {
+        std::vector<double> peaks;
+        std::optional<std::array<int, 4>> highlights;
+        renderLightOrbit(sceneAt(level), probe, {scenes::ShadingMode::gouraud, scenes::ShadingMode::phong}, false,
+                         [&](const OrbitFrame& frame) {
+                             peaks.push_back(frame.peakSpecular[0]);
+                             if (frame.highlightBox) growBox(highlights, *frame.highlightBox);
+                         });
+        const PeakRange range = rangeOf(peaks);
+        choice.gouraudPeaks.emplace_back(level, range);
+        if (range.spread() > widest) {
+            widest = range.spread();
+            choice.level = level;
+            choice.highlights = highlights;
+        }
+    }
+    return choice;
+}
+
+namespace {
+
+std::string rangeText(const PeakRange& range) {
+    return compare::formatFixed(range.low, 2) + "-" + compare::formatFixed(range.high, 2);
+}
+
+}  // namespace
+
+std::string orbitSummary(const PeakRange& gouraud, const PeakRange& phong, const std::optional<PeakRange>& exact,
+                         double highlightThreshold) {
+    std::string text = "Over the orbit Gouraud's peak specular is " + rangeText(gouraud) + ", Phong's " +
+                       rangeText(phong) + (exact ? ", the true surface's " + rangeText(*exact) : "") + ": ";
+    if (gouraud.high < highlightThreshold) {
+        return text + "Gouraud never shows the highlight (every vertex misses the lobe), Phong does in every frame.";
+    }
+    if (gouraud.spread() >= popSpread && gouraud.spread() >= 2.0 * phong.spread()) {
+        return text + "Gouraud's highlight flares up where a vertex meets the lobe and fades between vertices, "
+                      "Phong's glides.";
+    }
+    return text + "at this tessellation Gouraud's highlight changes little more than Phong's; "
+                  "a coarser mesh makes it pop.";
 }
 
 }  // namespace shadecheck::verify

@@ -6,6 +6,7 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -68,5 +69,44 @@ void renderLightOrbit(const scenes::Scene& scene, const LightOrbit& orbit,
                       const std::vector<scenes::ShadingMode>& modes, bool traceExact,
                       const std::function<void(const OrbitFrame&)>& sink,
                       const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+
+// The smallest and largest of a value over the orbit's frames.
+struct PeakRange {
+    double low = 0.0;
+    double high = 0.0;
+    double spread() const { return high - low; }
+};
+// The range of values (empty: {0, 0}).
+PeakRange rangeOf(const std::vector<double>& values);
+
+// The tessellation levels an orbit may be rendered at when none is asked for: the
+// scene's own and the coarser of 2, 3, 4, 6, 8, 12, 16 (finest first); the scene's own
+// alone when tessellation does not apply to it (Scene::tessellationApplies).
+std::vector<int> orbitLevelCandidates(const scenes::Scene& scene);
+// The finer levels to try when Gouraud shows no highlight at any of those (the lobe's
+// track lies between vertex rows at every coarse level): 4, 6, 8, 12 above the scene's.
+std::vector<int> finerOrbitLevels(const scenes::Scene& scene);
+
+// Of the candidates, the level at which Gouraud's peak specular varies most over the
+// orbit (the largest spread of OrbitFrame::peakSpecular in Gouraud), where its highlight
+// pops: the lecture's point. The first (finest) wins a tie. sceneAt(level) gives the
+// scene at that level; probe is the orbit rendered to measure it (Gouraud and Phong, no
+// trace). Returns each candidate's Gouraud peaks, the level chosen and, at that level,
+// the union of the frames' highlight boxes (OrbitFrame::highlightBox).
+struct OrbitLevelChoice {
+    int level = 0;
+    std::vector<std::pair<int, PeakRange>> gouraudPeaks;  // per candidate, in order
+    std::optional<std::array<int, 4>> highlights;
+};
+OrbitLevelChoice chooseOrbitLevel(const std::vector<int>& candidates,
+                                  const std::function<scenes::Scene(int level)>& sceneAt, const LightOrbit& probe);
+
+// One sentence on what the orbit's frames show, computed from their peaks: Gouraud's
+// and Phong's peak ranges ("Gouraud's peak 0.02-0.98, Phong's 0.97-1.00") and whether
+// Gouraud's highlight pops (its spread is at least popSpread and twice Phong's), never
+// shows (its highest peak under the detectors' highlight threshold) or glides as Phong's.
+inline constexpr double popSpread = 0.1;
+std::string orbitSummary(const PeakRange& gouraud, const PeakRange& phong, const std::optional<PeakRange>& exact,
+                         double highlightThreshold);
 
 }  // namespace shadecheck::verify

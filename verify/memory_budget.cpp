@@ -56,10 +56,12 @@ std::string frames(int count) { return std::to_string(count) + (count == 1 ? " r
 // GL render targets, and the larger of a comparison's working memory and a drawing's
 // (drawings run once the comparisons are done); every comparison of the scene keeps its
 // class bytes until the scene is done. Before the modes, the effects comparison holds
-// two frames and a comparison: never more.
-void addVerifyCase(MemoryEstimate& estimate, std::size_t comparisons, const DrawnOutputs& drawn) {
+// two frames and a comparison: never more. The page keeps the frame with every effect
+// (trace exact with effects left out of the others) through the scene, to show it.
+void addVerifyCase(MemoryEstimate& estimate, std::size_t comparisons, const DrawnOutputs& drawn, bool effectsLeftOut) {
     const std::size_t frame = renderFrameBytesPerPixel();
-    estimate.perPixel.emplace_back(frames(3), 3 * frame);
+    const int held = drawn.page && effectsLeftOut ? 4 : 3;
+    estimate.perPixel.emplace_back(frames(held), static_cast<std::size_t>(held) * frame);
     estimate.perPixel.emplace_back("GL render targets", raster::RasterRenderer::targetBytesPerPixel());
     std::size_t drawing = 0;
     if (drawn.heatmap) drawing = std::max(drawing, report::heatmapBytesPerPixel);
@@ -130,7 +132,8 @@ MemoryEstimate estimateVerify(const std::vector<SceneInput>& inputs, const Verif
         if (!input.scene) continue;
         const scenes::Scene& scene = *input.scene;
         MemoryEstimate estimate = estimateFor(scene, command);
-        addVerifyCase(estimate, modeCount(settings) * comparisonsPerCase(scene, settings), drawn);
+        const std::size_t comparisons = comparisonsPerCase(scene, settings);
+        addVerifyCase(estimate, modeCount(settings) * comparisons, drawn, comparisons == 3);
         if (drawn.page) {
             const std::size_t kept = modeCount(settings) * report::HtmlReport::keptBytesPerCasePixel;
             estimate.perPixel.emplace_back("the page's cases", kept);

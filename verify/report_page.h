@@ -19,8 +19,9 @@
 namespace shadecheck::verify {
 
 // Adds one of verify's cases with its frames: its page draws the model comparison
-// (raster M against trace exact). A case without frames (not run) gets its figures and
-// gates only.
+// (raster M against trace exact) and, when the frames carry it, trace exact with the
+// effects left out of them. A case without frames (not run) gets its figures and gates
+// only.
 void addVerifiedCase(report::HtmlReport& page, const compare::SuiteCase& verified, const CaseFrames* frames);
 
 // DIR/index.html, the page's file; its folder DIR is made if missing (its parent must
@@ -31,6 +32,11 @@ std::filesystem::path reportPagePath(const std::filesystem::path& directory);
 // Throws image::FileError.
 std::filesystem::path writeReportPage(const report::HtmlReport& page, const std::filesystem::path& directory,
                                       image::OutputSet& outputs);
+
+// The most orbit frames a page holds: a larger --orbit-light is capped, with a note.
+// 120 frames, 15 s of the page's playback at 8 frames a second, keep the demo's four
+// scenes' orbits near 10 MB; 1000 made a 500 MB page that took 35 s to open.
+inline constexpr int maxReportOrbitFrames = 120;
 
 struct ReportExtras {
     bool sweep = false;                    // tessellation 2, 4, 8, 16, 3 frames each

@@ -54,11 +54,12 @@ SceneReferences traceExact(const scenes::Scene& scene, const VerifySettings& set
                                std::nullopt,
                                {}};
     if (references.traced != scene.effects) {
-        const TracedFrame all = traceTimed(scene, raytrace::TraceShading::exact, scenes::Effects::all());
-        LeftOutEffects effects{all.ms, 0.0, {}, compare::findNonFinite(all.frame)};
+        TracedFrame all = traceTimed(scene, raytrace::TraceShading::exact, scenes::Effects::all());
+        LeftOutEffects effects{all.ms, 0.0, {}, compare::findNonFinite(all.frame), std::nullopt};
         effects.result = compareTimed(all.frame, references.exact.frame,
                                       compareOptions(visibleDifference, settings.detectors, compare::DetectorSet::effects),
                                       effects.compareMs);
+        if (settings.keepEffectsFrame) effects.frame = std::move(all.frame);
         references.effects = std::move(effects);
     }
     return references;
@@ -178,7 +179,8 @@ compare::SuiteCase Verifier::verifyCase(const scenes::Scene& scene, const SceneR
     compare::applyGates(c, settings.gates);
     if (shader) addShaderFindings(c, scene, *shader, raster, rasterFrame, trace.frame);
 
-    if (sink) sink(c, CaseFrames{rasterFrame, trace.frame, exact.frame});
+    const image::Frame* withEffects = effects && effects->frame ? &*effects->frame : nullptr;
+    if (sink) sink(c, CaseFrames{rasterFrame, trace.frame, exact.frame, withEffects});
     return c;
 }
 

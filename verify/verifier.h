@@ -32,6 +32,9 @@ struct VerifySettings {
     // user's program instead of ours, in the one mode phong (a case = scene x the
     // program), with its findings (verify/shader_check.h). Null: our own programs.
     const raster::UserProgram* shader = nullptr;
+    // Keep trace exact with every effect while the scene's cases run, for a report that
+    // shows it beside them (CaseFrames::withEffects): one more frame held.
+    bool keepEffectsFrame = false;
 };
 
 // Makes settings a shader check of program (which must outlive them): the one mode phong.
@@ -46,6 +49,9 @@ struct CaseFrames {
     const image::Frame& raster;  // raster mode M
     const image::Frame& trace;   // trace mode M
     const image::Frame& exact;   // trace exact
+    // Trace exact with every effect the scene calls for, when some were left out of the
+    // frames above and the settings keep it (VerifySettings::keepEffectsFrame); else null.
+    const image::Frame* withEffects = nullptr;
 };
 // Called with each case as soon as it is gated, and its frames.
 using CaseSink = std::function<void(const compare::SuiteCase&, const CaseFrames&)>;
@@ -59,12 +65,13 @@ struct TracedFrame {
 };
 // The effects the traced images leave out, measured once per scene (it does not depend
 // on the mode): trace exact with every effect against trace exact as compared. The
-// frame with every effect is not kept, only what the cases report of it.
+// frame with every effect is kept only when the settings ask (keepEffectsFrame).
 struct LeftOutEffects {
     double traceMs = 0.0;
     double compareMs = 0.0;
     compare::Result result;
     std::optional<compare::NonFiniteChannels> nonFinite;  // of the frame with every effect
+    std::optional<image::Frame> frame;
 };
 struct SceneReferences {
     scenes::Effects traced;  // the effects simulated in every frame below

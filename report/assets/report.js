@@ -1,17 +1,19 @@
 // shadecheck report viewer. Reads the JSON in #report-data (written by
 // report/html_report.cpp) and the base64 blobs in #blob-N; draws one case at a time.
 // Blob encodings ("encoding" in data.blobs[N]):
-//   png    - a PNG file, used as a data: URI;
+//   png    - a PNG file, used as a data: URI; jpeg - a JPEG file, the same way;
 //   planes - a zlib stream (DecompressionStream "deflate") of planes in the listed
 //            order: "half" planes are width x height IEEE half floats, delta-coded
 //            along each row (d = h[x] - h[x-1] mod 2^16, from 0 at each row's start),
 //            stored as all low bytes then all high bytes; "u8" planes are raw bytes.
+//            A half plane with "predictor": "reference" holds, so coded, its difference
+//            (mod 2^16) from the same plane of blob "base".
 'use strict';
 
 (function () {
   const data = JSON.parse(document.getElementById('report-data').textContent);
   const classNames = ['interior', 'edge', 'coverage', 'background', 'seam'];
-  const detectorNames = { missed: 'missed highlight', smeared: 'smeared highlight', faceting: 'faceting',
+  const detectorNames = { missed: 'missed highlight', smeared: 'smeared highlight', faceting: 'faceted surface',
     'missed-pool': 'missed light pool', 'smeared-pool': 'smeared light pool', shadow: 'shadow', reflection: 'reflection' };
   const detectorLetters = { missed: 'M', smeared: 'S', faceting: 'F', 'missed-pool': 'P', 'smeared-pool': 'Q', shadow: 'D', reflection: 'R' };
   // The term a region's peaks and energies measure (compare/detector.h, Region).
@@ -68,7 +70,7 @@
     return table;
   })();
   function blobText(id) { return document.getElementById('blob-' + id).textContent; }
-  function pngUrl(id) { return 'data:image/png;base64,' + blobText(id); }
+  function pictureUrl(id) { return 'data:image/' + data.blobs[id].encoding + ';base64,' + blobText(id); }
   async function inflate(text) {
     const binary = atob(text);
     const bytes = new Uint8Array(binary.length);
@@ -79,17 +81,19 @@
   // Half planes stay Uint16Array (half the memory of floats); halfValues[] reads them.
   async function decodePlanes(id) {
     const d = data.blobs[id], w = d.width, n = d.width * d.height;
+    const base = d.base !== undefined ? await planesOf(d.base) : null;
     const raw = await inflate(blobText(id));
     const planes = {};
     let at = 0;
     for (const p of d.planes) {
       if (p.type === 'half') {
         const out = new Uint16Array(n);
+        const from = p.predictor === 'reference' ? base[p.name] : null;
         for (let row = 0; row < n; row += w) {
           let h = 0;
           for (let i = row; i < row + w; i++) {
             h = (h + raw[at + i] + (raw[at + n + i] << 8)) & 0xffff;
-            out[i] = h;
+            out[i] = from ? (h + from[i]) & 0xffff : h;
           }
         }
         planes[p.name] = out;
@@ -122,7 +126,7 @@
   }
 
   // --- page state --------------------------------------------------------------------
-  const panels = ['#panel-a', '#panel-b', '#panel-heat'].map((id) => {
+  const panels = ['#panel-a', '#panel-b', '#panel-heat', '#panel-effects'].map((id) => {
     const figure = $(id);
     return { figure, viewport: $('.viewport', figure), stage: $('.stage', figure), overlay: $('.overlay', figure),
              canvas: $('canvas', figure), img: $('img', figure), name: $('.frame-name', figure), role: $('.role', figure) };
@@ -130,7 +134,7 @@
   const state = {
     index: -1, c: null, frames: null, w: 1, h: 1,
     test: null, reference: null, error: null, testPicture: null, referencePicture: null,
-    swapped: false, flickerTimer: null, outlines: true, classes: false, selected: -1, cursor: null,
+    swapped: false, flickerTimer: null, outlines: true, classes: false, selected: -1, hovered: -1, labelled: new Map(), cursor: null,
     view: { k: 1, fitK: 1, x0: 0, y0: 0 },
   };
   let shown = Promise.resolve();
@@ -197,14 +201,20 @@
     state.w = f.width;
     state.h = f.height;
     state.selected = -1;
+    state.hovered = -1;
     state.cursor = null;
     state.swapped = false;
     for (const p of panels) {
       p.viewport.style.aspectRatio = f.width + ' / ' + f.height;
+      // As large as the window allows: the column's width, or the window's height less
+      // the heading and toolbar above the pictures.
+      p.viewport.style.maxWidth = 'calc((100vh - 200px) * ' + (f.width / f.height).toFixed(4) + ')';
       if (p.canvas) { p.canvas.width = f.width; p.canvas.height = f.height; }
     }
-    panels[2].img.src = pngUrl(f.heatmap.blob);
+    state.heatUrl = null;
+    panels[2].img.removeAttribute('src');
     panels[2].name.textContent = f.testName + ' vs ' + f.referenceName;
+    showEffects(c, f);
     buildHeatLegend(f, f.heatmap);
     buildRegions(f);
     buildOverlays();
@@ -218,8 +228,9 @@
       state.error = error;
       state.testPicture = pictureOf(test, f.width, f.height);
       state.referencePicture = pictureOf(reference, f.width, f.height);
+      state.heatUrl = f.heatmap.blob !== undefined ? pictureUrl(f.heatmap.blob) : heatPictureUrl(f, error);
       drawPanels();
-      if (state.classes) showClasses(true);
+      showClasses(state.classes);
     });
     return shown;
   }
@@ -253,10 +264,59 @@
     state.flickerTimer = setInterval(swap, 500);
     $('#flicker').setAttribute('aria-pressed', 'true');
   }
+  // Narrow windows show two panels: A and the heat map, or A and B.
+  function toggleSecondPanel() {
+    const list = $('#panels').classList, heat = list.contains('show-heat');
+    list.toggle('show-heat', !heat);
+    list.toggle('show-b', heat);
+  }
   function toggleOutlines() {
     state.outlines = !state.outlines;
     $('#outlines').setAttribute('aria-pressed', String(state.outlines));
-    for (const p of panels.slice(0, 2)) p.overlay.classList.toggle('no-outlines', !state.outlines);
+    for (const p of panels) p.overlay.classList.toggle('no-outlines', !state.outlines);
+  }
+
+  // Where the scene calls for effects the rasterizer cannot render, the traced frame
+  // with them in a fourth panel and one line from the effects comparison's figures.
+  function showEffects(c, f) {
+    const panel = panels[3], e = f.effects, line = $('#effects-line');
+    panel.figure.hidden = line.hidden = !e;
+    if (!e) { panel.img.removeAttribute('src'); return; }
+    panel.img.src = pictureUrl(e.blob);
+    panel.name.textContent = e.name;
+    const comparison = c.comparisons.find((x) => x.name === 'effects');
+    const overall = comparison.rows[0][1], regions = comparison.artifacts || {};
+    const found = Object.keys(regions).filter((k) => regions[k].count)
+      .map((k) => regions[k].count + ' ' + detectorNames[k] + (regions[k].count > 1 ? 's' : '') + ' (' + regions[k].pixels + ' px)');
+    line.textContent = 'The raster leaves out what ' + e.name + ' shows (fourth picture): against ' + comparison.test +
+      ' it changes the color by up to ' + fmt(overall.max) + ' (RMS ' + fmt(overall.rms) + ')' +
+      (found.length ? ': ' + found.join(', ') : '') + '.';
+  }
+
+  // The heat map from the error plane, as report/heatmap.h draws it (heat_scale.h): the
+  // color of t = (log10 e - log10 min) / (log10 max - log10 min), clamped to 0..1, is
+  // data.palette.heat[round(1024 t)]; NaN magenta; no surface in either frame (class
+  // background) with error 0 grey. The errors are the plane's halves, so a color can
+  // be one of the 1025 steps off the C++ picture's (an invisible difference).
+  function heatPictureUrl(f, error) {
+    const p = data.palette, table = p.heat, steps = table.length - 1, n = f.width * f.height;
+    const rgb = (hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+    const colors = table.map(rgb), nan = rgb(p.nonFinite), background = rgb(p.background);
+    const lo = Math.log10(num(f.heatmap.minError)), span = Math.log10(num(f.heatmap.maxError)) - lo;
+    const image = new ImageData(f.width, f.height);
+    for (let i = 0; i < n; i++) {
+      const e = halfValues[error.error[i]];
+      let c;
+      if (Number.isNaN(e)) c = nan;
+      else if (e === 0 && error.class && classNames[error.class[i]] === 'background') c = background;
+      else c = colors[Math.round(steps * Math.min(Math.max(e > 0 ? (Math.log10(e) - lo) / span : 0, 0), 1))];
+      image.data.set([c[0], c[1], c[2], 255], 4 * i);
+    }
+    const canvas = document.createElement('canvas');
+    canvas.width = f.width;
+    canvas.height = f.height;
+    context(canvas).putImageData(image, 0, 0);
+    return canvas.toDataURL();
   }
 
   // --- the class view: each pixel's class (compare/pixel_classes.h) in the third panel -
@@ -285,7 +345,7 @@
     const f = state.frames;
     if (!f) return;
     const url = on ? classPictureUrl() : null;
-    panels[2].img.src = url || pngUrl(f.heatmap.blob);
+    if (url || state.heatUrl) panels[2].img.src = url || state.heatUrl;
     panels[2].role.textContent = url ? 'pixel classes' : 'heat map';
     if (!url) { buildHeatLegend(f, f.heatmap); return; }
     const present = new Set(Array.from(state.error.class, (c) => classNames[c]));
@@ -319,11 +379,8 @@
       s.top = (-v.y0 * v.k) + 'px';
       s.width = (state.w * v.k) + 'px';
       s.height = (state.h * v.k) + 'px';
-      for (const t of p.overlay.querySelectorAll('text')) {
-        t.setAttribute('font-size', 18 / v.k);
-        t.setAttribute('y', Number(t.dataset.y) - 4 / v.k);
-      }
     }
+    placeLabels();
     const zoom = v.k / v.fitK;
     $('#zoom-level').textContent = v.k >= 4 ? Math.round(v.k) + ' px/pixel' : zoom.toFixed(zoom < 10 ? 1 : 0) + '\u00d7';
   }
@@ -389,33 +446,83 @@
     });
   }
 
-  // --- overlays: artifact regions on A and B, cursor and selection on all three ------
+  // --- overlays: regions, cursor and selection on all three panels -----------------
+  // Drawn by the page over the pictures, in frame units with strokes of constant screen
+  // width, so they stay crisp at any zoom and the Outlines control hides them. Each
+  // region is a ring just outside its box; its label is placed by placeLabels.
   function buildOverlays() {
     const f = state.frames, p = data.palette;
-    panels.forEach((panel, i) => {
+    panels.forEach((panel) => {
       const svg = panel.overlay;
       svg.replaceChildren();
       svg.setAttribute('viewBox', '0 0 ' + f.width + ' ' + f.height);
       svg.setAttribute('preserveAspectRatio', 'none');
-      svg.classList.toggle('no-outlines', i < 2 && !state.outlines);
-      if (i < 2) {
-        for (const r of f.regions) {
-          const [x0, y0, x1, y1] = r.box;
-          const g = svgElement('g', { class: 'region' });
-          g.append(svgElement('rect', { x: x0 - 0.5, y: y0 - 0.5, width: x1 - x0 + 2, height: y1 - y0 + 2,
-                                        stroke: p[r.kind], 'vector-effect': 'non-scaling-stroke' }));
-          const label = svgElement('text', { x: x0 - 0.5, y: y0 - 0.5, fill: p[r.kind], 'data-y': y0 - 0.5 });
-          label.textContent = r.label;
-          g.append(label);
-          svg.append(g);
-        }
-      }
+      svg.classList.toggle('no-outlines', !state.outlines);
+      f.regions.forEach((r, n) => {
+        const [x0, y0, x1, y1] = r.box;
+        const g = svgElement('g', { class: 'region', 'data-region': n });
+        g.append(svgElement('rect', { x: x0 - 0.5, y: y0 - 0.5, width: x1 - x0 + 2, height: y1 - y0 + 2,
+                                      stroke: p[r.kind], 'vector-effect': 'non-scaling-stroke' }));
+        const label = svgElement('text', { fill: p[r.kind], visibility: 'hidden' });
+        label.textContent = r.label;
+        g.append(label);
+        svg.append(g);
+      });
       svg.append(svgElement('rect', { class: 'selected', 'vector-effect': 'non-scaling-stroke', visibility: 'hidden' }));
       svg.append(svgElement('line', { class: 'crosshair h', 'vector-effect': 'non-scaling-stroke', visibility: 'hidden' }));
       svg.append(svgElement('line', { class: 'crosshair v', 'vector-effect': 'non-scaling-stroke', visibility: 'hidden' }));
       svg.append(svgElement('rect', { class: 'pixel', width: 1, height: 1, 'vector-effect': 'non-scaling-stroke', visibility: 'hidden' }));
     });
   }
+  // Labels for the largest regions only, each where it overlaps no other label and
+  // stays in view: above the ring, else below, right of it, inside its corner; the
+  // rest go unlabelled (the list names them, and hovering an entry shows its label).
+  // Placed in screen pixels, so recomputed at every zoom and pan.
+  const labelFont = 16, maxLabels = 6;
+  function labelSpots(r, k) {
+    const [x0, y0, x1, y1] = r.box, w = (0.62 * labelFont * r.label.length + 6) / k, h = (labelFont + 4) / k;
+    return { w, h, spots: [[x0 - 0.5, y0 - 0.5 - h], [x0 - 0.5, y1 + 1.5], [x1 + 1.5, y0 - 0.5], [x0 + 1.5 / k, y0 + 1.5 / k]] };
+  }
+  function placeLabels() {
+    const f = state.frames;
+    if (!f) return;
+    const v = state.view, [vw, vh] = viewportSize(), k = v.k;
+    const order = f.regions.map((r, n) => n).sort((a, b) => f.regions[b].pixels - f.regions[a].pixels || a - b);
+    const placed = [], at = new Map();
+    for (const n of order) {
+      if (placed.length >= maxLabels) break;
+      const { w, h, spots } = labelSpots(f.regions[n], k);
+      for (const [x, y] of spots) {
+        const inView = x >= v.x0 && y >= v.y0 && x + w <= v.x0 + vw / k && y + h <= v.y0 + vh / k;
+        const free = placed.every((q) => x + w <= q.x || q.x + q.w <= x || y + h <= q.y || q.y + q.h <= y);
+        if (inView && free) { placed.push({ x, y, w, h }); at.set(n, [x, y, h]); break; }
+      }
+    }
+    state.labelled = at;
+    for (const panel of panels) {
+      for (const g of panel.overlay.querySelectorAll('.region')) {
+        const n = Number(g.dataset.region), t = $('text', g);
+        let spot = at.get(n);
+        if (!spot && n === state.hovered) {
+          const { h, spots } = labelSpots(f.regions[n], k);
+          spot = [spots[0][0], spots[0][1], h];
+        }
+        t.setAttribute('visibility', spot ? 'visible' : 'hidden');
+        if (!spot) continue;
+        t.setAttribute('font-size', labelFont / k);
+        t.setAttribute('x', spot[0] + 3 / k);
+        t.setAttribute('y', spot[1] + spot[2] - 5 / k);
+      }
+    }
+  }
+  function hoverRegion(n) {
+    state.hovered = n;
+    for (const panel of panels) {
+      for (const g of panel.overlay.querySelectorAll('.region')) g.classList.toggle('hovered', Number(g.dataset.region) === n);
+    }
+    placeLabels();
+  }
+
   function markPixel(x, y) {
     for (const panel of panels) {
       const h = $('.crosshair.h', panel.overlay), v = $('.crosshair.v', panel.overlay), px = $('.pixel', panel.overlay);
@@ -491,6 +598,8 @@
         element('span', {}, detectorNames[r.kind] + ': ' + r.pixels + ' px' + (r.kind === 'faceting' ? ''
           : ', peak ' + term + ' ' + fmt(r.peakTest) + ' (test) vs ' + fmt(r.peakReference) + ', ' + energy)));
       button.addEventListener('click', () => selectRegion(n));
+      button.addEventListener('mouseenter', () => hoverRegion(n));
+      button.addEventListener('mouseleave', () => hoverRegion(-1));
       list.append(element('li', {}, button));
     });
   }
@@ -576,22 +685,17 @@
     // Clicking a picture zooms every track to 2x, 4x, then back to 1x, about the point
     // clicked (kept inside the picture): the tracks show the same place.
     const zoom = { z: 1, cx: 0.5, cy: 0.5 };
-    // Opened framing the focus box with a margin, between 1x and 4x.
+    // Opened whole: the pictures are already cropped to where the highlights go.
     function openingZoom() {
       zoom.z = 1;
       zoom.cx = zoom.cy = 0.5;
-      if (!a.focus) return;
-      const [x0, y0, x1, y1] = a.focus, bw = (x1 - x0 + 1) * 1.3, bh = (y1 - y0 + 1) * 1.3;
-      zoom.z = Math.min(4, Math.max(1, Math.min(a.width / bw, a.height / bh)));
-      zoom.cx = (x0 + x1 + 1) / 2 / a.width;
-      zoom.cy = (y0 + y1 + 1) / 2 / a.height;
     }
     openingZoom();
     const stacks = [], holders = [];
     a.tracks.forEach((name, t) => {
       const frames = element('div', { class: 'frames', style: 'aspect-ratio: ' + a.width + ' / ' + a.height });
       const images = a.frames.map((blobs, i) => {
-        const img = element('img', { alt: name + ' frame ' + (i + 1), src: pngUrl(blobs[t]) });
+        const img = element('img', { alt: name + ' frame ' + (i + 1), src: pictureUrl(blobs[t]) });
         img.style.visibility = i === 0 ? 'visible' : 'hidden';
         frames.append(img);
         return img;
@@ -661,6 +765,7 @@
     $('#flicker').addEventListener('click', toggleFlicker);
     $('#outlines').addEventListener('click', toggleOutlines);
     $('#classes').addEventListener('click', () => showClasses(!state.classes));
+    $('#second-panel').addEventListener('click', toggleSecondPanel);
     $('#zoom-in').addEventListener('click', () => zoomAt(2));
     $('#zoom-out').addEventListener('click', () => zoomAt(0.5));
     $('#fit').addEventListener('click', fit);
@@ -681,7 +786,7 @@
     if (window.ResizeObserver) new ResizeObserver(refit).observe(panels[0].viewport);
     document.addEventListener('keydown', (e) => {
       if (e.ctrlKey || e.metaKey || e.altKey || (e.target && e.target.tagName === 'INPUT')) return;
-      const actions = { s: swap, f: toggleFlicker, o: toggleOutlines, c: () => showClasses(!state.classes), 0: fit,
+      const actions = { s: swap, f: toggleFlicker, o: toggleOutlines, c: () => showClasses(!state.classes), b: toggleSecondPanel, 0: fit,
                         '+': () => zoomAt(2), '=': () => zoomAt(2),
                         '-': () => zoomAt(0.5),
                         n: () => showCase((state.index + 1) % data.cases.length),
@@ -707,6 +812,8 @@
     const check = (ok, what) => { checks++; if (!ok) failures.push(what); };
     try {
       check(document.querySelectorAll('.case-button').length === data.cases.length, 'one navigation button per case');
+      check(state.index === data.firstCase && $('.case-button.current').dataset.case === String(data.firstCase),
+            'the page opens on the case that teaches most');
       for (const id of ['#swap', '#flicker', '#outlines', '#fit', '#readout', '#regions', '#gates', '#stats', '#heat-legend']) {
         check(!!$(id), 'element ' + id + ' exists');
       }
@@ -724,7 +831,7 @@
         const a = panels[0], b = panels[1], heat = panels[2].img;
         check(a.canvas.width === f.width && a.canvas.height === f.height, 'panel A is the frame size' + where);
         if (!heat.complete) await new Promise((resolve) => heat.addEventListener('load', resolve, { once: true }));
-        check(heat.naturalWidth === f.width * f.heatmap.zoom, 'heat map decoded at its size' + where);
+        check(heat.naturalWidth === f.width, 'heat map decoded at the frame size' + where);
         // The picture matches the data: the test's R at the middle pixel, as drawn.
         const mid = Math.floor(f.height / 2) * f.width + Math.floor(f.width / 2);
         const r = halfValues[state.test.R[mid]];
@@ -742,7 +849,7 @@
         // Classes: the third panel shows each pixel's class, with a legend of those present.
         $('#classes').click();
         await nextFrame();
-        const heatUrl = pngUrl(f.heatmap.blob);
+        const heatUrl = state.heatUrl;
         check(heat.src !== heatUrl && panels[2].role.textContent === 'pixel classes', 'Classes shows the class picture' + where);
         check($('#heat-legend').textContent.includes(classNames[state.error.class[mid]]),
               'the class legend names the middle pixel\'s class' + where);
@@ -768,8 +875,20 @@
           const shownText = $('#readout tr[data-term="color"] td.values').textContent;
           check(shownText === expected, 'the readout shows the test color ' + expected + where + ', not ' + shownText);
         }
-        // Regions: outlined on A and B, and a click zooms to the first.
-        check(a.overlay.querySelectorAll('.region').length === f.regions.length, 'every region outlined on A' + where);
+        // Regions: outlined on all three panels, labels apart from each other, the
+        // Outlines control hiding them; a click zooms to the first.
+        for (const p of panels) check(p.overlay.querySelectorAll('.region').length === f.regions.length, 'every region outlined on ' + p.figure.id + where);
+        const labels = [...a.overlay.querySelectorAll('.region text')].filter((t) => t.getAttribute('visibility') === 'visible')
+          .map((t) => t.getBoundingClientRect());
+        check(labels.length <= maxLabels && (labels.length > 0 || !f.regions.length), 'one to ' + maxLabels + ' labels' + where);
+        check(labels.every((p, i) => labels.every((q, j) => i === j || p.right <= q.left || q.right <= p.left || p.bottom <= q.top || q.bottom <= p.top)),
+              'no two labels overlap' + where);
+        if (f.regions.length) {
+          $('#outlines').click();
+          check(panels.every((p) => getComputedStyle($('.region', p.overlay)).display === 'none'), 'Outlines hides every outline' + where);
+          $('#outlines').click();
+          check(panels.every((p) => getComputedStyle($('.region', p.overlay)).display !== 'none'), 'Outlines shows them again' + where);
+        }
         if (f.regions.length) {
           $('#regions button').click();
           const v = state.view, [vw, vh] = viewportSize(), [x0, y0, x1, y1] = f.regions[0].box;
@@ -780,7 +899,7 @@
           fit();
         }
       }
-      await showCase(0);
+      await showCase(data.firstCase);
       for (const section of document.querySelectorAll('.animation')) {
         const slider = $('input[type="range"]', section), frames = Number(slider.max) + 1;
         const visible = () => [...section.querySelectorAll('.frames')[0].querySelectorAll('img')]
@@ -801,14 +920,14 @@
         check(zooms()[0] === '1.00', 'clicking again comes back to the whole picture');
         section.resetZoom();
       }
-      const figures = data.suites.find((s) => s.name === data.cases[0].suite).figures.length;
+      const figures = data.suites.find((s) => s.name === data.cases[data.firstCase].suite).figures.length;
       check(document.querySelectorAll('.figure svg').length === figures, 'every figure inlined');
     } catch (e) {
       failures.push('exception: ' + (e && e.stack ? e.stack : e));
     }
-    // Leave the first case showing a readout, at its first region or its middle, for
+    // Leave the opening case showing a readout, at its first region or its middle, for
     // whoever looks at the page (or a screenshot of it) next.
-    const first = data.cases[0] && data.cases[0].frames;
+    const first = data.cases[data.firstCase] && data.cases[data.firstCase].frames;
     if (first && state.test) {
       const r = first.regions[0];
       showPixel(r ? (r.box[0] + r.box[2]) >> 1 : first.width >> 1, r ? (r.box[1] + r.box[3]) >> 1 : first.height >> 1);
@@ -825,6 +944,11 @@
   buildHeader();
   buildNav();
   wire();
-  if (data.cases.length) showCase(0);
+  if (data.cases.length) showCase(data.firstCase);
+  // Ready once the opening case is drawn: when, in ms since navigation (the browser test's load time).
+  shown.then(() => {
+    document.documentElement.dataset.readyMs = String(Math.round(performance.now()));
+    document.documentElement.dataset.ready = 'true';
+  });
   if (location.hash === '#selftest') shown.then(selfTest, selfTest);
 })();
