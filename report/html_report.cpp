@@ -238,6 +238,30 @@ std::vector<std::uint16_t> halves(std::span<const float> values) {
     return out;
 }
 
+// Whether the frame carries every term (ambient, diffuse, specular), which its color sums.
+bool hasTerms(const image::Frame& frame) {
+    for (const auto* layer : {&image::aov::ambient, &image::aov::diffuse, &image::aov::specular}) {
+        for (std::string_view c : *layer) {
+            if (!frame.hasChannel(c)) return false;
+        }
+    }
+    return true;
+}
+
+// Color channel c predicted from the terms as the page stores them: the half of
+// (ambient + diffuse) + specular, each the half value, added in float; NaN as the quiet
+// NaN 0x7e00, whatever its sign (the page's arithmetic does not keep NaN signs).
+std::vector<std::uint16_t> termsSum(const image::Frame& frame, std::size_t c) {
+    std::span<const float> a = frame.channel(image::aov::ambient[c]), d = frame.channel(image::aov::diffuse[c]),
+                           s = frame.channel(image::aov::specular[c]);
+    std::vector<std::uint16_t> out(a.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const float sum = (halfValue(halfBits(a[i])) + halfValue(halfBits(d[i]))) + halfValue(halfBits(s[i]));
+        out[i] = std::isnan(sum) ? std::uint16_t{0x7e00} : halfBits(sum);
+    }
+    return out;
+}
+
 // The bytes one plane takes packed (packHalfPlanes) and compressed on its own.
 std::size_t compressedSize(const std::vector<std::uint16_t>& plane, int width, int height) {
     return zlibCompress(packHalfPlanes(width, height, std::span(&plane, 1))).size();
@@ -357,28 +381,37 @@ std::size_t HtmlReport::addPlanesBlob(const image::Frame& frame, const std::vect
     std::vector<std::vector<std::uint16_t>> planes;
     json planeList = json::array();
     bool based = false;
+    std::uint32_t sum = 0;  // of every half stored, for the page to check its decoding
     for (const std::string& name : channels) {
         std::vector<std::uint16_t> plane = halves(frame.channel(name));
+        for (std::uint16_t h : plane) sum += h;
         json entry = {{"name", name}, {"type", "half"}};
-        // A test frame close to its reference (Phong against trace exact) is cheaper as
-        // its difference from the reference's halves: mostly 0 and +-1 instead of a
-        // shading gradient; one far from it (flat) is not. Whichever compresses smaller
-        // on its own is stored.
-        if (base && base->hasChannel(name)) {
-            std::vector<std::uint16_t> residual = halves(base->channel(name));
-            for (std::size_t i = 0; i < plane.size(); ++i) residual[i] = static_cast<std::uint16_t>(plane[i] - residual[i]);
-            if (compressedSize(residual, frame.width(), frame.height()) <
-                compressedSize(plane, frame.width(), frame.height())) {
-                plane.swap(residual);
-                entry["predictor"] = "reference";
-                based = true;
-            }
+        // Each plane is stored as whichever compresses smallest on its own: itself; its
+        // difference from the base frame's plane (a test close to its reference, Phong
+        // against trace exact: mostly 0 and +-1 instead of a shading gradient); for a
+        // color channel, its difference from the sum of the terms' halves (termsSum).
+        std::size_t smallest = compressedSize(plane, frame.width(), frame.height());
+        std::vector<std::uint16_t> chosen;
+        const auto consider = [&](std::vector<std::uint16_t> prediction, const char* predictor) {
+            for (std::size_t i = 0; i < plane.size(); ++i) prediction[i] = static_cast<std::uint16_t>(plane[i] - prediction[i]);
+            const std::size_t size = compressedSize(prediction, frame.width(), frame.height());
+            if (size >= smallest) return;
+            smallest = size;
+            chosen.swap(prediction);
+            entry["predictor"] = predictor;
+        };
+        if (base && base->hasChannel(name)) consider(halves(base->channel(name)), "reference");
+        const auto color = std::find(image::aov::color.begin(), image::aov::color.end(), name);
+        if (color != image::aov::color.end() && hasTerms(frame)) {
+            consider(termsSum(frame, static_cast<std::size_t>(color - image::aov::color.begin())), "terms");
         }
+        if (!chosen.empty()) plane.swap(chosen);
+        based = based || entry.value("predictor", "") == "reference";
         planes.push_back(std::move(plane));
         planeList.push_back(std::move(entry));
     }
-    json description = {
-        {"encoding", "planes"}, {"width", frame.width()}, {"height", frame.height()}, {"planes", planeList}};
+    json description = {{"encoding", "planes"}, {"width", frame.width()}, {"height", frame.height()},
+                        {"planes", planeList},   {"sum", sum}};
     if (based) description["base"] = baseBlob;
     return addBlob(description.dump(), base64(zlibCompress(packHalfPlanes(frame.width(), frame.height(), planes))));
 }
@@ -412,22 +445,27 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame
     frames["width"] = w;
     frames["height"] = h;
     const std::size_t referenceBlob = addPlanesBlob(reference, shownChannels(reference));
+    const std::size_t testBlob = addPlanesBlob(test, shownChannels(test), &reference, referenceBlob);
     frames["reference"] = referenceBlob;
-    frames["test"] = addPlanesBlob(test, shownChannels(test), &reference, referenceBlob);
+    frames["test"] = testBlob;
 
     // The error (max over the compared channels of |test - reference|) as halves: their
     // 11 significant bits keep 3 digits at every magnitude, 1e-6 as well as 0.3. Then
     // the pixel class, one byte each, when there is one.
     std::vector<float> errorFloats(errors.size());
     std::transform(errors.begin(), errors.end(), errorFloats.begin(), [](double e) { return static_cast<float>(e); });
-    std::vector<std::vector<std::uint16_t>> errorPlane{halves(errorFloats)};
+    std::vector<std::uint16_t> errorHalves = halves(errorFloats);
+    std::uint32_t sum = 0;
+    for (std::uint16_t e : errorHalves) sum += e;
+    std::vector<std::vector<std::uint16_t>> errorPlane{std::move(errorHalves)};
     std::vector<std::uint8_t> packed = packHalfPlanes(w, h, errorPlane);
     json planeList = json::array({{{"name", "error"}, {"type", "half"}}});
     if (!result.pixelClasses.empty()) {
         for (compare::PixelClass pc : result.pixelClasses) packed.push_back(static_cast<std::uint8_t>(pc));
         planeList.push_back({{"name", "class"}, {"type", "u8"}});
     }
-    const json errorDescription = {{"encoding", "planes"}, {"width", w}, {"height", h}, {"planes", planeList}};
+    const json errorDescription = {
+        {"encoding", "planes"}, {"width", w}, {"height", h}, {"planes", planeList}, {"sum", sum}};
     frames["error"] = addBlob(errorDescription.dump(), base64(zlibCompress(packed)));
 
     // The heat map: with the class plane, the page draws it from the error plane (its

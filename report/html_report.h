@@ -49,7 +49,7 @@ struct AnimationTrack {
     // specular term alone) exact and as small.
     bool jpeg = false;
 };
-inline constexpr int animationJpegQuality = 85;
+inline constexpr int animationJpegQuality = 75;
 
 class HtmlReport {
 public:

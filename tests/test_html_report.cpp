@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -215,8 +216,9 @@ std::string blobText(const std::string& page, std::size_t id) {
     return between(page, "<script type=\"application/octet-stream\" id=\"blob-" + std::to_string(id) + "\">", "</script>");
 }
 
-// The page script's decoding, in C++: inflate, then per half plane undo the row deltas
-// and, for a plane coded against the base blob's, add the base's plane.
+// The page script's decoding, in C++: inflate, per half plane undo the row deltas, then
+// add back the predictions: the base blob's plane ("reference"), the half of the terms'
+// float sum for a color plane ("terms"); the checksum must match.
 std::vector<std::vector<std::uint16_t>> decodePlanes(const std::string& page, const json& blobs, std::size_t id) {
     const json& description = blobs[id];
     const std::size_t n = description["width"].get<std::size_t>() * description["height"].get<std::size_t>();
@@ -226,23 +228,16 @@ std::vector<std::vector<std::uint16_t>> decodePlanes(const std::string& page, co
     const std::vector<std::uint8_t> raw = inflate(fromBase64(blobText(page, id)), expected);
     EXPECT_EQ(expected, raw.size());
     std::vector<std::vector<std::uint16_t>> planes;
+    std::map<std::string, std::size_t> index;
     std::size_t at = 0;
     for (const json& p : description["planes"]) {
         std::vector<std::uint16_t> plane(n);
         if (p["type"] == "half") {
-            std::vector<std::uint16_t> from(n, 0);
-            if (p.value("predictor", "") == "reference") {
-                const std::size_t base = description["base"].get<std::size_t>();
-                const auto basePlanes = decodePlanes(page, blobs, base);
-                for (std::size_t b = 0; b < basePlanes.size(); ++b) {
-                    if (blobs[base]["planes"][b]["name"] == p["name"]) from = basePlanes[b];
-                }
-            }
             for (std::size_t row = 0; row < n; row += w) {
                 std::uint16_t h = 0;
                 for (std::size_t i = row; i < row + w; ++i) {
                     h = static_cast<std::uint16_t>(h + raw[at + i] + (raw[at + n + i] << 8));
-                    plane[i] = static_cast<std::uint16_t>(h + from[i]);
+                    plane[i] = h;
                 }
             }
             at += 2 * n;
@@ -250,7 +245,37 @@ std::vector<std::vector<std::uint16_t>> decodePlanes(const std::string& page, co
             for (std::size_t i = 0; i < n; ++i) plane[i] = raw[at + i];
             at += n;
         }
+        index[p["name"]] = planes.size();
         planes.push_back(std::move(plane));
+    }
+    const json& list = description["planes"];
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        if (list[k].value("predictor", "") != "reference") continue;
+        const std::size_t base = description["base"].get<std::size_t>();
+        const auto basePlanes = decodePlanes(page, blobs, base);
+        for (std::size_t b = 0; b < basePlanes.size(); ++b) {
+            if (blobs[base]["planes"][b]["name"] != list[k]["name"]) continue;
+            for (std::size_t i = 0; i < n; ++i) planes[k][i] = static_cast<std::uint16_t>(planes[k][i] + basePlanes[b][i]);
+        }
+    }
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        if (list[k].value("predictor", "") != "terms") continue;
+        const std::string c = list[k]["name"];
+        const auto& a = planes[index.at("ambient." + c)];
+        const auto& d = planes[index.at("diffuse." + c)];
+        const auto& s = planes[index.at("specular." + c)];
+        for (std::size_t i = 0; i < n; ++i) {
+            const float sum = (halfValue(a[i]) + halfValue(d[i])) + halfValue(s[i]);
+            planes[k][i] = static_cast<std::uint16_t>(planes[k][i] + (std::isnan(sum) ? 0x7e00 : halfBits(sum)));
+        }
+    }
+    std::uint32_t sum = 0;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        if (list[k]["type"] != "half") continue;
+        for (std::uint16_t h : planes[k]) sum += h;
+    }
+    if (description.contains("sum")) {
+        EXPECT_EQ(description["sum"].get<std::uint32_t>(), sum) << "blob " << id;
     }
     return planes;
 }
@@ -307,12 +332,48 @@ TEST(HtmlReport, ATestCloseToItsReferenceIsStoredAsItsDifference) {
     const auto planes = decodePlanes(page, data["blobs"], id);
     for (std::size_t p = 0; p < planes.size(); ++p) {
         const std::string name = description["planes"][p]["name"];
-        EXPECT_EQ("reference", description["planes"][p].value("predictor", "")) << name;
+        EXPECT_NE("", description["planes"][p].value("predictor", "")) << name << ": coded against the reference or its terms";
         std::span<const float> values = test.channel(name);
         for (std::size_t i = 0; i < values.size(); ++i) ASSERT_EQ(halfBits(values[i]), planes[p][i]) << name << " " << i;
     }
-    // The reference itself is coded on its own.
+    // The reference itself is coded without a base.
     EXPECT_FALSE(data["blobs"][frames["reference"].get<std::size_t>()].contains("base"));
+}
+
+// Terms that are noise, and the color their sum: each color plane is stored as its
+// difference from the half of the terms' sum (nearly all 0), and decodes to its halves.
+TEST(HtmlReport, AColorIsStoredAsItsDifferenceFromItsTermsSum) {
+    constexpr int side = 64;
+    Frame frame = image::aov::makeRenderFrame(side, side);
+    std::uint32_t state = 17;
+    const auto next = [&state] {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<float>(state >> 8) / 16777216.0f;
+    };
+    for (std::size_t i = 0; i < frame.pixelCount(); ++i) {
+        frame.channel("A")[i] = 1.0f;
+        for (std::size_t c = 0; c < 3; ++c) {
+            const float a = 0.1f * next(), d = 0.6f * next(), sp = next() * next();
+            frame.channel(image::aov::ambient[c])[i] = a;
+            frame.channel(image::aov::diffuse[c])[i] = d;
+            frame.channel(image::aov::specular[c])[i] = sp;
+            frame.channel(image::aov::color[c])[i] = a + d + sp;
+        }
+    }
+    frame.channel("R")[5] = std::numeric_limits<float>::quiet_NaN();  // a NaN decodes as NaN
+    HtmlReport report("t");
+    report.addCase(caseOf("s.scene", "phong", frame, frame), frame, frame);
+    const std::string page = report.html();
+    const json data = pageData(page);
+    const std::size_t id = data["cases"][0]["frames"]["reference"].get<std::size_t>();
+    const json& description = data["blobs"][id];
+    const auto planes = decodePlanes(page, data["blobs"], id);
+    for (std::size_t p = 0; p < planes.size(); ++p) {
+        const std::string name = description["planes"][p]["name"];
+        EXPECT_EQ(p < 3 ? "terms" : "", description["planes"][p].value("predictor", "")) << name;
+        std::span<const float> values = frame.channel(name);
+        for (std::size_t i = 0; i < values.size(); ++i) ASSERT_EQ(halfBits(values[i]), planes[p][i]) << name << " " << i;
+    }
 }
 
 TEST(HtmlReport, OpensOnTheCaseThatTeachesMost) {

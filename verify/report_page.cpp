@@ -99,19 +99,25 @@ OrbitPlan planOrbit(const scenes::Scene& verified, const std::string& path, cons
     return plan;
 }
 
-// The part of the frames an orbit keeps: the highlights' box with a margin of half its
-// size, at least a quarter of the frame each way (so that it shows the object around
-// them), grown to the frame's aspect ratio and kept inside it. The whole frame when no
-// highlight shows.
+// The part of the frames an orbit keeps: the highlights' box with a margin of a quarter
+// of its size on each side, at least a quarter of the frame each way (so that it shows
+// the object around them), grown to the frame's aspect ratio and kept inside it. The
+// whole frame when no highlight shows.
 std::array<int, 4> orbitCrop(const std::optional<std::array<int, 4>>& highlights, int width, int height) {
     if (!highlights) return {0, 0, width - 1, height - 1};
     const auto [x0, y0, x1, y1] = *highlights;
-    double w = std::max((x1 - x0 + 1) * 2.0, width / 4.0), h = std::max((y1 - y0 + 1) * 2.0, height / 4.0);
+    double w = std::max((x1 - x0 + 1) * 1.5, width / 4.0), h = std::max((y1 - y0 + 1) * 1.5, height / 4.0);
     // The frame's aspect: w / h = width / height, growing the short side.
     if (w * height < h * width) w = h * width / height; else h = w * height / width;
     const int cw = std::min(width, static_cast<int>(std::ceil(w))), ch = std::min(height, static_cast<int>(std::ceil(h)));
     const int left = std::clamp((x0 + x1 + 1 - cw) / 2, 0, width - cw), top = std::clamp((y0 + y1 + 1 - ch) / 2, 0, height - ch);
     return {left, top, left + cw - 1, top + ch - 1};
+}
+
+std::string cropText(const std::array<int, 4>& crop, int width, int height) {
+    if (crop == std::array<int, 4>{0, 0, width - 1, height - 1}) return "the whole frame";
+    return "pixels " + std::to_string(crop[0]) + ".." + std::to_string(crop[2]) + " x " + std::to_string(crop[1]) +
+           ".." + std::to_string(crop[3]) + " of the frame, where the highlights go";
 }
 
 void addOrbit(report::HtmlReport& page, const scenes::Scene& verified, const std::string& path,
@@ -137,9 +143,8 @@ void addOrbit(report::HtmlReport& page, const scenes::Scene& verified, const std
         "Light 0 (" + lightText.str() + ") turns about the camera's vertical axis through the look-at point, from " +
         caption(-orbit.maxAzimuthDegrees) + " to " + caption(orbit.maxAzimuthDegrees) +
         " degrees (0: towards the eye), keeping its elevation. Gouraud shades the vertices and interpolates, Phong "
-        "shades every pixel. Below, the specular term alone. Shown: pixels " + std::to_string(crop[0]) + ".." +
-        std::to_string(crop[2]) + " x " + std::to_string(crop[1]) + ".." + std::to_string(crop[3]) +
-        " of the frame, where the highlights go. Played back and forth; click a picture to zoom.";
+        "shades every pixel. Below, the specular term alone. Shown: " + cropText(crop, scene.width, scene.height) +
+        ". Played back and forth; click a picture to zoom.";
     const std::size_t animation = page.addAnimation(
         scene.sourceName,
         "Light orbit: the first light swept across the front, " + std::to_string(frames) + " frames, tessellation " +

@@ -7,7 +7,9 @@
 //            along each row (d = h[x] - h[x-1] mod 2^16, from 0 at each row's start),
 //            stored as all low bytes then all high bytes; "u8" planes are raw bytes.
 //            A half plane with "predictor": "reference" holds, so coded, its difference
-//            (mod 2^16) from the same plane of blob "base".
+//            (mod 2^16) from the same plane of blob "base"; "terms" (a color plane) its
+//            difference from the half of its terms' sum. "sum": of every decoded half,
+//            mod 2^32.
 'use strict';
 
 (function () {
@@ -88,12 +90,11 @@
     for (const p of d.planes) {
       if (p.type === 'half') {
         const out = new Uint16Array(n);
-        const from = p.predictor === 'reference' ? base[p.name] : null;
         for (let row = 0; row < n; row += w) {
           let h = 0;
           for (let i = row; i < row + w; i++) {
             h = (h + raw[at + i] + (raw[at + n + i] << 8)) & 0xffff;
-            out[i] = from ? (h + from[i]) & 0xffff : h;
+            out[i] = h;
           }
         }
         planes[p.name] = out;
@@ -104,7 +105,42 @@
       }
     }
     if (at !== raw.length) throw new Error('blob ' + id + ': ' + raw.length + ' bytes, expected ' + at);
+    // The predictions, added back: the base blob's plane, then (the terms being final)
+    // the terms' sum for a color plane, as html_report.cpp's termsSum makes it.
+    for (const p of d.planes) {
+      if (p.predictor !== 'reference') continue;
+      const out = planes[p.name], from = base[p.name];
+      for (let i = 0; i < n; i++) out[i] = (out[i] + from[i]) & 0xffff;
+    }
+    for (const p of d.planes) {
+      if (p.predictor !== 'terms') continue;
+      const c = p.name, out = planes[c], a = planes['ambient.' + c], df = planes['diffuse.' + c], s = planes['specular.' + c];
+      for (let i = 0; i < n; i++) {
+        const sum = Math.fround(Math.fround(halfValues[a[i]] + halfValues[df[i]]) + halfValues[s[i]]);
+        out[i] = (out[i] + halfBitsOf(sum)) & 0xffff;
+      }
+    }
+    let sum = 0;
+    for (const p of d.planes) if (p.type === 'half') for (const h of planes[p.name]) sum = (sum + h) >>> 0;
+    if (d.sum !== undefined && sum !== d.sum) throw new Error('blob ' + id + ' decodes wrongly (checksum ' + sum + ', expected ' + d.sum + ')');
     return planes;
+  }
+  // IEEE binary16 bits of a float32 value, rounded to nearest even, as html_detail::halfBits
+  // (html_report.cpp): NaN the quiet 0x7e00, beyond 65520 infinity, subnormals by units of 2^-24.
+  const f32 = new Float32Array(1), u32 = new Uint32Array(f32.buffer);
+  function halfBitsOf(v) {
+    if (Number.isNaN(v)) return 0x7e00;
+    f32[0] = v;
+    const bits = u32[0], sign = (bits >>> 16) & 0x8000, magnitude = bits & 0x7fffffff;
+    if (magnitude >= 0x477ff000) return sign | 0x7c00;
+    if (magnitude >= 0x38800000) {
+      const rebiased = magnitude - (112 << 23);
+      return sign | ((rebiased + 0x0fff + ((rebiased >>> 13) & 1)) >>> 13);
+    }
+    const units = Math.abs(v) * 16777216;
+    let r = Math.round(units);
+    if (r - units === 0.5 && r % 2 === 1) r -= 1;  // a tie: to even
+    return sign | r;
   }
   const decoded = new Map();
   function planesOf(id) {

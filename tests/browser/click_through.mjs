@@ -61,7 +61,8 @@ async function evaluate(expression) {
 async function waitFor(expression, ms = 10000) {
   const start = Date.now();
   while (Date.now() - start < ms) {
-    if (await evaluate(expression)) return true;
+    // While the page loads its document may not exist yet: try again.
+    if (await evaluate(expression).catch(() => false)) return true;
     await sleep(25);
   }
   return false;
