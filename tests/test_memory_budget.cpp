@@ -77,6 +77,26 @@ TEST(MemoryBudget, VerifyFramesAreEstimatedWithinAQuarterOfWhatTheCasesHold) {
     EXPECT_LE(static_cast<double>(estimated), 1.25 * static_cast<double>(heldAtOnce));
 }
 
+// The page shows trace exact with the effects the rasterizer cannot render beside each
+// case (VerifySettings::keepEffectsFrame): a fourth frame held, counted for the page.
+TEST(MemoryBudget, ThePageCountsTheFrameWithEffects) {
+    const scenes::Scene scene = readAt("analytic/sphere-point-attenuation.scene", 64, 48);
+    verify::VerifySettings settings;
+    ASSERT_NE(scene.effects.restrictedTo(settings.tracedEffects), scene.effects) << "an hw3 scene calls for shadows";
+    settings.keepEffectsFrame = true;
+    verify::Verifier verifier;
+    std::size_t heldAtOnce = 0;
+    verifier.verify(scene, settings, [&heldAtOnce](const compare::SuiteCase&, const verify::CaseFrames& frames) {
+        ASSERT_NE(nullptr, frames.withEffects);
+        heldAtOnce = std::max(heldAtOnce, frameBytes(frames.raster) + frameBytes(frames.trace) + frameBytes(frames.exact) +
+                                              frameBytes(*frames.withEffects));
+    });
+    const verify::MemoryEstimate estimate = verify::estimateVerify(batchOf({scene}), settings, {.page = true});
+    const std::size_t estimated = termOf(estimate, "4 render frames") * static_cast<std::size_t>(scene.width) * scene.height;
+    EXPECT_GE(estimated, heldAtOnce);
+    EXPECT_LE(static_cast<double>(estimated), 1.25 * static_cast<double>(heldAtOnce));
+}
+
 TEST(MemoryBudget, TheRenderTargetsAreEveryAttachmentAndTheDepth) {
     // RGBA32F per attachment (raster/render_targets.h), a float depth, one staging RGBA.
     const std::size_t attachments = raster::aovTargets.size() * 4 * sizeof(float);

@@ -864,6 +864,8 @@
           check(!$('#no-frames').hidden && $('#no-frames').textContent === 'Not run: ' + c.error, 'a case not run says why' + where);
         }
         if (!f) continue;
+        check(!!f.effects === !panels[3].figure.hidden && (!f.effects || $('#effects-line').textContent.includes(f.effects.name)),
+              'the frame with effects and its line shown where the scene calls for effects the raster leaves out' + where);
         const a = panels[0], b = panels[1], heat = panels[2].img;
         check(a.canvas.width === f.width && a.canvas.height === f.height, 'panel A is the frame size' + where);
         if (!heat.complete) await new Promise((resolve) => heat.addEventListener('load', resolve, { once: true }));
