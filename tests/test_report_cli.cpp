@@ -75,7 +75,14 @@ TEST_F(ReportDir, WritesOnePageWithEveryCaseAndTheOrbit) {
         const json& a = suite["animations"][0];
         EXPECT_EQ(json::array({"raster gouraud", "raster phong", "gouraud: specular term", "phong: specular term"}),
                   a["tracks"]);
-        EXPECT_EQ(64, a["width"]);
+        // Cropped to where the highlights go, at most the frame.
+        ASSERT_EQ(4u, a["crop"].size());
+        EXPECT_EQ(a["crop"][2].get<int>() - a["crop"][0].get<int>() + 1, a["width"]);
+        EXPECT_LE(a["width"].get<int>(), 64);
+        // The caption's claims are the frames' peaks; the title says which level and why.
+        EXPECT_TRUE(a["caption"].get<std::string>().starts_with("Over the orbit Gouraud's peak specular is "))
+            << a["caption"];
+        EXPECT_NE(std::string::npos, a["title"].get<std::string>().find("tessellation ")) << a["title"];
         ASSERT_EQ(3u, a["frames"].size());
         EXPECT_EQ(4u, a["frames"][0].size());
         EXPECT_NE(std::string::npos, a["captions"][0].get<std::string>().find("-75.00 degrees"));
@@ -93,7 +100,8 @@ TEST_F(ReportDir, OrbitTessellationOnlyCoarsens) {
     const json d = data();
     const std::string teapot = d["suites"][0]["animations"][0]["title"];
     const std::string sphere = d["suites"][1]["animations"][0]["title"];
-    EXPECT_NE(std::string::npos, teapot.find("tessellation 4 (coarser than the cases above)")) << teapot;
+    EXPECT_NE(std::string::npos, teapot.find("tessellation 4 (--orbit-tessellation, coarser than the cases above)"))
+        << teapot;
     EXPECT_NE(std::string::npos, sphere.find("tessellation 3")) << sphere;
     EXPECT_EQ(std::string::npos, sphere.find("coarser")) << sphere;
     EXPECT_EQ(4, shadecheck("report " + missedHighlight + " --orbit-light 2 --orbit-tessellation 0 -o " + dir.string())
