@@ -34,8 +34,9 @@ std::filesystem::path writeReportPage(const report::HtmlReport& page, const std:
                                       image::OutputSet& outputs);
 
 // The most orbit frames a page holds: a larger --orbit-light is capped, with a note.
-// 120 frames, 15 s of the page's playback at 8 frames a second, keep the demo's four
-// scenes' orbits near 10 MB; 1000 made a 500 MB page that took 35 s to open.
+// 120 frames, 15 s of the page's playback at 8 frames a second: the demo's four scenes
+// take about 70 kB a frame together (1.7 MB for 24), so about 8.4 MB of orbit; 1000
+// frames made a 500 MB page that took 35 s to open.
 inline constexpr int maxReportOrbitFrames = 120;
 
 struct ReportExtras {
