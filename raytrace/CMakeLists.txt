@@ -11,7 +11,11 @@ add_library(raytrace STATIC
   ray_check.cpp
   shade.cpp
   surface.cpp
+  ray_patch_newton.cpp
+  teapot_surface.cpp
+  teapot_geometry.cpp
   tracer.cpp
+  vertex_shades.cpp
 )
 shadecheck_include_root(TARGET raytrace COMPONENT raytrace)
 # The loops over a packet's lanes (the shared formulas in shade.cpp, the surface

@@ -43,21 +43,68 @@ sh::LightTerms directLight(const std::vector<TraceLight>& lights, const std::uin
 // The ambient layer: emission + ambient as the formula adds them with no light, as the
 // rasterizer's shaders write it (limited to largestRadiance: two material colors near
 // float's maximum add up to infinity).
-glm::vec3 ambientLayer(const scenes::Material& m) {
-    return sh::shadedColor(m.ambient, m.emission, sh::noLight());
+glm::vec3 ambientLayer(glm::vec3 ambient, glm::vec3 emission) {
+    return sh::shadedColor(ambient, emission, sh::noLight());
 }
 
-// What a vertex shader (gouraud, flat) or fragment shader (phong) computes at one point.
-Shade shadeAt(const std::vector<TraceLight>& lights, const std::uint8_t* visible, const scenes::Material& m,
-              glm::vec3 position, glm::vec3 normal, glm::vec3 viewer) {
-    glm::vec3 toEye = glm::normalize(viewer - position);
-    sh::LightTerms terms = directLight(lights, visible, m, position, normal, toEye);
+// The shade of a point from its light's sums: what the fragment shader writes (flat:
+// the provoking vertex's sums).
+Shade shadeFromTerms(glm::vec3 ambient, glm::vec3 emission, const sh::LightTerms& terms) {
     Shade s;
-    s.color = sh::shadedColor(m.ambient, m.emission, terms);
-    s.ambient = ambientLayer(m);
+    s.color = sh::shadedColor(ambient, emission, terms);
+    s.ambient = ambientLayer(ambient, emission);
     s.diffuse = terms.diffuse;
     s.specular = terms.specular;
     return s;
+}
+
+// The light's sums at one point: what a vertex shader (gouraud, flat) or fragment
+// shader (phong) computes there.
+sh::LightTerms lightAt(const std::vector<TraceLight>& lights, const std::uint8_t* visible, const scenes::Material& m,
+                       glm::vec3 position, glm::vec3 normal, glm::vec3 viewer) {
+    return directLight(lights, visible, m, position, normal, glm::normalize(viewer - position));
+}
+
+LightParts partsOf(const sh::LightTerms& terms) {
+    LightParts parts;
+    parts.diffuse = terms.diffuse;
+    parts.specular = terms.specular;
+    return parts;
+}
+
+sh::LightTerms termsOf(const LightParts& parts) {
+    sh::LightTerms terms;
+    terms.diffuse = parts.diffuse;
+    terms.specular = parts.specular;
+    return terms;
+}
+
+// gouraud: the vertices' light weighed (1-u-v, u, v) on vertices 0, 1, 2.
+Shade gouraudFromVertices(glm::vec3 ambient, glm::vec3 emission, float u, float v, const LightParts corners[3]) {
+    const float w[3] = {1.0f - u - v, u, v};
+    Shade result;
+    for (int k = 0; k < 3; ++k) {
+        result.diffuse += w[k] * corners[k].diffuse;
+        result.specular += w[k] * corners[k].specular;
+    }
+    // Ambient and emission are one color per object: no interpolation to round it.
+    result.ambient = ambientLayer(ambient, emission);
+    // The color is the sum of the interpolated parts, as GL's fragment shader adds them
+    // (raster/shaders/surface.frag), not the interpolated sum: the formula limits each
+    // sum to largestRadiance, which is not linear, so where a vertex's sum reaches the
+    // limit, limiting before interpolating would differ from GL by up to the limit.
+    sh::LightTerms parts;
+    parts.diffuse = result.diffuse;
+    parts.specular = result.specular;
+    result.color = sh::shadedColor(result.ambient, glm::vec3(0.0f), parts);
+    return result;
+}
+
+// A gouraud or flat hit's shade from its triangle's vertices' light, corners[k] at
+// vertex k: shade()'s last step, and shadePacketFromVertices' for each lane.
+Shade shadeFromVertices(const scenes::Material& m, TraceShading mode, float u, float v, const LightParts corners[3]) {
+    return mode == TraceShading::flat ? shadeFromTerms(m.ambient, m.emission, termsOf(corners[2]))
+                                      : gouraudFromVertices(m.ambient, m.emission, u, v, corners);
 }
 
 // ---------------------------------------------------------------------------------
@@ -195,36 +242,81 @@ void ShadePacket::set(int i, const Shade& shade) {
     specular.set(i, shade.specular);
 }
 
+void shadeVertex(const std::vector<TraceLight>& lights, bool perLight, const scenes::Material& m,
+                 glm::vec3 position, glm::vec3 normal, glm::vec3 viewer, LightParts* slots) {
+    if (!perLight) {
+        slots[0] = partsOf(lightAt(lights, nullptr, m, position, normal, viewer));
+        return;
+    }
+    // addLight(noLight, l) is addTerms(noLight, blinnPhong(l)): this light's term as
+    // directLight would add it, kept apart for sumVisible to add.
+    const glm::vec3 toEye = glm::normalize(viewer - position);
+    for (std::size_t l = 0; l < lights.size(); ++l) {
+        slots[l] = partsOf(sh::blinnPhong(sampleLight(lights[l], position), normal, toEye, m.diffuse, m.specular,
+                                          m.shininess));
+    }
+}
+
+LightParts sumVisible(const LightParts* perLight, std::size_t count, const std::uint8_t* visible) {
+    // directLight's loop, with each light's blinnPhong already computed.
+    sh::LightTerms total = sh::noLight();
+    for (std::size_t l = 0; l < count; ++l) {
+        if (visible && !visible[l]) continue;
+        total = sh::addTerms(total, termsOf(perLight[l]));
+    }
+    return partsOf(total);
+}
+
+// Compiled three times, as shadePacketAtHits; each lane calls what shadeFromVertices
+// calls, shadeFromTerms or gouraudFromVertices, so the bits are the same.
+SHADECHECK_LANE_CLONES [[gnu::flatten]]
+void shadePacketFromVertices(const SurfacePacket& points, TraceShading mode, const VertexLightPacket& corners,
+                             ShadePacket& out) {
+    static const scenes::Material noMaterial;
+    LaneVectors ambient, emission;
+    for (int i = 0; i < packetLanes; ++i) {
+        // As in shadePacketAtHits: a material by pointer, none where no lane hit.
+        const EyeObject* object = points.sole ? points.sole : points.object[i];
+        const scenes::Material& m = *(object ? &object->material : &noMaterial);
+        ambient.set(i, m.ambient);
+        emission.set(i, m.emission);
+    }
+    // Two loops, not one with the mode inside: each is straight-line code.
+    if (mode == TraceShading::flat) {
+        for (int i = 0; i < packetLanes; ++i) {
+            sh::LightTerms provoking;
+            provoking.diffuse = corners.diffuse[2].at(i);
+            provoking.specular = corners.specular[2].at(i);
+            out.set(i, shadeFromTerms(ambient.at(i), emission.at(i), provoking));
+        }
+    } else {
+        for (int i = 0; i < packetLanes; ++i) {
+            LightParts c[3];
+            for (int k = 0; k < 3; ++k) {
+                c[k].diffuse = corners.diffuse[k].at(i);
+                c[k].specular = corners.specular[k].at(i);
+            }
+            out.set(i, gouraudFromVertices(ambient.at(i), emission.at(i), points.u[i], points.v[i], c));
+        }
+    }
+}
+
 Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,
             TraceShading mode) {
     const EyeObject& object = *point.object;
     const scenes::Material& m = object.material;
     if (shadesAtHit(object, mode)) {
-        return shadeAt(lights, visible, m, point.position, point.normal, point.viewer);
+        return shadeFromTerms(m.ambient, m.emission,
+                              lightAt(lights, visible, m, point.position, point.normal, point.viewer));
     }
+    // The formula at each vertex the mode reads (flat: the provoking one only).
     const glm::uvec3 tri = object.triangles[point.primID];
-    if (mode == TraceShading::flat) {
-        return shadeAt(lights, visible, m, object.positions[tri[2]], object.normals[tri[2]], point.viewer);
+    LightParts corners[3];
+    for (int k = mode == TraceShading::flat ? 2 : 0; k < 3; ++k) {
+        corners[k] = partsOf(lightAt(lights, visible, m, object.positions[tri[k]], object.normals[tri[k]],
+                                     point.viewer));
     }
-    // gouraud: weights (1-u-v, u, v) on vertices 0, 1, 2.
-    const float w[3] = {1.0f - point.u - point.v, point.u, point.v};
-    Shade result;
-    for (int k = 0; k < 3; ++k) {
-        Shade vertex = shadeAt(lights, visible, m, object.positions[tri[k]], object.normals[tri[k]], point.viewer);
-        result.diffuse += w[k] * vertex.diffuse;
-        result.specular += w[k] * vertex.specular;
-    }
-    // Ambient and emission are one color per object: no interpolation to round it.
-    result.ambient = ambientLayer(m);
-    // The color is the sum of the interpolated parts, as GL's fragment shader adds them
-    // (raster/shaders/surface.frag), not the interpolated sum: the formula limits each
-    // sum to largestRadiance, which is not linear, so where a vertex's sum reaches the
-    // limit, limiting before interpolating would differ from GL by up to the limit.
-    sh::LightTerms parts;
-    parts.diffuse = result.diffuse;
-    parts.specular = result.specular;
-    result.color = sh::shadedColor(result.ambient, glm::vec3(0.0f), parts);
-    return result;
+    return shadeFromVertices(m, mode, point.u, point.v, corners);
 }
 
 glm::vec3 limitRadiance(glm::vec3 radiance) {

@@ -1,6 +1,7 @@
 // The shared Blinn-Phong formula (shading/blinn_phong.glsl) applied to one hit, per mode.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -33,11 +34,42 @@ struct Shade {
 Shade shade(const SurfacePoint& point, const std::vector<TraceLight>& lights, const std::uint8_t* visible,
             TraceShading mode);
 
+// A point's diffuse and specular sums over lights (the formula's LightTerms, which only
+// shade.cpp may name: it is the one file that compiles the formulas).
+struct LightParts {
+    glm::vec3 diffuse{0.0f};
+    glm::vec3 specular{0.0f};
+};
+
+// What the vertex shader of gouraud and flat computes at one mesh vertex (eye-space
+// position, unit normal, E towards viewer), before shadows: with perLight, slot l is
+// light l's terms alone (lights.size() slots), for sumVisible to add those that reach a
+// hit; without, slot 0 is the sum over every light, as shade() adds them unshadowed.
+void shadeVertex(const std::vector<TraceLight>& lights, bool perLight, const scenes::Material& m,
+                 glm::vec3 position, glm::vec3 normal, glm::vec3 viewer, LightParts* slots);
+
+// The sum of the per-light terms of the lights with visible[l] != 0 (visible == nullptr:
+// all), in light order: the same additions, in the same order, as shade() makes.
+LightParts sumVisible(const LightParts* perLight, std::size_t count, const std::uint8_t* visible);
+
 // A packet's shades, as structures of arrays.
 struct ShadePacket {
     LaneVectors color, ambient, diffuse, specular;
     void set(int i, const Shade& shade);
 };
+
+// The light at the three vertices of each lane's triangle, corner k at vertex k.
+struct VertexLightPacket {
+    LaneVectors diffuse[3], specular[3];
+};
+
+// A packet's gouraud or flat hits shaded from their vertices' light, as one vectorized
+// loop (mode gouraud weighs the corners (1-u-v, u, v), flat takes the provoking
+// corners[2]): lane i is what shade() makes of those corners, bit for bit, with
+// points.object[i]'s material (none at a lane without a hit, whose result is for the
+// caller to drop); the tests hold it to shade() lane by lane.
+void shadePacketFromVertices(const SurfacePacket& points, TraceShading mode, const VertexLightPacket& corners,
+                             ShadePacket& out);
 
 // The lanes of one packet at once, for the modes that shade at the hit point (phong,
 // exact; any mode on an ellipsoid): out lane i = shade(points.at(i), lights, visible_i,

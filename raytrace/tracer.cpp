@@ -13,6 +13,9 @@
 #include "raytrace/fp_mode.h"
 #include "raytrace/frame_loop.h"
 #include "raytrace/lights.h"
+#include "raytrace/teapot_surface.h"
+#include "raytrace/vertex_shades.h"
+#include "scenes/teapot.h"
 
 namespace shadecheck::raytrace {
 
@@ -53,7 +56,14 @@ struct Tracer::Impl {
           // maxdepth counts ray segments, the primary one included: maxdepth 1 is no
           // reflection (SCENE_LANGUAGE.md, "Effects"), the default 5 is four bounces.
           settings{options.shading, simulated.shadows, simulated.reflection,
-                   simulated.reflection ? scene.maxDepth : 1} {}
+                   simulated.reflection ? scene.maxDepth : 1},
+          vertexShades(sharesVertexShades(options.shading)
+                           ? std::make_unique<VertexShades>(*bvh, lights, simulated.shadows)
+                           : nullptr) {}
+
+    static bool sharesVertexShades(TraceShading mode) {
+        return mode == TraceShading::gouraud || mode == TraceShading::flat;
+    }
 
     // The build runs in Embree's own task arena on all cores, whatever options.threads
     // says: the only build-thread setting Embree has is process-wide (EmbreeDevice),
@@ -77,6 +87,8 @@ struct Tracer::Impl {
     double buildMs = 0.0;  // declared before bvh: buildScene() sets it while bvh is initialized
     std::unique_ptr<EyeScene> bvh;  // destroyed before device, which it needs
     TraceSettings settings;
+    // Kept across frames, so that a frame reuses its memory (fresh pages are slow here).
+    std::unique_ptr<VertexShades> vertexShades;
 };
 
 Tracer::Tracer(const scenes::Scene& scene, const TraceOptions& options)
@@ -96,7 +108,9 @@ image::Frame Tracer::render(TraceStats* stats) const {
 
 void Tracer::render(image::Frame& frame, TraceStats* stats) const {
     auto start = std::chrono::steady_clock::now();
-    RayCounts counts = renderFrame(*impl->bvh, impl->camera, impl->lights, impl->settings, impl->arena, frame);
+    impl->bvh->resetRefinements();
+    RayCounts counts = renderFrame(*impl->bvh, impl->camera, impl->lights, impl->settings, impl->arena, frame,
+                                   impl->vertexShades.get());
     impl->device.throwIfFailed("tracing");
     double traceMs = millisecondsSince(start);
 
@@ -107,11 +121,18 @@ void Tracer::render(image::Frame& frame, TraceStats* stats) const {
     meta[std::string(image::aov::sceneKey)] = impl->sceneName;
     meta[std::string(raysKey)] = "primary=" + std::to_string(counts.primary) + " shadow=" +
                                  std::to_string(counts.shadow) + " reflection=" + std::to_string(counts.reflection);
+    const RefinementCounts refinements = impl->bvh->refinements();
+    if (refinements.refined + refinements.fallback > 0) {
+        meta[std::string(refinementKey)] = "refined=" + std::to_string(refinements.refined) +
+                                           " fallback=" + std::to_string(refinements.fallback);
+    }
     if (stats) {
         stats->simulated = impl->simulated;
         stats->primaryRays = counts.primary;
         stats->shadowRays = counts.shadow;
         stats->reflectionRays = counts.reflection;
+        stats->refinedHits = refinements.refined;
+        stats->refinementFallbacks = refinements.fallback;
         stats->buildMs = impl->buildMs;
         stats->traceMs = traceMs;
     }
@@ -145,14 +166,26 @@ image::Provenance provenance(const TraceOptions& options) {
 
 std::size_t tracerBytes(const scenes::Scene& scene) {
     std::size_t bytes = 0;
+    std::size_t allVertices = 0;
     for (const scenes::Object& object : scene.objects) {
+        allVertices += object.mesh.positions.size();
         const std::size_t vertices = object.mesh.positions.size();
         const std::size_t triangles = object.mesh.triangles.size();
         // EyeObject: positions, normals, triangles, corner normals; Embree: vertices, indices.
         bytes += vertices * 2 * sizeof(glm::vec3) + triangles * (sizeof(glm::uvec3) + sizeof(EyeObject::CornerNormals));
         bytes += (vertices + 1) * sizeof(glm::vec3) + triangles * sizeof(glm::uvec3);
         bytes += triangles * bvhBytesPerTriangle;
+        // `exact` traces a teapot's fine tessellation instead (teapot_surface.h): counted
+        // too, as a verify run traces both.
+        if (object.teapotSize) {
+            const std::size_t fine = scenes::teapotTriangleCount(exactTeapotLevel);
+            const std::size_t fineVertices = 32 * (exactTeapotLevel + 1) * (exactTeapotLevel + 1);
+            bytes += fineVertices * 3 * sizeof(glm::vec3) + fine * (2 * sizeof(glm::uvec3) + sizeof(EyeObject::CornerNormals));
+            bytes += fine * bvhBytesPerTriangle;
+        }
     }
+    // Gouraud and flat keep each vertex's light for the frame.
+    bytes += VertexShades::bytes(allVertices, scene.lights.size(), scene.effects.shadows);
     return bytes;
 }
 
