@@ -102,12 +102,10 @@ std::string base64(std::span<const std::uint8_t> bytes) {
     return out;
 }
 
-std::vector<std::uint8_t> zlibCompress(std::span<const std::uint8_t> bytes) {
+std::vector<std::uint8_t> zlibCompress(std::span<const std::uint8_t> bytes, int level) {
     uLongf size = compressBound(static_cast<uLong>(bytes.size()));
     std::vector<std::uint8_t> out(size);
-    // Level 6, zlib's default: within a few percent of level 9 on these planes, at a
-    // fraction of its time.
-    if (compress2(out.data(), &size, bytes.data(), static_cast<uLong>(bytes.size()), 6) != Z_OK) {
+    if (compress2(out.data(), &size, bytes.data(), static_cast<uLong>(bytes.size()), level) != Z_OK) {
         throw std::runtime_error("zlib compress2 failed");
     }
     out.resize(size);
@@ -262,9 +260,16 @@ std::vector<std::uint16_t> termsSum(const image::Frame& frame, std::size_t c) {
     return out;
 }
 
+// zlib levels: the blobs stored take level 9, 5% smaller than 6 on the demo's planes
+// (3.13 against 3.29 MB; the page 4.88 against 5.06 MB), though the demo's run takes
+// 31 s instead of 19; the trials that pick a plane's predictor take 6, zlib's default,
+// which ranks them alike in a quarter of the time.
+constexpr int storedZlibLevel = 9;
+constexpr int trialZlibLevel = 6;
+
 // The bytes one plane takes packed (packHalfPlanes) and compressed on its own.
 std::size_t compressedSize(const std::vector<std::uint16_t>& plane, int width, int height) {
-    return zlibCompress(packHalfPlanes(width, height, std::span(&plane, 1))).size();
+    return zlibCompress(packHalfPlanes(width, height, std::span(&plane, 1)), trialZlibLevel).size();
 }
 
 // The 8-bit picture of a layer's R, G, B ("" the color's).
@@ -413,7 +418,8 @@ std::size_t HtmlReport::addPlanesBlob(const image::Frame& frame, const std::vect
     json description = {{"encoding", "planes"}, {"width", frame.width()}, {"height", frame.height()},
                         {"planes", planeList},   {"sum", sum}};
     if (based) description["base"] = baseBlob;
-    return addBlob(description.dump(), base64(zlibCompress(packHalfPlanes(frame.width(), frame.height(), planes))));
+    return addBlob(description.dump(),
+                   base64(zlibCompress(packHalfPlanes(frame.width(), frame.height(), planes), storedZlibLevel)));
 }
 
 void HtmlReport::addCase(const compare::SuiteCase& suiteCase) {
@@ -466,7 +472,7 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame
     }
     const json errorDescription = {
         {"encoding", "planes"}, {"width", w}, {"height", h}, {"planes", planeList}, {"sum", sum}};
-    frames["error"] = addBlob(errorDescription.dump(), base64(zlibCompress(packed)));
+    frames["error"] = addBlob(errorDescription.dump(), base64(zlibCompress(packed, storedZlibLevel)));
 
     // The heat map: with the class plane, the page draws it from the error plane (its
     // scale here, palette "heat" the colors); without, where "no surface" needs A, as a

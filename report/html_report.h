@@ -189,9 +189,9 @@ std::vector<std::uint8_t> packHalfPlanes(int width, int height, std::span<const 
 // RFC 4648 base64 with padding, no line breaks.
 std::string base64(std::span<const std::uint8_t> bytes);
 
-// A zlib (RFC 1950) stream of bytes: what DecompressionStream("deflate") reads.
-// Throws std::runtime_error if zlib fails.
-std::vector<std::uint8_t> zlibCompress(std::span<const std::uint8_t> bytes);
+// A zlib (RFC 1950) stream of bytes at the given level (1 fastest .. 9 smallest): what
+// DecompressionStream("deflate") reads. Throws std::runtime_error if zlib fails.
+std::vector<std::uint8_t> zlibCompress(std::span<const std::uint8_t> bytes, int level = 6);
 
 }  // namespace html_detail
 
