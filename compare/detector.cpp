@@ -128,6 +128,15 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
     return regionsOf(components, all, input, options, reference, test);
 }
 
+DetectorResult regionsOf(const Components& groups, const DetectorInput& input, const DetectorOptions& options,
+                         const Luminance& reference, const Luminance& test) {
+    if (groups.labels.size() != input.reference.pixelCount()) {
+        throw std::invalid_argument("regionsOf: one label per pixel expected");
+    }
+    const std::vector<std::uint8_t> all(static_cast<std::size_t>(groups.count), 1);
+    return regionsOf(groups, all, input, options, reference, test);
+}
+
 DetectorResult regionsOf(const Components& components, std::span<const std::uint8_t> kept,
                          const DetectorInput& input, const DetectorOptions& options, const Luminance& reference,
                          const Luminance& test) {

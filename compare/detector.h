@@ -146,5 +146,10 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
 DetectorResult regionsOf(const Components& components, std::span<const std::uint8_t> kept,
                          const DetectorInput& input, const DetectorOptions& options, const Luminance& reference,
                          const Luminance& test);
+// The regions of pixels already grouped: groups.labels[i] is pixel i's region (-1 for
+// none), the regions numbered in scan order of their first pixel (as connectedComponents
+// numbers its components); a region need not be connected.
+DetectorResult regionsOf(const Components& groups, const DetectorInput& input, const DetectorOptions& options,
+                         const Luminance& reference, const Luminance& test);
 
 }  // namespace shadecheck::compare
