@@ -8,6 +8,7 @@ add_library(image STATIC
   output_set.cpp
   exr_io.cpp
   png_io.cpp
+  zlib_stream.cpp
   image_shape.cpp
   aov.cpp
   colormap.cpp
@@ -16,7 +17,8 @@ add_library(image STATIC
 )
 shadecheck_include_root(TARGET image COMPONENT image)
 target_link_libraries(image PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
-# exr_io.cpp: scanline files through OpenEXRCore, their ZIP chunks inflated by libdeflate
+# exr_io.cpp: scanline files through OpenEXRCore, their ZIP chunks inflated by libdeflate;
+# zlib_stream.cpp: the zlib streams of PNGs and the report's blobs, made by it
 target_link_libraries(image PRIVATE OpenEXR::OpenEXRCore PkgConfig::LIBDEFLATE)
 
 # The build's facts for the provenance record (provenance.cpp), regenerated at every

@@ -20,6 +20,7 @@
 #include "image/exr_io.h"
 #include "image/file_access.h"
 #include "image/image_error.h"
+#include "image/zlib_stream.h"
 
 namespace shadecheck::image {
 
@@ -272,12 +273,7 @@ std::vector<std::uint8_t> encodePngRgb8(int width, int height, std::span<const s
         filtered.push_back(static_cast<std::uint8_t>(bestFilter));
         filtered.insert(filtered.end(), best.begin(), best.end());
     }
-    uLongf compressedSize = compressBound(static_cast<uLong>(filtered.size()));
-    std::vector<std::uint8_t> compressed(compressedSize);
-    if (compress2(compressed.data(), &compressedSize, filtered.data(), static_cast<uLong>(filtered.size()), 9) != Z_OK) {
-        throw std::runtime_error("cannot encode PNG");
-    }
-    compressed.resize(compressedSize);
+    const std::vector<std::uint8_t> compressed = zlibCompress(filtered, 9);
 
     std::vector<std::uint8_t> png(pngMagic.begin(), pngMagic.end());
     std::vector<std::uint8_t> header;

@@ -18,7 +18,7 @@ add_library(report STATIC
 shadecheck_include_root(TARGET report COMPONENT report)
 # nlohmann_json is public: json_report.h and suite_report.h return nlohmann::json so
 # that callers can add their own figures to the same document.
-target_link_libraries(report PUBLIC compare image nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB)
+target_link_libraries(report PUBLIC compare image nlohmann_json::nlohmann_json)
 
 # The HTML report (html_report.h): its page is report/assets/'s template, embedded into
 # a generated header at build time (scripts/embed_text.cmake), the per-pixel values

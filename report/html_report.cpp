@@ -11,12 +11,12 @@
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
-#include <zlib.h>
 
 #include "image/aov.h"
 #include "image/atomic_file.h"
 #include "image/colormap.h"
 #include "image/png_io.h"
+#include "image/zlib_stream.h"
 #include "report/diff_frame.h"
 #include "report/heatmap.h"
 #include "report/json_report.h"
@@ -103,13 +103,7 @@ std::string base64(std::span<const std::uint8_t> bytes) {
 }
 
 std::vector<std::uint8_t> zlibCompress(std::span<const std::uint8_t> bytes, int level) {
-    uLongf size = compressBound(static_cast<uLong>(bytes.size()));
-    std::vector<std::uint8_t> out(size);
-    if (compress2(out.data(), &size, bytes.data(), static_cast<uLong>(bytes.size()), level) != Z_OK) {
-        throw std::runtime_error("zlib compress2 failed");
-    }
-    out.resize(size);
-    return out;
+    return image::zlibCompress(bytes, level);
 }
 
 }  // namespace html_detail
@@ -260,10 +254,10 @@ std::vector<std::uint16_t> termsSum(const image::Frame& frame, std::size_t c) {
     return out;
 }
 
-// zlib levels: the blobs stored take level 9, 5% smaller than 6 on the demo's planes
-// (3.13 against 3.29 MB; the page 4.88 against 5.06 MB), though the demo's run takes
-// 31 s instead of 19; the trials that pick a plane's predictor take 6, zlib's default,
-// which ranks them alike in a quarter of the time.
+// Levels (libdeflate's, image/zlib_stream.h): the blobs stored take 9, smaller than 6
+// on the demo's planes (with zlib: 3.13 against 3.29 MB, the page 4.88 against 5.06 MB,
+// but zlib's 9 made the demo's run 31 s instead of 19); the trials that pick a plane's
+// predictor take 6, which ranks them alike in less time.
 constexpr int storedZlibLevel = 9;
 constexpr int trialZlibLevel = 6;
 
@@ -356,7 +350,7 @@ HtmlReport::Lesson HtmlReport::lessonOf(const compare::Result& result) {
     for (const auto& [found, rank] : ranked) kinds += found->count() > 0;
     for (const auto& [found, rank] : ranked) {
         for (const compare::Region& region : found->regions) {
-            if (std::isfinite(region.energyLost)) best = std::max(best, Lesson{rank, -kinds, region.energyLost});
+            if (std::isfinite(region.energyLost)) best = std::max(best, Lesson{0, rank, -kinds, region.energyLost});
         }
     }
     return best;
@@ -506,7 +500,10 @@ void HtmlReport::addCase(const compare::SuiteCase& suiteCase, const image::Frame
                                               base64(image::encodePngRgb8(w, h, colorLevels(*withEffects, ""))))},
                              {"name", effects->referenceName}};
     }
-    lessons.push_back(lessonOf(result));
+    Lesson lesson = lessonOf(result);
+    const compare::Verdict verdict = suiteCase.verdict();
+    lesson.breached = verdict == compare::Verdict::fail ? 2 : verdict == compare::Verdict::warn ? 1 : 0;
+    lessons.push_back(lesson);
 
     json c = caseJson(suiteCase);
     c["frames"] = frames;
@@ -667,7 +664,7 @@ std::string HtmlReport::html() const {
     const auto firstCase = static_cast<std::size_t>(std::max_element(lessons.begin(), lessons.end()) - lessons.begin());
     const json head = {{"title", title},       {"verdict", toString(worst)}, {"counts", counts},
                        {"suites", suiteList},  {"palette", palette},         {"blobs", blobList},
-                       {"firstCase", lessons.empty() ? 0 : firstCase}};
+                       {"firstCase", lessons.empty() ? 0 : firstCase}, {"runNotes", runNotes}};
     // The cases' text is already JSON: spliced in rather than parsed and dumped again.
     std::string data = jsonText(head, -1);
     data.insert(data.size() - 1, ",\"cases\":" + caseArray);

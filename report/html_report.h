@@ -110,6 +110,10 @@ public:
     // shows it, then each case's own record (SuiteCase::provenance) as it was added.
     void setProvenance(image::Provenance record) { runRecord = std::move(record); }
 
+    // Lines about the run as a whole (compare::SuiteReport::notes: the shader check's
+    // diagnosis over every scene), shown at the top of the page.
+    void setRunNotes(std::vector<std::string> notes) { runNotes = std::move(notes); }
+
     // The page.
     std::string html() const;
     // html() written atomically; throws image::ImageError naming the path.
@@ -154,6 +158,9 @@ private:
     // telling region's kind, minus the number of kinds of region, its energy lost),
     // compared lexicographically; all 0 for none.
     struct Lesson {
+        // A case whose gates failed (2) or warned (1) comes before any lesson: in a run
+        // that fails (a student's shader, a CI gate), the failure is what to see first.
+        int breached = 0;
         int rank = 0;
         int fewerKinds = 0;
         double energyLost = 0.0;
@@ -165,6 +172,7 @@ private:
     std::vector<Lesson> lessons;     // per case
     std::vector<compare::Verdict> verdicts;
     image::Provenance runRecord;
+    std::vector<std::string> runNotes;
     std::vector<std::pair<std::string, image::Provenance>> caseRecords;  // "suite [name]", its record
     std::vector<Suite> suites;
     std::vector<Blob> blobs;

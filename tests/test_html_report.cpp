@@ -406,6 +406,37 @@ TEST(HtmlReport, OpensOnTheCaseThatTeachesMost) {
     EXPECT_EQ(0, pageData(plain.html())["firstCase"]) << "nothing to teach: the first case";
 }
 
+// In a run that fails, the failure is shown first, before any lesson: a failing case,
+// else a warned one.
+TEST(HtmlReport, OpensOnAFailingCaseBeforeALesson) {
+    const Frame reference = render(true, 0.0f), same = render(true, 0.0f), missed = render(false, 0.0f);
+    const auto withGate = [](SuiteCase c, compare::Verdict verdict) {
+        c.gates.clear();
+        compare::GateOutcome outcome;
+        outcome.verdict = verdict;
+        outcome.text = "a gate";
+        c.gates.push_back(outcome);
+        return c;
+    };
+    // A missed highlight in a case that passes, and two cases without a region.
+    const SuiteCase lesson = withGate(caseOf("s.scene", "gouraud", reference, missed), compare::Verdict::pass);
+    ASSERT_EQ(1u, lesson.comparisons[0].result.artifacts->missedHighlight.count());
+    const SuiteCase plain = caseOf("s.scene", "phong", reference, same);
+    HtmlReport report("t");
+    report.addCase(lesson, reference, missed);
+    report.addCase(withGate(plain, compare::Verdict::warn), reference, same);
+    report.addCase(withGate(plain, compare::Verdict::fail), reference, same);
+    EXPECT_EQ(2, pageData(report.html())["firstCase"]);
+    HtmlReport warned("t");
+    warned.addCase(lesson, reference, missed);
+    warned.addCase(withGate(plain, compare::Verdict::warn), reference, same);
+    EXPECT_EQ(1, pageData(warned.html())["firstCase"]);
+    HtmlReport passed("t");
+    passed.addCase(withGate(plain, compare::Verdict::pass), reference, same);
+    passed.addCase(lesson, reference, missed);
+    EXPECT_EQ(1, pageData(passed.html())["firstCase"]) << "all pass: the lesson";
+}
+
 TEST(HtmlReport, CaseCarriesRegionsGatesStatisticsAndHeatMap) {
     const Frame reference = render(true, 0.0f), test = render(false, 0.0f);
     HtmlReport report("t");

@@ -127,6 +127,19 @@ TEST(ShaderCheck, ReportPageCarriesTheDiagnosis) {
     EXPECT_NE(page.find("emission is missing"), std::string::npos);
 }
 
+// The page shows the case's diagnosis above its pictures and the run's at the top: both
+// travel in the page's data (the case's notes, the run's runNotes).
+TEST(ShaderCheck, ReportPageCarriesTheRunsDiagnosis) {
+    TempDir dir("shadecheck-shader-report-run");
+    const CommandResult result =
+        runCommand(binary + " report " + shader("hw2-emission-missing.frag.glsl") + " -q -o " + (dir.path / "r").string());
+    EXPECT_EQ(result.exitCode, 2) << result.out << result.err;
+    const std::string page = readWholeFile(dir.path / "r" / "index.html");
+    EXPECT_NE(page.find("\"runNotes\":[\"diagnosis over the 3 scenes: behaves exactly like emission-missing"),
+              std::string::npos);
+    EXPECT_NE(page.find("id=\"case-diagnosis\""), std::string::npos);
+}
+
 TEST(ShaderCheck, JsonCarriesTheProbeAndTheNotes) {
     TempDir dir("shadecheck-shader-json");
     const std::string json = (dir.path / "v.json").string();

@@ -243,6 +243,7 @@ compare::SuiteReport buildReport(report::HtmlReport& page, const std::vector<Sce
         const std::string summary = tally.summary(settings.shader->shaderInterface);
         if (!summary.empty()) suite.notes.push_back(summary);
     }
+    page.setRunNotes(suite.notes);
     return suite;
 }
 

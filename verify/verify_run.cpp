@@ -87,6 +87,7 @@ compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const V
         const std::string summary = tally.summary(settings.shader->shaderInterface);
         if (!summary.empty()) suite.notes.push_back(summary);
     }
+    if (drawings.page) drawings.page->setRunNotes(suite.notes);
     return suite;
 }
 

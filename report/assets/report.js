@@ -183,6 +183,9 @@
     run.textContent = data.verdict;
     run.className = 'verdict ' + data.verdict;
     const c = data.counts;
+    const runNotes = $('#run-notes');
+    runNotes.hidden = !(data.runNotes && data.runNotes.length);
+    for (const n of data.runNotes || []) { const p = document.createElement('p'); p.textContent = n; runNotes.append(p); }
     $('#run-counts').textContent = data.cases.length + ' cases: ' + c.pass + ' pass, ' + c.warn + ' warn, ' + c.fail + ' fail' +
       (c.error ? ', ' + c.error + ' not run' : '');
     const p = data.palette, legend = $('#legend');
@@ -225,7 +228,13 @@
     verdict.className = 'verdict ' + c.verdict;
     buildGates(c);
     buildStats(c);
-    $('#case-notes').textContent = c.notes.join(' \u00b7 ') +
+    // The shader check's diagnosis (notes "diagnosis: ...") stands above the pictures,
+    // one line each; the other notes stay with the statistics.
+    const diagnosis = c.notes.filter((n) => n.startsWith('diagnosis'));
+    const box = $('#case-diagnosis');
+    box.hidden = diagnosis.length === 0;
+    box.replaceChildren(...diagnosis.map((n) => { const p = document.createElement('p'); p.textContent = n; return p; }));
+    $('#case-notes').textContent = c.notes.filter((n) => !n.startsWith('diagnosis')).join(' \u00b7 ') +
       (c.timings.length ? '  \u00b7  time: ' + c.timings.map(([s, ms]) => s + ' ' + fmt(ms) + ' ms').join(', ') : '');
     if (previousSuite !== c.suite) buildExtras(c.suite);
     const f = state.frames = c.frames;
