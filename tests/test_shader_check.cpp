@@ -211,6 +211,14 @@ TEST(ShaderCheck, WithoutSceneTheShippedSetRunsAndTheDiagnosisCountsScenes) {
     EXPECT_NE(readWholeFile(json).find(summary), std::string::npos);
 }
 
+// A shader that only warns (it reads the zero slots harmlessly) is named no bug: on a
+// scene without emission it equals emission-missing too, which would mislead.
+TEST(ShaderCheck, AWarnedShaderIsNamedNoBug) {
+    const CommandResult result = runCommand(binary + " verify " + shader("hw2-all-slots.frag.glsl"));
+    EXPECT_EQ(result.exitCode, 1) << result.out << result.err;
+    EXPECT_EQ(result.out.find("behaves exactly like"), std::string::npos) << result.out;
+}
+
 TEST(ShaderCheck, WithoutSceneOrShaderVerifyIsAnInputError) {
     const CommandResult result = runCommand(binary + " verify");
     EXPECT_EQ(result.exitCode, 4) << result.out << result.err;

@@ -357,7 +357,10 @@ void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const 
     }
     if (!diagnose && !tally) return;
     const std::vector<const raster::UserMutant*> matched = matchingBugs(scene, program.shaderInterface, raster, user);
-    if (diagnose && !matched.empty()) {
+    // Only a failing frame is said to be a bug's: a passing one equals every bug that
+    // cannot show on this scene (emission missing where nothing emits).
+    const bool failing = c.verdict() == compare::Verdict::fail;
+    if (failing && !matched.empty()) {
         std::string names;
         for (const raster::UserMutant* m : matched) names += (names.empty() ? "" : ", ") + describeBug(*m);
         c.notes.push_back("diagnosis: behaves exactly like " + names + " on this scene, within the budget");
@@ -365,7 +368,7 @@ void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const 
     if (tally) {
         std::vector<std::string> names;
         for (const raster::UserMutant* m : matched) names.emplace_back(m->name);
-        tally->add(names, c.verdict() == compare::Verdict::fail);
+        tally->add(names, failing);
     }
 }
 
