@@ -125,12 +125,17 @@ void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t heigh
     std::uint8_t* down = across + (width + 2);              // (x, y)-(x, y+1)
     std::uint8_t* downRight = down + (width + 2);           // (x, y)-(x+1, y+1)
     std::uint8_t* downLeft = downRight + (width + 2);       // (x+1, y)-(x, y+1) at downLeft[x]
+    // The same rows read one to the left ([x] is the row's [x - 1], its leading pad at
+    // x = 0): pointers one back, as an index x - 1 would wrap around at x = 0.
+    const std::uint8_t* acrossLeft = across - 1;
+    const std::uint8_t* downRightLeft = downRight - 1;
+    const std::uint8_t* downLeftLeft = downLeft - 1;
     for (std::size_t y = 0; y < height; ++y) {
         const std::size_t row = y * width;
         for (std::size_t x = 0; x + 1 < width; ++x) across[x] = s.differs<HasDepth>(row + x, row + x + 1);
         across[width - 1] = 0;
         std::uint8_t* here = mark + row;
-        for (std::size_t x = 0; x < width; ++x) here[x] |= across[x] | across[x - 1];
+        for (std::size_t x = 0; x < width; ++x) here[x] |= across[x] | acrossLeft[x];
         if (y + 1 == height) break;
         const std::size_t below = row + width;
         for (std::size_t x = 0; x < width; ++x) down[x] = s.differs<HasDepth>(row + x, below + x);
@@ -141,8 +146,8 @@ void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t heigh
         downRight[width - 1] = downLeft[width - 1] = 0;
         std::uint8_t* next = mark + below;
         for (std::size_t x = 0; x < width; ++x) {
-            here[x] |= down[x] | downRight[x] | downLeft[x - 1];
-            next[x] |= down[x] | downRight[x - 1] | downLeft[x];
+            here[x] |= down[x] | downRight[x] | downLeftLeft[x];
+            next[x] |= down[x] | downRightLeft[x] | downLeft[x];
         }
     }
 }
