@@ -74,6 +74,18 @@ compare::GateOutcome probeOutcome(std::size_t changed, std::size_t nonFinite, co
     return outcome;
 }
 
+// A warning the shader check reads from the program's text (not its pixels).
+compare::GateOutcome textWarning(std::string metric, std::string text) {
+    compare::GateOutcome outcome;
+    outcome.gate.metric = std::move(metric);
+    outcome.gate.origin = "built in (--shader)";
+    outcome.gate.onBreach = compare::Verdict::warn;
+    outcome.verdict = compare::Verdict::warn;
+    outcome.measured = 1.0;
+    outcome.text = std::move(text);
+    return outcome;
+}
+
 // The pixels the user's pass and ours disagree on coverage: the user's A against our
 // objectID (written where our pass drew). Rounding in a vertex shader's own matrix
 // products flips a few silhouette pixels at most; a share above this is a misplaced
@@ -301,28 +313,18 @@ void addShaderFindings(compare::SuiteCase& c, const scenes::Scene& scene, const 
                       (program.ownVertex ? program.vertex.path : "the interface's own vertex shader (" + program.vertex.path + ")") +
                       ", " + program.interfaceChoice);
     for (const std::string& name : program.undefinedUniforms) {
-        compare::GateOutcome outcome;
-        outcome.gate.metric = "shader.undefined_uniform";
-        outcome.gate.origin = "built in (--shader)";
-        outcome.gate.onBreach = compare::Verdict::warn;
-        outcome.verdict = compare::Verdict::warn;
-        outcome.measured = 1.0;
-        outcome.text = "uniform '" + name + "' is declared but the " + std::string(raster::toString(program.shaderInterface)) +
-                       " interface does not define it: it stays 0 (a renamed interface uniform?)";
-        c.gates.push_back(outcome);
+        c.gates.push_back(textWarning("shader.undefined_uniform",
+                                      "uniform '" + name + "' is declared but the " +
+                                          std::string(raster::toString(program.shaderInterface)) +
+                                          " interface does not define it: it stays 0 (a renamed interface uniform?)"));
     }
     for (const std::string& read : program.uninitializedReads) {
-        compare::GateOutcome outcome;
-        outcome.gate.metric = "shader.uninitialized_read";
-        outcome.gate.origin = "built in (--shader)";
-        outcome.gate.onBreach = compare::Verdict::warn;
-        outcome.verdict = compare::Verdict::warn;
-        outcome.measured = 1.0;
         // What an undefined value becomes is the driver's: llvmpipe's optimizer may fold
         // it (and the sum it starts) to anything, another GPU's register may hold garbage.
-        outcome.text = read + ": GLSL leaves its value undefined, so what it starts with depends on the driver and its "
-                       "optimizer (these pixels show only what this one made of it): give it a value where it is declared";
-        c.gates.push_back(outcome);
+        c.gates.push_back(textWarning("shader.uninitialized_read",
+                                      read + ": GLSL leaves its value undefined, so what it starts with depends on the "
+                                             "driver and its optimizer (these pixels show only what this one made of it): "
+                                             "give it a value where it is declared"));
     }
     const bool fails = c.verdict() == compare::Verdict::fail;
     if (program.shaderInterface == raster::ShaderInterface::hw2 &&
