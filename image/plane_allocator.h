@@ -12,16 +12,16 @@ namespace detail {
 inline constexpr std::size_t hugePageBytes = std::size_t{2} << 20;
 
 // Blocks of at least hugePageBytes come from their own anonymous mapping, aligned to
-// 2 MiB, whose whole 2 MiB pages are marked MADV_HUGEPAGE; smaller ones from operator
-// new. Why: on these VMs first touching memory is slow (each 4 KiB page costs the guest
-// kernel a fault and, for memory the host has taken back, the host one too), and a
-// 3840x2160 float plane is 33 MB. Measured for a 94 MB frame: 280-380 ms on 4 KiB pages
-// against 170-230 ms on huge pages when the memory comes fresh from the host, and about
-// 9 ms when the process freed it a moment before (as between the frames of a sweep;
-// after a 3 s pause it is as slow as fresh memory again). Where transparent huge pages
-// are off (the kernel setting "never") the mapping simply stays on 4 KiB pages.
+// 2 MiB, whose whole 2 MiB pages are marked MADV_HUGEPAGE; blocks of 64 KiB and more are
+// cut from such mappings of 32 MiB (slabs); smaller ones come from operator new. Why: on
+// these VMs first touching memory is slow (each 4 KiB page costs the guest kernel a
+// fault and, for memory the host has taken back, the host one too). Measured for a 94 MB
+// frame: 280-380 ms on 4 KiB pages against 170-230 ms on huge pages when the memory comes
+// fresh from the host, and about 9 ms when a process freed it a moment before (as between
+// a sweep's frames, or ctest's processes). Where transparent huge pages are off (the
+// kernel setting "never") the mappings simply stay on 4 KiB pages.
 // Freed blocks of 64 KiB and more are kept (up to 512 MiB) for the next block of the same
-// size, which then costs no faults at all (plane_allocator.cpp, PlaneCache); a recycled
+// size, which then costs no faults at all (plane_allocator.cpp); a recycled
 // block holds what its last owner wrote, so addChannelForOverwrite's pixels are as
 // unspecified as ever. Throws std::bad_alloc when the memory cannot be had.
 void* allocatePlane(std::size_t bytes);

@@ -22,6 +22,7 @@ set(RASTER_GLSL_FILES
   lectureReferenceFragment=raster/shaders/lecture_reference.frag
 )
 add_library(raster STATIC
+  gl_library.cpp
   gl_check.cpp
   gl_object.cpp
   gl_context.cpp
@@ -45,5 +46,15 @@ shadecheck_embed_text(TARGET raster
   FILES ${RASTER_GLSL_FILES})
 shadecheck_include_root(TARGET raster COMPONENT raster)
 target_include_directories(raster PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# OSMesa only: linking the system libGL as well turns every gl* call into a no-op.
-target_link_libraries(raster PUBLIC scenes image PRIVATE shading PkgConfig::OSMESA)
+# OSMesa is loaded on first use, not linked (raster/gl.h says why): only its headers
+# are needed here, and the runtime name of the library found, which dlopen takes
+# (libOSMesa.so.8: the name the runtime package installs, not the development symlink).
+find_library(OSMESA_LIBRARY_FILE NAMES ${OSMESA_LIBRARIES} HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+file(REAL_PATH "${OSMESA_LIBRARY_FILE}" osmesa_real_file)
+get_filename_component(osmesa_real_name "${osmesa_real_file}" NAME)
+if(NOT osmesa_real_name MATCHES "^(lib[^.]+\\.so\\.[0-9]+)")
+  message(FATAL_ERROR "cannot tell the runtime name of ${osmesa_real_file}")
+endif()
+target_compile_definitions(raster PRIVATE SHADECHECK_OSMESA_LIBRARY="${CMAKE_MATCH_1}")
+target_include_directories(raster PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(raster PUBLIC scenes image PRIVATE shading ${CMAKE_DL_LIBS})

@@ -30,7 +30,7 @@ void checkOutputLocations(unsigned int program) {
     }
 }
 
-void readAovTargets(const RenderTargets& targets, image::Frame& frame, std::vector<float>& staging) {
+void readAovTargets(const RenderTargets& targets, image::Frame& frame, ReadbackBuffer& staging) {
     const int w = targets.width();
     const int h = targets.height();
     RASTER_CHECK_EQ(frame.width(), w, "frame width vs render target width");

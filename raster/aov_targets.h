@@ -42,6 +42,6 @@ void checkOutputLocations(unsigned int program);
 
 // Copies the render targets into frame's channels, flipping rows so that row 0 is
 // the top (GL's row 0 is the bottom). staging is reused between calls.
-void readAovTargets(const RenderTargets& targets, image::Frame& frame, std::vector<float>& staging);
+void readAovTargets(const RenderTargets& targets, image::Frame& frame, ReadbackBuffer& staging);
 
 }  // namespace shadecheck::raster

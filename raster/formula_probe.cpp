@@ -48,7 +48,7 @@ struct FormulaProbe::State {
     std::map<std::pair<std::string, std::string>, GlObject> programs;
     std::map<int, RenderTargets> targets;  // by output count
     std::vector<glm::vec4> paddedInputs;
-    std::vector<float> staging;
+    ReadbackBuffer staging;
 };
 
 FormulaProbe::FormulaProbe() = default;

@@ -44,8 +44,7 @@ public:
         if (info.version.empty()) {
             OSMesaDestroyContext(context);
             throw std::runtime_error(
-                "glGetString(GL_VERSION) returned NULL: the gl* entry points do not reach "
-                "OSMesa (is the system libGL linked as well?)");
+                "glGetString(GL_VERSION) returned NULL: the OSMesa context is not usable");
         }
         glGetIntegerv(GL_MAX_DRAW_BUFFERS, &info.maxDrawBuffers);
         glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
@@ -62,6 +61,8 @@ private:
 };
 
 }  // namespace
+
+void loadGlLibrary() { glEntryPoints(); }
 
 const GlContextInfo& ensureGlContext() {
     // Created on first use (thread-safe initialisation of a function-local static)

@@ -20,8 +20,13 @@ struct GlContextInfo {
 // with no window and no default depth buffer (rendering goes to framebuffer objects).
 // Later calls only return. The context lives until the process exits (it is never
 // destroyed, so GL objects may be released at any time) and is used from one thread
-// at a time. Throws std::runtime_error if OSMesa cannot make the context
-// (for instance when the system libGL, linked too, shadows the entry points).
+// at a time. Throws std::runtime_error if libOSMesa cannot be loaded or cannot make the
+// context.
 const GlContextInfo& ensureGlContext();
+
+// Loads libOSMesa (and with it LLVM: tens of milliseconds) without making the context,
+// so that a caller can have it done on another thread beside other work. Thread-safe;
+// ensureGlContext loads it itself when nobody did. Throws as ensureGlContext.
+void loadGlLibrary();
 
 }  // namespace shadecheck::raster

@@ -172,7 +172,7 @@ struct RasterRenderer::Context {
     RenderTargets targets;
     SceneBuffers buffers;
     std::map<std::string, GlObject> userPrograms;
-    std::vector<float> depthStaging;
+    ReadbackBuffer depthStaging;
     std::map<ProgramKey, GlObject> programs;
     GlObject cameraBuffer;
     GlObject objectBuffer;
@@ -181,7 +181,7 @@ struct RasterRenderer::Context {
     GlObject spotBuffer;
     std::size_t objectStride = sizeof(ObjectUniforms);
     std::vector<std::byte> objectStaging;
-    std::vector<float> readbackStaging;
+    ReadbackBuffer readbackStaging;
 };
 
 RasterRenderer::RasterRenderer() = default;

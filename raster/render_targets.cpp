@@ -60,7 +60,7 @@ void RenderTargets::bindAndClear(std::span<const glm::vec4> clearColors) {
     checkGl("binding and clearing the render targets");
 }
 
-void RenderTargets::read(int attachment, std::vector<float>& rgba) const {
+void RenderTargets::read(int attachment, ReadbackBuffer& rgba) const {
     rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer.get());
     glReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(attachment));
@@ -69,7 +69,7 @@ void RenderTargets::read(int attachment, std::vector<float>& rgba) const {
     checkGl("glReadPixels of color attachment " + std::to_string(attachment));
 }
 
-void RenderTargets::readDepth(std::vector<float>& depthValues) const {
+void RenderTargets::readDepth(ReadbackBuffer& depthValues) const {
     depthValues.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 4);

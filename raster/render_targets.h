@@ -6,9 +6,14 @@
 
 #include <glm/glm.hpp>
 
+#include "image/plane_allocator.h"
 #include "raster/gl_object.h"
 
 namespace shadecheck::raster {
+
+// What an attachment is read into: on image's plane allocator, whose huge pages cost a
+// fraction of the faults of fresh 4 KiB ones (plane_allocator.h).
+using ReadbackBuffer = std::vector<float, image::PlaneAllocator<float>>;
 
 // Float targets throughout, so nothing is clamped or quantized before a PNG is
 // written (PLATFORM_FACTS: RGBA32F reads back 2.5, -1 and 1e30 exactly).
@@ -26,10 +31,10 @@ public:
 
     // Reads one attachment (after drawing has finished) into rgba, resized to
     // width * height * 4 and reused between calls: GL's order, row 0 at the BOTTOM.
-    void read(int attachment, std::vector<float>& rgba) const;
+    void read(int attachment, ReadbackBuffer& rgba) const;
     // The depth buffer, as read() does (1 where nothing was drawn): the coverage of a
     // program whose color outputs say nothing about it (a user's, verify --shader).
-    void readDepth(std::vector<float>& depth) const;
+    void readDepth(ReadbackBuffer& depth) const;
 
     int width() const { return w; }
     int height() const { return h; }

@@ -114,6 +114,50 @@ TEST(Frame, AFreedPlaneIsReusedAndRefilled) {
     EXPECT_NE(other.addChannel("B").data(), first);
 }
 
+// Blocks from 64 KiB up to 2 MiB are cut from 32 MiB huge-page slabs, one size per slab
+// (plane_allocator.cpp, SlabPool): more blocks than one slab holds, of two sizes, must
+// be distinct, aligned, never overlapping and each keep what was written to it; a freed
+// block serves the next block of its size only.
+TEST(Frame, MediumBlocksFromSlabsNeverOverlap) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "the pools are off under AddressSanitizer";
+#endif
+    const std::size_t sizes[] = {std::size_t{640} * 480 * sizeof(float), (std::size_t{64} << 10) + 4};
+    std::vector<std::pair<std::uintptr_t, std::size_t>> blocks;
+    for (int i = 0; i < 60; ++i) {  // 60 x 1.2 MB: more than two slabs
+        for (const std::size_t bytes : sizes) {
+            auto* block = static_cast<unsigned char*>(detail::allocatePlane(bytes));
+            EXPECT_EQ(reinterpret_cast<std::uintptr_t>(block) % 64, 0u);
+            std::fill(block, block + bytes, static_cast<unsigned char>(blocks.size()));
+            blocks.emplace_back(reinterpret_cast<std::uintptr_t>(block), bytes);
+        }
+    }
+    std::vector<std::pair<std::uintptr_t, std::size_t>> sorted = blocks;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t i = 1; i < sorted.size(); ++i) {
+        EXPECT_GE(sorted[i].first, sorted[i - 1].first + sorted[i - 1].second) << "blocks " << i - 1 << " and " << i;
+    }
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+        const auto* block = reinterpret_cast<const unsigned char*>(blocks[i].first);
+        const auto mark = static_cast<unsigned char>(i);
+        ASSERT_TRUE(std::all_of(block, block + blocks[i].second, [mark](unsigned char b) { return b == mark; }))
+            << "block " << i << " was overwritten";
+    }
+    const auto [freedAt, freedBytes] = blocks[10];
+    detail::deallocatePlane(reinterpret_cast<void*>(freedAt), freedBytes);
+    void* otherSize = detail::allocatePlane(sizes[1]);
+    EXPECT_NE(reinterpret_cast<std::uintptr_t>(otherSize), freedAt);
+    void* sameSize = detail::allocatePlane(freedBytes);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(sameSize), freedAt);
+    blocks[10].first = reinterpret_cast<std::uintptr_t>(sameSize);
+    detail::deallocatePlane(otherSize, sizes[1]);
+    for (const auto& [at, bytes] : blocks) detail::deallocatePlane(reinterpret_cast<void*>(at), bytes);
+    // Everything went back: the slabs serve again.
+    void* again = detail::allocatePlane(sizes[0]);
+    EXPECT_NE(again, nullptr);
+    detail::deallocatePlane(again, sizes[0]);
+}
+
 TEST(Frame, AddChannelForOverwriteChecksNamesAndKeepsWhatIsWritten) {
     Frame frame(1024, 1024);
     frame.addChannel("R");

@@ -1,5 +1,7 @@
 #include "verify/verifier.h"
 
+#include <future>
+
 #include "compare/compare.h"
 #include "compare/finite_check.h"
 #include "image/sha256.h"
@@ -92,12 +94,21 @@ void dropPixelClasses(compare::SuiteCase& verified) {
 
 std::vector<compare::SuiteCase> Verifier::verify(const scenes::Scene& scene, const VerifySettings& settings,
                                                  const CaseSink& sink) {
-    const SceneReferences references = traceExact(scene, settings);
+    // The traces do not need the rasterizer: each case's trace runs on a second thread
+    // while this one rasterizes (the first case's, trace exact too, beside loading GL and
+    // compiling the program). Still at most three frames are held at once.
+    std::optional<SceneReferences> references;
     std::vector<compare::SuiteCase> cases;
     for (std::size_t m = 0; m < settings.modes.size(); ++m) {
         const ShadingMode mode = settings.modes[m];
-        const TracedFrame trace = traceTimed(scene, raytrace::traceShadingFor(mode), settings.tracedEffects);
-        cases.push_back(verifyCase(scene, references, mode, trace, m == 0, settings, sink));
+        // Only this task touches references until get() returns (the future orders it).
+        std::future<TracedFrame> tracing = std::async(std::launch::async, [&scene, &settings, &references, mode] {
+            if (!references) references = traceExact(scene, settings);
+            return traceTimed(scene, raytrace::traceShadingFor(mode), settings.tracedEffects);
+        });
+        RasterFrame rasterFrame = rasterize(scene, mode, settings);
+        const TracedFrame trace = tracing.get();
+        cases.push_back(verifyCase(scene, *references, mode, trace, std::move(rasterFrame), m == 0, settings, sink));
     }
     return cases;
 }
@@ -107,7 +118,7 @@ std::vector<compare::SuiteCase> Verifier::verify(const scenes::Scene& scene, con
     std::vector<compare::SuiteCase> cases;
     for (std::size_t m = 0; m < references.byMode.size(); ++m) {
         const auto& [mode, trace] = references.byMode[m];
-        cases.push_back(verifyCase(scene, references, mode, trace, m == 0, settings, sink));
+        cases.push_back(verifyCase(scene, references, mode, trace, rasterize(scene, mode, settings), m == 0, settings, sink));
     }
     return cases;
 }
@@ -115,12 +126,18 @@ std::vector<compare::SuiteCase> Verifier::verify(const scenes::Scene& scene, con
 compare::SuiteCase Verifier::verifyMode(const scenes::Scene& scene, const SceneReferences& references,
                                         std::size_t modeIndex, const VerifySettings& settings, const CaseSink& sink) {
     const auto& [mode, trace] = references.byMode.at(modeIndex);
-    return verifyCase(scene, references, mode, trace, modeIndex == 0, settings, sink);
+    return verifyCase(scene, references, mode, trace, rasterize(scene, mode, settings), modeIndex == 0, settings, sink);
+}
+
+Verifier::RasterFrame Verifier::rasterize(const scenes::Scene& scene, ShadingMode mode, const VerifySettings& settings) {
+    Clock::time_point start = Clock::now();
+    image::Frame frame = settings.shader ? raster.renderUserProgram(scene, *settings.shader) : raster.render(scene, mode);
+    return {std::move(frame), msSince(start)};
 }
 
 compare::SuiteCase Verifier::verifyCase(const scenes::Scene& scene, const SceneReferences& references,
-                                        ShadingMode mode, const TracedFrame& trace, bool firstOfScene,
-                                        const VerifySettings& settings, const CaseSink& sink) {
+                                        ShadingMode mode, const TracedFrame& trace, RasterFrame rastered,
+                                        bool firstOfScene, const VerifySettings& settings, const CaseSink& sink) {
     const scenes::Effects& traced = references.traced;
     const TracedFrame& exact = references.exact;
     const std::optional<LeftOutEffects>& effects = references.effects;
@@ -139,12 +156,12 @@ compare::SuiteCase Verifier::verifyCase(const scenes::Scene& scene, const SceneR
         c.provenance.set("shader.sha256", image::sha256Hex(shader->vertex.text + shader->fragment.text));
     }
 
-    Clock::time_point start = Clock::now();
-    image::Frame rasterFrame = shader ? raster.renderUserProgram(scene, *shader) : raster.render(scene, mode);
-    c.timingsMs.emplace_back("raster", msSince(start));
+    const image::Frame& rasterFrame = rastered.frame;
+    // Each stage's own wall time. The raster frame is rendered while the case's traces
+    // run (Verifier::verify), so a case takes less than its stages' sum. The scene's
+    // one-off renders are charged to its first case.
+    c.timingsMs.emplace_back("raster", rastered.ms);
     c.timingsMs.emplace_back("trace", trace.ms);
-    // Rendered once per scene; charged to the first case so that the cases' times add
-    // up to the run's.
     if (firstOfScene) {
         c.timingsMs.emplace_back("trace exact", exact.ms);
         if (effects) c.timingsMs.emplace_back("trace effects", effects->traceMs);

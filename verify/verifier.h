@@ -99,8 +99,9 @@ public:
     // trace exact as compared); its gates are, in order: the implementation budget
     // (shading/precision_budget.h) on interior.max, a check that no rendered frame
     // holds NaN or Inf in any layer, the scene's expect lines, settings.gates.
-    // Each mode's trace is rendered when its case runs and dropped after it (and sink,
-    // when given, has seen the case's frames): at most three frames are held at once.
+    // Each mode's trace is rendered when its case runs, on a second thread while the
+    // raster frame renders, and dropped after the case (and sink, when given, has seen
+    // the case's frames): at most three frames are held at once.
     std::vector<compare::SuiteCase> verify(const scenes::Scene& scene, const VerifySettings& settings,
                                            const CaseSink& sink = {});
 
@@ -116,11 +117,18 @@ public:
     raster::RasterRenderer& rasterizer() { return raster; }
 
 private:
-    // The case of mode against its trace; firstOfScene: the case the scene's one-off
-    // renders and comparisons are charged to, so that the cases' times add up.
+    struct RasterFrame {
+        image::Frame frame;
+        double ms = 0.0;
+    };
+    // The case's raster frame: our program in mode, or the settings' user program.
+    RasterFrame rasterize(const scenes::Scene& scene, scenes::ShadingMode mode, const VerifySettings& settings);
+
+    // The case of mode: its raster frame against its trace; firstOfScene: the case the
+    // scene's one-off renders and comparisons are charged to.
     compare::SuiteCase verifyCase(const scenes::Scene& scene, const SceneReferences& references,
-                                  scenes::ShadingMode mode, const TracedFrame& trace, bool firstOfScene,
-                                  const VerifySettings& settings, const CaseSink& sink);
+                                  scenes::ShadingMode mode, const TracedFrame& trace, RasterFrame rastered,
+                                  bool firstOfScene, const VerifySettings& settings, const CaseSink& sink);
 
     raster::RasterRenderer raster;
 };

@@ -44,8 +44,6 @@ compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const V
     if (settings.shader && !settings.knownBugs) settings.knownBugs = &tally;
     compare::SuiteReport suite;
     Verifier verifier;
-    suite.provenance = runProvenance();
-    if (drawings.page) drawings.page->setProvenance(suite.provenance);
     const bool drawn = !drawings.heatmap.empty() || !drawings.diff.empty() || drawings.page;
     std::vector<std::string> paths;
     for (const SceneInput& input : inputs) paths.push_back(input.path);
@@ -83,6 +81,10 @@ compare::SuiteReport verifyScenes(const std::vector<SceneInput>& inputs, const V
             suite.cases.push_back(std::move(c));
         }
     }
+    // Taken after the scenes: it asks GL what it is, and a first scene's traces run while
+    // GL loads (Verifier::verify).
+    suite.provenance = runProvenance();
+    if (drawings.page) drawings.page->setProvenance(suite.provenance);
     if (settings.knownBugs == &tally) {
         const std::string summary = tally.summary(settings.shader->shaderInterface);
         if (!summary.empty()) suite.notes.push_back(summary);
