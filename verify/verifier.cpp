@@ -24,7 +24,9 @@ TracedFrame traceTimed(const scenes::Scene& scene, raytrace::TraceShading shadin
     options.allowedEffects = effects;
     Clock::time_point start = Clock::now();
     image::Frame frame = raytrace::trace(scene, options);
-    return {std::move(frame), msSince(start)};
+    const double ms = msSince(start);
+    std::optional<compare::NonFiniteChannels> nonFinite = compare::findNonFinite(frame);
+    return {std::move(frame), ms, std::move(nonFinite)};
 }
 
 compare::CompareOptions compareOptions(double pixelThreshold, const compare::DetectorOptions& detectors,
@@ -57,7 +59,7 @@ SceneReferences traceExact(const scenes::Scene& scene, const VerifySettings& set
                                {}};
     if (references.traced != scene.effects) {
         TracedFrame all = traceTimed(scene, raytrace::TraceShading::exact, scenes::Effects::all());
-        LeftOutEffects effects{all.ms, 0.0, {}, compare::findNonFinite(all.frame), std::nullopt};
+        LeftOutEffects effects{all.ms, 0.0, {}, all.nonFinite, std::nullopt};
         effects.result = compareTimed(all.frame, references.exact.frame,
                                       compareOptions(visibleDifference, settings.detectors, compare::DetectorSet::effects),
                                       effects.compareMs);
@@ -170,11 +172,18 @@ compare::SuiteCase Verifier::verifyCase(const scenes::Scene& scene, const SceneR
     double compareMs = firstOfScene && effects ? effects->compareMs : 0.0;
     compare::CompareOptions implementation = compareOptions(budget.value, settings.detectors);
     implementation.specularRelativeError = shading::specularRelativeBudget(scene.maxShininess());
-    c.comparisons.push_back({"implementation", "trace " + modeName, tested,
-                             compareTimed(trace.frame, rasterFrame, implementation, compareMs)});
-    c.comparisons.push_back({"model", "trace exact", tested,
-                             compareTimed(exact.frame, rasterFrame, compareOptions(visibleDifference, settings.detectors),
-                                          compareMs)});
+    // The two comparisons read the same frames and write nothing shared: the model error
+    // is measured on a second thread beside the implementation error. compareMs counts
+    // the wall time of both.
+    Clock::time_point start = Clock::now();
+    std::future<compare::Result> model = std::async(std::launch::async, [&] {
+        return compare::compare(exact.frame, rasterFrame, compareOptions(visibleDifference, settings.detectors));
+    });
+    compare::Result implementationError = compare::compare(trace.frame, rasterFrame, implementation);
+    compare::Result modelError = model.get();
+    compareMs += msSince(start);
+    c.comparisons.push_back({"implementation", "trace " + modeName, tested, std::move(implementationError)});
+    c.comparisons.push_back({"model", "trace exact", tested, std::move(modelError)});
     if (effects) {
         const std::string leftOut = scenes::toString(scene.effects.without(traced));
         c.comparisons.push_back({"effects", "trace exact with " + scenes::toString(scene.effects),
@@ -188,8 +197,8 @@ compare::SuiteCase Verifier::verifyCase(const scenes::Scene& scene, const SceneR
     const compare::Gate builtIn[] = {budget, seamGate(scene)};
     compare::applyGates(c, builtIn);
     std::vector<NonFiniteFinding> findings = {{"raster", compare::findNonFinite(rasterFrame)},
-                                              {"trace", compare::findNonFinite(trace.frame)},
-                                              {"exact", compare::findNonFinite(exact.frame)}};
+                                              {"trace", trace.nonFinite},
+                                              {"exact", exact.nonFinite}};
     if (effects) findings.emplace_back("exact with effects", effects->nonFinite);
     c.gates.push_back(finiteFramesOutcome(findings));
     compare::applyGates(c, expectedGates(scene, mode));

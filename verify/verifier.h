@@ -67,6 +67,8 @@ using CaseSink = std::function<void(const compare::SuiteCase&, const CaseFrames&
 struct TracedFrame {
     image::Frame frame;
     double ms = 0.0;
+    // compare::findNonFinite(frame), found on the thread that traced it, once.
+    std::optional<compare::NonFiniteChannels> nonFinite;
 };
 // The effects the traced images leave out, measured once per scene (it does not depend
 // on the mode): trace exact with every effect against trace exact as compared. The
