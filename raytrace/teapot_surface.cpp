@@ -17,15 +17,9 @@ namespace {
 // polynomial's extension there departs from the neighbour by O(slack * seam angle).
 constexpr double onPatchSlack = 1e-7;
 
-// A bound on the distance between tessellateTeapot(size 2, level)'s triangles and the
-// surface, in Newell's units (size 2 is Newell's own scale): the sag along the surface
-// normal at each triangle's edge midpoints (and centroid), times 4/3 + 1/6 for what lies
-// between (docs/PRECISION.md, "The true teapot"). Level 32: 2.4e-3 (the spout's base).
-double newellMeshGap(int level) {
-    static std::mutex lock;
-    static std::map<int, double> known;
-    std::lock_guard<std::mutex> guard(lock);
-    if (auto found = known.find(level); found != known.end()) return found->second;
+}  // namespace
+
+double sampleNewellMeshGap(int level) {
     const double n = level;
     double gap = 0.0;
     const glm::dvec2 samples[4] = {{0.5, 0.0}, {0.5, 0.5}, {0.0, 0.5}, {1.0 / 3.0, 1.0 / 3.0}};
@@ -51,8 +45,22 @@ double newellMeshGap(int level) {
             }
         }
     }
-    return known[level] = 1.5 * gap;
+    return 1.5 * gap;
 }
+
+double newellMeshGap(int level) {
+    // sampleNewellMeshGap(exactTeapotLevel), ~30 ms of a process's first exact build;
+    // tests/test_teapot_surface.cpp recomputes it and requires the same bits.
+    constexpr double exactLevelGap = 0x1.34e26007bf4c4p-9;  // 2.3566000198785592e-3
+    if (level == exactTeapotLevel) return exactLevelGap;
+    static std::mutex lock;
+    static std::map<int, double> known;
+    std::lock_guard<std::mutex> guard(lock);
+    if (auto found = known.find(level); found != known.end()) return found->second;
+    return known[level] = sampleNewellMeshGap(level);
+}
+
+namespace {
 
 // Where Newton continues after a root outside its patch: on the neighbour's shared edge,
 // at the crossing's along-edge parameter. nullopt for an open or collapsed edge.

@@ -32,6 +32,15 @@ struct TeapotSurface {
 
 TeapotSurface makeTeapotSurface(const glm::dmat4& modelView, float size, int level = exactTeapotLevel);
 
+// A bound on the distance between tessellateTeapot(size 2, level)'s triangles and the
+// surface, in Newell's units (size 2 is his own scale): the sag along the surface normal
+// at each triangle's edge midpoints and centroid, times 4/3 + 1/6 for what lies between
+// (docs/PRECISION.md, "The true teapot"). Level 32: 2.4e-3 (the spout's base).
+// sampleNewellMeshGap computes it (458,752 patch evaluations at level 32, ~30 ms);
+// newellMeshGap gives the same bits, exactTeapotLevel's from a constant.
+double sampleNewellMeshGap(int level);
+double newellMeshGap(int level);
+
 // A ray's hit on the surface.
 struct RefinedHit {
     double t = 0.0;                  // origin + t * direction = position

@@ -3,7 +3,9 @@
 #include "raytrace/teapot_surface.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <random>
@@ -184,6 +186,17 @@ TEST(TeapotSurface, KnobTopAndBottomCentreGiveTheLimitNormal) {
             EXPECT_LT(glm::length(refined->position - poles[which] - beside), 1e-9) << *refined;
         }
     }
+}
+
+TEST(TeapotSurface, MeshGapConstantIsTheSampledBound) {
+    // The exact level's bound is a constant (no start-up cost): it must be the sampling's
+    // bits, whatever changes in the patches, the tessellation or the sampling.
+    const double sampled = sampleNewellMeshGap(exactTeapotLevel);
+    const double constant = newellMeshGap(exactTeapotLevel);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(constant), std::bit_cast<std::uint64_t>(sampled))
+        << std::hexfloat << "constant " << constant << ", sampled " << sampled;
+    // Other levels are sampled (once per process).
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(newellMeshGap(16)), std::bit_cast<std::uint64_t>(sampleNewellMeshGap(16)));
 }
 
 TEST(TeapotSurface, MeshGapBoundsTheFineMeshsDistance) {
