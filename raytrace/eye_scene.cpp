@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <initializer_list>
+#include <utility>
 
 #include "raytrace/ray_check.h"
 #include "raytrace/teapot_geometry.h"
@@ -13,8 +14,10 @@ namespace shadecheck::raytrace {
 
 namespace {
 
-EyeObject toEyeSpace(const scenes::Object& object, const scenes::Mesh& mesh, const glm::mat4& view) {
-    EyeObject eye;
+// Fills eye.positions and eye.normals from the mesh's vertices under the object's
+// modelview; returns the normals as transformed, before renormalizing.
+std::vector<glm::vec3> transformVertices(const scenes::Object& object, const scenes::Mesh& mesh,
+                                         const glm::mat4& view, EyeObject& eye) {
     eye.id = object.id;
     eye.material = object.material;
     // The same matrices the rasterizer uses (scenes/camera.h), so both engines shade the
@@ -30,11 +33,33 @@ EyeObject toEyeSpace(const scenes::Object& object, const scenes::Mesh& mesh, con
         transformed.push_back(normalMatrix * n);
         eye.normals.push_back(glm::normalize(transformed.back()));
     }
+    return transformed;
+}
+
+EyeObject toEyeSpace(const scenes::Object& object, const scenes::Mesh& mesh, const glm::mat4& view) {
+    EyeObject eye;
+    const std::vector<glm::vec3> transformed = transformVertices(object, mesh, view, eye);
     eye.triangles = mesh.triangles;
     eye.cornerNormals.reserve(eye.triangles.size());
     for (const glm::uvec3& t : eye.triangles) {
         eye.cornerNormals.push_back({transformed[t[0]], transformed[t[1]], transformed[t[2]]});
     }
+    return eye;
+}
+
+// A teapot in `exact` mode: its fine mesh (exactTeapotLevel), inflated by its gap to the
+// surface so that it encloses it: every ray that meets the surface meets the mesh first,
+// nearby (teapot_geometry.h). The triangles are moved in, and there are no corner normals,
+// as its hits take the patches' normal (surface.cpp): that spares 1.6 + 4.7 MB of fresh
+// memory at level 32, which costs 2-3 ms a MB on these VMs.
+EyeObject fineTeapotToEyeSpace(const scenes::Object& object, float size, const glm::mat4& view) {
+    scenes::Mesh fine = scenes::tessellateTeapot(size, exactTeapotLevel);
+    EyeObject eye;
+    transformVertices(object, fine, view, eye);
+    eye.triangles = std::move(fine.triangles);
+    eye.teapot = makeTeapotSurface(glm::dmat4(view) * glm::dmat4(object.model), size);
+    const auto inflation = static_cast<float>(eye.teapot->meshGap);
+    for (std::size_t i = 0; i < eye.positions.size(); ++i) eye.positions[i] += inflation * eye.normals[i];
     return eye;
 }
 
@@ -77,13 +102,7 @@ EyeScene::EyeScene(const EmbreeDevice& device, const scenes::Scene& scene, bool 
             include({b.lower_x, b.lower_y, b.lower_z, b.upper_x, b.upper_y, b.upper_z});
             objects.push_back(std::move(eye));
         } else if (trueSurfaces && object.teapotSize) {
-            const float size = *object.teapotSize;
-            EyeObject eye = toEyeSpace(object, scenes::tessellateTeapot(size, exactTeapotLevel), view);
-            eye.teapot = makeTeapotSurface(glm::dmat4(view) * glm::dmat4(object.model), size);
-            // Inflated by its gap to the surface, the mesh encloses it: every ray that
-            // meets the surface meets the mesh first, nearby (teapot_geometry.h).
-            const auto inflation = static_cast<float>(eye.teapot->meshGap);
-            for (std::size_t i = 0; i < eye.positions.size(); ++i) eye.positions[i] += inflation * eye.normals[i];
+            EyeObject eye = fineTeapotToEyeSpace(object, *object.teapotSize, view);
             for (glm::vec3 p : eye.positions) include({p.x, p.y, p.z});
             objects.push_back(std::move(eye));
         } else {

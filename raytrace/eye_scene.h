@@ -45,7 +45,7 @@ struct EyeObject {
     std::optional<Ellipsoid> ellipsoid;
     // Set for a teapot in `exact` mode: the mesh above is then the fine one
     // (exactTeapotLevel), inflated by TeapotSurface::meshGap, whose hits are refined onto
-    // the patches (teapot_geometry.h, surface.h).
+    // the patches (teapot_geometry.h, surface.h); it has no cornerNormals.
     std::optional<TeapotSurface> teapot;
 };
 

@@ -8,7 +8,9 @@ namespace {
 
 // `exact` on a teapot: each hit on its fine mesh moved onto the Bezier patches, with
 // the patches' normal (teapot_surface.h). A hit Newton finds no root for keeps the
-// tessellated point and interpolated normal, and is counted (EyeScene::refinements).
+// tessellated point and the face's normal (the fine mesh keeps no corner normals,
+// eye_scene.h), and is counted (EyeScene::refinements); the filter accepted the hit
+// only for a root found from the same inputs, so there are none.
 void refineTeapotHits(const EyeScene& scene, const RTCRayHit16& packet, SurfacePacket& out) {
     RefinementCounts counts;
     for (int i = 0; i < packetLanes; ++i) {
@@ -67,7 +69,7 @@ void prefetchSurfaces(const EyeScene& scene, const RTCRayHit16& packet, const in
     for (int i = 0; i < packetLanes; ++i) {
         if (valid[i] == 0 || packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
         const EyeObject& object = scene.object(packet.hit.geomID[i]);
-        if (object.cornerNormals.empty()) continue;  // an ellipsoid
+        if (object.cornerNormals.empty()) continue;  // an ellipsoid or an exact teapot
         // A 36-byte record may straddle two cache lines: ask for both ends.
         const auto* record = reinterpret_cast<const char*>(&object.cornerNormals[packet.hit.primID[i]]);
         __builtin_prefetch(record);
@@ -114,13 +116,13 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
     }
     out.sole = mixed ? nullptr : sole;
 
-    // A miss (and an ellipsoid, whose corners are not used) gets corners that weights
+    // A miss (and an ellipsoid or an exact teapot, whose corners are not used) gets corners that weights
     // (1, 0, 0) turn into exactly missNormal.
     const glm::vec3 missCorner[3] = {SurfacePacket::missNormal, glm::vec3(0.0f), glm::vec3(0.0f)};
     LaneVectors corner[3];  // the three corner normals a mesh hit interpolates
     LaneMask unitAlready;   // flat: the provoking vertex's normal, unit length already
-    LaneMask analytic;      // an ellipsoid: its normal is Ng
-    if (out.sole && !out.sole->ellipsoid && mode != TraceShading::flat) {
+    LaneMask analytic;      // an ellipsoid: its normal is Ng; an exact teapot's comes later
+    if (out.sole && !out.sole->ellipsoid && !out.sole->teapot && mode != TraceShading::flat) {
         // One mesh under the whole packet: its records read without a branch per lane
         // (a miss has primID 0 here and reads a record it then drops).
         const EyeObject::CornerNormals* records = out.sole->cornerNormals.data();
@@ -137,7 +139,7 @@ void surfacePacket(const EyeScene& scene, const RTCRayHit16& packet, const int* 
             for (int k = 0; k < 3; ++k) corner[k].set(i, missCorner[k]);
             if (!out.object[i]) continue;
             const EyeObject& object = *out.object[i];
-            if (object.ellipsoid) {
+            if (object.ellipsoid || object.teapot) {
                 analytic.on[i] = 1;
             } else if (mode == TraceShading::flat) {
                 unitAlready.on[i] = 1;

@@ -49,10 +49,11 @@ double sampleNewellMeshGap(int level) {
 }
 
 double newellMeshGap(int level) {
-    // sampleNewellMeshGap(exactTeapotLevel), ~30 ms of a process's first exact build;
+    // sampleNewellMeshGap(32), ~30 ms of a process's first exact build (exactTeapotLevel);
     // tests/test_teapot_surface.cpp recomputes it and requires the same bits.
-    constexpr double exactLevelGap = 0x1.34e26007bf4c4p-9;  // 2.3566000198785592e-3
-    if (level == exactTeapotLevel) return exactLevelGap;
+    constexpr int level32 = 32;
+    constexpr double level32Gap = 0x1.34e26007bf4c4p-9;  // 2.3566000198785592e-3
+    if (level == level32) return level32Gap;
     static std::mutex lock;
     static std::map<int, double> known;
     std::lock_guard<std::mutex> guard(lock);

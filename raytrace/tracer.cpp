@@ -176,11 +176,11 @@ std::size_t tracerBytes(const scenes::Scene& scene) {
         bytes += (vertices + 1) * sizeof(glm::vec3) + triangles * sizeof(glm::uvec3);
         bytes += triangles * bvhBytesPerTriangle;
         // `exact` traces a teapot's fine tessellation instead (teapot_surface.h): counted
-        // too, as a verify run traces both.
+        // too, as a verify run traces both. It keeps no corner normals (eye_scene.cpp).
         if (object.teapotSize) {
             const std::size_t fine = scenes::teapotTriangleCount(exactTeapotLevel);
             const std::size_t fineVertices = 32 * (exactTeapotLevel + 1) * (exactTeapotLevel + 1);
-            bytes += fineVertices * 3 * sizeof(glm::vec3) + fine * (2 * sizeof(glm::uvec3) + sizeof(EyeObject::CornerNormals));
+            bytes += fineVertices * 3 * sizeof(glm::vec3) + fine * 2 * sizeof(glm::uvec3);
             bytes += fine * bvhBytesPerTriangle;
         }
     }
