@@ -65,16 +65,15 @@ EyeObject fineTeapotToEyeSpace(const scenes::Object& object, float size, const g
 
 RTCGeometry newTriangleGeometry(RTCDevice device, const EyeObject& object) {
     RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    // Embree-owned buffers: they come padded so the last vertex can be read with a
-    // 16-byte load, which our tightly packed vectors are not.
+    // The vertices in an Embree-owned buffer: it comes padded so the last vertex can be
+    // read with a 16-byte load, which our tightly packed vector is not. The index buffer
+    // needs no padding and is shared: `object` outlives the geometry (EyeScene), and a
+    // copy would be fresh memory, 1.6 MB for the exact teapot's fine mesh.
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
         geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(glm::vec3), object.positions.size()));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, sizeof(glm::uvec3), object.triangles.size()));
-    if (vertices && indices) {
-        std::memcpy(vertices, object.positions.data(), object.positions.size() * sizeof(glm::vec3));
-        std::memcpy(indices, object.triangles.data(), object.triangles.size() * sizeof(glm::uvec3));
-    }
+    if (vertices) std::memcpy(vertices, object.positions.data(), object.positions.size() * sizeof(glm::vec3));
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, object.triangles.data(), 0,
+                               sizeof(glm::uvec3), object.triangles.size());
     return geometry;
 }
 

@@ -171,16 +171,17 @@ std::size_t tracerBytes(const scenes::Scene& scene) {
         allVertices += object.mesh.positions.size();
         const std::size_t vertices = object.mesh.positions.size();
         const std::size_t triangles = object.mesh.triangles.size();
-        // EyeObject: positions, normals, triangles, corner normals; Embree: vertices, indices.
+        // EyeObject: positions, normals, triangles, corner normals; Embree: vertices (the
+        // indices it shares, eye_scene.cpp).
         bytes += vertices * 2 * sizeof(glm::vec3) + triangles * (sizeof(glm::uvec3) + sizeof(EyeObject::CornerNormals));
-        bytes += (vertices + 1) * sizeof(glm::vec3) + triangles * sizeof(glm::uvec3);
+        bytes += (vertices + 1) * sizeof(glm::vec3);
         bytes += triangles * bvhBytesPerTriangle;
         // `exact` traces a teapot's fine tessellation instead (teapot_surface.h): counted
         // too, as a verify run traces both. It keeps no corner normals (eye_scene.cpp).
         if (object.teapotSize) {
             const std::size_t fine = scenes::teapotTriangleCount(exactTeapotLevel);
             const std::size_t fineVertices = 32 * (exactTeapotLevel + 1) * (exactTeapotLevel + 1);
-            bytes += fineVertices * 3 * sizeof(glm::vec3) + fine * 2 * sizeof(glm::uvec3);
+            bytes += fineVertices * 3 * sizeof(glm::vec3) + fine * sizeof(glm::uvec3);
             bytes += fine * bvhBytesPerTriangle;
         }
     }
