@@ -14,31 +14,26 @@ namespace shadecheck::raytrace {
 
 namespace {
 
-// Fills eye.positions and eye.normals from the mesh's vertices under the object's
-// modelview; returns the normals as transformed, before renormalizing.
-std::vector<glm::vec3> transformVertices(const scenes::Object& object, const scenes::Mesh& mesh,
-                                         const glm::mat4& view, EyeObject& eye) {
-    eye.id = object.id;
-    eye.material = object.material;
-    // The same matrices the rasterizer uses (scenes/camera.h), so both engines shade the
-    // same eye-space floats.
+// Moves a mesh's vertices to eye space in place, by the same matrices the rasterizer
+// uses (scenes/camera.h), so that both engines shade the same eye-space floats: the
+// normals as the vertex shader's normal matrix gives them, not yet unit length.
+void transformVertices(const scenes::Object& object, const glm::mat4& view, std::vector<glm::vec3>& positions,
+                       std::vector<glm::vec3>& normals) {
     const glm::mat4 modelView = scenes::modelViewMatrix(view, object.model);
     const glm::mat3 normalMatrix = scenes::normalMatrix(modelView);
-    eye.positions.reserve(mesh.positions.size());
-    for (glm::vec3 p : mesh.positions) eye.positions.push_back(glm::vec3(modelView * glm::vec4(p, 1.0f)));
-    std::vector<glm::vec3> transformed;
-    transformed.reserve(mesh.normals.size());
-    eye.normals.reserve(mesh.normals.size());
-    for (glm::vec3 n : mesh.normals) {
-        transformed.push_back(normalMatrix * n);
-        eye.normals.push_back(glm::normalize(transformed.back()));
-    }
-    return transformed;
+    for (glm::vec3& p : positions) p = glm::vec3(modelView * glm::vec4(p, 1.0f));
+    for (glm::vec3& n : normals) n = normalMatrix * n;
 }
 
 EyeObject toEyeSpace(const scenes::Object& object, const scenes::Mesh& mesh, const glm::mat4& view) {
     EyeObject eye;
-    const std::vector<glm::vec3> transformed = transformVertices(object, mesh, view, eye);
+    eye.id = object.id;
+    eye.material = object.material;
+    eye.positions = mesh.positions;
+    std::vector<glm::vec3> transformed = mesh.normals;
+    transformVertices(object, view, eye.positions, transformed);
+    eye.normals.reserve(transformed.size());
+    for (glm::vec3 n : transformed) eye.normals.push_back(glm::normalize(n));
     eye.triangles = mesh.triangles;
     eye.cornerNormals.reserve(eye.triangles.size());
     for (const glm::uvec3& t : eye.triangles) {
@@ -49,14 +44,20 @@ EyeObject toEyeSpace(const scenes::Object& object, const scenes::Mesh& mesh, con
 
 // A teapot in `exact` mode: its fine mesh (exactTeapotLevel), inflated by its gap to the
 // surface so that it encloses it: every ray that meets the surface meets the mesh first,
-// nearby (teapot_geometry.h). The triangles are moved in, and there are no corner normals,
-// as its hits take the patches' normal (surface.cpp): that spares 1.6 + 4.7 MB of fresh
-// memory at level 32, which costs 2-3 ms a MB on these VMs.
+// nearby (teapot_geometry.h). The tessellation's vectors are moved in and transformed in
+// place, and there are no corner normals, as its hits take the patches' normal
+// (surface.cpp): that spares 7.2 MB of fresh memory at level 32 (1.6 MB of triangles,
+// 4.7 MB of corner normals, three vertex arrays), which costs 2-3 ms a MB on these VMs.
 EyeObject fineTeapotToEyeSpace(const scenes::Object& object, float size, const glm::mat4& view) {
     scenes::Mesh fine = scenes::tessellateTeapot(size, exactTeapotLevel);
     EyeObject eye;
-    transformVertices(object, fine, view, eye);
+    eye.id = object.id;
+    eye.material = object.material;
+    eye.positions = std::move(fine.positions);
+    eye.normals = std::move(fine.normals);
     eye.triangles = std::move(fine.triangles);
+    transformVertices(object, view, eye.positions, eye.normals);
+    for (glm::vec3& n : eye.normals) n = glm::normalize(n);
     eye.teapot = makeTeapotSurface(glm::dmat4(view) * glm::dmat4(object.model), size);
     const auto inflation = static_cast<float>(eye.teapot->meshGap);
     for (std::size_t i = 0; i < eye.positions.size(); ++i) eye.positions[i] += inflation * eye.normals[i];
