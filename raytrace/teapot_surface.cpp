@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 #include <ostream>
+#include <utility>
 #include <vector>
 
 #include "raytrace/ray_patch_newton.h"
@@ -100,18 +101,20 @@ double largestStretch(const glm::dmat3& a) {
     return std::sqrt(eigenvalue) * (1.0 + 1e-6);
 }
 
-// The level's grid points S(j/n, i/n) of every patch in Newell's frame: the plain
-// (not inflated) mesh, searched for a better guess when Newton fails (grazingGuess).
-const std::vector<glm::dvec3>& newellGrid(int level) {
+// One patch's grid points S(j/n, i/n) at the level, in Newell's frame: the plain (not
+// inflated) mesh, searched for a better guess when Newton fails (grazingGuess), at index
+// i (n + 1) + j. Computed the first time a grazing ray needs that patch: a frame needs a
+// few patches' (the lecture scene 63 grazing rays), and all 32 took 7-10 ms of its trace.
+const std::vector<glm::dvec3>& newellGrid(int level, int patch) {
     static std::mutex lock;
-    static std::map<int, std::vector<glm::dvec3>> known;
+    static std::map<std::pair<int, int>, std::vector<glm::dvec3>> known;
     std::lock_guard<std::mutex> guard(lock);
-    auto& grid = known[level];
+    auto& grid = known[{level, patch}];
     if (grid.empty()) {
-        for (int p = 0; p < scenes::teapotPatchCount; ++p)
-            for (int i = 0; i <= level; ++i)
-                for (int j = 0; j <= level; ++j)
-                    grid.push_back(scenes::evaluatePatch(scenes::teapotControlNet(p), double(j) / level, double(i) / level).position);
+        grid.reserve(static_cast<std::size_t>(level + 1) * static_cast<std::size_t>(level + 1));
+        for (int i = 0; i <= level; ++i)
+            for (int j = 0; j <= level; ++j)
+                grid.push_back(scenes::evaluatePatchPoint(scenes::teapotControlNet(patch), double(j) / level, double(i) / level));
     }
     return grid;
 }
@@ -124,9 +127,9 @@ const std::vector<glm::dvec3>& newellGrid(int level) {
 std::optional<scenes::PatchCoordinates> grazingGuess(int level, const scenes::PatchCoordinates& at, glm::dvec3 o,
                                                      glm::dvec3 d, double t0) {
     constexpr int window = 8;
-    const std::vector<glm::dvec3>& grid = newellGrid(level);
+    const std::vector<glm::dvec3>& grid = newellGrid(level, at.patch);
     const int side = level + 1;
-    auto point = [&](int i, int j) { return grid[static_cast<std::size_t>((at.patch * side + i) * side + j)]; };
+    auto point = [&](int i, int j) { return grid[static_cast<std::size_t>(i * side + j)]; };
     const int i0 = std::clamp(static_cast<int>(at.v * level), 0, level - 1);
     const int j0 = std::clamp(static_cast<int>(at.u * level), 0, level - 1);
     std::optional<scenes::PatchCoordinates> best;

@@ -46,6 +46,19 @@ PatchSample evaluatePatch(const ControlNet& net, double u, double v) {
     return s;
 }
 
+glm::dvec3 evaluatePatchPoint(const ControlNet& net, double u, double v) {
+    // evaluatePatch without the derivatives: keep the two in step.
+    const auto bu = cubicBasis(u);
+    std::array<glm::dvec3, 4> rowPoint{};
+    for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) rowPoint[r] += bu[c] * net[4 * r + c];
+    }
+    const auto bv = cubicBasis(v);
+    glm::dvec3 position{0.0};
+    for (int r = 0; r < 4; ++r) position += bv[r] * rowPoint[r];
+    return position;
+}
+
 glm::dvec3 outwardNormal(const PatchSample& s, double u, double v) {
     // On an edge v = v0 where the patch collapses to a point, dS/du = 0 and the cross
     // product vanishes. Taylor in v: dS/du(u, v) = (v - v0) d2S/dudv(u, v0) + O((v - v0)^2),

@@ -24,6 +24,11 @@ struct PatchSample {
 
 PatchSample evaluatePatch(const ControlNet& net, double u, double v);
 
+// evaluatePatch's position alone, by the same operations in the same order, so the same
+// bits (tests/test_teapot_patches.cpp), for a third of the work: where only points are
+// needed (the tracer's grid of a patch, raytrace/teapot_surface.cpp).
+glm::dvec3 evaluatePatchPoint(const ControlNet& net, double u, double v);
+
 // The outward normal (not unit): dS/du x dS/dv, or on an edge collapsed to one point
 // (the teapot's knob top and bottom centre, where dS/du or dS/dv vanishes) its limit
 // from inside the patch, +-(d2S/dudv x dS/dv) or +-(dS/du x d2S/dudv).

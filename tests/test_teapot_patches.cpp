@@ -1,7 +1,10 @@
 // Tests of the teapot as patches: the frame map, the triangle-to-patch map, the seams' neighbours.
 #include "scenes/teapot_patches.h"
 
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -23,6 +26,25 @@ glm::dvec3 edgePoint(int patch, PatchEdge edge, double s) {
     case PatchEdge::u1: return evaluatePatch(net, 1.0, s).position;
     }
     return {};
+}
+
+// The point-only evaluation the tracer's grazing search uses must be evaluatePatch's
+// position bit for bit: on every patch, at the level-32 grid and beyond [0, 1]^2.
+TEST(TeapotPatches, PointEvaluationIsEvaluatePatchsPositionExactly) {
+    auto bits = [](const glm::dvec3& p) {
+        return std::array<std::uint64_t, 3>{std::bit_cast<std::uint64_t>(p.x), std::bit_cast<std::uint64_t>(p.y),
+                                            std::bit_cast<std::uint64_t>(p.z)};
+    };
+    for (int p = 0; p < teapotPatchCount; ++p) {
+        const ControlNet& net = teapotControlNet(p);
+        for (int i = -4; i <= 36; ++i) {
+            for (int j = -4; j <= 36; ++j) {
+                const double u = double(j) / 32, v = double(i) / 32 + 1e-3 * j;
+                ASSERT_EQ(bits(evaluatePatchPoint(net, u, v)), bits(evaluatePatch(net, u, v).position))
+                    << "patch " << p << " (u, v) = (" << u << ", " << v << ")";
+            }
+        }
+    }
 }
 
 TEST(TeapotPatches, MatrixAndPointMapAgree) {
