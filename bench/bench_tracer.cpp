@@ -2,7 +2,9 @@
 // rtcIntersect16 on the tracer's own BVH and camera rays with no shading, beside the
 // full shaded frame (every AOV written) without and with shadow rays, in one run.
 // Target: the shaded frame at >= 70% of the raw ray rate; and (issue 18) the gouraud
-// and flat frames within 1.3x of phong's (BM_VertexModesVersusPhong, shadows off).
+// and flat frames within 1.3x of phong's (BM_VertexModesVersusPhong, shadows off);
+// and (issue 18, item 2) the lecture scene's exact teapot against phong
+// (BM_LectureExactVersusPhong).
 //
 //   cmake -S . -B build-release -DCMAKE_BUILD_TYPE=Release && cmake --build build-release --target bench_tracer
 //   build-release/bench/bench_tracer
@@ -35,6 +37,7 @@
 #include "raytrace/embree_device.h"
 #include "raytrace/eye_scene.h"
 #include "raytrace/fp_mode.h"
+#include "raytrace/teapot_surface.h"
 #include "raytrace/tracer.h"
 #include "scenes/parser.h"
 
@@ -242,6 +245,57 @@ void BM_VertexModesVersusPhong(benchmark::State& state) {
     state.counters["shadows"] = shadows ? 1 : 0;
 }
 
+// Issue 18, item 2: trace exact of the lecture scene (640x480, a level-12 teapot on a
+// box) against trace phong. Each iteration builds both tracers, then traces each one's
+// frame into a reused frame, back to back (the drift between rows, as above). The build
+// of exact intersects a level-32 mesh of the teapot (131,072 triangles, 14x the scene's)
+// whose hits are refined onto the Bezier patches. A warm process: the first build of a
+// process also pays Embree's start (threads, first pages), which `render --time` shows.
+void BM_LectureExactVersusPhong(benchmark::State& state) {
+    const int threads = static_cast<int>(state.range(0));
+    const scenes::Scene scene = scenes::parseSceneFile(std::string(SHADECHECK_SOURCE_DIR) +
+                                                       "/scenes/catalog/lecture/mytest3.scene");
+    image::Frame frame = image::aov::makeRenderFrame(scene.width, scene.height);
+    std::vector<double> buildMs[2], traceMs[2], buildRatio, traceRatio;
+    const raytrace::TraceShading modes[2] = {raytrace::TraceShading::exact, raytrace::TraceShading::phong};
+    for (auto _ : state) {
+        double total = 0.0;
+        for (int m = 0; m < 2; ++m) {
+            raytrace::TraceOptions options;
+            options.shading = modes[m];
+            options.threads = threads;
+            const raytrace::Tracer tracer(scene, options);
+            raytrace::TraceStats stats;
+            tracer.render(frame, &stats);
+            buildMs[m].push_back(stats.buildMs);
+            traceMs[m].push_back(stats.traceMs);
+            total += stats.buildMs + stats.traceMs;
+        }
+        buildRatio.push_back(buildMs[0].back() / buildMs[1].back());
+        traceRatio.push_back(traceMs[0].back() / traceMs[1].back());
+        state.SetIterationTime(total * 1e-3);
+    }
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    state.counters["exact_build_ms"] = median(buildMs[0]);
+    state.counters["phong_build_ms"] = median(buildMs[1]);
+    state.counters["exact_trace_ms"] = median(traceMs[0]);
+    state.counters["phong_trace_ms"] = median(traceMs[1]);
+    state.counters["build_exact_vs_phong"] = median(buildRatio);
+    state.counters["trace_exact_vs_phong"] = median(traceRatio);
+    state.counters["threads"] = threads;
+}
+
+// What every process's first exact build paid before the level-32 bound became a
+// constant (raytrace/teapot_surface.h): the plain sampling.
+void BM_SampledMeshGap(benchmark::State& state) {
+    double gap = 0.0;
+    for (auto _ : state) gap += raytrace::sampleNewellMeshGap(raytrace::exactTeapotLevel);
+    benchmark::DoNotOptimize(gap);
+}
+
 void BM_ShadedPhong(benchmark::State& state) { shaded(state, raytrace::TraceShading::phong, false); }
 void BM_ShadedGouraud(benchmark::State& state) { shaded(state, raytrace::TraceShading::gouraud, false); }
 void BM_ShadedFlat(benchmark::State& state) { shaded(state, raytrace::TraceShading::flat, false); }
@@ -257,6 +311,8 @@ BENCHMARK(BM_ShadedVersusRaw)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Us
 BENCHMARK(BM_VertexModesVersusPhong)
     ->Args({1, 0})->Args({2, 0})->Args({2, 1})
     ->Unit(benchmark::kMillisecond)->UseManualTime()->MinTime(4.0);
+BENCHMARK(BM_LectureExactVersusPhong)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime()->MinTime(3.0);
+BENCHMARK(BM_SampledMeshGap)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
 }  // namespace
 
