@@ -86,9 +86,10 @@ private:
 };
 
 // What a Tracer holds for a scene besides its frame, for the memory budget
-// (verify/memory_budget.h): each mesh's eye-space copy (EyeObject), Embree's vertex and
-// index buffers, the BVH with its build's temporaries, bvhBytesPerTriangle, and the
-// vertices' light that gouraud and flat keep for a frame (raytrace/vertex_shades.h).
+// (verify/memory_budget.h): each mesh's eye-space copy (EyeObject), Embree's vertex
+// buffer (it shares the index buffer), the BVH with its build's temporaries,
+// bvhBytesPerTriangle, and the vertices' light that gouraud and flat keep for a frame
+// (raytrace/vertex_shades.h).
 // Embree's BVH4 over triangle4 leaves with medium quality: about 60 bytes a triangle,
 // and its primitive references (32 bytes each, twice while it splits) during the build.
 inline constexpr std::size_t bvhBytesPerTriangle = 128;
