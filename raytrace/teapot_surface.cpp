@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 #include <ostream>
+#include <utility>
 #include <vector>
 
 #include "raytrace/ray_patch_newton.h"
@@ -17,15 +18,9 @@ namespace {
 // polynomial's extension there departs from the neighbour by O(slack * seam angle).
 constexpr double onPatchSlack = 1e-7;
 
-// A bound on the distance between tessellateTeapot(size 2, level)'s triangles and the
-// surface, in Newell's units (size 2 is Newell's own scale): the sag along the surface
-// normal at each triangle's edge midpoints (and centroid), times 4/3 + 1/6 for what lies
-// between (docs/PRECISION.md, "The true teapot"). Level 32: 2.4e-3 (the spout's base).
-double newellMeshGap(int level) {
-    static std::mutex lock;
-    static std::map<int, double> known;
-    std::lock_guard<std::mutex> guard(lock);
-    if (auto found = known.find(level); found != known.end()) return found->second;
+}  // namespace
+
+double sampleNewellMeshGap(int level) {
     const double n = level;
     double gap = 0.0;
     const glm::dvec2 samples[4] = {{0.5, 0.0}, {0.5, 0.5}, {0.0, 0.5}, {1.0 / 3.0, 1.0 / 3.0}};
@@ -51,8 +46,23 @@ double newellMeshGap(int level) {
             }
         }
     }
-    return known[level] = 1.5 * gap;
+    return 1.5 * gap;
 }
+
+double newellMeshGap(int level) {
+    // sampleNewellMeshGap(32), ~30 ms of a process's first exact build (exactTeapotLevel);
+    // tests/test_teapot_surface.cpp recomputes it and requires the same bits.
+    constexpr int level32 = 32;
+    constexpr double level32Gap = 0x1.34e26007bf4c4p-9;  // 2.3566000198785592e-3
+    if (level == level32) return level32Gap;
+    static std::mutex lock;
+    static std::map<int, double> known;
+    std::lock_guard<std::mutex> guard(lock);
+    if (auto found = known.find(level); found != known.end()) return found->second;
+    return known[level] = sampleNewellMeshGap(level);
+}
+
+namespace {
 
 // Where Newton continues after a root outside its patch: on the neighbour's shared edge,
 // at the crossing's along-edge parameter. nullopt for an open or collapsed edge.
@@ -91,18 +101,20 @@ double largestStretch(const glm::dmat3& a) {
     return std::sqrt(eigenvalue) * (1.0 + 1e-6);
 }
 
-// The level's grid points S(j/n, i/n) of every patch in Newell's frame: the plain
-// (not inflated) mesh, searched for a better guess when Newton fails (grazingGuess).
-const std::vector<glm::dvec3>& newellGrid(int level) {
+// One patch's grid points S(j/n, i/n) at the level, in Newell's frame: the plain (not
+// inflated) mesh, searched for a better guess when Newton fails (grazingGuess), at index
+// i (n + 1) + j. Computed the first time a grazing ray needs that patch: a frame needs a
+// few patches' (the lecture scene 63 grazing rays), and all 32 took 7-10 ms of its trace.
+const std::vector<glm::dvec3>& newellGrid(int level, int patch) {
     static std::mutex lock;
-    static std::map<int, std::vector<glm::dvec3>> known;
+    static std::map<std::pair<int, int>, std::vector<glm::dvec3>> known;
     std::lock_guard<std::mutex> guard(lock);
-    auto& grid = known[level];
+    auto& grid = known[{level, patch}];
     if (grid.empty()) {
-        for (int p = 0; p < scenes::teapotPatchCount; ++p)
-            for (int i = 0; i <= level; ++i)
-                for (int j = 0; j <= level; ++j)
-                    grid.push_back(scenes::evaluatePatch(scenes::teapotControlNet(p), double(j) / level, double(i) / level).position);
+        grid.reserve(static_cast<std::size_t>(level + 1) * static_cast<std::size_t>(level + 1));
+        for (int i = 0; i <= level; ++i)
+            for (int j = 0; j <= level; ++j)
+                grid.push_back(scenes::evaluatePatchPoint(scenes::teapotControlNet(patch), double(j) / level, double(i) / level));
     }
     return grid;
 }
@@ -115,9 +127,9 @@ const std::vector<glm::dvec3>& newellGrid(int level) {
 std::optional<scenes::PatchCoordinates> grazingGuess(int level, const scenes::PatchCoordinates& at, glm::dvec3 o,
                                                      glm::dvec3 d, double t0) {
     constexpr int window = 8;
-    const std::vector<glm::dvec3>& grid = newellGrid(level);
+    const std::vector<glm::dvec3>& grid = newellGrid(level, at.patch);
     const int side = level + 1;
-    auto point = [&](int i, int j) { return grid[static_cast<std::size_t>((at.patch * side + i) * side + j)]; };
+    auto point = [&](int i, int j) { return grid[static_cast<std::size_t>(i * side + j)]; };
     const int i0 = std::clamp(static_cast<int>(at.v * level), 0, level - 1);
     const int j0 = std::clamp(static_cast<int>(at.u * level), 0, level - 1);
     std::optional<scenes::PatchCoordinates> best;
