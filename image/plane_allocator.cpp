@@ -128,7 +128,7 @@ private:
 class SlabPool {
 public:
     static constexpr std::size_t slabBytes = std::size_t{32} << 20;
-    static constexpr std::size_t emptyLimit = std::size_t{512} << 20;
+    static constexpr std::size_t emptyLimit = std::size_t{128} << 20;
 
     void* take(std::size_t bytes) {
         const std::size_t stride = (bytes + alignment - 1) / alignment * alignment;

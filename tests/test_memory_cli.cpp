@@ -1,7 +1,6 @@
 // End-to-end tests of the memory budget (issue 14, item 2): a command whose estimate
 // exceeds --memory-limit refuses before any work, in under a second, with exit 4, one
 // line giving the estimate and the largest size that fits, and no output.
-#include <chrono>
 #include <filesystem>
 #include <regex>
 #include <string>
@@ -18,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using shadecheck::test_support::CommandResult;
+using shadecheck::test_support::childrenCpuSeconds;
 using shadecheck::test_support::runCommand;
 using shadecheck::test_support::TempDir;
 
@@ -25,19 +25,19 @@ const std::string binary = SHADECHECK_BINARY;
 const std::string catalog = std::string(SHADECHECK_SOURCE_DIR) + "/scenes/catalog/";
 const std::string missedHighlight = catalog + "artifacts/missed-highlight.scene";
 
-// Done in full at 16384x2048, verify takes minutes and about 15 GB; refused, it takes
-// what parsing the scene takes (tens of milliseconds).
-constexpr double refusalSeconds = 1.0;
+// Done in full at 16384x2048, verify takes minutes and about 15 GB; refused, it costs
+// what parsing the scene costs (hundredths of a second of CPU).
+constexpr double refusalCpuSeconds = 1.0;
 
 struct Timed {
     CommandResult result;
-    double seconds = 0.0;
+    double cpuSeconds = 0.0;  // the command's (childrenCpuSeconds)
 };
 
 Timed timedRun(const std::string& arguments) {
-    const auto start = std::chrono::steady_clock::now();
+    const double before = childrenCpuSeconds();
     CommandResult result = runCommand(binary + " " + arguments);
-    return {result, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+    return {result, childrenCpuSeconds() - before};
 }
 
 // "... the largest size that fits is WxH (--size)" -> "WxH".
@@ -47,7 +47,7 @@ std::string suggestedSize(const std::string& line) {
     return std::regex_search(line, match, fits) ? match[1].str() : "";
 }
 
-TEST(MemoryCli, EveryCommandRefusesAHugeSizeInUnderASecondWithOneLineAndNoOutput) {
+TEST(MemoryCli, EveryCommandRefusesAHugeSizeInUnderASecondOfCpuWithOneLineAndNoOutput) {
     TempDir dir("memory-cli");
     const std::string size = " --size 16384x2048 --memory-limit 1G";
     const std::vector<std::pair<std::string, std::string>> commands = {
@@ -61,7 +61,7 @@ TEST(MemoryCli, EveryCommandRefusesAHugeSizeInUnderASecondWithOneLineAndNoOutput
     for (const auto& [arguments, command] : commands) {
         const Timed run = timedRun(arguments);
         EXPECT_EQ(run.result.exitCode, 4) << arguments << "\n" << run.result.err;
-        EXPECT_LT(run.seconds, refusalSeconds) << arguments;
+        EXPECT_LT(run.cpuSeconds, refusalCpuSeconds) << arguments;
         EXPECT_EQ(run.result.out, "") << arguments;
         const std::string& err = run.result.err;
         ASSERT_FALSE(err.empty()) << arguments;
@@ -84,7 +84,7 @@ TEST(MemoryCli, CompareRefusesImagesThatDoNotFitBeforeReadingThem) {
     // 8M pixels at about 100 B each do not fit in the 44 MB the process leaves of 300M.
     const Timed refused = timedRun("compare " + png + " " + png + " --memory-limit 300M --json " + json);
     EXPECT_EQ(refused.result.exitCode, 4) << refused.result.err;
-    EXPECT_LT(refused.seconds, refusalSeconds);
+    EXPECT_LT(refused.cpuSeconds, refusalCpuSeconds);
     EXPECT_EQ(refused.result.err.rfind(png + " vs " + png + ": compare needs about ", 0), 0u) << refused.result.err;
     EXPECT_EQ(refused.result.err.find('\n'), refused.result.err.size() - 1) << refused.result.err;
     EXPECT_FALSE(fs::exists(json));

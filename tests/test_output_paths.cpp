@@ -1,7 +1,6 @@
 // End-to-end tests of every output path of every command (issue 14, item 3): one that
 // cannot be written stops the command before any work, with one line naming it, and
 // none of the command's other outputs is left behind.
-#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,6 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using shadecheck::test_support::CommandResult;
 using shadecheck::test_support::readWholeFile;
+using shadecheck::test_support::childrenCpuSeconds;
 using shadecheck::test_support::runCommand;
 using shadecheck::test_support::TempDir;
 
@@ -31,9 +31,10 @@ struct Command {
     std::vector<std::pair<std::string, std::string>> outputs;  // option, file name
 };
 
-// Done in full, each of these takes 2 to 4 s here (2 cores); refused, about 0.1 s. A
-// refusal must come back within a second, and print nothing on stdout: nothing ran.
-constexpr double refusalSeconds = 1.0;
+// Done in full, each of these costs 2 to 4 s of CPU here; refused, a few hundredths. A
+// refusal must cost under a second of CPU, and print nothing on stdout: nothing ran.
+constexpr double refusalCpuSeconds = 1.0;
+
 
 std::vector<Command> commands(const std::string& a, const std::string& b) {
     return {
@@ -83,11 +84,10 @@ TEST(OutputPaths, AnUnwritableOutputStopsEveryCommandFirstAndLeavesNothing) {
                     if (i == bad) badPath = path;
                     line += " " + option + " " + path;
                 }
-                const auto start = std::chrono::steady_clock::now();
+                const double cpuBefore = childrenCpuSeconds();
                 CommandResult r = runCommand(line);
-                const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 EXPECT_EQ(r.exitCode, 4) << line << "\n" << r.out << r.err;
-                EXPECT_LT(seconds, refusalSeconds) << line;
+                EXPECT_LT(childrenCpuSeconds() - cpuBefore, refusalCpuSeconds) << line;
                 EXPECT_EQ(r.out, "") << line;
                 EXPECT_EQ(r.err.rfind(badPath, 0), 0u) << line << "\n" << r.err;
                 EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;

@@ -1,6 +1,7 @@
 // Runs a shell command for end-to-end tests and captures its exit code and output.
 #pragma once
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -49,6 +50,16 @@ inline CommandResult runCommand(const std::string& command) {
     result.err = withoutLeakSuppressionSummary(readWholeFile(errPath));
     std::filesystem::remove(errPath);
     return result;
+}
+
+// CPU seconds (user and system) of the children waited for so far, with their own: the
+// difference across a runCommand is what the command cost. For "refused before any
+// work" checks: a loaded machine stretches the wall clock, not the work done.
+inline double childrenCpuSeconds() {
+    rusage usage{};
+    ::getrusage(RUSAGE_CHILDREN, &usage);
+    auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 }  // namespace shadecheck::test_support
