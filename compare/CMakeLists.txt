@@ -6,6 +6,7 @@ add_library(compare STATIC
   not_comparable.cpp
   channel_selection.cpp
   rank_histogram.cpp
+  tasks.cpp
   error_stats.cpp
   verdict.cpp
   pixel_classes.cpp
@@ -24,5 +25,5 @@ add_library(compare STATIC
   finite_check.cpp
 )
 shadecheck_include_root(TARGET compare COMPONENT compare)
-find_package(Threads REQUIRED)  # read_pair.cpp reads the two images on two threads
+find_package(Threads REQUIRED)  # read_pair.cpp reads the two images on two threads, tasks.cpp shares work
 target_link_libraries(compare PUBLIC image PRIVATE Threads::Threads)

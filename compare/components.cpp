@@ -5,7 +5,11 @@
 
 namespace shadecheck::compare {
 
-Components connectedComponents(std::span<const std::uint8_t> mask, int width, int height) {
+namespace {
+
+// linked(i, j): whether set neighbours i and j connect.
+template <typename Linked>
+Components fill(std::span<const std::uint8_t> mask, int width, int height, Linked linked) {
     const std::size_t n = static_cast<std::size_t>(width) * height;
     if (mask.size() != n) throw std::invalid_argument("connectedComponents: mask size");
     Components result;
@@ -27,7 +31,7 @@ Components connectedComponents(std::span<const std::uint8_t> mask, int width, in
                     int ny = y + dy;
                     if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
                     std::size_t j = static_cast<std::size_t>(ny) * width + nx;
-                    if (mask[j] && result.labels[j] < 0) {
+                    if (mask[j] && result.labels[j] < 0 && linked(i, j)) {
                         result.labels[j] = label;
                         stack.push_back(j);
                     }
@@ -36,6 +40,18 @@ Components connectedComponents(std::span<const std::uint8_t> mask, int width, in
         }
     }
     return result;
+}
+
+}  // namespace
+
+Components connectedComponents(std::span<const std::uint8_t> mask, int width, int height) {
+    return fill(mask, width, height, [](std::size_t, std::size_t) { return true; });
+}
+
+Components connectedComponents(std::span<const std::uint8_t> mask, std::span<const float> group, int width,
+                               int height) {
+    if (group.size() != mask.size()) throw std::invalid_argument("connectedComponents: group size");
+    return fill(mask, width, height, [group](std::size_t i, std::size_t j) { return group[i] == group[j]; });
 }
 
 }  // namespace shadecheck::compare

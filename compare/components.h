@@ -23,4 +23,10 @@ struct Components {
 // Throws std::invalid_argument when mask.size() != width * height.
 Components connectedComponents(std::span<const std::uint8_t> mask, int width, int height);
 
+// The same, where neighbours connect only when they are also in the same group,
+// group[p] == group[q] (an object id: the components of every object's mask at once).
+// Throws std::invalid_argument when group.size() != mask.size() as well.
+Components connectedComponents(std::span<const std::uint8_t> mask, std::span<const float> group, int width,
+                               int height);
+
 }  // namespace shadecheck::compare

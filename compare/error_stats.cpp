@@ -6,21 +6,16 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <exception>
-#include <functional>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
-#include <system_error>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
 #include "compare/rank_histogram.h"
+#include "compare/tasks.h"
 
 namespace shadecheck::compare {
 
@@ -31,47 +26,6 @@ constexpr std::size_t noPixel = static_cast<std::size_t>(-1);
 // The work is cut into blocks of a fixed number of pixels, never a number derived from
 // the thread count, so that what is merged, and in what order, is always the same.
 constexpr std::size_t blockPixels = std::size_t{1} << 16;
-// Below this many pixels everything runs on the calling thread: starting threads would
-// cost more than they save (a 4K frame has 8.3M pixels; our tests' frames a few dozen).
-constexpr std::size_t parallelPixels = std::size_t{1} << 18;
-
-// Runs task(0) .. task(tasks - 1), each exactly once, on up to `threads` threads (the
-// calling one included), taking tasks in increasing order as threads become free. If a
-// task throws (std::bad_alloc collecting pass 2's values), the remaining tasks are
-// skipped and the first exception is rethrown here, after every thread has stopped.
-void runTasks(std::size_t tasks, unsigned threads, const std::function<void(std::size_t)>& task) {
-    std::atomic<std::size_t> next{0};
-    std::mutex failing;
-    std::exception_ptr failure;
-    auto work = [&] {
-        for (std::size_t k = next++; k < tasks; k = next++) {
-            try {
-                task(k);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(failing);
-                if (!failure) failure = std::current_exception();
-                next = tasks;
-            }
-        }
-    };
-    const std::size_t helpers = std::min<std::size_t>(threads, tasks) - 1;
-    std::vector<std::jthread> pool;
-    for (std::size_t t = 0; t < helpers; ++t) {
-        try {
-            pool.emplace_back(work);
-        } catch (const std::system_error&) {
-            break;  // no more threads to be had: the running ones share the tasks
-        }
-    }
-    work();
-    for (std::jthread& thread : pool) thread.join();
-    if (failure) std::rethrow_exception(failure);
-}
-
-unsigned threadsFor(std::size_t pixels, unsigned asked) {
-    if (asked != 0) return asked;
-    return pixels < parallelPixels ? 1u : std::max(std::thread::hardware_concurrency(), 1u);
-}
 
 // The figures that do not depend on the order in which pixels are visited, once merged
 // in scan order: counts, the maximum (first in scan order among equals), the peak.
@@ -100,6 +54,23 @@ struct Tally {
             maxChannel = later.maxChannel;
         }
         peak = std::max(peak, later.peak);
+    }
+
+    // Adds `other`, a tally of pixels interleaved with this one's in scan order (another
+    // label's): the same as merging both in scan order, ties of the maximum going to the
+    // earlier pixel and the first non-finite pixel being the earlier one.
+    void combine(const Tally& other) {
+        pixels += other.pixels;
+        nonFinite += other.nonFinite;
+        firstNonFinite = std::min(firstNonFinite, other.firstNonFinite);  // noPixel is the largest
+        warn += other.warn;
+        fail += other.fail;
+        if (other.maxError > maxError || (other.maxError == maxError && other.maxPixel < maxPixel)) {
+            maxError = other.maxError;
+            maxPixel = other.maxPixel;
+            maxChannel = other.maxChannel;
+        }
+        peak = std::max(peak, other.peak);
     }
 };
 
@@ -230,16 +201,28 @@ std::optional<NonFiniteValue> nonFiniteAt(const ChannelPlanes& p, std::size_t i)
 // d and d^2 started from zero in scan order, then added to the label's totals, and the
 // histogram. The sums live in local variables for the whole run, which the compiler
 // keeps in registers (the members it cannot: they might alias), and with the channel
-// count fixed the loops over channels unroll.
-template <std::size_t Fixed>
-void sumRun(Sums& sums, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
+// count fixed the loops over channels unroll. With `overall`, the same d also continue
+// the chains of every pixel's sums (a walk over all labels' runs in scan order), which
+// then equal those of a walk with one label.
+template <std::size_t Fixed, bool Overall>
+void sumRun(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
     using Local = std::conditional_t<Fixed == 0, std::vector<double>, std::array<double, Fixed>>;
     const std::size_t channels = p.count();
     Local sum{};
     Local sumSquares{};
+    Local total{};
+    Local totalSquares{};
     if constexpr (Fixed == 0) {
         sum.assign(channels, 0.0);
         sumSquares.assign(channels, 0.0);
+        total.assign(channels, 0.0);
+        totalSquares.assign(channels, 0.0);
+    }
+    if constexpr (Overall) {
+        for (std::size_t c = 0; c < channels; ++c) {
+            total[c] = overall->sum[c];
+            totalSquares[c] = overall->sumSquares[c];
+        }
     }
     std::size_t zeros = 0;  // counted here, not in the histogram (RankHistogram::addZeros)
     for (std::size_t i = begin; i < end; ++i) {
@@ -249,6 +232,10 @@ void sumRun(Sums& sums, const Planes<Fixed>& p, std::size_t begin, std::size_t e
             double d = p.difference(c, i);
             sum[c] += d;
             sumSquares[c] += d * d;
+            if constexpr (Overall) {
+                total[c] += d;
+                totalSquares[c] += d * d;
+            }
             pixelError = std::max(pixelError, d);
         }
         if (pixelError == 0.0) ++zeros;
@@ -258,6 +245,10 @@ void sumRun(Sums& sums, const Planes<Fixed>& p, std::size_t begin, std::size_t e
     for (std::size_t c = 0; c < channels; ++c) {
         sums.sum[c] += sum[c];
         sums.sumSquares[c] += sumSquares[c];
+        if constexpr (Overall) {
+            overall->sum[c] = total[c];
+            overall->sumSquares[c] = totalSquares[c];
+        }
     }
 }
 
@@ -368,7 +359,9 @@ ErrorStats finish(const Tally& tally, const Sums& sums, const ChannelPlanes& p) 
     return s;
 }
 
-// Statistics of the pixels grouped by labelOf(i) in [0, labels).
+// Statistics of the pixels grouped by labelOf(i) in [0, labels), and with `overall`
+// (where no pixel is unmeasured) of every pixel as well, in the same passes: entry
+// `labels` of the result, the figures measure() gives, bit for bit.
 //
 // Why the result is the same on any number of threads: pass 1 is split by the kind of
 // figure. The sums are floating-point additions, whose result depends on their order,
@@ -379,21 +372,23 @@ ErrorStats finish(const Tally& tally, const Sums& sums, const ChannelPlanes& p) 
 // computed what. Pass 2 collects each block's bucket values separately and joins them
 // in block order; the selected rank does not depend on that order anyway.
 template <std::size_t Fixed, typename LabelOf>
-std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresholds& t,
-                                        std::size_t labels, LabelOf labelOf, unsigned askedThreads) {
+std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresholds& t, std::size_t labels,
+                                        LabelOf labelOf, unsigned askedThreads, bool overall) {
     const Planes<Fixed> p(named);
     const std::size_t n = static_cast<std::size_t>(named.width) * named.height;
     const std::size_t blocks = (n + blockPixels - 1) / blockPixels;
     const unsigned threads = threadsFor(n, askedThreads);
     auto blockBegin = [n](std::size_t b) { return std::min(n, b * blockPixels); };
+    const std::size_t slots = labels + (overall ? 1 : 0);  // the labels, then every pixel
 
     const bool relative = t.warnRelative != 0.0 || t.failRelative != 0.0;
-    std::vector<Sums> sums(labels, Sums(named.names.size()));
+    std::vector<Sums> sums(slots, Sums(named.names.size()));
     std::vector<Tally> blockTallies(blocks * labels);  // [block * labels + label]
     runTasks(1 + blocks, threads, [&](std::size_t task) {
         if (task == 0) {
             forEachRun(0, n, labelOf, [&](std::size_t label, std::size_t begin, std::size_t end) {
-                sumRun(sums[label], p, begin, end);
+                if (overall) sumRun<Fixed, true>(sums[label], &sums[labels], p, begin, end);
+                else sumRun<Fixed, false>(sums[label], nullptr, p, begin, end);
             });
             return;
         }
@@ -405,29 +400,36 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
                        else tallyRun<Fixed, false>(tallies[label], p, t, begin, end);
                    });
     });
-    std::vector<Tally> tally(labels);
+    std::vector<Tally> tally(slots);
     for (std::size_t b = 0; b < blocks; ++b) {
         for (std::size_t l = 0; l < labels; ++l) tally[l].merge(blockTallies[b * labels + l]);
     }
+    if (overall) {
+        // Counts are integers: every pixel's histogram is the labels' histograms added.
+        for (std::size_t l = 0; l < labels; ++l) {
+            tally[labels].combine(tally[l]);
+            sums[labels].errors.addCounts(sums[l].errors);
+        }
+    }
 
     // p99 by nearest rank, k = ceil(0.99 N) = (99 N + 99) / 100 in integers: pass 2
-    // collects the values of each label's bucket holding rank k. Bucket 0 holds only
+    // collects the values of each slot's bucket holding rank k. Bucket 0 holds only
     // e = 0 (a nonzero difference of two floats is at least 2^-149, whose bucket is far
     // above 0), so when rank k lies there, as for identical frames, p99 is 0 without a
     // pass 2, which would otherwise collect every pixel of the frame.
-    std::vector<RankHistogram::Position> where(labels);
-    std::vector<bool> collect(labels, false);
+    std::vector<RankHistogram::Position> where(slots);
+    std::vector<bool> collect(slots, false);
     bool any = false;
-    for (std::size_t l = 0; l < labels; ++l) {
+    for (std::size_t l = 0; l < slots; ++l) {
         if (tally[l].pixels == 0) continue;
         where[l] = sums[l].errors.locate((99 * tally[l].pixels + 99) / 100);
         collect[l] = where[l].bucket != RankHistogram::bucketOf(0.0);
         any = any || collect[l];
     }
-    std::vector<std::vector<double>> blockValues(any ? blocks * labels : 0);
+    std::vector<std::vector<double>> blockValues(any ? blocks * slots : 0);
     if (any) {
-        std::vector<FloatRange> candidates(labels);
-        for (std::size_t l = 0; l < labels; ++l) {
+        std::vector<FloatRange> candidates(slots);
+        for (std::size_t l = 0; l < slots; ++l) {
             if (collect[l]) candidates[l] = FloatRange::around(where[l].bucket);
         }
         runTasks(blocks, threads, [&](std::size_t b) {
@@ -435,23 +437,30 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
             // test, only for the pixels whose float error says they may be in the bucket.
             constexpr std::size_t tile = 256;
             std::array<float, tile> errorF;
+            auto offer = [&](std::size_t slot, std::size_t i, float eF, std::optional<double>& e) {
+                if (!collect[slot] || !candidates[slot].holds(eF)) return;
+                if (!e) {
+                    if (!p.finite(i)) return;
+                    e = p.pixelError(i);
+                }
+                if (RankHistogram::bucketOf(*e) == where[slot].bucket) blockValues[b * slots + slot].push_back(*e);
+            };
             for (std::size_t t0 = blockBegin(b); t0 < blockBegin(b + 1); t0 += tile) {
                 const std::size_t count = std::min(tile, blockBegin(b + 1) - t0);
                 p.pixelErrorsAsFloat(t0, count, errorF.data());
                 for (std::size_t j = 0; j < count; ++j) {
                     const std::size_t i = t0 + j;
                     const std::size_t l = labelOf(i);
-                    if (l == unmeasured || !collect[l] || !candidates[l].holds(errorF[j]) || !p.finite(i)) continue;
-                    double e = p.pixelError(i);
-                    if (RankHistogram::bucketOf(e) == where[l].bucket) {
-                        blockValues[b * labels + l].push_back(e);
-                    }
+                    if (l == unmeasured) continue;
+                    std::optional<double> e;  // computed once, for the first slot that may want it
+                    offer(l, i, errorF[j], e);
+                    if (overall) offer(labels, i, errorF[j], e);
                 }
             }
         });
     }
     std::vector<ErrorStats> stats;
-    for (std::size_t l = 0; l < labels; ++l) {
+    for (std::size_t l = 0; l < slots; ++l) {
         stats.push_back(finish(tally[l], sums[l], named));
         if (tally[l].pixels == 0) continue;
         if (!collect[l]) {
@@ -460,7 +469,7 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
         }
         std::vector<double> bucket;
         for (std::size_t b = 0; b < blocks; ++b) {
-            const std::vector<double>& values = blockValues[b * labels + l];
+            const std::vector<double>& values = blockValues[b * slots + l];
             bucket.insert(bucket.end(), values.begin(), values.end());
         }
         stats.back().p99 = selectRank(bucket, where[l].rankInBucket);
@@ -470,14 +479,14 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
 
 // measureLabelled with the channel count fixed at compile time for 1 to 4 channels.
 template <typename LabelOf>
-std::vector<ErrorStats> measureAny(const ChannelPlanes& named, const Thresholds& t,
-                                   std::size_t labels, LabelOf labelOf, unsigned threads) {
+std::vector<ErrorStats> measureAny(const ChannelPlanes& named, const Thresholds& t, std::size_t labels,
+                                   LabelOf labelOf, unsigned threads, bool overall = false) {
     switch (named.names.size()) {
-    case 1: return measureLabelled<1>(named, t, labels, labelOf, threads);
-    case 2: return measureLabelled<2>(named, t, labels, labelOf, threads);
-    case 3: return measureLabelled<3>(named, t, labels, labelOf, threads);
-    case 4: return measureLabelled<4>(named, t, labels, labelOf, threads);
-    default: return measureLabelled<0>(named, t, labels, labelOf, threads);
+    case 1: return measureLabelled<1>(named, t, labels, labelOf, threads, overall);
+    case 2: return measureLabelled<2>(named, t, labels, labelOf, threads, overall);
+    case 3: return measureLabelled<3>(named, t, labels, labelOf, threads, overall);
+    case 4: return measureLabelled<4>(named, t, labels, labelOf, threads, overall);
+    default: return measureLabelled<0>(named, t, labels, labelOf, threads, overall);
     }
 }
 
@@ -535,6 +544,21 @@ std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& plan
                         [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); }, threads);
     std::array<ErrorStats, pixelClassCount> result;
     std::move(stats.begin(), stats.end(), result.begin());
+    return result;
+}
+
+OverallAndClasses measureOverallAndByClass(const ChannelPlanes& planes, const Thresholds& thresholds,
+                                           std::span<const PixelClass> classes, unsigned threads) {
+    std::size_t n = static_cast<std::size_t>(planes.width) * planes.height;
+    if (classes.size() != n) {
+        throw std::invalid_argument("measureOverallAndByClass: one class per pixel expected");
+    }
+    std::vector<ErrorStats> stats = measureAny(
+        planes, thresholds, pixelClassCount, [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); },
+        threads, true);
+    OverallAndClasses result;
+    std::move(stats.begin(), stats.begin() + pixelClassCount, result.byClass.begin());
+    result.overall = std::move(stats.back());
     return result;
 }
 

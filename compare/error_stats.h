@@ -104,6 +104,15 @@ std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& plan
                                                        std::span<const PixelClass> classes,
                                                        unsigned threads = 0);
 
+// measure(...) and measureByClass(...) in the same two passes over the pixels: the same
+// figures, bit for bit (every pixel's sums run in scan order beside each class's).
+struct OverallAndClasses {
+    ErrorStats overall;
+    std::array<ErrorStats, pixelClassCount> byClass;
+};
+OverallAndClasses measureOverallAndByClass(const ChannelPlanes& planes, const Thresholds& thresholds,
+                                           std::span<const PixelClass> classes, unsigned threads = 0);
+
 // measureByClass(...)[only], measuring only that class: the same figures, bit for bit
 // (sums run over the same stretches of the class), for a quarter of the work.
 ErrorStats measureClass(const ChannelPlanes& planes, const Thresholds& thresholds, std::span<const PixelClass> classes,

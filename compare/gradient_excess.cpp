@@ -13,9 +13,10 @@ namespace {
 
 bool onSurface(PixelClass c) { return c == PixelClass::interior || c == PixelClass::edge || c == PixelClass::seam; }
 
-// Allowance: std::span<const float> or SpecularAllowance, the same values either way.
+// The plain path: every judged pixel's step to its neighbours. Allowance:
+// std::span<const float> or SpecularAllowance, the same values either way.
 template <typename Allowance>
-std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+std::optional<double> largestExcessPlainWith(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
                                         std::span<const std::uint8_t> judged, const Allowance& allowance) {
     const double fraction = interiorSlopeFraction;
     const int width = planes.width;
@@ -56,6 +57,53 @@ std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<c
     return largest;
 }
 
+// The same maximum, skipping the neighbours of a pixel that cannot raise it: its excess
+// (e - f g) - a is at most e - a (f g >= 0, and rounding keeps order), so where
+// e - a <= the largest so far the step is not needed.
+template <typename Allowance>
+std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
+                                        std::span<const std::uint8_t> judged, const Allowance& allowance) {
+    const double fraction = interiorSlopeFraction;
+    const int width = planes.width;
+    const int height = planes.height;
+    const std::size_t channels = planes.names.size();
+    std::optional<double> largest;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * width + x;
+            if (classes[i] != of || (!judged.empty() && !judged[i])) continue;
+            double error = 0.0;
+            for (std::size_t c = 0; c < channels; ++c) {
+                const double r = planes.reference[c][i];
+                const double t = planes.test[c][i];
+                if (!std::isfinite(r) || !std::isfinite(t)) return std::nullopt;
+                error = std::max(error, std::fabs(t - r));
+            }
+            const double own = allowance.empty() ? 0.0 : allowance[i];
+            const double sofar = largest.value_or(0.0);
+            if (!(error - own > sofar)) {
+                largest = sofar;
+                continue;
+            }
+            double step = 0.0;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+                    const std::size_t j = static_cast<std::size_t>(ny) * width + nx;
+                    if (!onSurface(classes[j])) continue;
+                    for (std::size_t c = 0; c < channels; ++c) {
+                        const double neighbour = planes.reference[c][j];
+                        if (std::isfinite(neighbour)) step = std::max(step, std::fabs(neighbour - planes.reference[c][i]));
+                    }
+                }
+            }
+            largest = std::max(sofar, std::max(0.0, error - fraction * step - own));
+        }
+    }
+    return largest;
+}
+
 }  // namespace
 
 std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
@@ -66,6 +114,12 @@ std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const
 std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
                                     std::span<const std::uint8_t> judged, const SpecularAllowance& allowance) {
     return largestExcessWith(planes, classes, of, judged, allowance);
+}
+
+std::optional<double> largestExcessPlain(const ChannelPlanes& planes, std::span<const PixelClass> classes,
+                                         PixelClass of, std::span<const std::uint8_t> judged,
+                                         std::span<const float> allowance) {
+    return largestExcessPlainWith(planes, classes, of, judged, allowance);
 }
 
 SpecularAllowance::SpecularAllowance(const image::Frame& reference, double relativeError)

@@ -40,6 +40,12 @@ std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const
                                     std::span<const std::uint8_t> judged = {},
                                     std::span<const float> allowance = {});
 
+// largestExcess computed the plain way, every judged pixel's step taken: the reference
+// the tests hold largestExcess to, bit for bit.
+std::optional<double> largestExcessPlain(const ChannelPlanes& planes, std::span<const PixelClass> classes,
+                                         PixelClass of, std::span<const std::uint8_t> judged = {},
+                                         std::span<const float> allowance = {});
+
 // Per pixel, relativeError times the reference's specular term (the largest of its
 // specular.R, .G, .B): what a term computed to that relative precision may be off by.
 // Empty when relativeError is 0 or the reference has no specular layer.

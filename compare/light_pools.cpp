@@ -4,7 +4,6 @@
 #include "compare/light_pools.h"
 
 #include <cstdint>
-#include <optional>
 #include <set>
 #include <span>
 #include <vector>
@@ -16,72 +15,66 @@ namespace shadecheck::compare {
 
 namespace {
 
-// The connected sets where `present` exceeds `absent` by the threshold, flagged when
-// `absent` carries less than `ratio` of `present`'s energy over the set.
+// Flags the pools among `sets` (the connected sets of one object's pixels where `present`
+// exceeds `absent` by the threshold): those over which `absent` carries less than `ratio`
+// of `present`'s energy and whose brightest pixel is the light's maximum.
+void flagPools(const Components& sets, const DetectorInput& input, const DetectorOptions& options,
+               const Luminance& present, const Luminance& absent, std::span<const float> object,
+               PixelBuffer<std::uint8_t>& flagged) {
+    const int width = input.reference.width();
+    const int height = input.reference.height();
+    std::vector<double> presentEnergy(static_cast<std::size_t>(sets.count), 0.0);
+    std::vector<double> absentEnergy(presentEnergy.size(), 0.0);
+    std::vector<std::size_t> peak(presentEnergy.size(), 0);  // the set's brightest pixel of `present`
+    std::vector<bool> seen(presentEnergy.size(), false);
+    for (std::size_t i = 0; i < sets.labels.size(); ++i) {
+        if (int label = sets.labels[i]; label >= 0) {
+            const auto l = static_cast<std::size_t>(label);
+            presentEnergy[l] += present[i];
+            absentEnergy[l] += absent[i];
+            if (!seen[l] || present[i] > present[peak[l]]) peak[l] = i;
+            seen[l] = true;
+        }
+    }
+    // A pool holds its light's maximum: no neighbour of its brightest pixel on the same
+    // object is brighter (a darker one outside the set may be across a crease, say the
+    // floor slab's front face). A ramp that one frame merely shades lower (a coarse
+    // sphere's side under a directional light) peaks where the ramp goes on rising.
+    auto isPool = [&](std::size_t l) {
+        const std::size_t p = peak[l];
+        const float id = object[p];  // the set's object
+        const int x = static_cast<int>(p % width), y = static_cast<int>(p / width);
+        for (int dy = -1; dy <= 1; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int nx = x + dx, ny = y + dy;
+                if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+                const std::size_t j = static_cast<std::size_t>(ny) * width + nx;
+                if (!input.eligible(j) || object[j] != id) continue;  // another object in front: an occlusion, not the border
+                if (present[j] > present[p]) return false;
+            }
+        }
+        return true;
+    };
+    std::vector<std::uint8_t> isFlagged(presentEnergy.size(), 0);
+    for (std::size_t l = 0; l < isFlagged.size(); ++l) {
+        isFlagged[l] = absentEnergy[l] < options.highlightRatio * presentEnergy[l] && isPool(l);
+    }
+    for (std::size_t i = 0; i < flagged.size(); ++i) {
+        if (int label = sets.labels[i]; label >= 0 && isFlagged[static_cast<std::size_t>(label)]) flagged[i] = 1;
+    }
+}
+
+// Regions from a pool mask, energies in the frames' own roles: lost is the reference's
+// surplus, added the test's.
+DetectorResult poolRegions(const PixelBuffer<std::uint8_t>& flagged, const DetectorInput& input,
+                           const DetectorOptions& options) {
+    return regionsOf(flagged, input, options, input.referenceDiffuse, input.testDiffuse);
+}
+
 DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& options,
                            const Luminance& present, const Luminance& absent) {
     if (present.empty() || absent.empty()) return {};
-    const int width = input.reference.width();
-    const int height = input.reference.height();
-    const std::span<const float> object = input.reference.channel(image::aov::objectId);
-    PixelBuffer<std::uint8_t> flagged(present.size(), 0);
-    // One object at a time: a pool on the floor and a brighter patch on the teapot beside
-    // it are two sets, each with its own maximum.
-    std::set<float> objects;
-    std::optional<float> last;  // neighbours mostly show one object: a set insertion per pixel cost more than the rest
-    for (std::size_t i = 0; i < present.size(); ++i) {
-        if (input.eligible(i) && (!last || object[i] != *last)) {
-            objects.insert(object[i]);
-            last = object[i];
-        }
-    }
-    for (float id : objects) {
-        auto onObject = [&](std::size_t i) { return input.eligible(i) && object[i] == id; };
-        PixelBuffer<std::uint8_t> candidate(present.size(), 0);
-        for (std::size_t i = 0; i < candidate.size(); ++i) {
-            candidate[i] = onObject(i) && present[i] - absent[i] >= options.poolThreshold;
-        }
-        Components sets = connectedComponents(candidate, width, height);
-        std::vector<double> presentEnergy(static_cast<std::size_t>(sets.count), 0.0);
-        std::vector<double> absentEnergy(presentEnergy.size(), 0.0);
-        std::vector<std::size_t> peak(presentEnergy.size(), 0);  // the set's brightest pixel of `present`
-        std::vector<bool> seen(presentEnergy.size(), false);
-        for (std::size_t i = 0; i < candidate.size(); ++i) {
-            if (int label = sets.labels[i]; label >= 0) {
-                const auto l = static_cast<std::size_t>(label);
-                presentEnergy[l] += present[i];
-                absentEnergy[l] += absent[i];
-                if (!seen[l] || present[i] > present[peak[l]]) peak[l] = i;
-                seen[l] = true;
-            }
-        }
-        // A pool holds its light's maximum: no neighbour of its brightest pixel on the same
-        // object is brighter (a darker one outside the set may be across a crease, say the
-        // floor slab's front face). A ramp that one frame merely shades lower (a coarse
-        // sphere's side under a directional light) peaks where the ramp goes on rising.
-        auto isPool = [&](std::size_t l) {
-            const std::size_t p = peak[l];
-            const int x = static_cast<int>(p % width), y = static_cast<int>(p / width);
-            for (int dy = -1; dy <= 1; ++dy) {
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const int nx = x + dx, ny = y + dy;
-                    if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
-                    const std::size_t j = static_cast<std::size_t>(ny) * width + nx;
-                    if (!onObject(j)) continue;  // another object in front: an occlusion, not the border
-                    if (present[j] > present[p]) return false;
-                }
-            }
-            return true;
-        };
-        for (std::size_t i = 0; i < flagged.size(); ++i) {
-            if (int label = sets.labels[i]; label >= 0) {
-                const auto l = static_cast<std::size_t>(label);
-                if (absentEnergy[l] < options.highlightRatio * presentEnergy[l] && isPool(l)) flagged[i] = 1;
-            }
-        }
-    }
-    // Energies in the frames' own roles: lost is the reference's surplus, added the test's.
-    return regionsOf(flagged, input, options, input.referenceDiffuse, input.testDiffuse);
+    return poolRegions(poolMask(input, options, present, absent), input, options);
 }
 
 // Regions of a color difference, energies of the color luminance.
@@ -97,6 +90,42 @@ DetectorResult detectColorChange(const DetectorInput& input, const DetectorOptio
 }
 
 }  // namespace
+
+PixelBuffer<std::uint8_t> poolMaskPlain(const DetectorInput& input, const DetectorOptions& options,
+                                        const Luminance& present, const Luminance& absent) {
+    const int width = input.reference.width();
+    const int height = input.reference.height();
+    const std::span<const float> object = input.reference.channel(image::aov::objectId);
+    PixelBuffer<std::uint8_t> flagged(present.size(), 0);
+    // One object at a time: a pool on the floor and a brighter patch on the teapot beside
+    // it are two sets, each with its own maximum.
+    std::set<float> objects;
+    for (std::size_t i = 0; i < present.size(); ++i) {
+        if (input.eligible(i)) objects.insert(object[i]);
+    }
+    for (float id : objects) {
+        PixelBuffer<std::uint8_t> candidate(present.size(), 0);
+        for (std::size_t i = 0; i < candidate.size(); ++i) {
+            candidate[i] = input.eligible(i) && object[i] == id && present[i] - absent[i] >= options.poolThreshold;
+        }
+        flagPools(connectedComponents(candidate, width, height), input, options, present, absent, object, flagged);
+    }
+    return flagged;
+}
+
+PixelBuffer<std::uint8_t> poolMask(const DetectorInput& input, const DetectorOptions& options,
+                                   const Luminance& present, const Luminance& absent) {
+    const std::span<const float> object = input.reference.channel(image::aov::objectId);
+    PixelBuffer<std::uint8_t> flagged(present.size(), 0);
+    PixelBuffer<std::uint8_t> candidate(present.size(), 0);
+    for (std::size_t i = 0; i < candidate.size(); ++i) {
+        // object[i] == object[i]: a NaN id is no object (the plain path's "== id" never holds).
+        candidate[i] = input.eligible(i) && object[i] == object[i] && present[i] - absent[i] >= options.poolThreshold;
+    }
+    const Components sets = connectedComponents(candidate, object, input.reference.width(), input.reference.height());
+    flagPools(sets, input, options, present, absent, object, flagged);
+    return flagged;
+}
 
 DetectorResult detectMissedLightPools(const DetectorInput& input, const DetectorOptions& options) {
     return detectPools(input, options, input.referenceDiffuse, input.testDiffuse);

@@ -2,7 +2,10 @@
 // and not the other.
 #pragma once
 
+#include <cstdint>
+
 #include "compare/detector.h"
+#include "compare/pixel_buffer.h"
 
 namespace shadecheck::compare {
 
@@ -24,6 +27,17 @@ DetectorResult detectMissedLightPools(const DetectorInput& input, const Detector
 // less than highlightRatio of the test's diffuse energy (one vertex near the light
 // spreading its brightness over the large triangles around it).
 DetectorResult detectSmearedLightPools(const DetectorInput& input, const DetectorOptions& options);
+
+// The pixels of the pools that detectMissedLightPools (present = the reference's diffuse
+// luminance, absent = the test's) or detectSmearedLightPools (the converse) flags: every
+// object's sets labelled at once, neighbours connecting only on the same object.
+// present and absent must not be empty.
+PixelBuffer<std::uint8_t> poolMask(const DetectorInput& input, const DetectorOptions& options,
+                                   const Luminance& present, const Luminance& absent);
+// The same mask found object by object, each with a mask and a labelling of its own: the
+// plain path the tests hold poolMask to, bit for bit.
+PixelBuffer<std::uint8_t> poolMaskPlain(const DetectorInput& input, const DetectorOptions& options,
+                                        const Luminance& present, const Luminance& absent);
 
 // What traced effects change, for the comparison of trace exact with every effect
 // (reference) against trace exact without (test): connected regions where the color's

@@ -12,6 +12,10 @@ constexpr std::size_t countedBuckets = RankHistogram::lastCounted - RankHistogra
 
 RankHistogram::RankHistogram() : counts(1 + countedBuckets, 0) {}
 
+void RankHistogram::addCounts(const RankHistogram& other) {
+    for (std::size_t b = 0; b < counts.size(); ++b) counts[b] += other.counts[b];
+}
+
 RankHistogram::Position RankHistogram::locate(std::size_t k) const {
     std::size_t total = 0;
     for (std::uint32_t c : counts) total += c;

@@ -43,6 +43,8 @@ public:
     // `count` values 0 at once: a frame's background is a long run of them, whose
     // increments of one counter would form a chain through memory.
     void addZeros(std::size_t count) { counts[0] += static_cast<std::uint32_t>(count); }
+    // Every value `other` holds (the histogram of their union).
+    void addCounts(const RankHistogram& other);
 
     // Where rank k (1-based, 1 <= k <= number of values added) lies: its bucket, and its
     // rank among that bucket's values (1-based). Throws std::out_of_range for another k.
