@@ -47,6 +47,7 @@ shadecheck_add_test(test_compare_classes compare report)
 shadecheck_add_test(test_gradient_excess compare)
 shadecheck_add_test(test_compare_detectors compare report)
 shadecheck_add_test(test_compare_idiff compare report)
+shadecheck_add_test(test_compare_fast_paths compare report)
 add_dependencies(test_compare_idiff shadecheck)  # the README's idiff table runs `shadecheck compare`
 shadecheck_add_test(test_verify verify raytrace shading)
 shadecheck_add_test(test_memory_budget verify raster scenes image)

@@ -1,0 +1,296 @@
+// Each fast path of compare/ against the plain path it replaces, bit for bit, on random
+// render frames: blocky objects and triangles, smooth and noisy shading terms, NaN,
+// extreme and denormal values, empty classes, 1x1 and odd sizes, 1 and 2 threads.
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "compare/compare.h"
+#include "compare/components.h"
+#include "compare/detector.h"
+#include "compare/error_stats.h"
+#include "compare/gradient_excess.h"
+#include "compare/light_pools.h"
+#include "compare/pixel_classes.h"
+#include "image/aov.h"
+#include "report/json_report.h"
+
+namespace shadecheck::compare {
+namespace {
+
+using image::Frame;
+
+// A small LCG: the same frames on every run.
+struct Random {
+    std::uint32_t state;
+    std::uint32_t next() {
+        state = state * 1664525u + 1013904223u;
+        return state >> 8;
+    }
+    float unit() { return static_cast<float>(next()) / 16777216.0f; }
+    bool chance(std::uint32_t inverse) { return next() % inverse == 0; }
+};
+
+const std::pair<int, int> sizes[] = {{1, 1}, {2, 1}, {1, 5}, {3, 3}, {17, 13}, {64, 1}, {257, 3}, {91, 67}};
+
+// A render frame whose ids come in blocks of `cell` pixels (so that objects and
+// triangles have neighbours of their own), its shading terms smooth with some noise and,
+// with `extremes`, NaN, infinities, huge and denormal values sprinkled in.
+Frame randomFrame(int width, int height, Random& random, int cell, bool extremes) {
+    Frame f = image::aov::makeRenderFrame(width, height);
+    auto plane = [&f](std::string_view name) { return f.channel(name); };
+    const std::uint32_t objects = 1 + random.next() % 4;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * width + x;
+            const std::uint32_t block = static_cast<std::uint32_t>((x / cell) * 7919 + (y / cell) * 104729);
+            plane(image::aov::coverage)[i] = (block + random.next() % 8) % 9 == 0 ? 0.0f : 1.0f;
+            plane(image::aov::objectId)[i] = static_cast<float>((block / 3) % objects);
+            plane(image::aov::primitiveId)[i] = static_cast<float>((block + (random.chance(17) ? 1 : 0)) % 23);
+            plane(image::aov::depth)[i] = 1.0f + 0.01f * static_cast<float>(x + y) + (random.chance(40) ? 2.0f : 0.0f);
+            const float smooth = 0.5f + 0.5f * std::sin(0.3f * static_cast<float>(x) + 0.2f * static_cast<float>(y));
+            for (const auto& layer : {image::aov::color, image::aov::ambient, image::aov::diffuse, image::aov::specular}) {
+                for (std::string_view c : layer) {
+                    float v = smooth * (0.2f + random.unit()) + (random.chance(5) ? 0.2f * random.unit() : 0.0f);
+                    if (extremes && random.chance(61)) {
+                        const float special[] = {std::numeric_limits<float>::quiet_NaN(),
+                                                 std::numeric_limits<float>::infinity(),
+                                                 std::numeric_limits<float>::max(),
+                                                 -std::numeric_limits<float>::max(),
+                                                 std::numeric_limits<float>::denorm_min(),
+                                                 -0.0f,
+                                                 1e30f};
+                        v = special[random.next() % 7];
+                    }
+                    plane(c)[i] = v;
+                }
+            }
+            for (std::string_view c : image::aov::normal) plane(c)[i] = random.chance(3) ? 0.5f : 0.5f + 1e-2f * random.unit();
+        }
+    }
+    return f;
+}
+
+// The test frame: the reference's ids mostly, its values near the reference's.
+Frame perturbed(const Frame& reference, Random& random, bool extremes) {
+    Frame f = reference;
+    for (const std::string& name : f.channelNames()) {
+        std::span<float> v = f.channel(name);
+        const bool id = name == image::aov::objectId || name == image::aov::primitiveId || name == image::aov::coverage;
+        for (float& value : v) {
+            if (id) {
+                if (random.chance(50)) value = name == image::aov::coverage ? 1.0f - value : value + 1.0f;
+                continue;
+            }
+            if (random.chance(3)) continue;  // identical values: zero errors
+            value += (random.unit() - 0.5f) * (random.chance(10) ? 0.5f : 1e-3f);
+            if (extremes && random.chance(97)) value = random.chance(2) ? std::numeric_limits<float>::quiet_NaN() : 1e-40f;
+        }
+    }
+    return f;
+}
+
+bool sameBits(const std::optional<double>& a, const std::optional<double>& b) {
+    return a.has_value() == b.has_value() && (!a || std::bit_cast<std::uint64_t>(*a) == std::bit_cast<std::uint64_t>(*b));
+}
+
+void expectSameStats(const ErrorStats& a, const ErrorStats& b, const std::string& where) {
+    EXPECT_EQ(a.pixels, b.pixels) << where;
+    EXPECT_EQ(a.nonFinitePixels, b.nonFinitePixels) << where;
+    EXPECT_TRUE(sameBits(a.mean, b.mean) && sameBits(a.rms, b.rms) && sameBits(a.psnr, b.psnr) &&
+                sameBits(a.peak, b.peak) && sameBits(a.p99, b.p99) && sameBits(a.warnPercent, b.warnPercent) &&
+                sameBits(a.failPercent, b.failPercent))
+        << where << ": " << a << " against " << b;
+    EXPECT_EQ(a.warnPixels, b.warnPixels) << where;
+    EXPECT_EQ(a.failPixels, b.failPixels) << where;
+    ASSERT_EQ(a.max.has_value(), b.max.has_value()) << where;
+    if (a.max) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(a.max->error), std::bit_cast<std::uint64_t>(b.max->error)) << where;
+        EXPECT_EQ(a.max->x, b.max->x) << where;
+        EXPECT_EQ(a.max->y, b.max->y) << where;
+        EXPECT_EQ(a.max->channel, b.max->channel) << where;
+    }
+    ASSERT_EQ(a.firstNonFinite.has_value(), b.firstNonFinite.has_value()) << where;
+    if (a.firstNonFinite) {
+        EXPECT_EQ(a.firstNonFinite->x, b.firstNonFinite->x) << where;
+        EXPECT_EQ(a.firstNonFinite->y, b.firstNonFinite->y) << where;
+        EXPECT_EQ(a.firstNonFinite->channel, b.firstNonFinite->channel) << where;
+    }
+}
+
+std::string describe(int width, int height, std::size_t trial) {
+    return std::to_string(width) + "x" + std::to_string(height) + " trial " + std::to_string(trial);
+}
+
+// Classes in runs of random length; with `skip`, that class never occurs (an empty one).
+std::vector<PixelClass> randomClasses(std::size_t pixels, Random& random, std::optional<PixelClass> skip) {
+    std::vector<PixelClass> classes(pixels);
+    PixelClass current = PixelClass::interior;
+    for (PixelClass& c : classes) {
+        if (random.chance(6)) {
+            do {
+                current = static_cast<PixelClass>(random.next() % pixelClassCount);
+            } while (skip && current == *skip);
+        }
+        c = current;
+    }
+    return classes;
+}
+
+// Over 2^18 pixels, where the statistics cut the frame into blocks on several threads.
+TEST(FastPaths, OverallAndClassesInOnePassAreMeasureAndMeasureByClass) {
+    Random random{7};
+    std::vector<std::pair<int, int>> all(std::begin(sizes), std::end(sizes));
+    all.emplace_back(700, 400);
+    for (std::size_t trial = 0; trial < all.size() * 2; ++trial) {
+        const auto [width, height] = all[trial % all.size()];
+        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 5), trial % 2 == 0);
+        const Frame test = perturbed(ref, random, trial % 2 == 0);
+        const ChannelPlanes planes = planesOf(ref, test, {"R", "G", "B"});
+        const std::vector<PixelClass> classes =
+            randomClasses(ref.pixelCount(), random, trial % 3 == 0 ? std::optional(PixelClass::seam) : std::nullopt);
+        Thresholds thresholds;
+        thresholds.warn = 1e-4;
+        thresholds.fail = 1e-2;
+        thresholds.warnRelative = trial % 4 == 1 ? 0.01 : 0.0;
+        const ErrorStats overall = measure(planes, thresholds, 1);
+        const auto byClass = measureByClass(planes, thresholds, classes, 1);
+        for (unsigned threads : {1u, 2u}) {
+            const OverallAndClasses fused = measureOverallAndByClass(planes, thresholds, classes, threads);
+            const std::string where = describe(width, height, trial) + ", " + std::to_string(threads) + " threads";
+            expectSameStats(fused.overall, overall, where + " overall");
+            for (std::size_t c = 0; c < pixelClassCount; ++c) {
+                expectSameStats(fused.byClass[c], byClass[c], where + " " + std::string(toString(static_cast<PixelClass>(c))));
+            }
+        }
+    }
+}
+
+TEST(FastPaths, LargestExcessSkippingIsTheFullWalk) {
+    Random random{11};
+    for (std::size_t trial = 0; trial < std::size(sizes) * 3; ++trial) {
+        const auto [width, height] = sizes[trial % std::size(sizes)];
+        const bool extremes = trial % 3 == 0;
+        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 4), extremes);
+        const Frame test = perturbed(ref, random, extremes);
+        const ChannelPlanes planes = planesOf(ref, test, {"R", "G", "B"});
+        const std::vector<PixelClass> classes = randomClasses(ref.pixelCount(), random, std::nullopt);
+        std::vector<std::uint8_t> judged(ref.pixelCount());
+        for (std::uint8_t& j : judged) j = random.chance(3) ? 0 : 1;
+        for (double relative : {0.0, 1e-3, 0.5}) {
+            const std::vector<float> allowance = specularAllowance(ref, relative);
+            const SpecularAllowance inPlace(ref, relative);
+            for (PixelClass of : {PixelClass::interior, PixelClass::seam, PixelClass::edge}) {
+                for (bool useJudged : {false, true}) {
+                    const std::span<const std::uint8_t> mask = useJudged ? std::span<const std::uint8_t>(judged)
+                                                                         : std::span<const std::uint8_t>();
+                    const std::optional<double> plain = largestExcessPlain(planes, classes, of, mask, allowance);
+                    const std::string where = describe(width, height, trial) + " " + std::string(toString(of));
+                    EXPECT_TRUE(sameBits(largestExcess(planes, classes, of, mask, allowance), plain)) << where;
+                    EXPECT_TRUE(sameBits(largestExcess(planes, classes, of, mask, inPlace), plain)) << where;
+                }
+            }
+        }
+    }
+}
+
+// The frames' classes as classifyPixels decides them, or random ones (eligible pixels on
+// any object, NaN-free ids as the classes of real frames guarantee).
+TEST(FastPaths, PoolMasksOfAllObjectsAtOnceAreThoseObjectByObject) {
+    Random random{13};
+    DetectorOptions options;
+    for (std::size_t trial = 0; trial < std::size(sizes) * 4; ++trial) {
+        const auto [width, height] = sizes[trial % std::size(sizes)];
+        const bool extremes = trial % 4 == 3;
+        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 6), extremes);
+        const Frame test = perturbed(ref, random, extremes);
+        const std::vector<PixelClass> classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
+                                                               : randomClasses(ref.pixelCount(), random, std::nullopt);
+        const DetectorInput input = makeDetectorInput(ref, test, classes);
+        for (double threshold : {0.01, 0.05, 0.2}) {
+            options.poolThreshold = threshold;
+            for (bool missed : {true, false}) {
+                const Luminance& present = missed ? input.referenceDiffuse : input.testDiffuse;
+                const Luminance& absent = missed ? input.testDiffuse : input.referenceDiffuse;
+                const PixelBuffer<std::uint8_t> fast = poolMask(input, options, present, absent);
+                const PixelBuffer<std::uint8_t> plain = poolMaskPlain(input, options, present, absent);
+                EXPECT_TRUE(std::equal(fast.begin(), fast.end(), plain.begin(), plain.end()))
+                    << describe(width, height, trial) << " threshold " << threshold << (missed ? " missed" : " smeared");
+            }
+        }
+    }
+}
+
+// Per object, the grouped components are the components of that object's own mask.
+TEST(FastPaths, GroupedComponentsAreEachGroupsComponents) {
+    Random random{17};
+    for (const auto& [width, height] : sizes) {
+        const std::size_t n = static_cast<std::size_t>(width) * height;
+        std::vector<std::uint8_t> mask(n);
+        std::vector<float> group(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            mask[i] = random.chance(3) ? 0 : 1;
+            group[i] = static_cast<float>(((i % width) / 3 + (i / width) / 2) % 3);
+        }
+        const Components grouped = connectedComponents(mask, group, width, height);
+        for (float g : {0.0f, 1.0f, 2.0f}) {
+            std::vector<std::uint8_t> own(n);
+            for (std::size_t i = 0; i < n; ++i) own[i] = mask[i] && group[i] == g;
+            const Components alone = connectedComponents(own, width, height);
+            // The same partition of the group's pixels: labels map one to one, and no
+            // grouped component reaches outside the group.
+            std::vector<int> toGrouped(static_cast<std::size_t>(alone.count), -1);
+            std::vector<int> toAlone(static_cast<std::size_t>(grouped.count), -1);
+            for (std::size_t i = 0; i < n; ++i) {
+                if (alone.labels[i] < 0) continue;
+                int& seen = toGrouped[static_cast<std::size_t>(alone.labels[i])];
+                if (seen < 0) seen = grouped.labels[i];
+                EXPECT_EQ(grouped.labels[i], seen) << width << "x" << height << " pixel " << i;
+                int& back = toAlone[static_cast<std::size_t>(grouped.labels[i])];
+                if (back < 0) back = alone.labels[i];
+                EXPECT_EQ(alone.labels[i], back) << width << "x" << height << " pixel " << i;
+            }
+            for (std::size_t i = 0; i < n; ++i) {
+                if (grouped.labels[i] >= 0 && toAlone[static_cast<std::size_t>(grouped.labels[i])] >= 0) {
+                    EXPECT_EQ(group[i], g) << width << "x" << height << " pixel " << i;
+                }
+            }
+            for (std::size_t i = 0; i < n; ++i) {
+                if (group[i] == g) {
+                    EXPECT_EQ(grouped.labels[i] >= 0, alone.labels[i] >= 0);
+                }
+            }
+        }
+    }
+}
+
+// The whole comparison on one and on two threads (the statistics and the detectors then
+// run side by side): the same Result, every figure, region and class.
+TEST(FastPaths, CompareGivesTheSameResultOnOneAndTwoThreads) {
+    Random random{19};
+    for (std::size_t trial = 0; trial < std::size(sizes); ++trial) {
+        const auto [width, height] = sizes[trial];
+        const Frame ref = randomFrame(width, height, random, 2 + static_cast<int>(trial % 4), trial % 2 == 1);
+        const Frame test = perturbed(ref, random, trial % 2 == 1);
+        for (SurfaceMatch match : {SurfaceMatch::sameMesh, SurfaceMatch::trueSurface}) {
+            CompareOptions options;
+            options.surfaces = match;
+            options.specularRelativeError = 1e-4;
+            options.threads = 1;
+            const std::string alone = report::toJson(compare(ref, test, options)).dump();
+            options.threads = 2;
+            EXPECT_EQ(report::toJson(compare(ref, test, options)).dump(), alone) << describe(width, height, trial);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace shadecheck::compare
