@@ -197,6 +197,9 @@ std::optional<NonFiniteValue> nonFiniteAt(const ChannelPlanes& p, std::size_t i)
     return std::nullopt;
 }
 
+// The plain kernels of pass 1 (the reference the tests hold the fast ones below to):
+// each value tested for finiteness, each channel compared on its own.
+//
 // The order-dependent part of pass 1 over pixels [begin, end) of one label: sums of
 // d and d^2 started from zero in scan order, then added to the label's totals, and the
 // histogram. The sums live in local variables for the whole run, which the compiler
@@ -205,7 +208,7 @@ std::optional<NonFiniteValue> nonFiniteAt(const ChannelPlanes& p, std::size_t i)
 // the chains of every pixel's sums (a walk over all labels' runs in scan order), which
 // then equal those of a walk with one label.
 template <std::size_t Fixed, bool Overall>
-void sumRun(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
+void sumRunPlain(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
     using Local = std::conditional_t<Fixed == 0, std::vector<double>, std::array<double, Fixed>>;
     const std::size_t channels = p.count();
     Local sum{};
@@ -257,7 +260,7 @@ void sumRun(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin
 // without branches. The peak is kept per channel and in float (the largest |value| of
 // floats is a float), so that its maxima do not form one chain through every channel.
 template <std::size_t Fixed, bool Relative>
-void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin,
+void tallyRunPlain(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin,
               std::size_t end) {
     using Peaks = std::conditional_t<Fixed == 0, std::vector<float>, std::array<float, Fixed>>;
     const std::size_t channels = p.count();
@@ -302,6 +305,212 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
     for (std::size_t c = 0; c < channels; ++c) {
         tally.peak = std::max(tally.peak, static_cast<double>(peak[c]));
     }
+    tally.pixels += pixels;
+    tally.warn += warn;
+    tally.fail += fail;
+}
+
+// The fast kernels: the same figures from fewer operations per pixel. A pixel is
+// finite when d_0 + ... + d_C-1 is: each d = |t - r| is >= 0, or NaN, or +inf when a
+// value is not finite, and a sum of finite floats' differences stays far below double's
+// range, so one test replaces 2C. The maximum and the thresholds look at e = max d: e
+// exceeds a threshold when some d does, and the first channel where d = e is the one
+// the plain walk, moving on a strictly larger d only, ends on.
+template <std::size_t Fixed>
+using ChannelDoubles = std::conditional_t<Fixed == 0, std::vector<double>, std::array<double, Fixed>>;
+
+template <std::size_t Fixed>
+ChannelDoubles<Fixed> zeros(std::size_t channels) {
+    ChannelDoubles<Fixed> values{};
+    if constexpr (Fixed == 0) values.assign(channels, 0.0);
+    return values;
+}
+
+// d of every channel of pixel i into d; returns whether the pixel is finite.
+template <std::size_t Fixed>
+bool differences(const Planes<Fixed>& p, std::size_t i, ChannelDoubles<Fixed>& d) {
+    double total = 0.0;
+    for (std::size_t c = 0; c < p.count(); ++c) {
+        d[c] = p.difference(c, i);
+        total += d[c];
+    }
+    return std::isfinite(total);
+}
+
+template <std::size_t Fixed, bool Overall>
+void sumRun(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
+    const std::size_t channels = p.count();
+    ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> sum = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> sumSquares = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> total = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> totalSquares = zeros<Fixed>(channels);
+    if constexpr (Overall) {
+        for (std::size_t c = 0; c < channels; ++c) {
+            total[c] = overall->sum[c];
+            totalSquares[c] = overall->sumSquares[c];
+        }
+    }
+    std::size_t zeroErrors = 0;  // counted here, not in the histogram (RankHistogram::addZeros)
+    for (std::size_t i = begin; i < end; ++i) {
+        if (!differences(p, i, d)) continue;
+        double pixelError = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            sum[c] += d[c];
+            sumSquares[c] += d[c] * d[c];
+            if constexpr (Overall) {
+                total[c] += d[c];
+                totalSquares[c] += d[c] * d[c];
+            }
+            pixelError = std::max(pixelError, d[c]);
+        }
+        if (pixelError == 0.0) ++zeroErrors;
+        else sums.errors.add(pixelError);
+    }
+    sums.errors.addZeros(zeroErrors);
+    for (std::size_t c = 0; c < channels; ++c) {
+        sums.sum[c] += sum[c];
+        sums.sumSquares[c] += sumSquares[c];
+        if constexpr (Overall) {
+            overall->sum[c] = total[c];
+            overall->sumSquares[c] = totalSquares[c];
+        }
+    }
+}
+
+template <std::size_t Fixed, bool Relative>
+void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin, std::size_t end) {
+    using Peaks = std::conditional_t<Fixed == 0, std::vector<float>, std::array<float, Fixed>>;
+    const std::size_t channels = p.count();
+    ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
+    double maxError = tally.maxError;
+    std::size_t maxPixel = tally.maxPixel;
+    std::size_t maxChannel = tally.maxChannel;
+    Peaks peak{};
+    if constexpr (Fixed == 0) peak.assign(channels, 0.0f);
+    std::size_t pixels = 0, warn = 0, fail = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+        if (!differences(p, i, d)) {
+            if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
+            continue;
+        }
+        double e = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            e = std::max(e, d[c]);
+            peak[c] = std::max(peak[c], std::max(std::fabs(p.reference[c][i]), std::fabs(p.test[c][i])));
+        }
+        if (e > maxError) {
+            maxError = e;
+            maxPixel = i;
+            maxChannel = 0;
+            while (d[maxChannel] != e) ++maxChannel;
+        }
+        bool warns = false;
+        bool fails = false;
+        if constexpr (Relative) {
+            for (std::size_t c = 0; c < channels; ++c) {
+                const float r = p.reference[c][i];
+                const float v = p.test[c][i];
+                warns = warns || exceeds(d[c], r, v, t.warn, t.warnRelative);
+                fails = fails || exceeds(d[c], r, v, t.fail, t.failRelative);
+            }
+        } else {
+            warns = e > t.warn;
+            fails = e > t.fail;
+        }
+        ++pixels;
+        warn += warns;
+        fail += fails;
+    }
+    tally.maxError = maxError;
+    tally.maxPixel = maxPixel;
+    tally.maxChannel = maxChannel;
+    for (std::size_t c = 0; c < channels; ++c) {
+        tally.peak = std::max(tally.peak, static_cast<double>(peak[c]));
+    }
+    tally.pixels += pixels;
+    tally.warn += warn;
+    tally.fail += fail;
+}
+
+// sumRun and tallyRun in one walk, each pixel's d computed once: what one thread runs
+// (the tally of one walk in scan order is the merge of its blocks' tallies).
+template <std::size_t Fixed, bool Overall, bool Relative>
+void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>& p, const Thresholds& t,
+                    std::size_t begin, std::size_t end) {
+    using Peaks = std::conditional_t<Fixed == 0, std::vector<float>, std::array<float, Fixed>>;
+    const std::size_t channels = p.count();
+    ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> sum = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> sumSquares = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> total = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> totalSquares = zeros<Fixed>(channels);
+    if constexpr (Overall) {
+        for (std::size_t c = 0; c < channels; ++c) {
+            total[c] = overall->sum[c];
+            totalSquares[c] = overall->sumSquares[c];
+        }
+    }
+    double maxError = tally.maxError;
+    std::size_t maxPixel = tally.maxPixel;
+    std::size_t maxChannel = tally.maxChannel;
+    Peaks peak{};
+    if constexpr (Fixed == 0) peak.assign(channels, 0.0f);
+    std::size_t pixels = 0, warn = 0, fail = 0, zeroErrors = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+        if (!differences(p, i, d)) {
+            if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
+            continue;
+        }
+        double e = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            sum[c] += d[c];
+            sumSquares[c] += d[c] * d[c];
+            if constexpr (Overall) {
+                total[c] += d[c];
+                totalSquares[c] += d[c] * d[c];
+            }
+            e = std::max(e, d[c]);
+            peak[c] = std::max(peak[c], std::max(std::fabs(p.reference[c][i]), std::fabs(p.test[c][i])));
+        }
+        if (e == 0.0) ++zeroErrors;
+        else sums.errors.add(e);
+        if (e > maxError) {
+            maxError = e;
+            maxPixel = i;
+            maxChannel = 0;
+            while (d[maxChannel] != e) ++maxChannel;
+        }
+        bool warns = false;
+        bool fails = false;
+        if constexpr (Relative) {
+            for (std::size_t c = 0; c < channels; ++c) {
+                const float r = p.reference[c][i];
+                const float v = p.test[c][i];
+                warns = warns || exceeds(d[c], r, v, t.warn, t.warnRelative);
+                fails = fails || exceeds(d[c], r, v, t.fail, t.failRelative);
+            }
+        } else {
+            warns = e > t.warn;
+            fails = e > t.fail;
+        }
+        ++pixels;
+        warn += warns;
+        fail += fails;
+    }
+    sums.errors.addZeros(zeroErrors);
+    for (std::size_t c = 0; c < channels; ++c) {
+        sums.sum[c] += sum[c];
+        sums.sumSquares[c] += sumSquares[c];
+        if constexpr (Overall) {
+            overall->sum[c] = total[c];
+            overall->sumSquares[c] = totalSquares[c];
+        }
+        tally.peak = std::max(tally.peak, static_cast<double>(peak[c]));
+    }
+    tally.maxError = maxError;
+    tally.maxPixel = maxPixel;
+    tally.maxChannel = maxChannel;
     tally.pixels += pixels;
     tally.warn += warn;
     tally.fail += fail;
@@ -373,7 +582,7 @@ ErrorStats finish(const Tally& tally, const Sums& sums, const ChannelPlanes& p) 
 // in block order; the selected rank does not depend on that order anyway.
 template <std::size_t Fixed, typename LabelOf>
 std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresholds& t, std::size_t labels,
-                                        LabelOf labelOf, unsigned askedThreads, bool overall) {
+                                        LabelOf labelOf, unsigned askedThreads, bool overall, bool plain) {
     const Planes<Fixed> p(named);
     const std::size_t n = static_cast<std::size_t>(named.width) * named.height;
     const std::size_t blocks = (n + blockPixels - 1) / blockPixels;
@@ -383,11 +592,25 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
 
     const bool relative = t.warnRelative != 0.0 || t.failRelative != 0.0;
     std::vector<Sums> sums(slots, Sums(named.names.size()));
-    std::vector<Tally> blockTallies(blocks * labels);  // [block * labels + label]
-    runTasks(1 + blocks, threads, [&](std::size_t task) {
+    std::vector<Tally> tally(slots);
+    if (threads == 1 && !plain) {
+        // One thread: one walk for both parts of pass 1.
+        forEachRun(0, n, labelOf, [&](std::size_t label, std::size_t begin, std::size_t end) {
+            Sums* every = overall ? &sums[labels] : nullptr;
+            if (overall && relative) sumAndTallyRun<Fixed, true, true>(sums[label], every, tally[label], p, t, begin, end);
+            else if (overall) sumAndTallyRun<Fixed, true, false>(sums[label], every, tally[label], p, t, begin, end);
+            else if (relative) sumAndTallyRun<Fixed, false, true>(sums[label], every, tally[label], p, t, begin, end);
+            else sumAndTallyRun<Fixed, false, false>(sums[label], every, tally[label], p, t, begin, end);
+        });
+    }
+    const std::size_t tallyBlocks = threads == 1 && !plain ? 0 : blocks;
+    std::vector<Tally> blockTallies(tallyBlocks * labels);  // [block * labels + label]
+    if (tallyBlocks > 0) runTasks(1 + blocks, threads, [&](std::size_t task) {
         if (task == 0) {
             forEachRun(0, n, labelOf, [&](std::size_t label, std::size_t begin, std::size_t end) {
-                if (overall) sumRun<Fixed, true>(sums[label], &sums[labels], p, begin, end);
+                if (plain && overall) sumRunPlain<Fixed, true>(sums[label], &sums[labels], p, begin, end);
+                else if (plain) sumRunPlain<Fixed, false>(sums[label], nullptr, p, begin, end);
+                else if (overall) sumRun<Fixed, true>(sums[label], &sums[labels], p, begin, end);
                 else sumRun<Fixed, false>(sums[label], nullptr, p, begin, end);
             });
             return;
@@ -396,12 +619,13 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
         Tally* tallies = &blockTallies[b * labels];
         forEachRun(blockBegin(b), blockBegin(b + 1), labelOf,
                    [&](std::size_t label, std::size_t begin, std::size_t end) {
-                       if (relative) tallyRun<Fixed, true>(tallies[label], p, t, begin, end);
+                       if (plain && relative) tallyRunPlain<Fixed, true>(tallies[label], p, t, begin, end);
+                       else if (plain) tallyRunPlain<Fixed, false>(tallies[label], p, t, begin, end);
+                       else if (relative) tallyRun<Fixed, true>(tallies[label], p, t, begin, end);
                        else tallyRun<Fixed, false>(tallies[label], p, t, begin, end);
                    });
     });
-    std::vector<Tally> tally(slots);
-    for (std::size_t b = 0; b < blocks; ++b) {
+    for (std::size_t b = 0; b < tallyBlocks; ++b) {
         for (std::size_t l = 0; l < labels; ++l) tally[l].merge(blockTallies[b * labels + l]);
     }
     if (overall) {
@@ -480,13 +704,13 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
 // measureLabelled with the channel count fixed at compile time for 1 to 4 channels.
 template <typename LabelOf>
 std::vector<ErrorStats> measureAny(const ChannelPlanes& named, const Thresholds& t, std::size_t labels,
-                                   LabelOf labelOf, unsigned threads, bool overall = false) {
+                                   LabelOf labelOf, unsigned threads, bool overall = false, bool plain = false) {
     switch (named.names.size()) {
-    case 1: return measureLabelled<1>(named, t, labels, labelOf, threads, overall);
-    case 2: return measureLabelled<2>(named, t, labels, labelOf, threads, overall);
-    case 3: return measureLabelled<3>(named, t, labels, labelOf, threads, overall);
-    case 4: return measureLabelled<4>(named, t, labels, labelOf, threads, overall);
-    default: return measureLabelled<0>(named, t, labels, labelOf, threads, overall);
+    case 1: return measureLabelled<1>(named, t, labels, labelOf, threads, overall, plain);
+    case 2: return measureLabelled<2>(named, t, labels, labelOf, threads, overall, plain);
+    case 3: return measureLabelled<3>(named, t, labels, labelOf, threads, overall, plain);
+    case 4: return measureLabelled<4>(named, t, labels, labelOf, threads, overall, plain);
+    default: return measureLabelled<0>(named, t, labels, labelOf, threads, overall, plain);
     }
 }
 
@@ -542,6 +766,26 @@ std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& plan
     std::vector<ErrorStats> stats =
         measureAny(planes, thresholds, pixelClassCount,
                         [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); }, threads);
+    std::array<ErrorStats, pixelClassCount> result;
+    std::move(stats.begin(), stats.end(), result.begin());
+    return result;
+}
+
+ErrorStats measurePlain(const ChannelPlanes& planes, const Thresholds& thresholds, unsigned threads) {
+    constexpr bool overall = false, plain = true;
+    return measureAny(planes, thresholds, 1, [](std::size_t) { return std::size_t{0}; }, threads, overall, plain)[0];
+}
+
+std::array<ErrorStats, pixelClassCount> measureByClassPlain(const ChannelPlanes& planes, const Thresholds& thresholds,
+                                                            std::span<const PixelClass> classes, unsigned threads) {
+    std::size_t n = static_cast<std::size_t>(planes.width) * planes.height;
+    if (classes.size() != n) {
+        throw std::invalid_argument("measureByClassPlain: one class per pixel expected");
+    }
+    constexpr bool overall = false, plain = true;
+    std::vector<ErrorStats> stats = measureAny(
+        planes, thresholds, pixelClassCount, [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); },
+        threads, overall, plain);
     std::array<ErrorStats, pixelClassCount> result;
     std::move(stats.begin(), stats.end(), result.begin());
     return result;

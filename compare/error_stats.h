@@ -104,6 +104,13 @@ std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& plan
                                                        std::span<const PixelClass> classes,
                                                        unsigned threads = 0);
 
+// measure and measureByClass computed with the plain per-pixel loops (every value tested
+// for finiteness, every channel compared on its own): the reference the tests hold the
+// fast loops to, bit for bit.
+ErrorStats measurePlain(const ChannelPlanes& planes, const Thresholds& thresholds, unsigned threads = 0);
+std::array<ErrorStats, pixelClassCount> measureByClassPlain(const ChannelPlanes& planes, const Thresholds& thresholds,
+                                                            std::span<const PixelClass> classes, unsigned threads = 0);
+
 // measure(...) and measureByClass(...) in the same two passes over the pixels: the same
 // figures, bit for bit (every pixel's sums run in scan order beside each class's).
 struct OverallAndClasses {

@@ -59,7 +59,8 @@ std::optional<double> largestExcessPlainWith(const ChannelPlanes& planes, std::s
 
 // The same maximum, skipping the neighbours of a pixel that cannot raise it: its excess
 // (e - f g) - a is at most e - a (f g >= 0, and rounding keeps order), so where
-// e - a <= the largest so far the step is not needed.
+// e - a <= the largest so far the step is not needed; and at most (e - f s) - a for the
+// step s to the neighbours seen so far (s <= g), so the walk stops where that is.
 template <typename Allowance>
 std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
                                         std::span<const std::uint8_t> judged, const Allowance& allowance) {
@@ -85,9 +86,12 @@ std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<c
                 largest = sofar;
                 continue;
             }
+            // The step so far only grows, so the bound (e - f step) - a only falls: once it
+            // is <= the largest so far, the remaining neighbours cannot matter.
             double step = 0.0;
-            for (int dy = -1; dy <= 1; ++dy) {
-                for (int dx = -1; dx <= 1; ++dx) {
+            bool raises = true;
+            for (int dy = -1; dy <= 1 && raises; ++dy) {
+                for (int dx = -1; dx <= 1 && raises; ++dx) {
                     const int nx = x + dx, ny = y + dy;
                     if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
                     const std::size_t j = static_cast<std::size_t>(ny) * width + nx;
@@ -96,9 +100,10 @@ std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<c
                         const double neighbour = planes.reference[c][j];
                         if (std::isfinite(neighbour)) step = std::max(step, std::fabs(neighbour - planes.reference[c][i]));
                     }
+                    raises = error - fraction * step - own > sofar;
                 }
             }
-            largest = std::max(sofar, std::max(0.0, error - fraction * step - own));
+            largest = raises ? std::max(sofar, std::max(0.0, error - fraction * step - own)) : sofar;
         }
     }
     return largest;

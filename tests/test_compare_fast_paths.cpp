@@ -145,30 +145,53 @@ std::vector<PixelClass> randomClasses(std::size_t pixels, Random& random, std::o
     return classes;
 }
 
-// Over 2^18 pixels, where the statistics cut the frame into blocks on several threads.
-TEST(FastPaths, OverallAndClassesInOnePassAreMeasureAndMeasureByClass) {
+// Over 2^18 pixels, where the statistics cut the frame into blocks on several threads;
+// 1 to 5 channels (5: the loops over channels not unrolled), absolute and relative
+// thresholds. The fast loops (measure, measureByClass) and the fused pass against the
+// plain loops, each statistic separately.
+TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
     Random random{7};
     std::vector<std::pair<int, int>> all(std::begin(sizes), std::end(sizes));
     all.emplace_back(700, 400);
-    for (std::size_t trial = 0; trial < all.size() * 2; ++trial) {
+    const std::vector<std::string> channelSets[] = {
+        {"R", "G", "B"}, {"R"}, {"G", "B"}, {"R", "G", "B", "diffuse.R"},
+        {"R", "G", "B", "specular.G", "ambient.B"}};
+    for (std::size_t trial = 0; trial < all.size() * 3; ++trial) {
         const auto [width, height] = all[trial % all.size()];
-        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 5), trial % 2 == 0);
-        const Frame test = perturbed(ref, random, trial % 2 == 0);
-        const ChannelPlanes planes = planesOf(ref, test, {"R", "G", "B"});
+        Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 5), trial % 2 == 0);
+        Frame test = perturbed(ref, random, trial % 2 == 0);
+        const std::vector<std::string>& channels = channelSets[trial % std::size(channelSets)];
+        if (trial % 2 == 1) {
+            // The largest error twice in one pixel (G and B) and in two pixels: ties go to
+            // the first channel and the first pixel in scan order.
+            for (std::size_t i : {ref.pixelCount() / 2, ref.pixelCount() - 1}) {
+                for (std::string_view c : {"G", "B"}) {
+                    ref.channel(c)[i] = 0.5f;
+                    test.channel(c)[i] = 4.5f;
+                }
+            }
+        }
+        const ChannelPlanes planes = planesOf(ref, test, channels);
         const std::vector<PixelClass> classes =
             randomClasses(ref.pixelCount(), random, trial % 3 == 0 ? std::optional(PixelClass::seam) : std::nullopt);
         Thresholds thresholds;
-        thresholds.warn = 1e-4;
+        thresholds.warn = trial % 5 == 2 ? 0.0 : 1e-4;
         thresholds.fail = 1e-2;
         thresholds.warnRelative = trial % 4 == 1 ? 0.01 : 0.0;
-        const ErrorStats overall = measure(planes, thresholds, 1);
-        const auto byClass = measureByClass(planes, thresholds, classes, 1);
+        thresholds.failRelative = trial % 4 == 3 ? 0.1 : 0.0;
+        const ErrorStats overall = measurePlain(planes, thresholds, 1);
+        const auto byClass = measureByClassPlain(planes, thresholds, classes, 1);
         for (unsigned threads : {1u, 2u}) {
+            const std::string where = describe(width, height, trial) + ", " + std::to_string(channels.size()) +
+                                      " channels, " + std::to_string(threads) + " threads";
+            expectSameStats(measure(planes, thresholds, threads), overall, where + " measure");
+            const auto fastByClass = measureByClass(planes, thresholds, classes, threads);
             const OverallAndClasses fused = measureOverallAndByClass(planes, thresholds, classes, threads);
-            const std::string where = describe(width, height, trial) + ", " + std::to_string(threads) + " threads";
-            expectSameStats(fused.overall, overall, where + " overall");
+            expectSameStats(fused.overall, overall, where + " fused overall");
             for (std::size_t c = 0; c < pixelClassCount; ++c) {
-                expectSameStats(fused.byClass[c], byClass[c], where + " " + std::string(toString(static_cast<PixelClass>(c))));
+                const std::string name(toString(static_cast<PixelClass>(c)));
+                expectSameStats(fastByClass[c], byClass[c], where + " " + name);
+                expectSameStats(fused.byClass[c], byClass[c], where + " fused " + name);
             }
         }
     }
