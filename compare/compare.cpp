@@ -108,11 +108,11 @@ Result compare(const image::Frame& reference, const image::Frame& test,
     ChannelPlanes planes = planesOf(reference, test, result.channels);
     if (options.explain && canClassify(reference, test)) {
         result.surfaces = options.surfaces.value_or(surfaceMatchOf(reference, test));
-        result.pixelClasses = classifyPixels(reference, test, *result.surfaces);
+        const unsigned threads = threadsFor(reference.pixelCount(), options.threads);
+        result.pixelClasses = classifyPixels(reference, test, *result.surfaces, threads);
         result.classes.emplace();
         // Two lanes that share nothing but the inputs, each deterministic on its own
         // thread: the statistics, and the neighbourhood work (about as long at 640x480).
-        const unsigned threads = threadsFor(reference.pixelCount(), options.threads);
         runTasks(2, threads, [&](std::size_t lane) {
             if (lane == 0) measureStatistics(reference, test, planes, options.thresholds, result.pixelClasses, result);
             else explainRegions(reference, test, planes, options, result);

@@ -669,18 +669,19 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
                 }
                 if (RankHistogram::bucketOf(*e) == where[slot].bucket) blockValues[b * slots + slot].push_back(*e);
             };
-            for (std::size_t t0 = blockBegin(b); t0 < blockBegin(b + 1); t0 += tile) {
-                const std::size_t count = std::min(tile, blockBegin(b + 1) - t0);
-                p.pixelErrorsAsFloat(t0, count, errorF.data());
-                for (std::size_t j = 0; j < count; ++j) {
-                    const std::size_t i = t0 + j;
-                    const std::size_t l = labelOf(i);
-                    if (l == unmeasured) continue;
-                    std::optional<double> e;  // computed once, for the first slot that may want it
-                    offer(l, i, errorF[j], e);
-                    if (overall) offer(labels, i, errorF[j], e);
+            // Run by run, so that the pixels no slot measures are not looked at.
+            forEachRun(blockBegin(b), blockBegin(b + 1), labelOf, [&](std::size_t l, std::size_t begin, std::size_t end) {
+                if (!collect[l] && !(overall && collect[labels])) return;
+                for (std::size_t t0 = begin; t0 < end; t0 += tile) {
+                    const std::size_t count = std::min(tile, end - t0);
+                    p.pixelErrorsAsFloat(t0, count, errorF.data());
+                    for (std::size_t j = 0; j < count; ++j) {
+                        std::optional<double> e;  // computed once, for the first slot that may want it
+                        offer(l, t0 + j, errorF[j], e);
+                        if (overall) offer(labels, t0 + j, errorF[j], e);
+                    }
                 }
-            }
+            });
         });
     }
     std::vector<ErrorStats> stats;

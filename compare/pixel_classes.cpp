@@ -7,6 +7,8 @@
 #include <string>
 #include <stdexcept>
 
+#include "compare/pixel_buffer.h"
+#include "compare/tasks.h"
 #include "image/aov.h"
 
 namespace shadecheck::compare {
@@ -236,7 +238,8 @@ std::vector<PixelClass> classifyPixelsPlain(const image::Frame& reference, const
     return classes;
 }
 
-std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match) {
+std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match,
+                                       unsigned threads) {
     checkClassifiable(reference, test);
     const auto width = static_cast<std::size_t>(reference.width());
     const auto height = static_cast<std::size_t>(reference.height());
@@ -246,7 +249,15 @@ std::vector<PixelClass> classifyPixels(const image::Frame& reference, const imag
     std::vector<PixelClass> classes(reference.pixelCount(), PixelClass::interior);
     static_assert(sizeof(PixelClass) == 1 && static_cast<int>(PixelClass::interior) == 0);
     auto* mark = reinterpret_cast<std::uint8_t*>(classes.data());
-    if (match == SurfaceMatch::trueSurface) {
+    if (match == SurfaceMatch::trueSurface && threads >= 2) {
+        // Each frame's boundaries on a thread of its own, the test's in a mask of its own.
+        PixelBuffer<std::uint8_t> testMark(classes.size(), 0);
+        runTasks(2, 2, [&](std::size_t frame) {
+            if (frame == 0) markBoundaries(ref, width, height, mark);
+            else markBoundaries(tst, width, height, testMark.data());
+        });
+        for (std::size_t i = 0; i < classes.size(); ++i) mark[i] |= testMark[i];
+    } else if (match == SurfaceMatch::trueSurface) {
         markBoundaries(ref, width, height, mark);
         markBoundaries(tst, width, height, mark);
     }

@@ -57,8 +57,10 @@ bool canClassify(const image::Frame& reference, const image::Frame& test);
 
 // Row-major, one class per pixel. Throws std::invalid_argument unless the frames have
 // the same size and canClassify holds. Depth discontinuities need Z in a frame; a frame
-// without it has none.
-std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match);
+// without it has none. threads >= 2: the two frames' boundaries are found side by side
+// (the same classes).
+std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match,
+                                       unsigned threads = 1);
 
 // The same classes computed the plain way, each pixel from copies of both frames' ids
 // and its own 8 neighbours: the reference the tests hold classifyPixels to, bit for bit.

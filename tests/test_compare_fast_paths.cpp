@@ -1,6 +1,7 @@
 // Each fast path of compare/ against the plain path it replaces, bit for bit, on random
 // render frames: blocky objects and triangles, smooth and noisy shading terms, NaN,
 // extreme and denormal values, empty classes, 1x1 and odd sizes, 1 and 2 threads.
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -193,6 +194,61 @@ TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
                 expectSameStats(fastByClass[c], byClass[c], where + " " + name);
                 expectSameStats(fused.byClass[c], byClass[c], where + " fused " + name);
             }
+        }
+    }
+}
+
+// The nearest-rank p99 of each class, from a sort of its pixels' errors: a reference
+// that shares nothing with the histogram and its pass 2.
+TEST(FastPaths, P99OfEveryClassIsTheSortsValue) {
+    Random random{23};
+    for (std::size_t trial = 0; trial < std::size(sizes) * 2; ++trial) {
+        const auto [width, height] = sizes[trial % std::size(sizes)];
+        const Frame ref = randomFrame(width, height, random, 2, trial % 2 == 0);
+        const Frame test = perturbed(ref, random, trial % 2 == 0);
+        const ChannelPlanes planes = planesOf(ref, test, {"R", "G", "B"});
+        const std::vector<PixelClass> classes = randomClasses(ref.pixelCount(), random, std::nullopt);
+        std::vector<std::vector<double>> errors(pixelClassCount + 1);  // the classes, then every pixel
+        for (std::size_t i = 0; i < classes.size(); ++i) {
+            double e = 0.0;
+            bool finite = true;
+            for (std::size_t c = 0; c < 3; ++c) {
+                finite = finite && std::isfinite(planes.reference[c][i]) && std::isfinite(planes.test[c][i]);
+                e = std::max(e, std::fabs(static_cast<double>(planes.test[c][i]) - planes.reference[c][i]));
+            }
+            if (!finite) continue;
+            errors[static_cast<std::size_t>(classes[i])].push_back(e);
+            errors[pixelClassCount].push_back(e);
+        }
+        auto p99 = [](std::vector<double> values) -> std::optional<double> {
+            if (values.empty()) return std::nullopt;
+            std::sort(values.begin(), values.end());
+            return values[(99 * values.size() + 99) / 100 - 1];
+        };
+        for (unsigned threads : {1u, 2u}) {
+            const OverallAndClasses fused = measureOverallAndByClass(planes, Thresholds{}, classes, threads);
+            const std::string where = describe(width, height, trial) + ", " + std::to_string(threads) + " threads";
+            EXPECT_TRUE(sameBits(fused.overall.p99, p99(errors[pixelClassCount]))) << where;
+            EXPECT_TRUE(sameBits(measure(planes, Thresholds{}, threads).p99, p99(errors[pixelClassCount]))) << where;
+            for (std::size_t c = 0; c < pixelClassCount; ++c) {
+                EXPECT_TRUE(sameBits(fused.byClass[c].p99, p99(errors[c]))) << where << " class " << c;
+                const ErrorStats one = measureClass(planes, Thresholds{}, classes, static_cast<PixelClass>(c), threads);
+                EXPECT_TRUE(sameBits(one.p99, p99(errors[c]))) << where << " class " << c;
+            }
+        }
+    }
+}
+
+// Boundaries of both frames marked side by side: the plain classes.
+TEST(FastPaths, ClassesOnTwoThreadsAreThePlainClasses) {
+    Random random{29};
+    for (std::size_t trial = 0; trial < std::size(sizes) * 2; ++trial) {
+        const auto [width, height] = sizes[trial % std::size(sizes)];
+        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 3), trial % 2 == 0);
+        const Frame test = perturbed(ref, random, trial % 2 == 0);
+        for (SurfaceMatch match : {SurfaceMatch::sameMesh, SurfaceMatch::trueSurface}) {
+            EXPECT_EQ(classifyPixels(ref, test, match, 2), classifyPixelsPlain(ref, test, match))
+                << describe(width, height, trial);
         }
     }
 }
