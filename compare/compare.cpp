@@ -3,8 +3,13 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "compare/channel_selection.h"
 #include "compare/faceting.h"
@@ -26,10 +31,10 @@ bool hasLayer(const image::Frame& frame, const std::array<std::string_view, 3>& 
     return true;
 }
 
-// The statistics of an explained comparison: every pixel, each class, and the interior
-// on each shading term (no per-pixel memory). On the calling thread alone.
-void measureStatistics(const image::Frame& reference, const image::Frame& test, const ChannelPlanes& planes,
-                       const Thresholds& thresholds, const std::vector<PixelClass>& classes, Result& result) {
+// The statistics of an explained comparison over every pixel and each class (no
+// per-pixel memory), on the calling thread alone.
+void measureClasses(const ChannelPlanes& planes, const Thresholds& thresholds, const std::vector<PixelClass>& classes,
+                    Result& result) {
     constexpr unsigned oneThread = 1;
     OverallAndClasses measured = measureOverallAndByClass(planes, thresholds, classes, oneThread);
     result.overall = std::move(measured.overall);
@@ -39,17 +44,23 @@ void measureStatistics(const image::Frame& reference, const image::Frame& test, 
     b.coverage = std::move(measured.byClass[static_cast<std::size_t>(PixelClass::coverage)]);
     b.background = std::move(measured.byClass[static_cast<std::size_t>(PixelClass::background)]);
     b.seam = std::move(measured.byClass[static_cast<std::size_t>(PixelClass::seam)]);
-    const std::array<std::pair<std::string_view, std::array<std::string_view, 3>>, 3> terms = {{
-        {"ambient", image::aov::ambient},
-        {"diffuse", image::aov::diffuse},
-        {"specular", image::aov::specular},
-    }};
-    for (const auto& [name, channels] : terms) {
-        if (!hasLayer(reference, channels) || !hasLayer(test, channels)) continue;
-        std::vector<std::string> names(channels.begin(), channels.end());
-        ChannelPlanes termPlanes = planesOf(reference, test, names);
-        b.interiorTerms.emplace(name, measureClass(termPlanes, thresholds, classes, PixelClass::interior, oneThread));
-    }
+}
+
+// The interior measured on each shading layer's R, G, B ("ambient", "diffuse",
+// "specular"), nullopt where a frame lacks the layer; each on the calling thread alone.
+constexpr std::array<std::pair<std::string_view, std::array<std::string_view, 3>>, 3> shadingTerms = {{
+    {"ambient", image::aov::ambient},
+    {"diffuse", image::aov::diffuse},
+    {"specular", image::aov::specular},
+}};
+
+std::optional<ErrorStats> measureTerm(const image::Frame& reference, const image::Frame& test,
+                                      const std::array<std::string_view, 3>& channels, const Thresholds& thresholds,
+                                      const std::vector<PixelClass>& classes) {
+    if (!hasLayer(reference, channels) || !hasLayer(test, channels)) return std::nullopt;
+    std::vector<std::string> names(channels.begin(), channels.end());
+    constexpr unsigned oneThread = 1;
+    return measureClass(planesOf(reference, test, names), thresholds, classes, PixelClass::interior, oneThread);
 }
 
 // What needs the pixels' neighbourhoods: the error beyond the slope, and the detectors.
@@ -111,12 +122,23 @@ Result compare(const image::Frame& reference, const image::Frame& test,
         const unsigned threads = threadsFor(reference.pixelCount(), options.threads);
         result.pixelClasses = classifyPixels(reference, test, *result.surfaces, threads);
         result.classes.emplace();
-        // Two lanes that share nothing but the inputs, each deterministic on its own
-        // thread: the statistics, and the neighbourhood work (about as long at 640x480).
-        runTasks(2, threads, [&](std::size_t lane) {
-            if (lane == 0) measureStatistics(reference, test, planes, options.thresholds, result.pixelClasses, result);
-            else explainRegions(reference, test, planes, options, result);
+        // Tasks that share nothing but the inputs, each deterministic on its own thread
+        // and writing only its own part of the Result: the neighbourhood work first (the
+        // longest; one task, so that the detectors' memory is never needed twice at
+        // once), then the statistics, which fill the other thread's time.
+        std::array<std::optional<ErrorStats>, shadingTerms.size()> terms;
+        runTasks(2 + terms.size(), threads, [&](std::size_t task) {
+            if (task == 0) explainRegions(reference, test, planes, options, result);
+            else if (task == 1) measureClasses(planes, options.thresholds, result.pixelClasses, result);
+            else {
+                const std::size_t term = task - 2;
+                terms[term] = measureTerm(reference, test, shadingTerms[term].second, options.thresholds,
+                                          result.pixelClasses);
+            }
         });
+        for (std::size_t term = 0; term < terms.size(); ++term) {
+            if (terms[term]) result.classes->interiorTerms.emplace(shadingTerms[term].first, std::move(*terms[term]));
+        }
     } else {
         result.overall = measure(planes, options.thresholds, options.threads);
     }

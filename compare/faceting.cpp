@@ -84,6 +84,7 @@ DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions&
             if (y + 1 < height) consider(p, p + rowStride, rowStride, y > 0, y + 2 < height);
         }
     }
+    if (std::find(mask.begin(), mask.end(), 1) == mask.end()) return {};  // what regionsOf finds in an empty mask
     return regionsOf(byObject(mask, object), input, options, input.referenceSpecular, input.testSpecular);
 }
 

@@ -19,6 +19,7 @@ DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& o
         highlight[i] = input.eligible(i) && present[i] >= options.highlightThreshold;
     }
     Components highlights = connectedComponents(highlight, input.reference.width(), input.reference.height());
+    if (highlights.count == 0) return {};  // what regionsOf finds in an empty mask
     std::vector<double> presentEnergy(static_cast<std::size_t>(highlights.count), 0.0);
     std::vector<double> absentEnergy(presentEnergy.size(), 0.0);
     for (std::size_t i = 0; i < highlight.size(); ++i) {
@@ -29,7 +30,12 @@ DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& o
     }
     // A highlight is flagged whole, so the flagged mask's components are the flagged highlights.
     std::vector<std::uint8_t> flagged(presentEnergy.size(), 0);
-    for (std::size_t l = 0; l < flagged.size(); ++l) flagged[l] = absentEnergy[l] < options.highlightRatio * presentEnergy[l];
+    bool any = false;
+    for (std::size_t l = 0; l < flagged.size(); ++l) {
+        flagged[l] = absentEnergy[l] < options.highlightRatio * presentEnergy[l];
+        any = any || flagged[l];
+    }
+    if (!any) return {};  // no region kept: regionsOf's result is empty
     return regionsOf(highlights, flagged, input, options, input.referenceSpecular, input.testSpecular);
 }
 

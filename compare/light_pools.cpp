@@ -3,6 +3,7 @@
 // a surface is lit, a pool is where the two frames part.
 #include "compare/light_pools.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <set>
 #include <span>
@@ -74,7 +75,9 @@ DetectorResult poolRegions(const PixelBuffer<std::uint8_t>& flagged, const Detec
 DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& options,
                            const Luminance& present, const Luminance& absent) {
     if (present.empty() || absent.empty()) return {};
-    return poolRegions(poolMask(input, options, present, absent), input, options);
+    const PixelBuffer<std::uint8_t> flagged = poolMask(input, options, present, absent);
+    if (std::find(flagged.begin(), flagged.end(), 1) == flagged.end()) return {};  // what regionsOf finds in an empty mask
+    return poolRegions(flagged, input, options);
 }
 
 // Regions of a color difference, energies of the color luminance.
@@ -118,10 +121,13 @@ PixelBuffer<std::uint8_t> poolMask(const DetectorInput& input, const DetectorOpt
     const std::span<const float> object = input.reference.channel(image::aov::objectId);
     PixelBuffer<std::uint8_t> flagged(present.size(), 0);
     PixelBuffer<std::uint8_t> candidate(present.size(), 0);
+    bool any = false;
     for (std::size_t i = 0; i < candidate.size(); ++i) {
         // object[i] == object[i]: a NaN id is no object (the plain path's "== id" never holds).
         candidate[i] = input.eligible(i) && object[i] == object[i] && present[i] - absent[i] >= options.poolThreshold;
+        any = any || candidate[i];
     }
+    if (!any) return flagged;  // no set, no pool
     const Components sets = connectedComponents(candidate, object, input.reference.width(), input.reference.height());
     flagPools(sets, input, options, present, absent, object, flagged);
     return flagged;

@@ -308,6 +308,39 @@ TEST(FastPaths, PoolMasksOfAllObjectsAtOnceAreThoseObjectByObject) {
     }
 }
 
+// The detectors return an empty result without labelling when their mask is empty or
+// no component is kept: exactly what regionsOf gives for those.
+TEST(FastPaths, RegionsOfNothingAreTheEmptyResult) {
+    Random random{31};
+    const Frame ref = randomFrame(17, 13, random, 3, false);
+    const Frame test = perturbed(ref, random, false);
+    const std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
+    const DetectorInput input = makeDetectorInput(ref, test, classes);
+    const DetectorOptions options;
+    const std::vector<std::uint8_t> empty(ref.pixelCount(), 0);
+    std::vector<std::uint8_t> some(ref.pixelCount(), 0);
+    for (std::size_t i = 0; i < some.size(); i += 3) some[i] = 1;
+    const Components components = connectedComponents(some, ref.width(), ref.height());
+    ASSERT_GT(components.count, 0);
+    const std::vector<std::uint8_t> noneKept(static_cast<std::size_t>(components.count), 0);
+    for (const DetectorResult& found : {regionsOf(empty, input, options),
+                                        regionsOf(empty, input, options, input.referenceDiffuse, input.testDiffuse),
+                                        regionsOf(components, noneKept, input, options, input.referenceSpecular,
+                                                  input.testSpecular)}) {
+        Result withRegions;
+        withRegions.artifacts = Artifacts{found, {}, {}, {}, {}};
+        Result withNothing;
+        withNothing.artifacts = Artifacts{};
+        EXPECT_EQ(report::toJson(withRegions).dump(), report::toJson(withNothing).dump());
+        EXPECT_TRUE(found.regions.empty());
+        EXPECT_EQ(found.pixels, 0u);
+        EXPECT_EQ(found.ignoredRegions, 0u);
+        EXPECT_EQ(found.ignoredPixels, 0u);
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(found.energyLost), std::bit_cast<std::uint64_t>(0.0));
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(found.energyAdded), std::bit_cast<std::uint64_t>(0.0));
+    }
+}
+
 // Per object, the grouped components are the components of that object's own mask.
 TEST(FastPaths, GroupedComponentsAreEachGroupsComponents) {
     Random random{17};
