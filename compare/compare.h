@@ -24,8 +24,10 @@ struct CompareOptions {
     // false: statistics and verdict only, no pixel classes or detectors even when the
     // frames carry the layers for them.
     bool explain = true;
-    // Threads the statistics may use (0: one per core on frames of 2^18 pixels or more).
-    // The Result does not depend on it (error_stats.h); the tests hold it to that.
+    // Threads the comparison may use (0: one per core on frames of 2^18 pixels or more):
+    // the statistics' blocks, or with explain the two frames' boundaries, then the
+    // detectors beside the statistics (compare.cpp). The Result does not depend on it
+    // (error_stats.h); the tests hold it to that.
     unsigned threads = 0;
     // Which regions to look for: shading artifacts (a renderer against a reference), or
     // what traced effects change (trace with effects against trace without).

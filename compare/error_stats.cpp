@@ -1,7 +1,8 @@
 // Two passes over the pixels: idiff's sums, counts and maximum plus a histogram of the
 // per-pixel error (pass 1), then the values of the one histogram bucket that holds the
 // 99th percentile (pass 2). Both passes use every core for a large frame, and give the
-// same bits on any number of threads (see measureLabelled).
+// same bits on any number of threads (see measureLabelled); on one thread, pass 1 is one
+// walk (sumAndTallyRun).
 #include "compare/error_stats.h"
 
 #include <algorithm>
@@ -591,7 +592,9 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
     const std::size_t slots = labels + (overall ? 1 : 0);  // the labels, then every pixel
 
     const bool relative = t.warnRelative != 0.0 || t.failRelative != 0.0;
-    std::vector<Sums> sums(slots, Sums(named.names.size()));
+    std::vector<Sums> sums;  // each made in place: a histogram is 71 KiB to copy
+    sums.reserve(slots);
+    for (std::size_t l = 0; l < slots; ++l) sums.emplace_back(named.names.size());
     std::vector<Tally> tally(slots);
     if (threads == 1 && !plain) {
         // One thread: one walk for both parts of pass 1.
@@ -642,7 +645,7 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
     // above 0), so when rank k lies there, as for identical frames, p99 is 0 without a
     // pass 2, which would otherwise collect every pixel of the frame.
     std::vector<RankHistogram::Position> where(slots);
-    std::vector<bool> collect(slots, false);
+    std::vector<std::uint8_t> collect(slots, 0);  // bytes, not bits: read once or twice per pixel in pass 2
     bool any = false;
     for (std::size_t l = 0; l < slots; ++l) {
         if (tally[l].pixels == 0) continue;
