@@ -3,8 +3,13 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "compare/channel_selection.h"
 #include "compare/faceting.h"
@@ -12,6 +17,7 @@
 #include "compare/light_pools.h"
 #include "compare/highlights.h"
 #include "compare/not_comparable.h"
+#include "compare/tasks.h"
 #include "image/aov.h"
 
 namespace shadecheck::compare {
@@ -25,35 +31,65 @@ bool hasLayer(const image::Frame& frame, const std::array<std::string_view, 3>& 
     return true;
 }
 
-ClassBreakdown measureClasses(const image::Frame& reference, const image::Frame& test,
-                              const ChannelPlanes& planes, const Thresholds& thresholds,
-                              const std::vector<PixelClass>& classes, unsigned threads,
-                              double specularRelativeError) {
-    std::array<ErrorStats, pixelClassCount> byClass = measureByClass(planes, thresholds, classes, threads);
-    ClassBreakdown b;
-    b.interior = byClass[static_cast<std::size_t>(PixelClass::interior)];
-    b.edge = byClass[static_cast<std::size_t>(PixelClass::edge)];
-    b.coverage = byClass[static_cast<std::size_t>(PixelClass::coverage)];
-    b.background = byClass[static_cast<std::size_t>(PixelClass::background)];
-    b.seam = byClass[static_cast<std::size_t>(PixelClass::seam)];
-    b.specularRelativeError = specularRelativeError;
-    const SpecularAllowance allowance(reference, specularRelativeError);
+// The statistics of an explained comparison over every pixel and each class (no
+// per-pixel memory), on the calling thread alone.
+void measureClasses(const ChannelPlanes& planes, const Thresholds& thresholds, const std::vector<PixelClass>& classes,
+                    Result& result) {
+    constexpr unsigned oneThread = 1;
+    OverallAndClasses measured = measureOverallAndByClass(planes, thresholds, classes, oneThread);
+    result.overall = std::move(measured.overall);
+    ClassBreakdown& b = *result.classes;
+    b.interior = std::move(measured.byClass[static_cast<std::size_t>(PixelClass::interior)]);
+    b.edge = std::move(measured.byClass[static_cast<std::size_t>(PixelClass::edge)]);
+    b.coverage = std::move(measured.byClass[static_cast<std::size_t>(PixelClass::coverage)]);
+    b.background = std::move(measured.byClass[static_cast<std::size_t>(PixelClass::background)]);
+    b.seam = std::move(measured.byClass[static_cast<std::size_t>(PixelClass::seam)]);
+}
+
+// The interior measured on each shading layer's R, G, B ("ambient", "diffuse",
+// "specular"), nullopt where a frame lacks the layer; each on the calling thread alone.
+constexpr std::array<std::pair<std::string_view, std::array<std::string_view, 3>>, 3> shadingTerms = {{
+    {"ambient", image::aov::ambient},
+    {"diffuse", image::aov::diffuse},
+    {"specular", image::aov::specular},
+}};
+
+std::optional<ErrorStats> measureTerm(const image::Frame& reference, const image::Frame& test,
+                                      const std::array<std::string_view, 3>& channels, const Thresholds& thresholds,
+                                      const std::vector<PixelClass>& classes) {
+    if (!hasLayer(reference, channels) || !hasLayer(test, channels)) return std::nullopt;
+    std::vector<std::string> names(channels.begin(), channels.end());
+    constexpr unsigned oneThread = 1;
+    return measureClass(planesOf(reference, test, names), thresholds, classes, PixelClass::interior, oneThread);
+}
+
+// What needs the pixels' neighbourhoods: the error beyond the slope, and the detectors.
+// On the calling thread alone, one after the other, so that the per-pixel memory at its
+// peak is one detector's (workingBytesPerPixel).
+void explainRegions(const image::Frame& reference, const image::Frame& test, const ChannelPlanes& planes,
+                    const CompareOptions& options, Result& result) {
+    const std::vector<PixelClass>& classes = result.pixelClasses;
+    ClassBreakdown& b = *result.classes;
+    b.specularRelativeError = options.specularRelativeError;
+    const SpecularAllowance allowance(reference, options.specularRelativeError);
     b.interiorExcess = largestExcess(planes, classes, PixelClass::interior, {}, allowance);
-    const std::vector<std::uint8_t> continuous = continuousSeams(reference, test, classes);
-    b.seamExcess =
-        continuous.empty() ? std::nullopt : largestExcess(planes, classes, PixelClass::seam, continuous, allowance);
-    const std::array<std::pair<std::string_view, std::array<std::string_view, 3>>, 3> terms = {{
-        {"ambient", image::aov::ambient},
-        {"diffuse", image::aov::diffuse},
-        {"specular", image::aov::specular},
-    }};
-    for (const auto& [name, channels] : terms) {
-        if (!hasLayer(reference, channels) || !hasLayer(test, channels)) continue;
-        std::vector<std::string> names(channels.begin(), channels.end());
-        ChannelPlanes termPlanes = planesOf(reference, test, names);
-        b.interiorTerms.emplace(name, measureClass(termPlanes, thresholds, classes, PixelClass::interior, threads));
+    {
+        const std::vector<std::uint8_t> continuous = continuousSeams(reference, test, classes);
+        b.seamExcess =
+            continuous.empty() ? std::nullopt : largestExcess(planes, classes, PixelClass::seam, continuous, allowance);
     }
-    return b;
+    if (!canDetect(reference, test)) return;
+    DetectorInput input = makeDetectorInput(reference, test, classes);
+    if (options.detect == DetectorSet::effects) {
+        result.effectChanges = EffectChanges{detectShadows(input, options.detectors),
+                                             detectReflections(input, options.detectors)};
+    } else {
+        result.artifacts = Artifacts{detectMissedHighlights(input, options.detectors),
+                                     detectSmearedHighlights(input, options.detectors),
+                                     detectFaceting(input, options.detectors),
+                                     detectMissedLightPools(input, options.detectors),
+                                     detectSmearedLightPools(input, options.detectors)};
+    }
 }
 
 }  // namespace
@@ -81,27 +117,30 @@ Result compare(const image::Frame& reference, const image::Frame& test,
     result.detectorOptions = options.detectors;
 
     ChannelPlanes planes = planesOf(reference, test, result.channels);
-    result.overall = measure(planes, options.thresholds, options.threads);
-
     if (options.explain && canClassify(reference, test)) {
         result.surfaces = options.surfaces.value_or(surfaceMatchOf(reference, test));
-        result.pixelClasses = classifyPixels(reference, test, *result.surfaces);
-        result.classes =
-            measureClasses(reference, test, planes, options.thresholds, result.pixelClasses, options.threads,
-                           options.specularRelativeError);
-        if (canDetect(reference, test)) {
-            DetectorInput input = makeDetectorInput(reference, test, result.pixelClasses);
-            if (options.detect == DetectorSet::effects) {
-                result.effectChanges = EffectChanges{detectShadows(input, options.detectors),
-                                                     detectReflections(input, options.detectors)};
-            } else {
-                result.artifacts = Artifacts{detectMissedHighlights(input, options.detectors),
-                                             detectSmearedHighlights(input, options.detectors),
-                                             detectFaceting(input, options.detectors),
-                                             detectMissedLightPools(input, options.detectors),
-                                             detectSmearedLightPools(input, options.detectors)};
+        const unsigned threads = threadsFor(reference.pixelCount(), options.threads);
+        result.pixelClasses = classifyPixels(reference, test, *result.surfaces, threads);
+        result.classes.emplace();
+        // Tasks that share nothing but the inputs, each deterministic on its own thread
+        // and writing only its own part of the Result: the neighbourhood work first (the
+        // longest; one task, so that the detectors' memory is never needed twice at
+        // once), then the statistics, which fill the other thread's time.
+        std::array<std::optional<ErrorStats>, shadingTerms.size()> terms;
+        runTasks(2 + terms.size(), threads, [&](std::size_t task) {
+            if (task == 0) explainRegions(reference, test, planes, options, result);
+            else if (task == 1) measureClasses(planes, options.thresholds, result.pixelClasses, result);
+            else {
+                const std::size_t term = task - 2;
+                terms[term] = measureTerm(reference, test, shadingTerms[term].second, options.thresholds,
+                                          result.pixelClasses);
             }
+        });
+        for (std::size_t term = 0; term < terms.size(); ++term) {
+            if (terms[term]) result.classes->interiorTerms.emplace(shadingTerms[term].first, std::move(*terms[term]));
         }
+    } else {
+        result.overall = measure(planes, options.thresholds, options.threads);
     }
 
     Decision decision = decide(result.overall, options.thresholds);

@@ -1,26 +1,22 @@
 // Two passes over the pixels: idiff's sums, counts and maximum plus a histogram of the
 // per-pixel error (pass 1), then the values of the one histogram bucket that holds the
 // 99th percentile (pass 2). Both passes use every core for a large frame, and give the
-// same bits on any number of threads (see measureLabelled).
+// same bits on any number of threads (see measureLabelled); on one thread, pass 1 is one
+// walk (sumAndTallyRun).
 #include "compare/error_stats.h"
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <exception>
-#include <functional>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
-#include <system_error>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
 #include "compare/rank_histogram.h"
+#include "compare/tasks.h"
 
 namespace shadecheck::compare {
 
@@ -31,47 +27,6 @@ constexpr std::size_t noPixel = static_cast<std::size_t>(-1);
 // The work is cut into blocks of a fixed number of pixels, never a number derived from
 // the thread count, so that what is merged, and in what order, is always the same.
 constexpr std::size_t blockPixels = std::size_t{1} << 16;
-// Below this many pixels everything runs on the calling thread: starting threads would
-// cost more than they save (a 4K frame has 8.3M pixels; our tests' frames a few dozen).
-constexpr std::size_t parallelPixels = std::size_t{1} << 18;
-
-// Runs task(0) .. task(tasks - 1), each exactly once, on up to `threads` threads (the
-// calling one included), taking tasks in increasing order as threads become free. If a
-// task throws (std::bad_alloc collecting pass 2's values), the remaining tasks are
-// skipped and the first exception is rethrown here, after every thread has stopped.
-void runTasks(std::size_t tasks, unsigned threads, const std::function<void(std::size_t)>& task) {
-    std::atomic<std::size_t> next{0};
-    std::mutex failing;
-    std::exception_ptr failure;
-    auto work = [&] {
-        for (std::size_t k = next++; k < tasks; k = next++) {
-            try {
-                task(k);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(failing);
-                if (!failure) failure = std::current_exception();
-                next = tasks;
-            }
-        }
-    };
-    const std::size_t helpers = std::min<std::size_t>(threads, tasks) - 1;
-    std::vector<std::jthread> pool;
-    for (std::size_t t = 0; t < helpers; ++t) {
-        try {
-            pool.emplace_back(work);
-        } catch (const std::system_error&) {
-            break;  // no more threads to be had: the running ones share the tasks
-        }
-    }
-    work();
-    for (std::jthread& thread : pool) thread.join();
-    if (failure) std::rethrow_exception(failure);
-}
-
-unsigned threadsFor(std::size_t pixels, unsigned asked) {
-    if (asked != 0) return asked;
-    return pixels < parallelPixels ? 1u : std::max(std::thread::hardware_concurrency(), 1u);
-}
 
 // The figures that do not depend on the order in which pixels are visited, once merged
 // in scan order: counts, the maximum (first in scan order among equals), the peak.
@@ -100,6 +55,23 @@ struct Tally {
             maxChannel = later.maxChannel;
         }
         peak = std::max(peak, later.peak);
+    }
+
+    // Adds `other`, a tally of pixels interleaved with this one's in scan order (another
+    // label's): the same as merging both in scan order, ties of the maximum going to the
+    // earlier pixel and the first non-finite pixel being the earlier one.
+    void combine(const Tally& other) {
+        pixels += other.pixels;
+        nonFinite += other.nonFinite;
+        firstNonFinite = std::min(firstNonFinite, other.firstNonFinite);  // noPixel is the largest
+        warn += other.warn;
+        fail += other.fail;
+        if (other.maxError > maxError || (other.maxError == maxError && other.maxPixel < maxPixel)) {
+            maxError = other.maxError;
+            maxPixel = other.maxPixel;
+            maxChannel = other.maxChannel;
+        }
+        peak = std::max(peak, other.peak);
     }
 };
 
@@ -226,20 +198,35 @@ std::optional<NonFiniteValue> nonFiniteAt(const ChannelPlanes& p, std::size_t i)
     return std::nullopt;
 }
 
+// The plain kernels of pass 1 (the reference the tests hold the fast ones below to):
+// each value tested for finiteness, each channel compared on its own.
+//
 // The order-dependent part of pass 1 over pixels [begin, end) of one label: sums of
 // d and d^2 started from zero in scan order, then added to the label's totals, and the
 // histogram. The sums live in local variables for the whole run, which the compiler
 // keeps in registers (the members it cannot: they might alias), and with the channel
-// count fixed the loops over channels unroll.
-template <std::size_t Fixed>
-void sumRun(Sums& sums, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
+// count fixed the loops over channels unroll. With `overall`, the same d also continue
+// the chains of every pixel's sums (a walk over all labels' runs in scan order), which
+// then equal those of a walk with one label.
+template <std::size_t Fixed, bool Overall>
+void sumRunPlain(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
     using Local = std::conditional_t<Fixed == 0, std::vector<double>, std::array<double, Fixed>>;
     const std::size_t channels = p.count();
     Local sum{};
     Local sumSquares{};
+    Local total{};
+    Local totalSquares{};
     if constexpr (Fixed == 0) {
         sum.assign(channels, 0.0);
         sumSquares.assign(channels, 0.0);
+        total.assign(channels, 0.0);
+        totalSquares.assign(channels, 0.0);
+    }
+    if constexpr (Overall) {
+        for (std::size_t c = 0; c < channels; ++c) {
+            total[c] = overall->sum[c];
+            totalSquares[c] = overall->sumSquares[c];
+        }
     }
     std::size_t zeros = 0;  // counted here, not in the histogram (RankHistogram::addZeros)
     for (std::size_t i = begin; i < end; ++i) {
@@ -249,6 +236,10 @@ void sumRun(Sums& sums, const Planes<Fixed>& p, std::size_t begin, std::size_t e
             double d = p.difference(c, i);
             sum[c] += d;
             sumSquares[c] += d * d;
+            if constexpr (Overall) {
+                total[c] += d;
+                totalSquares[c] += d * d;
+            }
             pixelError = std::max(pixelError, d);
         }
         if (pixelError == 0.0) ++zeros;
@@ -258,6 +249,10 @@ void sumRun(Sums& sums, const Planes<Fixed>& p, std::size_t begin, std::size_t e
     for (std::size_t c = 0; c < channels; ++c) {
         sums.sum[c] += sum[c];
         sums.sumSquares[c] += sumSquares[c];
+        if constexpr (Overall) {
+            overall->sum[c] = total[c];
+            overall->sumSquares[c] = totalSquares[c];
+        }
     }
 }
 
@@ -266,7 +261,7 @@ void sumRun(Sums& sums, const Planes<Fixed>& p, std::size_t begin, std::size_t e
 // without branches. The peak is kept per channel and in float (the largest |value| of
 // floats is a float), so that its maxima do not form one chain through every channel.
 template <std::size_t Fixed, bool Relative>
-void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin,
+void tallyRunPlain(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin,
               std::size_t end) {
     using Peaks = std::conditional_t<Fixed == 0, std::vector<float>, std::array<float, Fixed>>;
     const std::size_t channels = p.count();
@@ -311,6 +306,212 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
     for (std::size_t c = 0; c < channels; ++c) {
         tally.peak = std::max(tally.peak, static_cast<double>(peak[c]));
     }
+    tally.pixels += pixels;
+    tally.warn += warn;
+    tally.fail += fail;
+}
+
+// The fast kernels: the same figures from fewer operations per pixel. A pixel is
+// finite when d_0 + ... + d_C-1 is: each d = |t - r| is >= 0, or NaN, or +inf when a
+// value is not finite, and a sum of finite floats' differences stays far below double's
+// range, so one test replaces 2C. The maximum and the thresholds look at e = max d: e
+// exceeds a threshold when some d does, and the first channel where d = e is the one
+// the plain walk, moving on a strictly larger d only, ends on.
+template <std::size_t Fixed>
+using ChannelDoubles = std::conditional_t<Fixed == 0, std::vector<double>, std::array<double, Fixed>>;
+
+template <std::size_t Fixed>
+ChannelDoubles<Fixed> zeros(std::size_t channels) {
+    ChannelDoubles<Fixed> values{};
+    if constexpr (Fixed == 0) values.assign(channels, 0.0);
+    return values;
+}
+
+// d of every channel of pixel i into d; returns whether the pixel is finite.
+template <std::size_t Fixed>
+bool differences(const Planes<Fixed>& p, std::size_t i, ChannelDoubles<Fixed>& d) {
+    double total = 0.0;
+    for (std::size_t c = 0; c < p.count(); ++c) {
+        d[c] = p.difference(c, i);
+        total += d[c];
+    }
+    return std::isfinite(total);
+}
+
+template <std::size_t Fixed, bool Overall>
+void sumRun(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
+    const std::size_t channels = p.count();
+    ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> sum = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> sumSquares = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> total = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> totalSquares = zeros<Fixed>(channels);
+    if constexpr (Overall) {
+        for (std::size_t c = 0; c < channels; ++c) {
+            total[c] = overall->sum[c];
+            totalSquares[c] = overall->sumSquares[c];
+        }
+    }
+    std::size_t zeroErrors = 0;  // counted here, not in the histogram (RankHistogram::addZeros)
+    for (std::size_t i = begin; i < end; ++i) {
+        if (!differences(p, i, d)) continue;
+        double pixelError = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            sum[c] += d[c];
+            sumSquares[c] += d[c] * d[c];
+            if constexpr (Overall) {
+                total[c] += d[c];
+                totalSquares[c] += d[c] * d[c];
+            }
+            pixelError = std::max(pixelError, d[c]);
+        }
+        if (pixelError == 0.0) ++zeroErrors;
+        else sums.errors.add(pixelError);
+    }
+    sums.errors.addZeros(zeroErrors);
+    for (std::size_t c = 0; c < channels; ++c) {
+        sums.sum[c] += sum[c];
+        sums.sumSquares[c] += sumSquares[c];
+        if constexpr (Overall) {
+            overall->sum[c] = total[c];
+            overall->sumSquares[c] = totalSquares[c];
+        }
+    }
+}
+
+template <std::size_t Fixed, bool Relative>
+void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin, std::size_t end) {
+    using Peaks = std::conditional_t<Fixed == 0, std::vector<float>, std::array<float, Fixed>>;
+    const std::size_t channels = p.count();
+    ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
+    double maxError = tally.maxError;
+    std::size_t maxPixel = tally.maxPixel;
+    std::size_t maxChannel = tally.maxChannel;
+    Peaks peak{};
+    if constexpr (Fixed == 0) peak.assign(channels, 0.0f);
+    std::size_t pixels = 0, warn = 0, fail = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+        if (!differences(p, i, d)) {
+            if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
+            continue;
+        }
+        double e = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            e = std::max(e, d[c]);
+            peak[c] = std::max(peak[c], std::max(std::fabs(p.reference[c][i]), std::fabs(p.test[c][i])));
+        }
+        if (e > maxError) {
+            maxError = e;
+            maxPixel = i;
+            maxChannel = 0;
+            while (d[maxChannel] != e) ++maxChannel;
+        }
+        bool warns = false;
+        bool fails = false;
+        if constexpr (Relative) {
+            for (std::size_t c = 0; c < channels; ++c) {
+                const float r = p.reference[c][i];
+                const float v = p.test[c][i];
+                warns = warns || exceeds(d[c], r, v, t.warn, t.warnRelative);
+                fails = fails || exceeds(d[c], r, v, t.fail, t.failRelative);
+            }
+        } else {
+            warns = e > t.warn;
+            fails = e > t.fail;
+        }
+        ++pixels;
+        warn += warns;
+        fail += fails;
+    }
+    tally.maxError = maxError;
+    tally.maxPixel = maxPixel;
+    tally.maxChannel = maxChannel;
+    for (std::size_t c = 0; c < channels; ++c) {
+        tally.peak = std::max(tally.peak, static_cast<double>(peak[c]));
+    }
+    tally.pixels += pixels;
+    tally.warn += warn;
+    tally.fail += fail;
+}
+
+// sumRun and tallyRun in one walk, each pixel's d computed once: what one thread runs
+// (the tally of one walk in scan order is the merge of its blocks' tallies).
+template <std::size_t Fixed, bool Overall, bool Relative>
+void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>& p, const Thresholds& t,
+                    std::size_t begin, std::size_t end) {
+    using Peaks = std::conditional_t<Fixed == 0, std::vector<float>, std::array<float, Fixed>>;
+    const std::size_t channels = p.count();
+    ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> sum = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> sumSquares = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> total = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> totalSquares = zeros<Fixed>(channels);
+    if constexpr (Overall) {
+        for (std::size_t c = 0; c < channels; ++c) {
+            total[c] = overall->sum[c];
+            totalSquares[c] = overall->sumSquares[c];
+        }
+    }
+    double maxError = tally.maxError;
+    std::size_t maxPixel = tally.maxPixel;
+    std::size_t maxChannel = tally.maxChannel;
+    Peaks peak{};
+    if constexpr (Fixed == 0) peak.assign(channels, 0.0f);
+    std::size_t pixels = 0, warn = 0, fail = 0, zeroErrors = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+        if (!differences(p, i, d)) {
+            if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
+            continue;
+        }
+        double e = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            sum[c] += d[c];
+            sumSquares[c] += d[c] * d[c];
+            if constexpr (Overall) {
+                total[c] += d[c];
+                totalSquares[c] += d[c] * d[c];
+            }
+            e = std::max(e, d[c]);
+            peak[c] = std::max(peak[c], std::max(std::fabs(p.reference[c][i]), std::fabs(p.test[c][i])));
+        }
+        if (e == 0.0) ++zeroErrors;
+        else sums.errors.add(e);
+        if (e > maxError) {
+            maxError = e;
+            maxPixel = i;
+            maxChannel = 0;
+            while (d[maxChannel] != e) ++maxChannel;
+        }
+        bool warns = false;
+        bool fails = false;
+        if constexpr (Relative) {
+            for (std::size_t c = 0; c < channels; ++c) {
+                const float r = p.reference[c][i];
+                const float v = p.test[c][i];
+                warns = warns || exceeds(d[c], r, v, t.warn, t.warnRelative);
+                fails = fails || exceeds(d[c], r, v, t.fail, t.failRelative);
+            }
+        } else {
+            warns = e > t.warn;
+            fails = e > t.fail;
+        }
+        ++pixels;
+        warn += warns;
+        fail += fails;
+    }
+    sums.errors.addZeros(zeroErrors);
+    for (std::size_t c = 0; c < channels; ++c) {
+        sums.sum[c] += sum[c];
+        sums.sumSquares[c] += sumSquares[c];
+        if constexpr (Overall) {
+            overall->sum[c] = total[c];
+            overall->sumSquares[c] = totalSquares[c];
+        }
+        tally.peak = std::max(tally.peak, static_cast<double>(peak[c]));
+    }
+    tally.maxError = maxError;
+    tally.maxPixel = maxPixel;
+    tally.maxChannel = maxChannel;
     tally.pixels += pixels;
     tally.warn += warn;
     tally.fail += fail;
@@ -368,7 +569,9 @@ ErrorStats finish(const Tally& tally, const Sums& sums, const ChannelPlanes& p) 
     return s;
 }
 
-// Statistics of the pixels grouped by labelOf(i) in [0, labels).
+// Statistics of the pixels grouped by labelOf(i) in [0, labels), and with `overall`
+// (where no pixel is unmeasured) of every pixel as well, in the same passes: entry
+// `labels` of the result, the figures measure() gives, bit for bit.
 //
 // Why the result is the same on any number of threads: pass 1 is split by the kind of
 // figure. The sums are floating-point additions, whose result depends on their order,
@@ -379,21 +582,39 @@ ErrorStats finish(const Tally& tally, const Sums& sums, const ChannelPlanes& p) 
 // computed what. Pass 2 collects each block's bucket values separately and joins them
 // in block order; the selected rank does not depend on that order anyway.
 template <std::size_t Fixed, typename LabelOf>
-std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresholds& t,
-                                        std::size_t labels, LabelOf labelOf, unsigned askedThreads) {
+std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresholds& t, std::size_t labels,
+                                        LabelOf labelOf, unsigned askedThreads, bool overall, bool plain) {
     const Planes<Fixed> p(named);
     const std::size_t n = static_cast<std::size_t>(named.width) * named.height;
     const std::size_t blocks = (n + blockPixels - 1) / blockPixels;
     const unsigned threads = threadsFor(n, askedThreads);
     auto blockBegin = [n](std::size_t b) { return std::min(n, b * blockPixels); };
+    const std::size_t slots = labels + (overall ? 1 : 0);  // the labels, then every pixel
 
     const bool relative = t.warnRelative != 0.0 || t.failRelative != 0.0;
-    std::vector<Sums> sums(labels, Sums(named.names.size()));
-    std::vector<Tally> blockTallies(blocks * labels);  // [block * labels + label]
-    runTasks(1 + blocks, threads, [&](std::size_t task) {
+    std::vector<Sums> sums;  // each made in place: a histogram is 71 KiB to copy
+    sums.reserve(slots);
+    for (std::size_t l = 0; l < slots; ++l) sums.emplace_back(named.names.size());
+    std::vector<Tally> tally(slots);
+    if (threads == 1 && !plain) {
+        // One thread: one walk for both parts of pass 1.
+        forEachRun(0, n, labelOf, [&](std::size_t label, std::size_t begin, std::size_t end) {
+            Sums* every = overall ? &sums[labels] : nullptr;
+            if (overall && relative) sumAndTallyRun<Fixed, true, true>(sums[label], every, tally[label], p, t, begin, end);
+            else if (overall) sumAndTallyRun<Fixed, true, false>(sums[label], every, tally[label], p, t, begin, end);
+            else if (relative) sumAndTallyRun<Fixed, false, true>(sums[label], every, tally[label], p, t, begin, end);
+            else sumAndTallyRun<Fixed, false, false>(sums[label], every, tally[label], p, t, begin, end);
+        });
+    }
+    const std::size_t tallyBlocks = threads == 1 && !plain ? 0 : blocks;
+    std::vector<Tally> blockTallies(tallyBlocks * labels);  // [block * labels + label]
+    if (tallyBlocks > 0) runTasks(1 + blocks, threads, [&](std::size_t task) {
         if (task == 0) {
             forEachRun(0, n, labelOf, [&](std::size_t label, std::size_t begin, std::size_t end) {
-                sumRun(sums[label], p, begin, end);
+                if (plain && overall) sumRunPlain<Fixed, true>(sums[label], &sums[labels], p, begin, end);
+                else if (plain) sumRunPlain<Fixed, false>(sums[label], nullptr, p, begin, end);
+                else if (overall) sumRun<Fixed, true>(sums[label], &sums[labels], p, begin, end);
+                else sumRun<Fixed, false>(sums[label], nullptr, p, begin, end);
             });
             return;
         }
@@ -401,33 +622,41 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
         Tally* tallies = &blockTallies[b * labels];
         forEachRun(blockBegin(b), blockBegin(b + 1), labelOf,
                    [&](std::size_t label, std::size_t begin, std::size_t end) {
-                       if (relative) tallyRun<Fixed, true>(tallies[label], p, t, begin, end);
+                       if (plain && relative) tallyRunPlain<Fixed, true>(tallies[label], p, t, begin, end);
+                       else if (plain) tallyRunPlain<Fixed, false>(tallies[label], p, t, begin, end);
+                       else if (relative) tallyRun<Fixed, true>(tallies[label], p, t, begin, end);
                        else tallyRun<Fixed, false>(tallies[label], p, t, begin, end);
                    });
     });
-    std::vector<Tally> tally(labels);
-    for (std::size_t b = 0; b < blocks; ++b) {
+    for (std::size_t b = 0; b < tallyBlocks; ++b) {
         for (std::size_t l = 0; l < labels; ++l) tally[l].merge(blockTallies[b * labels + l]);
+    }
+    if (overall) {
+        // Counts are integers: every pixel's histogram is the labels' histograms added.
+        for (std::size_t l = 0; l < labels; ++l) {
+            tally[labels].combine(tally[l]);
+            sums[labels].errors.addCounts(sums[l].errors);
+        }
     }
 
     // p99 by nearest rank, k = ceil(0.99 N) = (99 N + 99) / 100 in integers: pass 2
-    // collects the values of each label's bucket holding rank k. Bucket 0 holds only
+    // collects the values of each slot's bucket holding rank k. Bucket 0 holds only
     // e = 0 (a nonzero difference of two floats is at least 2^-149, whose bucket is far
     // above 0), so when rank k lies there, as for identical frames, p99 is 0 without a
     // pass 2, which would otherwise collect every pixel of the frame.
-    std::vector<RankHistogram::Position> where(labels);
-    std::vector<bool> collect(labels, false);
+    std::vector<RankHistogram::Position> where(slots);
+    std::vector<std::uint8_t> collect(slots, 0);  // bytes, not bits: read once or twice per pixel in pass 2
     bool any = false;
-    for (std::size_t l = 0; l < labels; ++l) {
+    for (std::size_t l = 0; l < slots; ++l) {
         if (tally[l].pixels == 0) continue;
         where[l] = sums[l].errors.locate((99 * tally[l].pixels + 99) / 100);
         collect[l] = where[l].bucket != RankHistogram::bucketOf(0.0);
         any = any || collect[l];
     }
-    std::vector<std::vector<double>> blockValues(any ? blocks * labels : 0);
+    std::vector<std::vector<double>> blockValues(any ? blocks * slots : 0);
     if (any) {
-        std::vector<FloatRange> candidates(labels);
-        for (std::size_t l = 0; l < labels; ++l) {
+        std::vector<FloatRange> candidates(slots);
+        for (std::size_t l = 0; l < slots; ++l) {
             if (collect[l]) candidates[l] = FloatRange::around(where[l].bucket);
         }
         runTasks(blocks, threads, [&](std::size_t b) {
@@ -435,23 +664,31 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
             // test, only for the pixels whose float error says they may be in the bucket.
             constexpr std::size_t tile = 256;
             std::array<float, tile> errorF;
-            for (std::size_t t0 = blockBegin(b); t0 < blockBegin(b + 1); t0 += tile) {
-                const std::size_t count = std::min(tile, blockBegin(b + 1) - t0);
-                p.pixelErrorsAsFloat(t0, count, errorF.data());
-                for (std::size_t j = 0; j < count; ++j) {
-                    const std::size_t i = t0 + j;
-                    const std::size_t l = labelOf(i);
-                    if (l == unmeasured || !collect[l] || !candidates[l].holds(errorF[j]) || !p.finite(i)) continue;
-                    double e = p.pixelError(i);
-                    if (RankHistogram::bucketOf(e) == where[l].bucket) {
-                        blockValues[b * labels + l].push_back(e);
+            auto offer = [&](std::size_t slot, std::size_t i, float eF, std::optional<double>& e) {
+                if (!collect[slot] || !candidates[slot].holds(eF)) return;
+                if (!e) {
+                    if (!p.finite(i)) return;
+                    e = p.pixelError(i);
+                }
+                if (RankHistogram::bucketOf(*e) == where[slot].bucket) blockValues[b * slots + slot].push_back(*e);
+            };
+            // Run by run, so that the pixels no slot measures are not looked at.
+            forEachRun(blockBegin(b), blockBegin(b + 1), labelOf, [&](std::size_t l, std::size_t begin, std::size_t end) {
+                if (!collect[l] && !(overall && collect[labels])) return;
+                for (std::size_t t0 = begin; t0 < end; t0 += tile) {
+                    const std::size_t count = std::min(tile, end - t0);
+                    p.pixelErrorsAsFloat(t0, count, errorF.data());
+                    for (std::size_t j = 0; j < count; ++j) {
+                        std::optional<double> e;  // computed once, for the first slot that may want it
+                        offer(l, t0 + j, errorF[j], e);
+                        if (overall) offer(labels, t0 + j, errorF[j], e);
                     }
                 }
-            }
+            });
         });
     }
     std::vector<ErrorStats> stats;
-    for (std::size_t l = 0; l < labels; ++l) {
+    for (std::size_t l = 0; l < slots; ++l) {
         stats.push_back(finish(tally[l], sums[l], named));
         if (tally[l].pixels == 0) continue;
         if (!collect[l]) {
@@ -460,7 +697,7 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
         }
         std::vector<double> bucket;
         for (std::size_t b = 0; b < blocks; ++b) {
-            const std::vector<double>& values = blockValues[b * labels + l];
+            const std::vector<double>& values = blockValues[b * slots + l];
             bucket.insert(bucket.end(), values.begin(), values.end());
         }
         stats.back().p99 = selectRank(bucket, where[l].rankInBucket);
@@ -470,14 +707,14 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
 
 // measureLabelled with the channel count fixed at compile time for 1 to 4 channels.
 template <typename LabelOf>
-std::vector<ErrorStats> measureAny(const ChannelPlanes& named, const Thresholds& t,
-                                   std::size_t labels, LabelOf labelOf, unsigned threads) {
+std::vector<ErrorStats> measureAny(const ChannelPlanes& named, const Thresholds& t, std::size_t labels,
+                                   LabelOf labelOf, unsigned threads, bool overall = false, bool plain = false) {
     switch (named.names.size()) {
-    case 1: return measureLabelled<1>(named, t, labels, labelOf, threads);
-    case 2: return measureLabelled<2>(named, t, labels, labelOf, threads);
-    case 3: return measureLabelled<3>(named, t, labels, labelOf, threads);
-    case 4: return measureLabelled<4>(named, t, labels, labelOf, threads);
-    default: return measureLabelled<0>(named, t, labels, labelOf, threads);
+    case 1: return measureLabelled<1>(named, t, labels, labelOf, threads, overall, plain);
+    case 2: return measureLabelled<2>(named, t, labels, labelOf, threads, overall, plain);
+    case 3: return measureLabelled<3>(named, t, labels, labelOf, threads, overall, plain);
+    case 4: return measureLabelled<4>(named, t, labels, labelOf, threads, overall, plain);
+    default: return measureLabelled<0>(named, t, labels, labelOf, threads, overall, plain);
     }
 }
 
@@ -535,6 +772,41 @@ std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& plan
                         [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); }, threads);
     std::array<ErrorStats, pixelClassCount> result;
     std::move(stats.begin(), stats.end(), result.begin());
+    return result;
+}
+
+ErrorStats measurePlain(const ChannelPlanes& planes, const Thresholds& thresholds, unsigned threads) {
+    constexpr bool overall = false, plain = true;
+    return measureAny(planes, thresholds, 1, [](std::size_t) { return std::size_t{0}; }, threads, overall, plain)[0];
+}
+
+std::array<ErrorStats, pixelClassCount> measureByClassPlain(const ChannelPlanes& planes, const Thresholds& thresholds,
+                                                            std::span<const PixelClass> classes, unsigned threads) {
+    std::size_t n = static_cast<std::size_t>(planes.width) * planes.height;
+    if (classes.size() != n) {
+        throw std::invalid_argument("measureByClassPlain: one class per pixel expected");
+    }
+    constexpr bool overall = false, plain = true;
+    std::vector<ErrorStats> stats = measureAny(
+        planes, thresholds, pixelClassCount, [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); },
+        threads, overall, plain);
+    std::array<ErrorStats, pixelClassCount> result;
+    std::move(stats.begin(), stats.end(), result.begin());
+    return result;
+}
+
+OverallAndClasses measureOverallAndByClass(const ChannelPlanes& planes, const Thresholds& thresholds,
+                                           std::span<const PixelClass> classes, unsigned threads) {
+    std::size_t n = static_cast<std::size_t>(planes.width) * planes.height;
+    if (classes.size() != n) {
+        throw std::invalid_argument("measureOverallAndByClass: one class per pixel expected");
+    }
+    std::vector<ErrorStats> stats = measureAny(
+        planes, thresholds, pixelClassCount, [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); },
+        threads, true);
+    OverallAndClasses result;
+    std::move(stats.begin(), stats.begin() + pixelClassCount, result.byClass.begin());
+    result.overall = std::move(stats.back());
     return result;
 }
 
