@@ -53,9 +53,10 @@ MemoryEstimate processAlone(std::string command) {
 std::string frames(int count) { return std::to_string(count) + (count == 1 ? " render frame" : " render frames"); }
 
 // One case of verify at its peak, per pixel: trace exact, trace M and raster M with the
-// GL render targets, and the larger of a comparison's working memory and a drawing's
-// (drawings run once the comparisons are done); every comparison of the scene keeps its
-// class bytes until the scene is done. Before the modes, the effects comparison holds
+// GL render targets, and the larger of two comparisons' working memory (a case's two run
+// at once) and a drawing's (drawings run once the comparisons are done); every
+// comparison of the scene keeps its class bytes until the scene is done. Before the
+// modes, the effects comparison holds
 // two frames and a comparison: never more. The page keeps the frame with every effect
 // (trace exact with effects left out of the others) through the scene, to show it.
 void addVerifyCase(MemoryEstimate& estimate, std::size_t comparisons, const DrawnOutputs& drawn, bool effectsLeftOut) {
@@ -67,8 +68,8 @@ void addVerifyCase(MemoryEstimate& estimate, std::size_t comparisons, const Draw
     if (drawn.heatmap) drawing = std::max(drawing, report::heatmapBytesPerPixel);
     if (drawn.diff) drawing = std::max(drawing, report::diffBytesPerPixel(image::aov::color.size()));
     if (drawn.page) drawing = std::max(drawing, report::HtmlReport::encodingBytesPerPixel);
-    const std::size_t working = std::max(compare::workingBytesPerPixel(true), drawing);
-    estimate.perPixel.emplace_back(drawing > compare::workingBytesPerPixel(true) ? "drawing" : "comparison", working);
+    const std::size_t comparing = 2 * compare::workingBytesPerPixel(true);
+    estimate.perPixel.emplace_back(drawing > comparing ? "drawing" : "two comparisons", std::max(comparing, drawing));
     estimate.perPixel.emplace_back("pixel classes", comparisons * compare::resultBytesPerPixel);
 }
 
