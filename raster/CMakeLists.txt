@@ -58,10 +58,10 @@ endif()
 target_compile_definitions(raster PRIVATE SHADECHECK_OSMESA_LIBRARY="${CMAKE_MATCH_1}")
 target_include_directories(raster PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(raster PUBLIC scenes image PRIVATE shading ${CMAKE_DL_LIBS})
-if(SHADECHECK_SANITIZE)
-  # Sanitizer builds link it as well, so that it is loaded before any thread starts (dlopen
-  # then returns it): with it loaded later, beside the tracer's threads, LeakSanitizer's
-  # exit scan crashed ("Tracer caught signal 11") in 3 of 108 verify processes of a loaded
-  # run; linked, as before, it never did.
+if(SHADECHECK_SANITIZE OR SHADECHECK_FUZZ)
+  # Builds with AddressSanitizer (the sanitizer suite, the fuzzers) link it as well, so
+  # that it is loaded before any thread starts (dlopen then returns it): loaded later,
+  # beside the tracer's threads, LeakSanitizer's exit scan crashed ("Tracer caught signal
+  # 11") in 4 of the ~1400 processes of a loaded sanitizer run; linked, it never did.
   target_link_libraries(raster PRIVATE "-Wl,--push-state,--no-as-needed" PkgConfig::OSMESA "-Wl,--pop-state")
 endif()
