@@ -3,9 +3,9 @@
 #pragma once
 
 // Why loaded, not linked: libOSMesa brings LLVM, whose loading costs a process about
-// 60 ms (PLATFORM_FACTS, "More measured facts"); linked, every command paid it, even
-// `info`, `compare` and a trace-only render, and verify could not do it beside its
-// traces. The prototypes are declared only for decltype below: nothing links a gl*
+// 60 ms here (an empty program linked with -lOSMesa starts in 62 ms of CPU, 1.3 ms
+// without it); linked, every command paid it, even `info`, `compare` and a trace-only
+// render, and verify could not do it beside its traces. The prototypes are declared only for decltype below: nothing links a gl*
 // symbol, so a call to an entry point missing from the list fails the link. The library
 // is loaded alone (RTLD_LOCAL; the system libGL, whose entry points would shadow
 // OSMesa's, is never loaded).
