@@ -379,27 +379,24 @@ void sumRun(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin
     }
 }
 
+// What a walk adds to a Tally, kept in locals while it runs (tallyRun, sumAndTallyRun):
+// the largest difference and where it is, each channel's peak value, the counts over
+// the thresholds.
 template <std::size_t Fixed, bool Relative>
-void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin, std::size_t end) {
+struct RunTally {
     using Peaks = std::conditional_t<Fixed == 0, std::vector<float>, std::array<float, Fixed>>;
-    const std::size_t channels = p.count();
-    ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
-    double maxError = tally.maxError;
-    std::size_t maxPixel = tally.maxPixel;
-    std::size_t maxChannel = tally.maxChannel;
-    Peaks peak{};
-    if constexpr (Fixed == 0) peak.assign(channels, 0.0f);
-    std::size_t pixels = 0, warn = 0, fail = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-        if (!differences(p, i, d)) {
-            if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
-            continue;
-        }
-        double e = 0.0;
-        for (std::size_t c = 0; c < channels; ++c) {
-            e = std::max(e, d[c]);
-            peak[c] = std::max(peak[c], std::max(std::fabs(p.reference[c][i]), std::fabs(p.test[c][i])));
-        }
+
+    RunTally(const Tally& tally, std::size_t channels)
+        : maxError(tally.maxError), maxPixel(tally.maxPixel), maxChannel(tally.maxChannel) {
+        if constexpr (Fixed == 0) peak.assign(channels, 0.0f);
+    }
+
+    void peakOf(const Planes<Fixed>& p, std::size_t c, std::size_t i) {
+        peak[c] = std::max(peak[c], std::max(std::fabs(p.reference[c][i]), std::fabs(p.test[c][i])));
+    }
+
+    // Pixel i, finite, whose channels differ by d, the largest by e.
+    void judge(const Planes<Fixed>& p, const Thresholds& t, const ChannelDoubles<Fixed>& d, double e, std::size_t i) {
         if (e > maxError) {
             maxError = e;
             maxPixel = i;
@@ -409,7 +406,7 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
         bool warns = false;
         bool fails = false;
         if constexpr (Relative) {
-            for (std::size_t c = 0; c < channels; ++c) {
+            for (std::size_t c = 0; c < p.count(); ++c) {
                 const float r = p.reference[c][i];
                 const float v = p.test[c][i];
                 warns = warns || exceeds(d[c], r, v, t.warn, t.warnRelative);
@@ -423,15 +420,42 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
         warn += warns;
         fail += fails;
     }
-    tally.maxError = maxError;
-    tally.maxPixel = maxPixel;
-    tally.maxChannel = maxChannel;
-    for (std::size_t c = 0; c < channels; ++c) {
-        tally.peak = std::max(tally.peak, static_cast<double>(peak[c]));
+
+    void addTo(Tally& tally) const {
+        tally.maxError = maxError;
+        tally.maxPixel = maxPixel;
+        tally.maxChannel = maxChannel;
+        for (const float channelPeak : peak) tally.peak = std::max(tally.peak, static_cast<double>(channelPeak));
+        tally.pixels += pixels;
+        tally.warn += warn;
+        tally.fail += fail;
     }
-    tally.pixels += pixels;
-    tally.warn += warn;
-    tally.fail += fail;
+
+    double maxError;
+    std::size_t maxPixel;
+    std::size_t maxChannel;
+    Peaks peak{};
+    std::size_t pixels = 0, warn = 0, fail = 0;
+};
+
+template <std::size_t Fixed, bool Relative>
+void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin, std::size_t end) {
+    const std::size_t channels = p.count();
+    ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
+    RunTally<Fixed, Relative> run(tally, channels);
+    for (std::size_t i = begin; i < end; ++i) {
+        if (!differences(p, i, d)) {
+            if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
+            continue;
+        }
+        double e = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            e = std::max(e, d[c]);
+            run.peakOf(p, c, i);
+        }
+        run.judge(p, t, d, e, i);
+    }
+    run.addTo(tally);
 }
 
 // sumRun and tallyRun in one walk, each pixel's d computed once: what one thread runs
@@ -439,7 +463,6 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
 template <std::size_t Fixed, bool Overall, bool Relative>
 void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>& p, const Thresholds& t,
                     std::size_t begin, std::size_t end) {
-    using Peaks = std::conditional_t<Fixed == 0, std::vector<float>, std::array<float, Fixed>>;
     const std::size_t channels = p.count();
     ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
     ChannelDoubles<Fixed> sum = zeros<Fixed>(channels);
@@ -452,12 +475,8 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
             totalSquares[c] = overall->sumSquares[c];
         }
     }
-    double maxError = tally.maxError;
-    std::size_t maxPixel = tally.maxPixel;
-    std::size_t maxChannel = tally.maxChannel;
-    Peaks peak{};
-    if constexpr (Fixed == 0) peak.assign(channels, 0.0f);
-    std::size_t pixels = 0, warn = 0, fail = 0, zeroErrors = 0;
+    RunTally<Fixed, Relative> run(tally, channels);
+    std::size_t zeroErrors = 0;
     for (std::size_t i = begin; i < end; ++i) {
         if (!differences(p, i, d)) {
             if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
@@ -472,32 +491,11 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
                 totalSquares[c] += d[c] * d[c];
             }
             e = std::max(e, d[c]);
-            peak[c] = std::max(peak[c], std::max(std::fabs(p.reference[c][i]), std::fabs(p.test[c][i])));
+            run.peakOf(p, c, i);
         }
         if (e == 0.0) ++zeroErrors;
         else sums.errors.add(e);
-        if (e > maxError) {
-            maxError = e;
-            maxPixel = i;
-            maxChannel = 0;
-            while (d[maxChannel] != e) ++maxChannel;
-        }
-        bool warns = false;
-        bool fails = false;
-        if constexpr (Relative) {
-            for (std::size_t c = 0; c < channels; ++c) {
-                const float r = p.reference[c][i];
-                const float v = p.test[c][i];
-                warns = warns || exceeds(d[c], r, v, t.warn, t.warnRelative);
-                fails = fails || exceeds(d[c], r, v, t.fail, t.failRelative);
-            }
-        } else {
-            warns = e > t.warn;
-            fails = e > t.fail;
-        }
-        ++pixels;
-        warn += warns;
-        fail += fails;
+        run.judge(p, t, d, e, i);
     }
     sums.errors.addZeros(zeroErrors);
     for (std::size_t c = 0; c < channels; ++c) {
@@ -507,14 +505,8 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
             overall->sum[c] = total[c];
             overall->sumSquares[c] = totalSquares[c];
         }
-        tally.peak = std::max(tally.peak, static_cast<double>(peak[c]));
     }
-    tally.maxError = maxError;
-    tally.maxPixel = maxPixel;
-    tally.maxChannel = maxChannel;
-    tally.pixels += pixels;
-    tally.warn += warn;
-    tally.fail += fail;
+    run.addTo(tally);
 }
 
 // The label of pixels no statistic covers (measureClass's other classes).
