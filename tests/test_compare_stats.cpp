@@ -30,6 +30,7 @@
 #include "image/image_error.h"
 #include "report/json_report.h"
 #include "report/text_report.h"
+#include "support/same_stats.h"
 
 namespace shadecheck::compare {
 namespace {
@@ -37,6 +38,7 @@ namespace {
 using namespace shadecheck::report;  // the writers of the results under test
 
 using image::Frame;
+using test_support::expectSameStats;
 using Names = std::vector<std::string>;
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr float nan = std::numeric_limits<float>::quiet_NaN();
@@ -727,32 +729,6 @@ TEST(CompareReadPair, ReadsBothAndReportsTheReferencesErrorFirst) {
     EXPECT_EQ(errorOf(missing, alsoMissing), missing.string());  // both bad: the reference's
     std::filesystem::remove(a);
     std::filesystem::remove(b);
-}
-
-// Every figure of two ErrorStats, bit for bit.
-void expectSameStats(const ErrorStats& a, const ErrorStats& b, const std::string& where) {
-    auto same = [](const std::optional<double>& x, const std::optional<double>& y) {
-        return x.has_value() == y.has_value() && (!x || std::bit_cast<std::uint64_t>(*x) == std::bit_cast<std::uint64_t>(*y));
-    };
-    EXPECT_EQ(a.pixels, b.pixels) << where;
-    EXPECT_EQ(a.nonFinitePixels, b.nonFinitePixels) << where;
-    EXPECT_TRUE(same(a.mean, b.mean) && same(a.rms, b.rms) && same(a.psnr, b.psnr) && same(a.peak, b.peak) &&
-                same(a.p99, b.p99) && same(a.warnPercent, b.warnPercent) && same(a.failPercent, b.failPercent))
-        << where << ": " << a << " against " << b;
-    EXPECT_EQ(a.warnPixels, b.warnPixels) << where;
-    EXPECT_EQ(a.failPixels, b.failPixels) << where;
-    ASSERT_EQ(a.max.has_value(), b.max.has_value()) << where;
-    if (a.max) {
-        EXPECT_EQ(std::bit_cast<std::uint64_t>(a.max->error), std::bit_cast<std::uint64_t>(b.max->error)) << where;
-        EXPECT_EQ(a.max->x, b.max->x) << where;
-        EXPECT_EQ(a.max->y, b.max->y) << where;
-        EXPECT_EQ(a.max->channel, b.max->channel) << where;
-    }
-    ASSERT_EQ(a.firstNonFinite.has_value(), b.firstNonFinite.has_value()) << where;
-    if (a.firstNonFinite) {
-        EXPECT_EQ(a.firstNonFinite->x, b.firstNonFinite->x) << where;
-        EXPECT_EQ(a.firstNonFinite->y, b.firstNonFinite->y) << where;
-    }
 }
 
 // measureClass measures one class alone: every figure must be that class's figure of
