@@ -171,6 +171,13 @@ try {
   socket.close();
   browser.kill();
   await new Promise((resolve) => browser.on('exit', resolve));
-  rmSync(profile, { recursive: true, force: true });
+  // Chromium's helper processes may still be writing into the profile a moment after the
+  // browser itself exits (seen on a loaded machine: ENOTEMPTY): retry, and a profile left
+  // in the temporary folder is said, not counted as a failed check.
+  try {
+    rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
+  } catch (error) {
+    console.error('note: could not remove the browser profile ' + profile + ': ' + error.message);
+  }
 }
 process.exit(failures.length ? 1 : 0);
