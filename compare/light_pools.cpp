@@ -65,19 +65,13 @@ void flagPools(const Components& sets, const DetectorInput& input, const Detecto
     }
 }
 
-// Regions from a pool mask, energies in the frames' own roles: lost is the reference's
-// surplus, added the test's.
-DetectorResult poolRegions(const PixelBuffer<std::uint8_t>& flagged, const DetectorInput& input,
-                           const DetectorOptions& options) {
-    return regionsOf(flagged, input, options, input.referenceDiffuse, input.testDiffuse);
-}
-
 DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& options,
                            const Luminance& present, const Luminance& absent) {
     if (present.empty() || absent.empty()) return {};
     const PixelBuffer<std::uint8_t> flagged = poolMask(input, options, present, absent);
     if (std::find(flagged.begin(), flagged.end(), 1) == flagged.end()) return {};  // what regionsOf finds in an empty mask
-    return poolRegions(flagged, input, options);
+    // Energies in the frames' own roles: lost is the reference's surplus, added the test's.
+    return regionsOf(flagged, input, options, input.referenceDiffuse, input.testDiffuse);
 }
 
 // Regions of a color difference, energies of the color luminance.

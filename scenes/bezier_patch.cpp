@@ -19,17 +19,27 @@ std::array<double, 3> quadraticBasis(double t) {
     return {s * s, 2.0 * t * s, t * t};
 }
 
+// Each row of the net as a cubic Bezier curve in u, at u: the points the column in v
+// interpolates.
+std::array<glm::dvec3, 4> rowPoints(const ControlNet& net, double u) {
+    const auto bu = cubicBasis(u);
+    std::array<glm::dvec3, 4> rowPoint{};
+    for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) rowPoint[r] += bu[c] * net[4 * r + c];
+    }
+    return rowPoint;
+}
+
 }  // namespace
 
 PatchSample evaluatePatch(const ControlNet& net, double u, double v) {
     // Each row is a cubic Bezier curve in u. The derivative of a cubic Bezier curve is
     // 3 times the quadratic Bezier curve of its control points' differences, which is
     // exactly zero on a row collapsed to one point.
-    const auto bu = cubicBasis(u);
+    const std::array<glm::dvec3, 4> rowPoint = rowPoints(net, u);
     const auto du = quadraticBasis(u);
-    std::array<glm::dvec3, 4> rowPoint{}, rowTangent{};
+    std::array<glm::dvec3, 4> rowTangent{};
     for (int r = 0; r < 4; ++r) {
-        for (int c = 0; c < 4; ++c) rowPoint[r] += bu[c] * net[4 * r + c];
         for (int c = 0; c < 3; ++c) rowTangent[r] += 3.0 * du[c] * (net[4 * r + c + 1] - net[4 * r + c]);
     }
     const auto bv = cubicBasis(v);
@@ -48,11 +58,7 @@ PatchSample evaluatePatch(const ControlNet& net, double u, double v) {
 
 glm::dvec3 evaluatePatchPoint(const ControlNet& net, double u, double v) {
     // evaluatePatch without the derivatives: keep the two in step.
-    const auto bu = cubicBasis(u);
-    std::array<glm::dvec3, 4> rowPoint{};
-    for (int r = 0; r < 4; ++r) {
-        for (int c = 0; c < 4; ++c) rowPoint[r] += bu[c] * net[4 * r + c];
-    }
+    const std::array<glm::dvec3, 4> rowPoint = rowPoints(net, u);
     const auto bv = cubicBasis(v);
     glm::dvec3 position{0.0};
     for (int r = 0; r < 4; ++r) position += bv[r] * rowPoint[r];
