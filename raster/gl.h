@@ -70,6 +70,7 @@
 #define glReadBuffer SHADECHECK_GL_CALL(glReadBuffer)
 #define glReadPixels SHADECHECK_GL_CALL(glReadPixels)
 #define glRenderbufferStorage SHADECHECK_GL_CALL(glRenderbufferStorage)
+#define glScissor SHADECHECK_GL_CALL(glScissor)
 #define glShaderSource SHADECHECK_GL_CALL(glShaderSource)
 #define glTexImage2D SHADECHECK_GL_CALL(glTexImage2D)
 #define glTexParameteri SHADECHECK_GL_CALL(glTexParameteri)

@@ -33,7 +33,7 @@
     X(glGetProgramiv) X(glGetShaderInfoLog) X(glGetShaderiv) X(glGetString)                  \
     X(glGetUniformBlockIndex) X(glGetUniformIndices) X(glGetUniformLocation)                 \
     X(glLinkProgram) X(glPixelStorei) X(glProvokingVertex) X(glReadBuffer) X(glReadPixels)   \
-    X(glRenderbufferStorage) X(glShaderSource) X(glTexImage2D) X(glTexParameteri)            \
+    X(glRenderbufferStorage) X(glScissor) X(glShaderSource) X(glTexImage2D) X(glTexParameteri)            \
     X(glUniform1f) X(glUniform1i) X(glUniform3fv) X(glUniform4fv) X(glUniformBlockBinding)  \
     X(glUniformMatrix3fv) X(glUniformMatrix4fv) X(glUseProgram) X(glVertexAttribPointer)     \
     X(glViewport)

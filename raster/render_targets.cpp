@@ -22,7 +22,13 @@ RenderTargets::RenderTargets(int attachmentCount) {
 }
 
 void RenderTargets::resize(int width, int height) {
-    if (width == w && height == h) return;
+    if (width <= allocatedWidth && height <= allocatedHeight) {
+        w = width;
+        h = height;
+        return;
+    }
+    // Made at the frame's size, not the larger of each side: 16384x512 then 512x16384
+    // must not hold 16384x16384 (the memory estimate counts one frame's, README "Memory").
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
     for (std::size_t i = 0; i < colors.size(); ++i) {
         glBindRenderbuffer(GL_RENDERBUFFER, colors[i].get());
@@ -39,8 +45,8 @@ void RenderTargets::resize(int width, int height) {
         throw std::runtime_error("the framebuffer is incomplete (status " + glErrorName(status) + ") at " +
                                  std::to_string(width) + "x" + std::to_string(height));
     }
-    w = width;
-    h = height;
+    allocatedWidth = w = width;
+    allocatedHeight = h = height;
 }
 
 void RenderTargets::bindAndClear(std::span<const glm::vec4> clearColors) {
@@ -51,7 +57,12 @@ void RenderTargets::bindAndClear(std::span<const glm::vec4> clearColors) {
         drawBuffers.push_back(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i));
     }
     glDrawBuffers(static_cast<GLsizei>(drawBuffers.size()), drawBuffers.data());
+    // The viewport puts the frame in the corner, with the same window coordinates (and
+    // so the same gl_FragCoord) as attachments of its own size; the scissor keeps the
+    // clears (and any fragment a guard band would let through) inside it.
     glViewport(0, 0, w, h);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, w, h);
     for (std::size_t i = 0; i < colors.size(); ++i) {
         glClearBufferfv(GL_COLOR, static_cast<GLint>(i), &clearColors[i].x);
     }

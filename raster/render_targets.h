@@ -21,12 +21,15 @@ class RenderTargets {
 public:
     explicit RenderTargets(int attachmentCount);
 
-    // Allocates the attachments at width x height; does nothing if the size is
-    // unchanged (fresh memory is slow on these machines, so buffers are kept).
+    // Makes the frame width x height: drawn, cleared and read in the bottom-left corner
+    // of the attachments, which are kept while frames fit in them and are otherwise made
+    // anew at the frame's size. Fresh memory is slow here (PLATFORM_FACTS; 30 MB at
+    // 640x480), and a batch of scenes of several sizes mostly fits the first large one.
     void resize(int width, int height);
 
-    // Binds the framebuffer for drawing into every attachment, sets the viewport, and
-    // clears attachment i to clearColors[i] and depth to 1 (the far plane).
+    // Binds the framebuffer for drawing into every attachment, sets the viewport and
+    // the scissor to the frame (they stay set for the draw), and clears attachment i to
+    // clearColors[i] and depth to 1 (the far plane).
     void bindAndClear(std::span<const glm::vec4> clearColors);
 
     // Reads one attachment (after drawing has finished) into rgba, resized to
@@ -44,8 +47,10 @@ private:
     GlObject framebuffer;
     std::vector<GlObject> colors;
     GlObject depth;
-    int w = 0;
+    int w = 0;  // the frame
     int h = 0;
+    int allocatedWidth = 0;  // the attachments
+    int allocatedHeight = 0;
 };
 
 }  // namespace shadecheck::raster

@@ -98,12 +98,16 @@ add_dependencies(test_mutation shadecheck)  # its end-to-end tests run `shadeche
 target_link_libraries(test_mutation PRIVATE nlohmann_json::nlohmann_json)
 add_test(NAME ComponentBoundaries COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-boundaries)
 
-# The catalog's gates: every shipped scene with `expect` lines becomes one CTest test per
-# shading mode, running `shadecheck verify` on it (exit 0 passes; a warn or fail, 1 or
-# 2, fails the test). Labels: "verify", the mode and the catalog folder, so that
-# `ctest -L gouraud`, `ctest -L artifacts` and `ctest -I` striding shard the catalog.
+# The catalog's gates: the shipped scenes with `expect` lines, one CTest test per catalog
+# folder and shading mode, running `shadecheck verify` on the folder's scenes (exit 0
+# passes; a warn, fail or unreadable scene fails the test, and verify's text names the
+# case). Labels: "verify", the mode and the folder, so that `ctest -L gouraud`, `ctest -L
+# artifacts` and `ctest -I` striding shard the catalog. One process per folder, not per
+# case: a process that draws with GL spends about 0.1 s before its first pixel (loading
+# libOSMesa's LLVM, the context, the program), more than most cases take (README, "Time").
 file(GLOB_RECURSE catalog_scenes CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenes/catalog/*.scene")
 list(SORT catalog_scenes)
+set(catalog_folders "")
 foreach(scene IN LISTS catalog_scenes)
   file(STRINGS "${scene}" expect_lines REGEX "^[ \t]*expect[ \t]")
   if(NOT expect_lines)
@@ -111,12 +115,18 @@ foreach(scene IN LISTS catalog_scenes)
   endif()
   file(RELATIVE_PATH relative "${PROJECT_SOURCE_DIR}/scenes/catalog" "${scene}")
   get_filename_component(folder "${relative}" DIRECTORY)
-  string(REGEX REPLACE "\\.scene$" "" name "${relative}")
+  string(MAKE_C_IDENTIFIER "${folder}" folder_key)
   list(APPEND gated_catalog_scenes "${scene}")
+  list(APPEND catalog_folders "${folder}")
+  list(APPEND "gated_scenes_${folder_key}" "${scene}")
+endforeach()
+list(REMOVE_DUPLICATES catalog_folders)
+foreach(folder IN LISTS catalog_folders)
+  string(MAKE_C_IDENTIFIER "${folder}" folder_key)
   foreach(mode flat gouraud phong)
-    add_test(NAME "verify/${name}/${mode}"
-             COMMAND shadecheck verify "${scene}" --modes ${mode} --quiet)
-    set_tests_properties("verify/${name}/${mode}" PROPERTIES
+    add_test(NAME "verify/${folder}/${mode}"
+             COMMAND shadecheck verify ${gated_scenes_${folder_key}} --modes ${mode})
+    set_tests_properties("verify/${folder}/${mode}" PROPERTIES
       LABELS "verify;${mode};${folder}"
       ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/raster/lsan.supp")
   endforeach()

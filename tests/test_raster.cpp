@@ -747,18 +747,45 @@ TEST(RasterFrame, HasTheAovChannelsAndLayersThatAddUp) {
 // ---------------------------------------------------------------------------------
 // Determinism: bit-identical across runs, processes and llvmpipe thread counts.
 
+// Every channel of a frame, as raw bytes.
+std::string frameBytes(const Frame& frame) {
+    std::string bytes;
+    for (const std::string& name : frame.channelNames()) {
+        const std::span<const float> values = frame.channel(name);
+        bytes.append(reinterpret_cast<const char*>(values.data()), values.size_bytes());
+    }
+    return bytes;
+}
+
 // Every channel of every mode of the lecture scene, as raw bytes.
 std::string renderBytes() {
     const scenes::Scene scene = scenes::parseSceneFile(kSource / "scenes/catalog/lecture/mytest3.scene");
     std::string bytes;
     for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
-        const Frame frame = renderer().render(scene, mode);
-        for (const std::string& name : frame.channelNames()) {
-            const std::span<const float> values = frame.channel(name);
-            bytes.append(reinterpret_cast<const char*>(values.data()), values.size_bytes());
-        }
+        bytes += frameBytes(renderer().render(scene, mode));
     }
     return bytes;
+}
+
+// A frame that fits the render targets is drawn in their corner (render_targets.h): it
+// has the bits of a frame drawn in targets of its own size, whatever was drawn before.
+TEST(RasterDeterminism, AFrameInLargerTargetsHasTheSameBits) {
+    scenes::Scene scene = scenes::parseSceneFile(kSource / "scenes/catalog/lecture/mytest3.scene");
+    auto at = [&scene](int width, int height) {
+        scenes::Scene sized = scene;
+        sized.width = width;
+        sized.height = height;
+        return sized;
+    };
+    const std::vector<std::pair<int, int>> sizes = {{160, 120}, {97, 61}, {50, 200}, {40, 150}, {160, 120}};
+    for (ShadingMode mode : {ShadingMode::flat, ShadingMode::phong}) {
+        raster::RasterRenderer reused;
+        for (auto [width, height] : sizes) {
+            const std::string alone = frameBytes(raster::RasterRenderer().render(at(width, height), mode));
+            EXPECT_TRUE(frameBytes(reused.render(at(width, height), mode)) == alone)
+                << width << "x" << height << " after the sizes before it, " << scenes::toString(mode);
+        }
+    }
 }
 
 // Run by the test below in a child process, with LP_NUM_THREADS set before the GL

@@ -2,7 +2,7 @@
 // edge of what the formula and float can do. For every scene, in every mode, in both
 // engines: no NaN or Inf in any layer, and the same bits on every run (DESIGN.md,
 // "Determinism"). The implementation-error budget is gated by `shadecheck verify` (the
-// scenes' expect lines, CTest verify/stress/...); the one documented exception, a c0 = 0
+// scenes' expect lines, CTest verify/stress/<mode>); the one documented exception, a c0 = 0
 // light close to a surface, has its own gate here.
 #include <gtest/gtest.h>
 
