@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <future>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -225,14 +226,31 @@ std::string RasterRenderer::shaderSha256(const scenes::Scene& scene, scenes::Sha
 }
 
 image::Frame RasterRenderer::render(const scenes::Scene& scene, scenes::ShadingMode mode, RasterTimings* timings) {
-    image::Frame frame = image::aov::makeRenderFrame(scene.width, scene.height);
-    renderInto(scene, mode, frame, timings);
+    // The frame is made on a second thread while this one sets up and draws, which need
+    // it only for the readback: its memory is touched for the first time there, and
+    // fresh memory is slow on these machines (PLATFORM_FACTS; 27 MB at 640x480).
+    std::future<image::Frame> made =
+        std::async(std::launch::async, image::aov::makeRenderFrame, scene.width, scene.height);
+    RasterTimings local;
+    RasterTimings& t = timings ? *timings : local;
+    draw(scene, programKeyFor(scene, programKindFor(mode)), t);
+    image::Frame frame = made.get();
+    readBack(frame, t);
+    label(frame, scene, mode);
     return frame;
 }
 
 void RasterRenderer::renderInto(const scenes::Scene& scene, scenes::ShadingMode mode, image::Frame& frame,
                                 RasterTimings* timings) {
-    draw(scene, programKeyFor(scene, programKindFor(mode)), frame, timings);
+    checkSize(frame, scene);
+    RasterTimings local;
+    RasterTimings& t = timings ? *timings : local;
+    draw(scene, programKeyFor(scene, programKindFor(mode)), t);
+    readBack(frame, t);
+    label(frame, scene, mode);
+}
+
+void RasterRenderer::label(image::Frame& frame, const scenes::Scene& scene, scenes::ShadingMode mode) const {
     frame.metadata()[std::string(image::aov::engineKey)] = "raster";
     frame.metadata()[std::string(image::aov::shadingKey)] = std::string(scenes::toString(mode));
     frame.metadata()[std::string(image::aov::effectsKey)] = simulatedEffects(scene);
@@ -242,23 +260,26 @@ void RasterRenderer::renderInto(const scenes::Scene& scene, scenes::ShadingMode 
 void RasterRenderer::renderBaseline(const scenes::Scene& scene, image::Frame& frame, RasterTimings* timings,
                                     ProgramKind kind) {
     if (!isBaseline(kind)) throw std::invalid_argument("renderBaseline: not a baseline program kind");
-    draw(scene, programKeyFor(scene, kind), frame, timings);
+    checkSize(frame, scene);
+    RasterTimings local;
+    RasterTimings& t = timings ? *timings : local;
+    draw(scene, programKeyFor(scene, kind), t);
+    readBack(frame, t);
     frame.metadata()[std::string(image::aov::engineKey)] = "raster";
     frame.metadata()[std::string(image::aov::shadingKey)] = std::string(toString(kind));
     frame.metadata()[std::string(image::aov::effectsKey)] = scenes::toString(scenes::Effects{});
     frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
 }
 
-void RasterRenderer::draw(const scenes::Scene& scene, const ProgramKey& key, image::Frame& frame,
-                          RasterTimings* timings) {
+void RasterRenderer::checkSize(const image::Frame& frame, const scenes::Scene& scene) {
     if (frame.width() != scene.width || frame.height() != scene.height) {
         throw std::invalid_argument("the frame is " + std::to_string(frame.width()) + "x" +
                                     std::to_string(frame.height()) + " but the scene is " +
                                     std::to_string(scene.width) + "x" + std::to_string(scene.height));
     }
-    RasterTimings local;
-    RasterTimings& t = timings ? *timings : local;
+}
 
+void RasterRenderer::draw(const scenes::Scene& scene, const ProgramKey& key, RasterTimings& t) {
     Clock::time_point start = Clock::now();
     ensureGlContext();
     if (!context) context = std::make_unique<Context>();
@@ -279,7 +300,10 @@ void RasterRenderer::draw(const scenes::Scene& scene, const ProgramKey& key, ima
     context->drawObjects(programName, planted, [this](std::size_t i) { context->bindObjectBlock(i); });
     t.drawMs = millisecondsSince(start);
 
-    start = Clock::now();
+}
+
+void RasterRenderer::readBack(image::Frame& frame, RasterTimings& t) {
+    const Clock::time_point start = Clock::now();
     readAovTargets(context->targets, frame, context->readbackStaging);
     t.readbackMs = millisecondsSince(start);
 }

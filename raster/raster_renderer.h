@@ -114,7 +114,14 @@ public:
     std::string shaderSha256(const scenes::Scene& scene, scenes::ShadingMode mode) const;
 
 private:
-    void draw(const scenes::Scene& scene, const ProgramKey& key, image::Frame& frame, RasterTimings* timings);
+    // Throws std::invalid_argument unless the frame is the scene's size.
+    static void checkSize(const image::Frame& frame, const scenes::Scene& scene);
+    // Context, program and targets (made if needed), upload and draw, finished.
+    void draw(const scenes::Scene& scene, const ProgramKey& key, RasterTimings& timings);
+    // Every render target into the frame's channels.
+    void readBack(image::Frame& frame, RasterTimings& timings);
+    // The frame's metadata: engine, shading mode, simulated effects, scene.
+    void label(image::Frame& frame, const scenes::Scene& scene, scenes::ShadingMode mode) const;
     // The user's program drawn over the current targets and buffers; its color into R G
     // B, its depth's coverage into A.
     void drawUserPass(const scenes::Scene& scene, const UserProgram& program, bool fillUnusedLightSlots,
