@@ -28,6 +28,7 @@ add_library(raster STATIC
   gl_context.cpp
   shader_source.cpp
   program.cpp
+  program_cache.cpp
   uniform_layout.cpp
   render_targets.cpp
   aov_targets.cpp

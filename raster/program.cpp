@@ -6,6 +6,7 @@
 
 #include "raster/gl.h"
 #include "raster/gl_check.h"
+#include "raster/program_cache.h"
 
 namespace shadecheck::raster {
 namespace {
@@ -81,12 +82,16 @@ std::string shaderInfoLog(unsigned int shader) { return infoLog(shader, glGetSha
 
 std::string programInfoLog(unsigned int program) { return infoLog(program, glGetProgramiv, glGetProgramInfoLog); }
 
-GlObject buildProgram(const std::string& name, const StageSources& sources) {
+GlObject buildProgram(const std::string& name, const StageSources& sources, ProgramCache* cache) {
+    if (cache) {
+        if (GlObject cached = cache->load(sources)) return cached;
+    }
     GlObject vertex = compile(GL_VERTEX_SHADER, name, sources.vertex);
     GlObject fragment = compile(GL_FRAGMENT_SHADER, name, sources.fragment);
     GlObject program = GlObject::create(GlKind::program);
     glAttachShader(program.get(), vertex.get());
     glAttachShader(program.get(), fragment.get());
+    if (cache) glProgramParameteri(program.get(), GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
     glLinkProgram(program.get());
     GLint linked = GL_FALSE;
     glGetProgramiv(program.get(), GL_LINK_STATUS, &linked);
@@ -99,6 +104,7 @@ GlObject buildProgram(const std::string& name, const StageSources& sources) {
     glDetachShader(program.get(), vertex.get());
     glDetachShader(program.get(), fragment.get());
     checkGl("glDetachShader");
+    if (cache) cache->store(program.get(), sources);
     return program;
 }
 

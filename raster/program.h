@@ -17,9 +17,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+class ProgramCache;
+
 // Compiles both stages and links them. `name` says which program this is in errors
-// ("phong 1d 1p 0s"). Throws ShaderError; GL errors throw std::runtime_error.
-GlObject buildProgram(const std::string& name, const StageSources& sources);
+// ("phong 1d 1p 0s"). With a cache, loads the program from it instead where it can, and
+// stores what it links. Throws ShaderError; GL errors throw std::runtime_error.
+GlObject buildProgram(const std::string& name, const StageSources& sources, ProgramCache* cache = nullptr);
 
 // Compiles one stage's text; the caller reads GL_COMPILE_STATUS and the log (GL errors throw).
 GlObject compileShader(unsigned int stage, const std::string& text);

@@ -19,6 +19,7 @@
 #include "raster/gl_context.h"
 #include "raster/mutation.h"
 #include "raster/program.h"
+#include "raster/program_cache.h"
 #include "raster/render_targets.h"
 #include "raster/scene_buffers.h"
 #include "raster/shader_source.h"
@@ -92,7 +93,7 @@ struct RasterRenderer::Context {
     GLuint program(const ProgramKey& key, const Mutation* mutation) {
         auto found = programs.find(key);
         if (found != programs.end()) return found->second.get();
-        GlObject built = buildProgram(describe(key), surfaceSources(key, mutation));
+        GlObject built = buildProgram(describe(key), surfaceSources(key, mutation), &programCache);
         bindUniformBlocks(built.get(), key);
         checkOutputLocations(built.get());
         return programs.emplace(key, std::move(built)).first->second.get();
@@ -175,6 +176,7 @@ struct RasterRenderer::Context {
     std::map<std::string, GlObject> userPrograms;
     ReadbackBuffer depthStaging;
     std::map<ProgramKey, GlObject> programs;
+    ProgramCache programCache{ProgramCache::directoryFromEnvironment()};
     GlObject cameraBuffer;
     GlObject objectBuffer;
     GlObject directionalBuffer;
@@ -197,6 +199,10 @@ std::size_t RasterRenderer::meshBytes(const scenes::Scene& scene) { return Scene
 
 std::size_t RasterRenderer::programCount() const {
     return context ? context->programs.size() : 0;
+}
+
+std::size_t RasterRenderer::programsFromCache() const {
+    return context ? context->programCache.loads() : 0;
 }
 
 void RasterRenderer::setMutation(const Mutation* mutation) {

@@ -91,8 +91,11 @@ public:
     // come before any scene is rendered.
     void buildUserProgram(const UserProgram& program);
 
-    // How many distinct programs this renderer has built (its cache's size).
+    // How many distinct programs this renderer has built (its cache's size), and how
+    // many of them it loaded from the cache on disk instead of compiling them
+    // (raster/program_cache.h).
     std::size_t programCount() const;
+    std::size_t programsFromCache() const;
 
     // For mutation testing only (raster/mutation.h, `shadecheck mutate`): renders from
     // now on with the bug planted, or as normal again with null. Empties the program
