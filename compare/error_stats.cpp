@@ -10,6 +10,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -515,16 +516,71 @@ constexpr std::size_t unmeasured = static_cast<std::size_t>(-1);
 // Calls run(label, begin, end) for each maximal stretch of pixels in [begin, end) with
 // the same label (a whole frame, or a row's stretch of a class), in scan order, except
 // the stretches labelled unmeasured.
+// A LabelOf with a runEnd(begin, end) finds where a run ends its own way (below); any
+// other is asked pixel by pixel (the plain scan).
 template <typename LabelOf, typename Run>
 void forEachRun(std::size_t begin, std::size_t end, LabelOf labelOf, Run run) {
     while (begin < end) {
         std::size_t label = labelOf(begin);
         std::size_t stop = begin + 1;
-        while (stop < end && labelOf(stop) == label) ++stop;
+        if constexpr (requires { labelOf.runEnd(begin, end); }) {
+            stop = labelOf.runEnd(begin, end);
+        } else {
+            while (stop < end && labelOf(stop) == label) ++stop;
+        }
         if (label != unmeasured) run(label, begin, stop);
         begin = stop;
     }
 }
+
+// The first i in [begin, end) where (bytes[i] == v) != Equal, else end: eight bytes at a
+// time, w ^ (v in every byte) having a zero byte exactly where a byte equals v. The
+// lowest zero byte of x is the lowest set 0x80 of (x - 0x01..01) & ~x & 0x80..80 (the
+// borrow can only make bytes above it look zero), and little-endian loads put it first.
+template <bool Equal>
+std::size_t runOfBytes(const std::uint8_t* bytes, std::size_t begin, std::size_t end, std::uint8_t v) {
+    if constexpr (std::endian::native == std::endian::little) {
+        constexpr std::uint64_t ones = 0x0101010101010101u;
+        const std::uint64_t pattern = ones * v;
+        for (; begin + 8 <= end; begin += 8) {
+            std::uint64_t w;
+            std::memcpy(&w, bytes + begin, sizeof w);
+            const std::uint64_t x = w ^ pattern;
+            const std::uint64_t stops = Equal ? x : (x - ones) & ~x & (ones << 7);  // Equal: a differing byte
+            if (stops != 0) return begin + static_cast<std::size_t>(std::countr_zero(stops)) / 8;
+        }
+    }
+    while (begin < end && (bytes[begin] == v) == Equal) ++begin;
+    return begin;
+}
+
+// The labels of the fast statistics, each with its runEnd: the maximal run of one label
+// that starts at `begin`, the same runs as the plain scan's (runOfBytes over the classes).
+struct EveryPixel {
+    std::size_t operator()(std::size_t) const { return 0; }
+    std::size_t runEnd(std::size_t, std::size_t end) const { return end; }
+};
+
+struct ByClass {
+    std::span<const PixelClass> classes;
+    std::size_t operator()(std::size_t i) const { return static_cast<std::size_t>(classes[i]); }
+    std::size_t runEnd(std::size_t begin, std::size_t end) const {
+        const auto* bytes = reinterpret_cast<const std::uint8_t*>(classes.data());
+        return runOfBytes<true>(bytes, begin + 1, end, bytes[begin]);
+    }
+};
+
+// Label 0 for the class `only`, unmeasured for every other.
+struct OnlyClass {
+    std::span<const PixelClass> classes;
+    PixelClass only;
+    std::size_t operator()(std::size_t i) const { return classes[i] == only ? std::size_t{0} : unmeasured; }
+    std::size_t runEnd(std::size_t begin, std::size_t end) const {
+        const auto* bytes = reinterpret_cast<const std::uint8_t*>(classes.data());
+        const auto v = static_cast<std::uint8_t>(only);
+        return bytes[begin] == v ? runOfBytes<true>(bytes, begin + 1, end, v) : runOfBytes<false>(bytes, begin + 1, end, v);
+    }
+};
 
 ErrorStats finish(const Tally& tally, const Sums& sums, const ChannelPlanes& p) {
     ErrorStats s;
@@ -651,7 +707,44 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
         for (std::size_t l = 0; l < slots; ++l) {
             if (collect[l]) candidates[l] = FloatRange::around(where[l].bucket);
         }
-        runTasks(blocks, threads, [&](std::size_t b) {
+        // Fast: run by run (the runs of labels that nothing collects skipped), tiles of
+        // float errors, then per pixel one test of the run's label's range and every
+        // pixel's, a slot that collects nothing having the empty range [+inf, -inf];
+        // the exact test (as the plain pass's below) only for the few that pass.
+        constexpr float infinity = std::numeric_limits<float>::infinity();
+        std::vector<float> lows(labels, infinity), highs(labels, -infinity);
+        for (std::size_t l = 0; l < labels; ++l) {
+            if (collect[l]) lows[l] = candidates[l].low, highs[l] = candidates[l].high;
+        }
+        const bool everyCollects = overall && collect[labels];
+        const float everyLow = everyCollects ? candidates[labels].low : infinity;
+        const float everyHigh = everyCollects ? candidates[labels].high : -infinity;
+        if (!plain) runTasks(blocks, threads, [&](std::size_t b) {
+            constexpr std::size_t tile = 256;
+            std::array<float, tile> errorF;
+            auto keep = [&](std::size_t slot, double e) {
+                if (RankHistogram::bucketOf(e) == where[slot].bucket) blockValues[b * slots + slot].push_back(e);
+            };
+            forEachRun(blockBegin(b), blockBegin(b + 1), labelOf, [&](std::size_t l, std::size_t begin, std::size_t end) {
+                const float low = lows[l], high = highs[l];
+                if (!(low <= high) && !(everyLow <= everyHigh)) return;  // no slot of these pixels collects
+                for (std::size_t t0 = begin; t0 < end; t0 += tile) {
+                    const std::size_t count = std::min(tile, end - t0);
+                    p.pixelErrorsAsFloat(t0, count, errorF.data());
+                    for (std::size_t j = 0; j < count; ++j) {
+                        const float eF = errorF[j];
+                        const bool mine = (eF >= low) & (eF <= high);
+                        const bool every = (eF >= everyLow) & (eF <= everyHigh);
+                        if (!(mine | every)) [[likely]] continue;
+                        if (!p.finite(t0 + j)) continue;
+                        const double e = p.pixelError(t0 + j);
+                        if (mine) keep(l, e);
+                        if (every) keep(labels, e);
+                    }
+                }
+            });
+        });
+        else runTasks(blocks, threads, [&](std::size_t b) {
             // Tiles of float errors first, a loop the compiler vectorizes; then the exact
             // test, only for the pixels whose float error says they may be in the bucket.
             constexpr std::size_t tile = 256;
@@ -748,7 +841,7 @@ ChannelPlanes planesOf(const image::Frame& reference, const image::Frame& test,
 }
 
 ErrorStats measure(const ChannelPlanes& planes, const Thresholds& thresholds, unsigned threads) {
-    return measureAny(planes, thresholds, 1, [](std::size_t) { return std::size_t{0}; }, threads)[0];
+    return measureAny(planes, thresholds, 1, EveryPixel{}, threads)[0];
 }
 
 std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& planes,
@@ -759,9 +852,7 @@ std::array<ErrorStats, pixelClassCount> measureByClass(const ChannelPlanes& plan
     if (classes.size() != n) {
         throw std::invalid_argument("measureByClass: one class per pixel expected");
     }
-    std::vector<ErrorStats> stats =
-        measureAny(planes, thresholds, pixelClassCount,
-                        [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); }, threads);
+    std::vector<ErrorStats> stats = measureAny(planes, thresholds, pixelClassCount, ByClass{classes}, threads);
     std::array<ErrorStats, pixelClassCount> result;
     std::move(stats.begin(), stats.end(), result.begin());
     return result;
@@ -793,9 +884,7 @@ OverallAndClasses measureOverallAndByClass(const ChannelPlanes& planes, const Th
     if (classes.size() != n) {
         throw std::invalid_argument("measureOverallAndByClass: one class per pixel expected");
     }
-    std::vector<ErrorStats> stats = measureAny(
-        planes, thresholds, pixelClassCount, [classes](std::size_t i) { return static_cast<std::size_t>(classes[i]); },
-        threads, true);
+    std::vector<ErrorStats> stats = measureAny(planes, thresholds, pixelClassCount, ByClass{classes}, threads, true);
     OverallAndClasses result;
     std::move(stats.begin(), stats.begin() + pixelClassCount, result.byClass.begin());
     result.overall = std::move(stats.back());
@@ -808,8 +897,7 @@ ErrorStats measureClass(const ChannelPlanes& planes, const Thresholds& threshold
     if (classes.size() != n) {
         throw std::invalid_argument("measureClass: one class per pixel expected");
     }
-    auto labelOf = [classes, only](std::size_t i) { return classes[i] == only ? std::size_t{0} : unmeasured; };
-    return measureAny(planes, thresholds, 1, labelOf, threads)[0];
+    return measureAny(planes, thresholds, 1, OnlyClass{classes, only}, threads)[0];
 }
 
 }  // namespace shadecheck::compare

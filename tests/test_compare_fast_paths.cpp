@@ -106,12 +106,14 @@ std::string describe(int width, int height, std::size_t trial) {
     return std::to_string(width) + "x" + std::to_string(height) + " trial " + std::to_string(trial);
 }
 
-// Classes in runs of random length; with `skip`, that class never occurs (an empty one).
-std::vector<PixelClass> randomClasses(std::size_t pixels, Random& random, std::optional<PixelClass> skip) {
+// Classes in runs of random length (about meanRun pixels); with `skip`, that class never
+// occurs (an empty one).
+std::vector<PixelClass> randomClasses(std::size_t pixels, Random& random, std::optional<PixelClass> skip,
+                                      std::uint32_t meanRun = 6) {
     std::vector<PixelClass> classes(pixels);
     PixelClass current = PixelClass::interior;
     for (PixelClass& c : classes) {
-        if (random.chance(6)) {
+        if (random.chance(meanRun)) {
             do {
                 current = static_cast<PixelClass>(random.next() % pixelClassCount);
             } while (skip && current == *skip);
@@ -148,8 +150,10 @@ TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
             }
         }
         const ChannelPlanes planes = planesOf(ref, test, channels);
+        // Runs of about 6 and of about 40 pixels: the run ends found eight classes at a time.
         const std::vector<PixelClass> classes =
-            randomClasses(ref.pixelCount(), random, trial % 3 == 0 ? std::optional(PixelClass::seam) : std::nullopt);
+            randomClasses(ref.pixelCount(), random, trial % 3 == 0 ? std::optional(PixelClass::seam) : std::nullopt,
+                          trial % 2 == 0 ? 6 : 40);
         Thresholds thresholds;
         thresholds.warn = trial % 5 == 2 ? 0.0 : 1e-4;
         thresholds.fail = 1e-2;
@@ -168,6 +172,8 @@ TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
                 const std::string name(toString(static_cast<PixelClass>(c)));
                 expectSameStats(fastByClass[c], byClass[c], where + " " + name);
                 expectSameStats(fused.byClass[c], byClass[c], where + " fused " + name);
+                expectSameStats(measureClass(planes, thresholds, classes, static_cast<PixelClass>(c), threads), byClass[c],
+                                where + " only " + name);
             }
         }
     }
