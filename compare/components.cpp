@@ -1,6 +1,8 @@
 // Flood fill with an explicit stack: linear time, no recursion depth limit.
 #include "compare/components.h"
 
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 namespace shadecheck::compare {
@@ -12,14 +14,16 @@ template <typename Linked>
 Components fill(std::span<const std::uint8_t> mask, int width, int height, Linked linked) {
     const std::size_t n = static_cast<std::size_t>(width) * height;
     if (mask.size() != n) throw std::invalid_argument("connectedComponents: mask size");
+    if (n > std::numeric_limits<std::uint32_t>::max()) throw std::invalid_argument("connectedComponents: too many pixels");
     Components result;
     result.labels.assign(n, -1);
-    std::vector<std::size_t> stack;
-    for (std::size_t start = 0; start < n; ++start) {
-        if (!mask[start] || result.labels[start] >= 0) continue;
+    // Pixel indices fit 32 bits (Frame::maxPixels is 2^25): half the stack's worst case.
+    std::vector<std::uint32_t> stack;
+    forEachSet(mask, [&](std::size_t start) {
+        if (result.labels[start] >= 0) return;
         const int label = result.count++;
         result.labels[start] = label;
-        stack.push_back(start);
+        stack.push_back(static_cast<std::uint32_t>(start));
         while (!stack.empty()) {
             std::size_t i = stack.back();
             stack.pop_back();
@@ -33,12 +37,12 @@ Components fill(std::span<const std::uint8_t> mask, int width, int height, Linke
                     std::size_t j = static_cast<std::size_t>(ny) * width + nx;
                     if (mask[j] && result.labels[j] < 0 && linked(i, j)) {
                         result.labels[j] = label;
-                        stack.push_back(j);
+                        stack.push_back(static_cast<std::uint32_t>(j));
                     }
                 }
             }
         }
-    }
+    });
     return result;
 }
 

@@ -1,7 +1,9 @@
 // 8-connected components of a pixel mask.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -16,6 +18,27 @@ struct Components {
     PixelBuffer<int> labels;
     int count = 0;
 };
+
+// Calls visit(i) for each set pixel i of a row-major mask, in scan order: the same visits as
+// a test of every byte, eight clear bytes skipped at once (detector masks are mostly clear,
+// and a plane of labels is four times the bytes to read).
+template <typename Visit>
+void forEachSet(std::span<const std::uint8_t> mask, Visit visit) {
+    const std::uint8_t* m = mask.data();
+    const std::size_t n = mask.size();
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, m + i, sizeof word);
+        if (word == 0) continue;
+        for (std::size_t j = i; j < i + 8; ++j) {
+            if (m[j]) visit(j);
+        }
+    }
+    for (; i < n; ++i) {
+        if (m[i]) visit(i);
+    }
+}
 
 // Pixels p and q are connected when both are set and q is one of p's 8 neighbours
 // (diagonal steps connect: a one-pixel-wide diagonal highlight stays one region).

@@ -23,11 +23,24 @@ struct IdPlanes {
           object(frame.channel(image::aov::objectId)),
           primitive(frame.channel(image::aov::primitiveId)) {}
 
+    // An id equal to one of the last two added is not added again: the region's ids are
+    // sorted and made unique at the end anyway, and neighbours mostly share their triangle
+    // (the two frames' ids alternate, hence two).
     void addTo(std::vector<PrimitiveId>& ids, std::size_t i) const {
         if (coverage[i] < 0.5f) return;  // background has no primitive (pixel_classes.h)
-        ids.push_back({static_cast<int>(object[i]), static_cast<int>(primitive[i])});
+        const PrimitiveId id{static_cast<int>(object[i]), static_cast<int>(primitive[i])};
+        const std::size_t n = ids.size();
+        if ((n >= 1 && ids[n - 1] == id) || (n >= 2 && ids[n - 2] == id)) return;
+        ids.push_back(id);
     }
 };
+
+// regionsOf's walk: forEachLabelled(visit) calls visit(i) for every pixel with a label,
+// in scan order.
+template <typename ForEachLabelled>
+DetectorResult regionsOfLabelled(const Components& components, std::span<const std::uint8_t> kept,
+                                 ForEachLabelled forEachLabelled, const DetectorInput& input,
+                                 const DetectorOptions& options, const Luminance& reference, const Luminance& test);
 
 }  // namespace
 
@@ -125,7 +138,9 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
                          const DetectorOptions& options, const Luminance& reference, const Luminance& test) {
     const Components components = connectedComponents(mask, input.reference.width(), input.reference.height());
     const std::vector<std::uint8_t> all(static_cast<std::size_t>(components.count), 1);
-    return regionsOf(components, all, input, options, reference, test);
+    // The labelled pixels are the mask's set ones: its bytes are a quarter of the labels'.
+    return regionsOfLabelled(
+        components, all, [mask](auto visit) { forEachSet(mask, visit); }, input, options, reference, test);
 }
 
 DetectorResult regionsOf(const Components& groups, const DetectorInput& input, const DetectorOptions& options,
@@ -140,6 +155,28 @@ DetectorResult regionsOf(const Components& groups, const DetectorInput& input, c
 DetectorResult regionsOf(const Components& components, std::span<const std::uint8_t> kept,
                          const DetectorInput& input, const DetectorOptions& options, const Luminance& reference,
                          const Luminance& test) {
+    auto everyPixel = [&components](auto visit) {
+        for (std::size_t i = 0; i < components.labels.size(); ++i) {
+            if (components.labels[i] >= 0) visit(i);
+        }
+    };
+    return regionsOfLabelled(components, kept, everyPixel, input, options, reference, test);
+}
+
+DetectorResult regionsOf(const Components& components, std::span<const std::uint8_t> kept,
+                         std::span<const std::uint8_t> mask, const DetectorInput& input, const DetectorOptions& options,
+                         const Luminance& reference, const Luminance& test) {
+    if (mask.size() != components.labels.size()) throw std::invalid_argument("regionsOf: one mask byte per pixel expected");
+    return regionsOfLabelled(
+        components, kept, [mask](auto visit) { forEachSet(mask, visit); }, input, options, reference, test);
+}
+
+namespace {
+
+template <typename ForEachLabelled>
+DetectorResult regionsOfLabelled(const Components& components, std::span<const std::uint8_t> kept,
+                                 ForEachLabelled forEachLabelled, const DetectorInput& input,
+                                 const DetectorOptions& options, const Luminance& reference, const Luminance& test) {
     if (kept.size() != static_cast<std::size_t>(components.count)) {
         throw std::invalid_argument("regionsOf: one entry per component expected");
     }
@@ -148,9 +185,9 @@ DetectorResult regionsOf(const Components& components, std::span<const std::uint
     IdPlanes testIds(input.test);
     std::vector<Region> all(static_cast<std::size_t>(components.count));
     std::vector<bool> started(all.size(), false);
-    for (std::size_t i = 0; i < components.labels.size(); ++i) {
+    forEachLabelled([&](std::size_t i) {
         int label = components.labels[i];
-        if (label < 0 || !kept[static_cast<std::size_t>(label)]) continue;
+        if (!kept[static_cast<std::size_t>(label)]) return;
         Region& r = all[static_cast<std::size_t>(label)];
         int x = static_cast<int>(i % width);
         int y = static_cast<int>(i / width);
@@ -174,7 +211,7 @@ DetectorResult regionsOf(const Components& components, std::span<const std::uint
         r.energyAdded += std::max(0.0, yt - yr);
         referenceIds.addTo(r.primitives, i);
         testIds.addTo(r.primitives, i);
-    }
+    });
     DetectorResult result;
     for (std::size_t label = 0; label < all.size(); ++label) {
         if (!kept[label]) continue;
@@ -194,5 +231,7 @@ DetectorResult regionsOf(const Components& components, std::span<const std::uint
     }
     return result;
 }
+
+}  // namespace
 
 }  // namespace shadecheck::compare

@@ -122,8 +122,12 @@ struct DetectorInput {
 
     // Interior or edge: covered by the same object in both frames. Detectors look only
     // there; coverage differences are the coverage class's business.
-    bool eligible(std::size_t i) const {
-        return classes[i] == PixelClass::interior || classes[i] == PixelClass::edge || classes[i] == PixelClass::seam;
+    bool eligible(std::size_t i) const { return eligibleClass(classes[i]); }
+
+    // The same test of one class, without branches (| evaluates every operand), for the
+    // mask loops that the compiler vectorizes.
+    static bool eligibleClass(PixelClass c) {
+        return (c == PixelClass::interior) | (c == PixelClass::edge) | (c == PixelClass::seam);
     }
 };
 
@@ -146,6 +150,11 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
 DetectorResult regionsOf(const Components& components, std::span<const std::uint8_t> kept,
                          const DetectorInput& input, const DetectorOptions& options, const Luminance& reference,
                          const Luminance& test);
+// The same for components labelled from `mask` (its set pixels are the labelled ones),
+// which the walk reads instead of the labels.
+DetectorResult regionsOf(const Components& components, std::span<const std::uint8_t> kept,
+                         std::span<const std::uint8_t> mask, const DetectorInput& input, const DetectorOptions& options,
+                         const Luminance& reference, const Luminance& test);
 // The regions of pixels already grouped: groups.labels[i] is pixel i's region (-1 for
 // none), the regions numbered in scan order of their first pixel (as connectedComponents
 // numbers its components); a region need not be connected.

@@ -15,19 +15,31 @@ namespace {
 DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& options,
                             const Luminance& present, const Luminance& absent) {
     PixelBuffer<std::uint8_t> highlight(present.size(), 0);
-    for (std::size_t i = 0; i < highlight.size(); ++i) {
-        highlight[i] = input.eligible(i) && present[i] >= options.highlightThreshold;
+    {
+        // Locals, not the inputs' members: a byte store may alias those, which would keep
+        // the loop from vectorizing. Bitwise & and |: no branch per pixel.
+        const PixelClass* classes = input.classes.data();
+        const float* r = present.r.data();
+        const float* g = present.g.data();
+        const float* b = present.b.data();
+        const double threshold = options.highlightThreshold;
+        std::uint8_t* out = highlight.data();
+        std::uint8_t any = 0;
+        for (std::size_t i = 0; i < highlight.size(); ++i) {
+            const bool set = DetectorInput::eligibleClass(classes[i]) & (specularLuminance(r[i], g[i], b[i]) >= threshold);
+            out[i] = set;
+            any |= set;
+        }
+        if (!any) return {};  // what regionsOf finds in an empty mask
     }
     Components highlights = connectedComponents(highlight, input.reference.width(), input.reference.height());
-    if (highlights.count == 0) return {};  // what regionsOf finds in an empty mask
     std::vector<double> presentEnergy(static_cast<std::size_t>(highlights.count), 0.0);
     std::vector<double> absentEnergy(presentEnergy.size(), 0.0);
-    for (std::size_t i = 0; i < highlight.size(); ++i) {
-        if (int label = highlights.labels[i]; label >= 0) {
-            presentEnergy[static_cast<std::size_t>(label)] += present[i];
-            absentEnergy[static_cast<std::size_t>(label)] += absent[i];
-        }
-    }
+    forEachSet(highlight, [&](std::size_t i) {  // the labelled pixels, in scan order
+        const auto label = static_cast<std::size_t>(highlights.labels[i]);
+        presentEnergy[label] += present[i];
+        absentEnergy[label] += absent[i];
+    });
     // A highlight is flagged whole, so the flagged mask's components are the flagged highlights.
     std::vector<std::uint8_t> flagged(presentEnergy.size(), 0);
     bool any = false;
@@ -36,7 +48,7 @@ DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& o
         any = any || flagged[l];
     }
     if (!any) return {};  // no region kept: regionsOf's result is empty
-    return regionsOf(highlights, flagged, input, options, input.referenceSpecular, input.testSpecular);
+    return regionsOf(highlights, flagged, highlight, input, options, input.referenceSpecular, input.testSpecular);
 }
 
 }  // namespace

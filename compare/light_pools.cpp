@@ -17,26 +17,25 @@ namespace shadecheck::compare {
 namespace {
 
 // Flags the pools among `sets` (the connected sets of one object's pixels where `present`
-// exceeds `absent` by the threshold): those over which `absent` carries less than `ratio`
-// of `present`'s energy and whose brightest pixel is the light's maximum.
-void flagPools(const Components& sets, const DetectorInput& input, const DetectorOptions& options,
-               const Luminance& present, const Luminance& absent, std::span<const float> object,
-               PixelBuffer<std::uint8_t>& flagged) {
+// exceeds `absent` by the threshold; `candidate` their mask, the pixels labelled): those
+// over which `absent` carries less than `ratio` of `present`'s energy and whose brightest
+// pixel is the light's maximum.
+void flagPools(const Components& sets, std::span<const std::uint8_t> candidate, const DetectorInput& input,
+               const DetectorOptions& options, const Luminance& present, const Luminance& absent,
+               std::span<const float> object, PixelBuffer<std::uint8_t>& flagged) {
     const int width = input.reference.width();
     const int height = input.reference.height();
     std::vector<double> presentEnergy(static_cast<std::size_t>(sets.count), 0.0);
     std::vector<double> absentEnergy(presentEnergy.size(), 0.0);
     std::vector<std::size_t> peak(presentEnergy.size(), 0);  // the set's brightest pixel of `present`
     std::vector<bool> seen(presentEnergy.size(), false);
-    for (std::size_t i = 0; i < sets.labels.size(); ++i) {
-        if (int label = sets.labels[i]; label >= 0) {
-            const auto l = static_cast<std::size_t>(label);
-            presentEnergy[l] += present[i];
-            absentEnergy[l] += absent[i];
-            if (!seen[l] || present[i] > present[peak[l]]) peak[l] = i;
-            seen[l] = true;
-        }
-    }
+    forEachSet(candidate, [&](std::size_t i) {  // the labelled pixels, in scan order
+        const auto l = static_cast<std::size_t>(sets.labels[i]);
+        presentEnergy[l] += present[i];
+        absentEnergy[l] += absent[i];
+        if (!seen[l] || present[i] > present[peak[l]]) peak[l] = i;
+        seen[l] = true;
+    });
     // A pool holds its light's maximum: no neighbour of its brightest pixel on the same
     // object is brighter (a darker one outside the set may be across a crease, say the
     // floor slab's front face). A ramp that one frame merely shades lower (a coarse
@@ -60,9 +59,9 @@ void flagPools(const Components& sets, const DetectorInput& input, const Detecto
     for (std::size_t l = 0; l < isFlagged.size(); ++l) {
         isFlagged[l] = absentEnergy[l] < options.highlightRatio * presentEnergy[l] && isPool(l);
     }
-    for (std::size_t i = 0; i < flagged.size(); ++i) {
-        if (int label = sets.labels[i]; label >= 0 && isFlagged[static_cast<std::size_t>(label)]) flagged[i] = 1;
-    }
+    forEachSet(candidate, [&](std::size_t i) {
+        if (isFlagged[static_cast<std::size_t>(sets.labels[i])]) flagged[i] = 1;
+    });
 }
 
 DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& options,
@@ -105,7 +104,8 @@ PixelBuffer<std::uint8_t> poolMaskPlain(const DetectorInput& input, const Detect
         for (std::size_t i = 0; i < candidate.size(); ++i) {
             candidate[i] = input.eligible(i) && object[i] == id && present[i] - absent[i] >= options.poolThreshold;
         }
-        flagPools(connectedComponents(candidate, width, height), input, options, present, absent, object, flagged);
+        flagPools(connectedComponents(candidate, width, height), candidate, input, options, present, absent, object,
+                  flagged);
     }
     return flagged;
 }
@@ -115,15 +115,26 @@ PixelBuffer<std::uint8_t> poolMask(const DetectorInput& input, const DetectorOpt
     const std::span<const float> object = input.reference.channel(image::aov::objectId);
     PixelBuffer<std::uint8_t> flagged(present.size(), 0);
     PixelBuffer<std::uint8_t> candidate(present.size(), 0);
-    bool any = false;
-    for (std::size_t i = 0; i < candidate.size(); ++i) {
-        // object[i] == object[i]: a NaN id is no object (the plain path's "== id" never holds).
-        candidate[i] = input.eligible(i) && object[i] == object[i] && present[i] - absent[i] >= options.poolThreshold;
-        any = any || candidate[i];
+    std::uint8_t any = 0;
+    {
+        // Locals and bitwise operators, as in highlights.cpp: a loop the compiler vectorizes.
+        const PixelClass* classes = input.classes.data();
+        const float* id = object.data();
+        const float *pr = present.r.data(), *pg = present.g.data(), *pb = present.b.data();
+        const float *ar = absent.r.data(), *ag = absent.g.data(), *ab = absent.b.data();
+        const double threshold = options.poolThreshold;
+        std::uint8_t* out = candidate.data();
+        for (std::size_t i = 0; i < candidate.size(); ++i) {
+            // id[i] == id[i]: a NaN id is no object (the plain path's "== id" never holds).
+            const double lift = specularLuminance(pr[i], pg[i], pb[i]) - specularLuminance(ar[i], ag[i], ab[i]);
+            const bool set = DetectorInput::eligibleClass(classes[i]) & (id[i] == id[i]) & (lift >= threshold);
+            out[i] = set;
+            any |= set;
+        }
     }
     if (!any) return flagged;  // no set, no pool
     const Components sets = connectedComponents(candidate, object, input.reference.width(), input.reference.height());
-    flagPools(sets, input, options, present, absent, object, flagged);
+    flagPools(sets, candidate, input, options, present, absent, object, flagged);
     return flagged;
 }
 

@@ -322,6 +322,81 @@ TEST(FastPaths, RegionsOfNothingAreTheEmptyResult) {
     }
 }
 
+// The set bytes eight at a time: the visits of a test of every byte, for masks from empty
+// to full and sizes that end inside a word.
+TEST(FastPaths, ForEachSetVisitsEverySetByteInOrder) {
+    Random random{37};
+    for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 63u, 640u, 1001u}) {
+        for (std::uint32_t density : {1u, 2u, 9u, 200u, 0u}) {
+            std::vector<std::uint8_t> mask(n);
+            for (std::uint8_t& m : mask) m = density != 0 && random.chance(density) ? static_cast<std::uint8_t>(1 + random.next() % 255) : 0;
+            std::vector<std::size_t> plain, fast;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (mask[i]) plain.push_back(i);
+            }
+            forEachSet(mask, [&fast](std::size_t i) { fast.push_back(i); });
+            EXPECT_EQ(fast, plain) << n << " bytes, density 1/" << density;
+        }
+    }
+}
+
+// Regions walked over the mask's set pixels: those of the walk over every label.
+TEST(FastPaths, RegionsFromTheMaskAreThoseFromTheLabels) {
+    Random random{41};
+    for (std::size_t trial = 0; trial < std::size(sizes) * 2; ++trial) {
+        const auto [width, height] = sizes[trial % std::size(sizes)];
+        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 3), trial % 2 == 1);
+        const Frame test = perturbed(ref, random, trial % 2 == 1);
+        const std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
+        const DetectorInput input = makeDetectorInput(ref, test, classes);
+        DetectorOptions options;
+        options.minRegionPixels = 1 + trial % 3;
+        std::vector<std::uint8_t> mask(ref.pixelCount());
+        for (std::uint8_t& m : mask) m = random.chance(3) ? 1 : 0;
+        const Components components = connectedComponents(mask, width, height);
+        std::vector<std::uint8_t> kept(static_cast<std::size_t>(components.count));
+        for (std::uint8_t& k : kept) k = random.chance(4) ? 0 : 1;
+        auto json = [](const DetectorResult& found) {
+            Result r;
+            r.artifacts = Artifacts{found, {}, {}, {}, {}};
+            return report::toJson(r).dump();
+        };
+        const DetectorResult byLabels =
+            regionsOf(components, kept, input, options, input.referenceSpecular, input.testSpecular);
+        EXPECT_EQ(json(regionsOf(components, kept, mask, input, options, input.referenceSpecular, input.testSpecular)),
+                  json(byLabels))
+            << describe(width, height, trial);
+        // Each region's primitives: every covered pixel's ids in either frame, sorted and
+        // unique (regionsOf skips repeats as it goes).
+        std::vector<std::vector<PrimitiveId>> ids(kept.size());
+        std::vector<std::size_t> count(kept.size(), 0);
+        for (std::size_t i = 0; i < mask.size(); ++i) {
+            const int label = components.labels[i];
+            if (label < 0) continue;
+            ++count[static_cast<std::size_t>(label)];
+            for (const Frame* frame : {&ref, &test}) {
+                if (frame->channel(image::aov::coverage)[i] < 0.5f) continue;
+                ids[static_cast<std::size_t>(label)].push_back(
+                    {static_cast<int>(frame->channel(image::aov::objectId)[i]),
+                     static_cast<int>(frame->channel(image::aov::primitiveId)[i])});
+            }
+        }
+        std::size_t region = 0;
+        for (std::size_t l = 0; l < kept.size(); ++l) {
+            if (!kept[l] || count[l] < options.minRegionPixels) continue;
+            std::sort(ids[l].begin(), ids[l].end());
+            ids[l].erase(std::unique(ids[l].begin(), ids[l].end()), ids[l].end());
+            ASSERT_LT(region, byLabels.regions.size());
+            EXPECT_TRUE(byLabels.regions[region++].primitives == ids[l]) << describe(width, height, trial) << " label " << l;
+        }
+        EXPECT_EQ(region, byLabels.regions.size());
+        const std::vector<std::uint8_t> all(kept.size(), 1);
+        EXPECT_EQ(json(regionsOf(mask, input, options)),
+                  json(regionsOf(components, all, input, options, input.referenceSpecular, input.testSpecular)))
+            << describe(width, height, trial);
+    }
+}
+
 // Per object, the grouped components are the components of that object's own mask.
 TEST(FastPaths, GroupedComponentsAreEachGroupsComponents) {
     Random random{17};
