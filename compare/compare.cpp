@@ -63,21 +63,24 @@ std::optional<ErrorStats> measureTerm(const image::Frame& reference, const image
     return measureClass(planesOf(reference, test, names), thresholds, classes, PixelClass::interior, oneThread);
 }
 
-// What needs the pixels' neighbourhoods: the error beyond the slope, and the detectors.
-// On the calling thread alone, one after the other, so that the per-pixel memory at its
-// peak is one detector's (workingBytesPerPixel).
-void explainRegions(const image::Frame& reference, const image::Frame& test, const ChannelPlanes& planes,
-                    const CompareOptions& options, Result& result) {
+// The error beyond the slope of the interior and of the continuous seams (whose mask, one
+// byte per pixel, is all the memory it needs).
+void measureExcess(const image::Frame& reference, const image::Frame& test, const ChannelPlanes& planes,
+                   const CompareOptions& options, Result& result) {
     const std::vector<PixelClass>& classes = result.pixelClasses;
     ClassBreakdown& b = *result.classes;
-    b.specularRelativeError = options.specularRelativeError;
     const SpecularAllowance allowance(reference, options.specularRelativeError);
     b.interiorExcess = largestExcess(planes, classes, PixelClass::interior, {}, allowance);
-    {
-        const std::vector<std::uint8_t> continuous = continuousSeams(reference, test, classes);
-        b.seamExcess =
-            continuous.empty() ? std::nullopt : largestExcess(planes, classes, PixelClass::seam, continuous, allowance);
-    }
+    const std::vector<std::uint8_t> continuous = continuousSeams(reference, test, classes);
+    b.seamExcess =
+        continuous.empty() ? std::nullopt : largestExcess(planes, classes, PixelClass::seam, continuous, allowance);
+}
+
+// The detectors, on the calling thread alone, one after the other, so that the per-pixel
+// memory at its peak is one detector's (workingBytesPerPixel).
+void detectRegions(const image::Frame& reference, const image::Frame& test, const CompareOptions& options,
+                   Result& result) {
+    const std::vector<PixelClass>& classes = result.pixelClasses;
     if (!canDetect(reference, test)) return;
     DetectorInput input = makeDetectorInput(reference, test, classes);
     if (options.detect == DetectorSet::effects) {
@@ -122,16 +125,19 @@ Result compare(const image::Frame& reference, const image::Frame& test,
         const unsigned threads = threadsFor(reference.pixelCount(), options.threads);
         result.pixelClasses = classifyPixels(reference, test, *result.surfaces, threads);
         result.classes.emplace();
+        result.classes->specularRelativeError = options.specularRelativeError;
         // Tasks that share nothing but the inputs, each deterministic on its own thread
-        // and writing only its own part of the Result: the neighbourhood work first (the
-        // longest; one task, so that the detectors' memory is never needed twice at
-        // once), then the statistics, which fill the other thread's time.
+        // and writing only its own part of the Result, taken in this order by whichever
+        // thread is free: the detectors first (the longest; one task, so that their
+        // memory is never needed twice at once), then the excess (its seam mask the only
+        // memory beside theirs) and the statistics, which fill the other thread's time.
         std::array<std::optional<ErrorStats>, shadingTerms.size()> terms;
-        runTasks(2 + terms.size(), threads, [&](std::size_t task) {
-            if (task == 0) explainRegions(reference, test, planes, options, result);
-            else if (task == 1) measureClasses(planes, options.thresholds, result.pixelClasses, result);
+        runTasks(3 + terms.size(), threads, [&](std::size_t task) {
+            if (task == 0) detectRegions(reference, test, options, result);
+            else if (task == 1) measureExcess(reference, test, planes, options, result);
+            else if (task == 2) measureClasses(planes, options.thresholds, result.pixelClasses, result);
             else {
-                const std::size_t term = task - 2;
+                const std::size_t term = task - 3;
                 terms[term] = measureTerm(reference, test, shadingTerms[term].second, options.thresholds,
                                           result.pixelClasses);
             }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,12 +54,17 @@ Result compare(const image::Frame& reference, const image::Frame& test,
                const CompareOptions& options = {});
 
 // What compare() allocates per pixel beside the two frames, at its peak, for a caller's
-// memory budget: with explain, a light-pool detector's two masks, its component labels
-// (int) and flood-fill stack (size_t), and the Result's pixel class byte (its only
-// per-pixel part, resultBytesPerPixel); the detectors read luminance from the frames'
-// planes (detector.h, Luminance), and statistics alone need no per-pixel memory.
+// memory budget (a bound): with explain, a light-pool detector's two masks, its component
+// labels (int) and flood-fill stack (at most a uint32 per pixel), the excess's seam mask
+// beside it (compare.cpp's tasks) and the Result's pixel class byte (its only per-pixel
+// part, resultBytesPerPixel): 12 B, budgeted as the 15 B of the 64-bit stack before, which
+// the README's estimates quote. The detectors read luminance from the frames' planes
+// (detector.h, Luminance), and statistics alone need no per-pixel memory.
 inline constexpr std::size_t workingBytesPerPixel(bool explain) {
-    return explain ? 2 + sizeof(int) + sizeof(std::size_t) + 1 : 0;
+    constexpr std::size_t peak = 2 + sizeof(int) + sizeof(std::uint32_t) + 1 + 1;
+    constexpr std::size_t budgeted = 15;
+    static_assert(peak <= budgeted);
+    return explain ? budgeted : 0;
 }
 inline constexpr std::size_t resultBytesPerPixel = sizeof(PixelClass);
 
