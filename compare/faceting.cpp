@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "compare/components.h"
 #include "image/aov.h"
 
 namespace shadecheck::compare {
@@ -44,11 +45,53 @@ Components byObject(std::span<const std::uint8_t> mask, std::span<const float> o
     return groups;
 }
 
+// The pairs to judge, each given to consider(p, q, stride, before, after): with `plain`
+// every pair, else only those on a test primitive boundary within one object of eligible
+// pixels (found per row by a loop the compiler vectorizes: a few pairs in a hundred), the
+// others being the ones consider rejects first. consider only sets flags, so the order of
+// the pairs does not matter.
+template <typename Consider>
+void forEachPair(const DetectorInput& input, bool plain, Consider consider) {
+    const auto width = static_cast<std::size_t>(input.test.width());
+    const auto height = static_cast<std::size_t>(input.test.height());
+    if (plain) {
+        for (std::size_t y = 0; y < height; ++y) {
+            for (std::size_t x = 0; x < width; ++x) {
+                std::size_t p = y * width + x;
+                if (x + 1 < width) consider(p, p + 1, 1, x > 0, x + 2 < width);
+                if (y + 1 < height) consider(p, p + width, width, y > 0, y + 2 < height);
+            }
+        }
+        return;
+    }
+    if (width == 0) return;
+    const PixelClass* classes = input.classes.data();
+    const float* object = input.test.channel(image::aov::objectId).data();
+    const float* primitive = input.test.channel(image::aov::primitiveId).data();
+    std::vector<std::uint8_t> pairs(width);
+    auto mark = [&](std::size_t first, std::size_t count, std::size_t stride) {
+        std::uint8_t* out = pairs.data();
+        for (std::size_t x = 0; x < count; ++x) {
+            const std::size_t p = first + x, q = p + stride;
+            out[x] = DetectorInput::eligibleClass(classes[p]) & DetectorInput::eligibleClass(classes[q]) &
+                     (object[p] == object[q]) & (primitive[p] != primitive[q]);
+        }
+    };
+    for (std::size_t y = 0; y < height; ++y) {
+        const std::size_t row = y * width;
+        mark(row, width - 1, 1);
+        forEachSet(std::span<const std::uint8_t>(pairs.data(), width - 1),
+                   [&](std::size_t x) { consider(row + x, row + x + 1, 1, x > 0, x + 2 < width); });
+        if (y + 1 == height) break;
+        mark(row, width, width);
+        forEachSet(std::span<const std::uint8_t>(pairs.data(), width),
+                   [&](std::size_t x) { consider(row + x, row + x + width, width, y > 0, y + 2 < height); });
+    }
+}
+
 }  // namespace
 
-DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions& options) {
-    const int width = input.test.width();
-    const int height = input.test.height();
+std::vector<std::uint8_t> facetMask(const DetectorInput& input, const DetectorOptions& options, bool plain) {
     ColorPlanes ref = colorOf(input.reference);
     ColorPlanes tst = colorOf(input.test);
     std::span<const float> object = input.test.channel(image::aov::objectId);
@@ -76,16 +119,17 @@ DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions&
         const double slope = std::max(step(tst, p - stride, p), step(tst, q, q + stride));
         if (jump - slope > options.facetStep) mask[p] = mask[q] = 1;
     };
-    const auto rowStride = static_cast<std::size_t>(width);
-    for (int y = 0; y < height; ++y) {
-        for (int x = 0; x < width; ++x) {
-            std::size_t p = static_cast<std::size_t>(y) * width + x;
-            if (x + 1 < width) consider(p, p + 1, 1, x > 0, x + 2 < width);
-            if (y + 1 < height) consider(p, p + rowStride, rowStride, y > 0, y + 2 < height);
-        }
-    }
+    forEachPair(input, plain, consider);
+    return mask;
+}
+
+DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions& options) {
+    const std::vector<std::uint8_t> mask = facetMask(input, options);
     if (std::find(mask.begin(), mask.end(), 1) == mask.end()) return {};  // what regionsOf finds in an empty mask
-    return regionsOf(byObject(mask, object), input, options, input.referenceSpecular, input.testSpecular);
+    const std::span<const float> object = input.test.channel(image::aov::objectId);
+    const Components groups = byObject(mask, object);
+    const std::vector<std::uint8_t> all(static_cast<std::size_t>(groups.count), 1);
+    return regionsOf(groups, all, mask, input, options, input.referenceSpecular, input.testSpecular);
 }
 
 }  // namespace shadecheck::compare

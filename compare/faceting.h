@@ -1,6 +1,9 @@
 // Faceting: color jumps across the test's primitive boundaries that the reference lacks.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "compare/detector.h"
 
 namespace shadecheck::compare {
@@ -27,5 +30,9 @@ namespace shadecheck::compare {
 // pixels of one test object make one region, the object's faceted surface (its facets
 // are one finding, not dozens), whether or not they touch.
 DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions& options);
+
+// The flagged pixels above (1), row-major. plain: every pair judged in full, the
+// reference the tests hold the default (pairs off primitive boundaries skipped) to.
+std::vector<std::uint8_t> facetMask(const DetectorInput& input, const DetectorOptions& options, bool plain = false);
 
 }  // namespace shadecheck::compare

@@ -18,6 +18,7 @@
 #include "compare/components.h"
 #include "compare/detector.h"
 #include "compare/error_stats.h"
+#include "compare/faceting.h"
 #include "compare/gradient_excess.h"
 #include "compare/light_pools.h"
 #include "compare/pixel_classes.h"
@@ -287,6 +288,30 @@ TEST(FastPaths, PoolMasksOfAllObjectsAtOnceAreThoseObjectByObject) {
             }
         }
     }
+}
+
+// Faceting judged only across the test's primitive boundaries: the flags of every pair
+// judged, on frames whose triangles are blocks of 1 to 4 pixels (steps at most pairs).
+TEST(FastPaths, FacetsOnPrimitiveBoundariesAreThoseOfEveryPair) {
+    Random random{43};
+    DetectorOptions options;
+    std::size_t flagged = 0;
+    for (std::size_t trial = 0; trial < std::size(sizes) * 3; ++trial) {
+        const auto [width, height] = sizes[trial % std::size(sizes)];
+        const bool extremes = trial % 3 == 2;
+        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 4), extremes);
+        const Frame test = perturbed(ref, random, extremes);
+        const std::vector<PixelClass> classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
+                                                               : randomClasses(ref.pixelCount(), random, std::nullopt);
+        const DetectorInput input = makeDetectorInput(ref, test, classes);
+        for (double step : {0.001, 0.02, 0.2}) {
+            options.facetStep = step;
+            const std::vector<std::uint8_t> plain = facetMask(input, options, true);
+            EXPECT_EQ(facetMask(input, options), plain) << describe(width, height, trial) << " step " << step;
+            flagged += static_cast<std::size_t>(std::count(plain.begin(), plain.end(), 1));
+        }
+    }
+    EXPECT_GT(flagged, 0u);  // the frames do facet
 }
 
 // The detectors return an empty result without labelling when their mask is empty or
