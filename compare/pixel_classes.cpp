@@ -99,27 +99,59 @@ struct SurfacePlanes {
         const float id = primitive[i];
         return covered(i) ? id : image::aov::noId;
     }
+};
 
-    // !Surfaces::sameSurface(a, b), without branches so that the row loops below
-    // vectorize: bitwise | and & on bools evaluate every operand.
-    template <bool HasDepth>
-    bool differs(std::size_t a, std::size_t b) const {
-        const bool ca = covered(a);
-        bool result = (ca != covered(b)) | (objectAt(a) != objectAt(b));
-        if constexpr (HasDepth) {
-            const float da = depth[a], db = depth[b];
-            const float near = db < da ? db : da;  // std::min(da, db), NaN included
-            result |= ca & (std::fabs(da - db) > depthJump * near);
+// One row's surface identity, computed once per pixel rather than in each of the eight
+// pairs it takes part in: covered (0 or 1) and objectAt.
+struct SurfaceRow {
+    std::vector<std::uint8_t> covered;
+    std::vector<float> object;
+
+    explicit SurfaceRow(std::size_t width) : covered(width), object(width) {}
+
+    void fill(const SurfacePlanes& s, std::size_t row) {
+        const std::size_t width = covered.size();
+        std::uint8_t* c = covered.data();
+        float* o = object.data();
+        const float* coverage = s.coverage + row;
+        const float* id = s.object + row;
+        for (std::size_t x = 0; x < width; ++x) {
+            const bool on = coverage[x] >= 0.5f;  // NaN: uncovered
+            const float v = id[x];                // loaded whatever the coverage: a select, no branch
+            c[x] = on;
+            o[x] = on ? v : image::aov::noId;
         }
-        return result;
     }
 };
+
+// out[x] = !Surfaces::sameSurface(a, b) for a = (x + da, row of `ra`), b = (x + db, row
+// of `rb`), x in [0, count), from the rows' identities and the depth planes read from the
+// rows' starts `depthA`, `depthB`; without branches (bitwise | and & on bools evaluate
+// every operand), so that the loop vectorizes.
+template <bool HasDepth>
+void differsRow(const SurfaceRow& ra, const float* depthA, std::size_t da, const SurfaceRow& rb, const float* depthB,
+                std::size_t db, std::size_t count, std::uint8_t* out) {
+    const std::uint8_t* ca = ra.covered.data() + da;
+    const std::uint8_t* cb = rb.covered.data() + db;
+    const float* oa = ra.object.data() + da;
+    const float* ob = rb.object.data() + db;
+    for (std::size_t x = 0; x < count; ++x) {
+        bool result = (ca[x] != cb[x]) | (oa[x] != ob[x]);
+        if constexpr (HasDepth) {
+            const float za = depthA[da + x], zb = depthB[db + x];
+            const float near = zb < za ? zb : za;  // std::min(za, zb), NaN included
+            result |= (ca[x] != 0) & (std::fabs(za - zb) > depthJump * near);
+        }
+        out[x] = result;
+    }
+}
 
 // mark[i] |= 1 for every pixel with an 8-neighbour that shows another surface
 // (onBoundary), from the pairs of neighbours, each looked at once: per row the
 // horizontal pairs, and towards the next row the vertical and both diagonal ones. The
 // pairs go into row buffers padded by one at each end, so that each pixel then ORs its
-// pairs at fixed offsets: loops without branches.
+// pairs at fixed offsets: loops without branches. Each row's identities are computed
+// once (SurfaceRow), for it and for the row above.
 template <bool HasDepth>
 void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t height, std::uint8_t* mark) {
     std::vector<std::uint8_t> pairs(4 * (width + 2), 0);
@@ -132,23 +164,31 @@ void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t heigh
     const std::uint8_t* acrossLeft = across - 1;
     const std::uint8_t* downRightLeft = downRight - 1;
     const std::uint8_t* downLeftLeft = downLeft - 1;
+    SurfaceRow rows[2] = {SurfaceRow(width), SurfaceRow(width)};
+    const float* noDepth = nullptr;
+    auto depthRow = [&](std::size_t row) { return HasDepth ? s.depth + row : noDepth; };
+    if (height == 0) return;
+    rows[0].fill(s, 0);
     for (std::size_t y = 0; y < height; ++y) {
         const std::size_t row = y * width;
-        for (std::size_t x = 0; x + 1 < width; ++x) across[x] = s.differs<HasDepth>(row + x, row + x + 1);
+        const SurfaceRow& here = rows[y % 2];
+        SurfaceRow& nextRow = rows[(y + 1) % 2];
+        if (width > 0) differsRow<HasDepth>(here, depthRow(row), 0, here, depthRow(row), 1, width - 1, across);
         across[width - 1] = 0;
-        std::uint8_t* here = mark + row;
-        for (std::size_t x = 0; x < width; ++x) here[x] |= across[x] | acrossLeft[x];
+        std::uint8_t* marks = mark + row;
+        for (std::size_t x = 0; x < width; ++x) marks[x] |= across[x] | acrossLeft[x];
         if (y + 1 == height) break;
         const std::size_t below = row + width;
-        for (std::size_t x = 0; x < width; ++x) down[x] = s.differs<HasDepth>(row + x, below + x);
-        for (std::size_t x = 0; x + 1 < width; ++x) {
-            downRight[x] = s.differs<HasDepth>(row + x, below + x + 1);
-            downLeft[x] = s.differs<HasDepth>(row + x + 1, below + x);
+        nextRow.fill(s, below);
+        differsRow<HasDepth>(here, depthRow(row), 0, nextRow, depthRow(below), 0, width, down);
+        if (width > 0) {
+            differsRow<HasDepth>(here, depthRow(row), 0, nextRow, depthRow(below), 1, width - 1, downRight);
+            differsRow<HasDepth>(here, depthRow(row), 1, nextRow, depthRow(below), 0, width - 1, downLeft);
         }
         downRight[width - 1] = downLeft[width - 1] = 0;
         std::uint8_t* next = mark + below;
         for (std::size_t x = 0; x < width; ++x) {
-            here[x] |= down[x] | downRight[x] | downLeftLeft[x];
+            marks[x] |= down[x] | downRight[x] | downLeftLeft[x];
             next[x] |= down[x] | downRightLeft[x] | downLeft[x];
         }
     }
