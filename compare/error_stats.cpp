@@ -396,6 +396,31 @@ struct RunTally {
         peak[c] = std::max(peak[c], std::max(std::fabs(p.reference[c][i]), std::fabs(p.test[c][i])));
     }
 
+    // The peaks of pixels [begin, end), outside the walk's loop, which then carries twelve
+    // operations a pixel fewer. allFinite: no pixel there was left out, so each channel's
+    // largest |value| is taken as an integer maximum of the bit patterns with the sign
+    // cleared (for floats >= 0 these order as the values do, and +0 is the only zero
+    // left), a loop the compiler vectorizes; else pixel by pixel, the finite ones only.
+    void peaksOf(const Planes<Fixed>& p, std::size_t begin, std::size_t end, bool allFinite) {
+        for (std::size_t c = 0; c < p.count(); ++c) {
+            if (!allFinite) {
+                for (std::size_t i = begin; i < end; ++i) {
+                    if (p.finite(i)) peakOf(p, c, i);
+                }
+                continue;
+            }
+            const float* r = p.reference[c];
+            const float* v = p.test[c];
+            std::uint32_t largest = std::bit_cast<std::uint32_t>(peak[c]);
+            for (std::size_t i = begin; i < end; ++i) {
+                const std::uint32_t a = std::bit_cast<std::uint32_t>(r[i]) & 0x7fffffffu;
+                const std::uint32_t b = std::bit_cast<std::uint32_t>(v[i]) & 0x7fffffffu;
+                largest = std::max(largest, std::max(a, b));
+            }
+            peak[c] = std::bit_cast<float>(largest);
+        }
+    }
+
     // Pixel i, finite, whose channels differ by d, the largest by e.
     void judge(const Planes<Fixed>& p, const Thresholds& t, const ChannelDoubles<Fixed>& d, double e, std::size_t i) {
         if (e > maxError) {
@@ -439,22 +464,28 @@ struct RunTally {
     std::size_t pixels = 0, warn = 0, fail = 0;
 };
 
+// Pixels per chunk of the fast walks: 512 pixels of 3 channel pairs are 12 KiB, which
+// stay in the level-1 cache for their peaks.
+constexpr std::size_t peakChunk = 512;
+
 template <std::size_t Fixed, bool Relative>
 void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin, std::size_t end) {
     const std::size_t channels = p.count();
     ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
     RunTally<Fixed, Relative> run(tally, channels);
-    for (std::size_t i = begin; i < end; ++i) {
-        if (!differences(p, i, d)) {
-            if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
-            continue;
+    for (std::size_t chunk = begin; chunk < end; chunk += peakChunk) {
+        const std::size_t stop = std::min(end, chunk + peakChunk);
+        const std::size_t nonFinite = tally.nonFinite;
+        for (std::size_t i = chunk; i < stop; ++i) {
+            if (!differences(p, i, d)) {
+                if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
+                continue;
+            }
+            double e = 0.0;
+            for (std::size_t c = 0; c < channels; ++c) e = std::max(e, d[c]);
+            run.judge(p, t, d, e, i);
         }
-        double e = 0.0;
-        for (std::size_t c = 0; c < channels; ++c) {
-            e = std::max(e, d[c]);
-            run.peakOf(p, c, i);
-        }
-        run.judge(p, t, d, e, i);
+        run.peaksOf(p, chunk, stop, tally.nonFinite == nonFinite);
     }
     run.addTo(tally);
 }
@@ -478,25 +509,31 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
     }
     RunTally<Fixed, Relative> run(tally, channels);
     std::size_t zeroErrors = 0;
-    for (std::size_t i = begin; i < end; ++i) {
-        if (!differences(p, i, d)) {
-            if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
-            continue;
-        }
-        double e = 0.0;
-        for (std::size_t c = 0; c < channels; ++c) {
-            sum[c] += d[c];
-            sumSquares[c] += d[c] * d[c];
-            if constexpr (Overall) {
-                total[c] += d[c];
-                totalSquares[c] += d[c] * d[c];
+    // In chunks, each one's peaks taken after it (RunTally::peaksOf) while it is in the
+    // cache; the sums' chains go on through the chunks in scan order.
+    for (std::size_t chunk = begin; chunk < end; chunk += peakChunk) {
+        const std::size_t stop = std::min(end, chunk + peakChunk);
+        const std::size_t nonFinite = tally.nonFinite;
+        for (std::size_t i = chunk; i < stop; ++i) {
+            if (!differences(p, i, d)) {
+                if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
+                continue;
             }
-            e = std::max(e, d[c]);
-            run.peakOf(p, c, i);
+            double e = 0.0;
+            for (std::size_t c = 0; c < channels; ++c) {
+                sum[c] += d[c];
+                sumSquares[c] += d[c] * d[c];
+                if constexpr (Overall) {
+                    total[c] += d[c];
+                    totalSquares[c] += d[c] * d[c];
+                }
+                e = std::max(e, d[c]);
+            }
+            if (e == 0.0) ++zeroErrors;
+            else sums.errors.add(e);
+            run.judge(p, t, d, e, i);
         }
-        if (e == 0.0) ++zeroErrors;
-        else sums.errors.add(e);
-        run.judge(p, t, d, e, i);
+        run.peaksOf(p, chunk, stop, tally.nonFinite == nonFinite);
     }
     sums.errors.addZeros(zeroErrors);
     for (std::size_t c = 0; c < channels; ++c) {
