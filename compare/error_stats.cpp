@@ -768,6 +768,14 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
                 for (std::size_t t0 = begin; t0 < end; t0 += tile) {
                     const std::size_t count = std::min(tile, end - t0);
                     p.pixelErrorsAsFloat(t0, count, errorF.data());
+                    // Most tiles hold no candidate: a vectorized test of the whole tile first.
+                    std::uint32_t candidates = 0;
+                    for (std::size_t j = 0; j < count; ++j) {
+                        const float eF = errorF[j];
+                        const bool candidate = ((eF >= low) & (eF <= high)) | ((eF >= everyLow) & (eF <= everyHigh));
+                        candidates += candidate ? 1u : 0u;
+                    }
+                    if (candidates == 0) continue;
                     for (std::size_t j = 0; j < count; ++j) {
                         const float eF = errorF[j];
                         const bool mine = (eF >= low) & (eF <= high);
