@@ -9,14 +9,20 @@ namespace shadecheck::compare {
 
 namespace {
 
-// linked(i, j): whether set neighbours i and j connect.
+// linked(i, j): whether set neighbours i and j connect. every: -1 written at every unset
+// pixel, else only the set ones' labels (the fill reads labels only where the mask is set).
 template <typename Linked>
-Components fill(std::span<const std::uint8_t> mask, int width, int height, Linked linked) {
+Components fill(std::span<const std::uint8_t> mask, int width, int height, bool every, Linked linked) {
     const std::size_t n = static_cast<std::size_t>(width) * height;
     if (mask.size() != n) throw std::invalid_argument("connectedComponents: mask size");
     if (n > std::numeric_limits<std::uint32_t>::max()) throw std::invalid_argument("connectedComponents: too many pixels");
     Components result;
-    result.labels.assign(n, -1);
+    if (every) {
+        result.labels.assign(n, -1);
+    } else {
+        result.labels = PixelBuffer<int>(n);  // unwritten (PixelBuffer)
+        forEachSet(mask, [&result](std::size_t i) { result.labels[i] = -1; });
+    }
     // Pixel indices fit 32 bits (Frame::maxPixels is 2^25): half the stack's worst case.
     std::vector<std::uint32_t> stack;
     forEachSet(mask, [&](std::size_t start) {
@@ -46,16 +52,29 @@ Components fill(std::span<const std::uint8_t> mask, int width, int height, Linke
     return result;
 }
 
+Components grouped(std::span<const std::uint8_t> mask, std::span<const float> group, int width, int height,
+                   bool every) {
+    if (group.size() != mask.size()) throw std::invalid_argument("connectedComponents: group size");
+    return fill(mask, width, height, every, [group](std::size_t i, std::size_t j) { return group[i] == group[j]; });
+}
+
 }  // namespace
 
 Components connectedComponents(std::span<const std::uint8_t> mask, int width, int height) {
-    return fill(mask, width, height, [](std::size_t, std::size_t) { return true; });
+    return fill(mask, width, height, true, [](std::size_t, std::size_t) { return true; });
 }
 
 Components connectedComponents(std::span<const std::uint8_t> mask, std::span<const float> group, int width,
                                int height) {
-    if (group.size() != mask.size()) throw std::invalid_argument("connectedComponents: group size");
-    return fill(mask, width, height, [group](std::size_t i, std::size_t j) { return group[i] == group[j]; });
+    return grouped(mask, group, width, height, true);
+}
+
+Components componentsOfSet(std::span<const std::uint8_t> mask, int width, int height) {
+    return fill(mask, width, height, false, [](std::size_t, std::size_t) { return true; });
+}
+
+Components componentsOfSet(std::span<const std::uint8_t> mask, std::span<const float> group, int width, int height) {
+    return grouped(mask, group, width, height, false);
 }
 
 }  // namespace shadecheck::compare

@@ -52,4 +52,10 @@ Components connectedComponents(std::span<const std::uint8_t> mask, int width, in
 Components connectedComponents(std::span<const std::uint8_t> mask, std::span<const float> group, int width,
                                int height);
 
+// Both with the labels written at the mask's set pixels only, the others left as the
+// memory holds them (any value): for the detectors, which read labels only there
+// (forEachSet), and are spared writing four bytes a pixel that nothing reads.
+Components componentsOfSet(std::span<const std::uint8_t> mask, int width, int height);
+Components componentsOfSet(std::span<const std::uint8_t> mask, std::span<const float> group, int width, int height);
+
 }  // namespace shadecheck::compare

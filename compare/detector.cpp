@@ -136,9 +136,10 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
 
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
                          const DetectorOptions& options, const Luminance& reference, const Luminance& test) {
-    const Components components = connectedComponents(mask, input.reference.width(), input.reference.height());
+    const Components components = componentsOfSet(mask, input.reference.width(), input.reference.height());
     const std::vector<std::uint8_t> all(static_cast<std::size_t>(components.count), 1);
-    // The labelled pixels are the mask's set ones: its bytes are a quarter of the labels'.
+    // The labelled pixels are the mask's set ones (the only labels written): its bytes are
+    // a quarter of the labels'.
     return regionsOfLabelled(
         components, all, [mask](auto visit) { forEachSet(mask, visit); }, input, options, reference, test);
 }

@@ -32,9 +32,10 @@ double step(const ColorPlanes& color, std::size_t p, std::size_t q) {
 }
 
 // The flagged pixels grouped by the test's object: one faceted surface per object, however
-// many of its triangle edges step, numbered in scan order of each object's first flagged pixel.
+// many of its triangle edges step, numbered in scan order of each object's first flagged
+// pixel. Labels are written at the flagged pixels only, as componentsOfSet's.
 Components byObject(std::span<const std::uint8_t> mask, std::span<const float> object) {
-    Components groups{PixelBuffer<int>(mask.size(), -1), 0};
+    Components groups{PixelBuffer<int>(mask.size()), 0};
     std::map<float, int> numberOf;
     for (std::size_t i = 0; i < mask.size(); ++i) {
         if (!mask[i]) continue;

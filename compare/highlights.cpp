@@ -32,7 +32,7 @@ DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& o
         }
         if (!any) return {};  // what regionsOf finds in an empty mask
     }
-    Components highlights = connectedComponents(highlight, input.reference.width(), input.reference.height());
+    Components highlights = componentsOfSet(highlight, input.reference.width(), input.reference.height());
     std::vector<double> presentEnergy(static_cast<std::size_t>(highlights.count), 0.0);
     std::vector<double> absentEnergy(presentEnergy.size(), 0.0);
     forEachSet(highlight, [&](std::size_t i) {  // the labelled pixels, in scan order

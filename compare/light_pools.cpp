@@ -133,7 +133,7 @@ PixelBuffer<std::uint8_t> poolMask(const DetectorInput& input, const DetectorOpt
         }
     }
     if (!any) return flagged;  // no set, no pool
-    const Components sets = connectedComponents(candidate, object, input.reference.width(), input.reference.height());
+    const Components sets = componentsOfSet(candidate, object, input.reference.width(), input.reference.height());
     flagPools(sets, candidate, input, options, present, absent, object, flagged);
     return flagged;
 }

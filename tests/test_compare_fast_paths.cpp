@@ -422,6 +422,33 @@ TEST(FastPaths, RegionsFromTheMaskAreThoseFromTheLabels) {
     }
 }
 
+// Labels written at the set pixels only: there, those of the labelling of every pixel.
+TEST(FastPaths, ComponentsOfTheSetAreTheComponents) {
+    Random random{47};
+    for (const auto& [width, height] : sizes) {
+        const std::size_t n = static_cast<std::size_t>(width) * height;
+        for (std::uint32_t density : {2u, 3u, 50u}) {
+            std::vector<std::uint8_t> mask(n);
+            std::vector<float> group(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                mask[i] = random.chance(density) ? 1 : 0;
+                group[i] = static_cast<float>(((i % width) / 3 + (i / width) / 2) % 3);
+            }
+            for (bool byGroup : {false, true}) {
+                const Components every = byGroup ? connectedComponents(mask, group, width, height)
+                                                 : connectedComponents(mask, width, height);
+                const Components set = byGroup ? componentsOfSet(mask, group, width, height)
+                                               : componentsOfSet(mask, width, height);
+                EXPECT_EQ(set.count, every.count) << width << "x" << height;
+                for (std::size_t i = 0; i < n; ++i) {
+                    if (!mask[i]) continue;
+                    EXPECT_EQ(set.labels[i], every.labels[i]) << width << "x" << height << " pixel " << i;
+                }
+            }
+        }
+    }
+}
+
 // Per object, the grouped components are the components of that object's own mask.
 TEST(FastPaths, GroupedComponentsAreEachGroupsComponents) {
     Random random{17};
