@@ -71,7 +71,7 @@ void measureExcess(const image::Frame& reference, const image::Frame& test, cons
     ClassBreakdown& b = *result.classes;
     const SpecularAllowance allowance(reference, options.specularRelativeError);
     b.interiorExcess = largestExcess(planes, classes, PixelClass::interior, {}, allowance);
-    const std::vector<std::uint8_t> continuous = continuousSeams(reference, test, classes);
+    const PixelBuffer<std::uint8_t> continuous = continuousSeams(reference, test, classes);
     b.seamExcess =
         continuous.empty() ? std::nullopt : largestExcess(planes, classes, PixelClass::seam, continuous, allowance);
 }

@@ -92,12 +92,12 @@ void forEachPair(const DetectorInput& input, bool plain, Consider consider) {
 
 }  // namespace
 
-std::vector<std::uint8_t> facetMask(const DetectorInput& input, const DetectorOptions& options, bool plain) {
+PixelBuffer<std::uint8_t> facetMask(const DetectorInput& input, const DetectorOptions& options, bool plain) {
     ColorPlanes ref = colorOf(input.reference);
     ColorPlanes tst = colorOf(input.test);
     std::span<const float> object = input.test.channel(image::aov::objectId);
     std::span<const float> primitive = input.test.channel(image::aov::primitiveId);
-    std::vector<std::uint8_t> mask(input.test.pixelCount(), 0);
+    PixelBuffer<std::uint8_t> mask(input.test.pixelCount(), 0);
 
     auto sameObject = [&](std::size_t a, std::size_t b) {
         return input.eligible(b) && object[a] == object[b];
@@ -125,7 +125,7 @@ std::vector<std::uint8_t> facetMask(const DetectorInput& input, const DetectorOp
 }
 
 DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions& options) {
-    const std::vector<std::uint8_t> mask = facetMask(input, options);
+    const PixelBuffer<std::uint8_t> mask = facetMask(input, options);
     if (std::find(mask.begin(), mask.end(), 1) == mask.end()) return {};  // what regionsOf finds in an empty mask
     const std::span<const float> object = input.test.channel(image::aov::objectId);
     const Components groups = byObject(mask, object);

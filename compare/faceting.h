@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "compare/detector.h"
+#include "compare/pixel_buffer.h"
 
 namespace shadecheck::compare {
 
@@ -33,6 +34,6 @@ DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions&
 
 // The flagged pixels above (1), row-major. plain: every pair judged in full, the
 // reference the tests hold the default (pairs off primitive boundaries skipped) to.
-std::vector<std::uint8_t> facetMask(const DetectorInput& input, const DetectorOptions& options, bool plain = false);
+PixelBuffer<std::uint8_t> facetMask(const DetectorInput& input, const DetectorOptions& options, bool plain = false);
 
 }  // namespace shadecheck::compare

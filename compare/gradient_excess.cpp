@@ -154,7 +154,7 @@ std::vector<float> specularAllowance(const image::Frame& reference, double relat
     return allowance;
 }
 
-std::vector<std::uint8_t> continuousSeams(const image::Frame& reference, const image::Frame& test,
+PixelBuffer<std::uint8_t> continuousSeams(const image::Frame& reference, const image::Frame& test,
                                           std::span<const PixelClass> classes) {
     for (const image::Frame* frame : {&reference, &test}) {
         for (std::string_view n : image::aov::normal) {
@@ -170,7 +170,7 @@ std::vector<std::uint8_t> continuousSeams(const image::Frame& reference, const i
         referenceNormal[c] = reference.channel(image::aov::normal[c]);
         testNormal[c] = test.channel(image::aov::normal[c]);
     }
-    std::vector<std::uint8_t> continuous(classes.size(), 0);
+    PixelBuffer<std::uint8_t> continuous(classes.size(), 0);
     for (std::size_t i = 0; i < classes.size(); ++i) {
         if (classes[i] != PixelClass::seam) continue;
         bool close = true;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "compare/error_stats.h"
+#include "compare/pixel_buffer.h"
 #include "compare/pixel_classes.h"
 #include "image/frame.h"
 
@@ -72,7 +73,7 @@ std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const
 // The seam pixels whose shading is continuous across their edge: both frames carry N
 // and agree on it to within continuousNormal. Empty without N in both frames, and for
 // flat shading (metadata image::aov::shadingKey "flat"), which is never continuous.
-std::vector<std::uint8_t> continuousSeams(const image::Frame& reference, const image::Frame& test,
+PixelBuffer<std::uint8_t> continuousSeams(const image::Frame& reference, const image::Frame& test,
                                           std::span<const PixelClass> classes);
 
 }  // namespace shadecheck::compare

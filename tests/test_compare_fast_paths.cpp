@@ -306,7 +306,7 @@ TEST(FastPaths, FacetsOnPrimitiveBoundariesAreThoseOfEveryPair) {
         const DetectorInput input = makeDetectorInput(ref, test, classes);
         for (double step : {0.001, 0.02, 0.2}) {
             options.facetStep = step;
-            const std::vector<std::uint8_t> plain = facetMask(input, options, true);
+            const PixelBuffer<std::uint8_t> plain = facetMask(input, options, true);
             EXPECT_EQ(facetMask(input, options), plain) << describe(width, height, trial) << " step " << step;
             flagged += static_cast<std::size_t>(std::count(plain.begin(), plain.end(), 1));
         }

@@ -74,7 +74,7 @@ double judgedChange(const image::Frame& unmutatedColor, const CaseFrames& mutate
     const compare::ChannelPlanes planes = compare::planesOf(unmutatedColor, mutated.raster, color);
     const std::vector<float> allowance = compare::specularAllowance(mutated.trace, specularRelativeError);
     double change = compare::largestExcess(planes, classes, compare::PixelClass::interior, {}, allowance).value_or(0.0);
-    const std::vector<std::uint8_t> continuous = compare::continuousSeams(mutated.trace, mutated.raster, classes);
+    const compare::PixelBuffer<std::uint8_t> continuous = compare::continuousSeams(mutated.trace, mutated.raster, classes);
     if (!continuous.empty()) {
         change = std::max(change, compare::largestExcess(planes, classes, compare::PixelClass::seam, continuous, allowance)
                                       .value_or(0.0));
