@@ -198,8 +198,12 @@ void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t heigh
 // the surface test that tells interior from `splitClass` (seam or edge). out may hold
 // what split reads at i.
 template <typename Split>
-void decideClasses(const SurfacePlanes& ref, const SurfacePlanes& tst, PixelClass splitClass, std::size_t pixels,
-                   Split split, std::uint8_t* out) {
+void decideClasses(const SurfacePlanes& refPlanes, const SurfacePlanes& testPlanes, PixelClass splitClass,
+                   std::size_t pixels, Split split, std::uint8_t* out) {
+    // Copies (and a split holding copies): a byte store may alias a referenced object's
+    // pointers, which would be loaded again for every pixel and keep the loop scalar.
+    const SurfacePlanes ref = refPlanes;
+    const SurfacePlanes tst = testPlanes;
     const auto background = static_cast<std::uint8_t>(PixelClass::background);
     const auto coverage = static_cast<std::uint8_t>(PixelClass::coverage);
     const auto interior = static_cast<std::uint8_t>(PixelClass::interior);
@@ -296,13 +300,18 @@ std::vector<PixelClass> classifyPixels(const image::Frame& reference, const imag
             if (frame == 0) markBoundaries(ref, width, height, mark);
             else markBoundaries(tst, width, height, testMark.data());
         });
-        for (std::size_t i = 0; i < classes.size(); ++i) mark[i] |= testMark[i];
+        // Locals (mark is captured by the tasks' lambda): a byte store may alias what is
+        // held elsewhere, which would keep the loop from vectorizing.
+        const std::size_t n = classes.size();
+        const std::uint8_t* other = testMark.data();
+        std::uint8_t* merged = mark;
+        for (std::size_t i = 0; i < n; ++i) merged[i] |= other[i];
     } else if (match == SurfaceMatch::trueSurface) {
         markBoundaries(ref, width, height, mark);
         markBoundaries(tst, width, height, mark);
     }
     if (match == SurfaceMatch::sameMesh) {
-        decideClasses(ref, tst, PixelClass::seam, classes.size(), [&](std::size_t i) {
+        decideClasses(ref, tst, PixelClass::seam, classes.size(), [ref, tst](std::size_t i) {
             return ref.primitiveAt(i) != tst.primitiveAt(i);
         }, mark);
     } else {
