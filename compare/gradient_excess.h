@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -60,9 +61,12 @@ struct SpecularAllowance {
 
     SpecularAllowance(const image::Frame& reference, double relativeError);
     bool empty() const { return r.empty(); }
+    // Without branches (std::max({r, g, b}) and isfinite && > 0 written out), so that the
+    // loops reading it vectorize.
     float operator[](std::size_t i) const {
-        const double term = std::max({r[i], g[i], b[i]});
-        return std::isfinite(term) && term > 0.0 ? static_cast<float>(relativeError * term) : 0.0f;
+        const double term = std::max(std::max(r[i], g[i]), b[i]);
+        const float own = static_cast<float>(relativeError * term);
+        return (term > 0.0) & (term <= std::numeric_limits<double>::max()) ? own : 0.0f;
     }
 };
 

@@ -240,8 +240,15 @@ TEST(FastPaths, LargestExcessSkippingIsTheFullWalk) {
     for (std::size_t trial = 0; trial < std::size(sizes) * 3; ++trial) {
         const auto [width, height] = sizes[trial % std::size(sizes)];
         const bool extremes = trial % 3 == 0;
-        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 4), extremes);
+        Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 4), extremes);
         const Frame test = perturbed(ref, random, extremes);
+        if (trial % 3 == 1) {
+            // Infinite and NaN specular terms beside finite colours: the allowance's own guards.
+            std::span<float> specular = ref.channel(image::aov::specular[trial % 2]);
+            for (std::size_t i = 0; i < specular.size(); i += 5) {
+                specular[i] = i % 3 == 0 ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
+            }
+        }
         const ChannelPlanes planes = planesOf(ref, test, {"R", "G", "B"});
         const std::vector<PixelClass> classes = randomClasses(ref.pixelCount(), random, std::nullopt);
         std::vector<std::uint8_t> judged(ref.pixelCount());
