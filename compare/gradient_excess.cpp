@@ -3,11 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
-#include <limits>
 #include <string>
 
-#include "compare/components.h"
 #include "image/aov.h"
 
 namespace shadecheck::compare {
@@ -64,11 +61,6 @@ std::optional<double> largestExcessPlainWith(const ChannelPlanes& planes, std::s
 // (e - f g) - a is at most e - a (f g >= 0, and rounding keeps order), so where
 // e - a <= the largest so far the step is not needed; and at most (e - f s) - a for the
 // step s to the neighbours seen so far (s <= g), so the walk stops where that is.
-// Row by row: first, in loops the compiler vectorizes, every pixel's e, a and
-// finiteness, and the candidates, judged pixels with e - a > the largest at the row's
-// start (a superset of those that pass the test later, the largest only growing); any
-// judged pixel not finite makes the result nullopt wherever it is met. Then the
-// candidates alone, in scan order, as the plain walk takes them.
 template <typename Allowance>
 std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<const PixelClass> classes, PixelClass of,
                                         std::span<const std::uint8_t> judged, const Allowance& allowance) {
@@ -76,51 +68,24 @@ std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<c
     const int width = planes.width;
     const int height = planes.height;
     const std::size_t channels = planes.names.size();
-    const auto w = static_cast<std::size_t>(width);
-    std::vector<double> rowError(w), rowOwn(w, 0.0);
-    std::vector<std::uint8_t> rowFinite(w), rowCandidate(w);
-    const std::vector<std::uint8_t> everyPixel(judged.empty() ? w : 0, 1);
     std::optional<double> largest;
     for (int y = 0; y < height; ++y) {
-        const std::size_t row = static_cast<std::size_t>(y) * w;
-        double* error = rowError.data();
-        double* own = rowOwn.data();
-        std::uint8_t* finite = rowFinite.data();
-        std::uint8_t* candidate = rowCandidate.data();
-        for (std::size_t x = 0; x < w; ++x) {
-            error[x] = 0.0;
-            finite[x] = 1;
-        }
-        for (std::size_t c = 0; c < channels; ++c) {
-            const float* r = planes.reference[c].data() + row;
-            const float* t = planes.test[c].data() + row;
-            constexpr float largestFloat = std::numeric_limits<float>::max();
-            for (std::size_t x = 0; x < w; ++x) {
-                const double rv = r[x], tv = t[x];
-                finite[x] &= (std::fabs(r[x]) <= largestFloat) & (std::fabs(t[x]) <= largestFloat);  // NaN: not
-                error[x] = std::max(error[x], std::fabs(tv - rv));
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * width + x;
+            if (classes[i] != of || (!judged.empty() && !judged[i])) continue;
+            double error = 0.0;
+            for (std::size_t c = 0; c < channels; ++c) {
+                const double r = planes.reference[c][i];
+                const double t = planes.test[c][i];
+                if (!std::isfinite(r) || !std::isfinite(t)) return std::nullopt;
+                error = std::max(error, std::fabs(t - r));
             }
-        }
-        if (!allowance.empty()) {
-            for (std::size_t x = 0; x < w; ++x) own[x] = allowance[row + x];
-        }
-        const PixelClass* cls = classes.data() + row;
-        const std::uint8_t* isJudged = judged.empty() ? everyPixel.data() : judged.data() + row;
-        const double sofarAtStart = largest.value_or(0.0);
-        std::uint32_t judgedPixels = 0, notFinite = 0;
-        for (std::size_t x = 0; x < w; ++x) {
-            const std::uint32_t mine = static_cast<std::uint32_t>(cls[x] == of) & (isJudged[x] != 0);
-            judgedPixels += mine;
-            notFinite += mine & (finite[x] ^ 1u);
-            candidate[x] = static_cast<std::uint8_t>(mine & (error[x] - own[x] > sofarAtStart));
-        }
-        if (notFinite != 0) return std::nullopt;
-        if (judgedPixels != 0) largest = sofarAtStart;  // what the judged pixels that raise nothing leave
-        forEachSet(std::span<const std::uint8_t>(candidate, w), [&](std::size_t ux) {
-            const int x = static_cast<int>(ux);
-            const std::size_t i = row + ux;
+            const double own = allowance.empty() ? 0.0 : allowance[i];
             const double sofar = largest.value_or(0.0);
-            if (!(error[ux] - own[ux] > sofar)) return;
+            if (!(error - own > sofar)) {
+                largest = sofar;
+                continue;
+            }
             // The step so far only grows, so the bound (e - f step) - a only falls: once it
             // is <= the largest so far, the remaining neighbours cannot matter.
             double step = 0.0;
@@ -135,11 +100,11 @@ std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<c
                         const double neighbour = planes.reference[c][j];
                         if (std::isfinite(neighbour)) step = std::max(step, std::fabs(neighbour - planes.reference[c][i]));
                     }
-                    raises = error[ux] - fraction * step - own[ux] > sofar;
+                    raises = error - fraction * step - own > sofar;
                 }
             }
-            largest = raises ? std::max(sofar, std::max(0.0, error[ux] - fraction * step - own[ux])) : sofar;
-        });
+            largest = raises ? std::max(sofar, std::max(0.0, error - fraction * step - own)) : sofar;
+        }
     }
     return largest;
 }
