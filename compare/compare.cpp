@@ -128,14 +128,15 @@ Result compare(const image::Frame& reference, const image::Frame& test,
         result.classes->specularRelativeError = options.specularRelativeError;
         // Tasks that share nothing but the inputs, each deterministic on its own thread
         // and writing only its own part of the Result, taken in this order by whichever
-        // thread is free: the detectors first (the longest; one task, so that their
-        // memory is never needed twice at once), then the excess (its seam mask the only
-        // memory beside theirs) and the statistics, which fill the other thread's time.
+        // thread is free: the two longest first, the detectors (one task, so that their
+        // memory is never needed twice at once) and the statistics of every pixel and
+        // class, then the excess (its seam mask the only memory beside the detectors')
+        // and the terms' statistics, which even out the two threads' time.
         std::array<std::optional<ErrorStats>, shadingTerms.size()> terms;
         runTasks(3 + terms.size(), threads, [&](std::size_t task) {
             if (task == 0) detectRegions(reference, test, options, result);
-            else if (task == 1) measureExcess(reference, test, planes, options, result);
-            else if (task == 2) measureClasses(planes, options.thresholds, result.pixelClasses, result);
+            else if (task == 1) measureClasses(planes, options.thresholds, result.pixelClasses, result);
+            else if (task == 2) measureExcess(reference, test, planes, options, result);
             else {
                 const std::size_t term = task - 3;
                 terms[term] = measureTerm(reference, test, shadingTerms[term].second, options.thresholds,

@@ -339,6 +339,12 @@ bool differences(const Planes<Fixed>& p, std::size_t i, ChannelDoubles<Fixed>& d
     return std::isfinite(total);
 }
 
+// d of every channel of pixel i into d, for a pixel known to be finite.
+template <std::size_t Fixed>
+void differencesOf(const Planes<Fixed>& p, std::size_t i, ChannelDoubles<Fixed>& d) {
+    for (std::size_t c = 0; c < p.count(); ++c) d[c] = p.difference(c, i);
+}
+
 template <std::size_t Fixed, bool Overall>
 void sumRun(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
     const std::size_t channels = p.count();
@@ -421,6 +427,27 @@ struct RunTally {
         }
     }
 
+    // The same for a chunk whose values are all finite, which it then says: true when each
+    // channel's largest pattern is below the exponent's all-ones (0x7f800000, infinity and
+    // NaN), the peaks then taken; false, and nothing taken, otherwise.
+    bool peaksIfFinite(const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
+        Peaks found = peak;
+        for (std::size_t c = 0; c < p.count(); ++c) {
+            const float* r = p.reference[c];
+            const float* v = p.test[c];
+            std::uint32_t largest = std::bit_cast<std::uint32_t>(peak[c]);
+            for (std::size_t i = begin; i < end; ++i) {
+                const std::uint32_t a = std::bit_cast<std::uint32_t>(r[i]) & 0x7fffffffu;
+                const std::uint32_t b = std::bit_cast<std::uint32_t>(v[i]) & 0x7fffffffu;
+                largest = std::max(largest, std::max(a, b));
+            }
+            if (largest >= 0x7f800000u) return false;
+            found[c] = std::bit_cast<float>(largest);
+        }
+        peak = found;
+        return true;
+    }
+
     // Pixel i, finite, whose channels differ by d, the largest by e.
     void judge(const Planes<Fixed>& p, const Thresholds& t, const ChannelDoubles<Fixed>& d, double e, std::size_t i) {
         if (e > maxError) {
@@ -473,19 +500,28 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
     const std::size_t channels = p.count();
     ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
     RunTally<Fixed, Relative> run(tally, channels);
+    auto judge = [&](std::size_t i) {
+        double e = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) e = std::max(e, d[c]);
+        run.judge(p, t, d, e, i);
+    };
     for (std::size_t chunk = begin; chunk < end; chunk += peakChunk) {
         const std::size_t stop = std::min(end, chunk + peakChunk);
-        const std::size_t nonFinite = tally.nonFinite;
+        if (run.peaksIfFinite(p, chunk, stop)) {
+            for (std::size_t i = chunk; i < stop; ++i) {
+                differencesOf(p, i, d);
+                judge(i);
+            }
+            continue;
+        }
         for (std::size_t i = chunk; i < stop; ++i) {
             if (!differences(p, i, d)) {
                 if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
                 continue;
             }
-            double e = 0.0;
-            for (std::size_t c = 0; c < channels; ++c) e = std::max(e, d[c]);
-            run.judge(p, t, d, e, i);
+            judge(i);
         }
-        run.peaksOf(p, chunk, stop, tally.nonFinite == nonFinite);
+        run.peaksOf(p, chunk, stop, false);
     }
     run.addTo(tally);
 }
@@ -509,31 +545,41 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
     }
     RunTally<Fixed, Relative> run(tally, channels);
     std::size_t zeroErrors = 0;
-    // In chunks, each one's peaks taken after it (RunTally::peaksOf) while it is in the
-    // cache; the sums' chains go on through the chunks in scan order.
+    // In chunks, each one's peaks taken first (RunTally::peaksIfFinite), which tells
+    // whether its pixels need the finiteness test; the sums' chains go on through the
+    // chunks in scan order.
+    auto add = [&](std::size_t i) {
+        double e = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            sum[c] += d[c];
+            sumSquares[c] += d[c] * d[c];
+            if constexpr (Overall) {
+                total[c] += d[c];
+                totalSquares[c] += d[c] * d[c];
+            }
+            e = std::max(e, d[c]);
+        }
+        if (e == 0.0) ++zeroErrors;
+        else sums.errors.add(e);
+        run.judge(p, t, d, e, i);
+    };
     for (std::size_t chunk = begin; chunk < end; chunk += peakChunk) {
         const std::size_t stop = std::min(end, chunk + peakChunk);
-        const std::size_t nonFinite = tally.nonFinite;
+        if (run.peaksIfFinite(p, chunk, stop)) {
+            for (std::size_t i = chunk; i < stop; ++i) {
+                differencesOf(p, i, d);
+                add(i);
+            }
+            continue;
+        }
         for (std::size_t i = chunk; i < stop; ++i) {
             if (!differences(p, i, d)) {
                 if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
                 continue;
             }
-            double e = 0.0;
-            for (std::size_t c = 0; c < channels; ++c) {
-                sum[c] += d[c];
-                sumSquares[c] += d[c] * d[c];
-                if constexpr (Overall) {
-                    total[c] += d[c];
-                    totalSquares[c] += d[c] * d[c];
-                }
-                e = std::max(e, d[c]);
-            }
-            if (e == 0.0) ++zeroErrors;
-            else sums.errors.add(e);
-            run.judge(p, t, d, e, i);
+            add(i);
         }
-        run.peaksOf(p, chunk, stop, tally.nonFinite == nonFinite);
+        run.peaksOf(p, chunk, stop, false);
     }
     sums.errors.addZeros(zeroErrors);
     for (std::size_t c = 0; c < channels; ++c) {
