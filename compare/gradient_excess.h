@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "compare/error_stats.h"
+#include "compare/pixel_buffer.h"
 #include "compare/pixel_classes.h"
 #include "image/frame.h"
 
@@ -59,9 +61,12 @@ struct SpecularAllowance {
 
     SpecularAllowance(const image::Frame& reference, double relativeError);
     bool empty() const { return r.empty(); }
+    // Without branches (std::max({r, g, b}) and isfinite && > 0 written out), so that the
+    // loops reading it vectorize.
     float operator[](std::size_t i) const {
-        const double term = std::max({r[i], g[i], b[i]});
-        return std::isfinite(term) && term > 0.0 ? static_cast<float>(relativeError * term) : 0.0f;
+        const double term = std::max(std::max(r[i], g[i]), b[i]);
+        const float own = static_cast<float>(relativeError * term);
+        return (term > 0.0) & (term <= std::numeric_limits<double>::max()) ? own : 0.0f;
     }
 };
 
@@ -72,7 +77,7 @@ std::optional<double> largestExcess(const ChannelPlanes& planes, std::span<const
 // The seam pixels whose shading is continuous across their edge: both frames carry N
 // and agree on it to within continuousNormal. Empty without N in both frames, and for
 // flat shading (metadata image::aov::shadingKey "flat"), which is never continuous.
-std::vector<std::uint8_t> continuousSeams(const image::Frame& reference, const image::Frame& test,
+PixelBuffer<std::uint8_t> continuousSeams(const image::Frame& reference, const image::Frame& test,
                                           std::span<const PixelClass> classes);
 
 }  // namespace shadecheck::compare

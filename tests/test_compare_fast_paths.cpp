@@ -18,6 +18,7 @@
 #include "compare/components.h"
 #include "compare/detector.h"
 #include "compare/error_stats.h"
+#include "compare/faceting.h"
 #include "compare/gradient_excess.h"
 #include "compare/light_pools.h"
 #include "compare/pixel_classes.h"
@@ -106,12 +107,14 @@ std::string describe(int width, int height, std::size_t trial) {
     return std::to_string(width) + "x" + std::to_string(height) + " trial " + std::to_string(trial);
 }
 
-// Classes in runs of random length; with `skip`, that class never occurs (an empty one).
-std::vector<PixelClass> randomClasses(std::size_t pixels, Random& random, std::optional<PixelClass> skip) {
+// Classes in runs of random length (about meanRun pixels); with `skip`, that class never
+// occurs (an empty one).
+std::vector<PixelClass> randomClasses(std::size_t pixels, Random& random, std::optional<PixelClass> skip,
+                                      std::uint32_t meanRun = 6) {
     std::vector<PixelClass> classes(pixels);
     PixelClass current = PixelClass::interior;
     for (PixelClass& c : classes) {
-        if (random.chance(6)) {
+        if (random.chance(meanRun)) {
             do {
                 current = static_cast<PixelClass>(random.next() % pixelClassCount);
             } while (skip && current == *skip);
@@ -148,8 +151,10 @@ TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
             }
         }
         const ChannelPlanes planes = planesOf(ref, test, channels);
+        // Runs of about 6 and of about 40 pixels: the run ends found eight classes at a time.
         const std::vector<PixelClass> classes =
-            randomClasses(ref.pixelCount(), random, trial % 3 == 0 ? std::optional(PixelClass::seam) : std::nullopt);
+            randomClasses(ref.pixelCount(), random, trial % 3 == 0 ? std::optional(PixelClass::seam) : std::nullopt,
+                          trial % 2 == 0 ? 6 : 40);
         Thresholds thresholds;
         thresholds.warn = trial % 5 == 2 ? 0.0 : 1e-4;
         thresholds.fail = 1e-2;
@@ -168,6 +173,8 @@ TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
                 const std::string name(toString(static_cast<PixelClass>(c)));
                 expectSameStats(fastByClass[c], byClass[c], where + " " + name);
                 expectSameStats(fused.byClass[c], byClass[c], where + " fused " + name);
+                expectSameStats(measureClass(planes, thresholds, classes, static_cast<PixelClass>(c), threads), byClass[c],
+                                where + " only " + name);
             }
         }
     }
@@ -233,8 +240,15 @@ TEST(FastPaths, LargestExcessSkippingIsTheFullWalk) {
     for (std::size_t trial = 0; trial < std::size(sizes) * 3; ++trial) {
         const auto [width, height] = sizes[trial % std::size(sizes)];
         const bool extremes = trial % 3 == 0;
-        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 4), extremes);
+        Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 4), extremes);
         const Frame test = perturbed(ref, random, extremes);
+        if (trial % 3 == 1) {
+            // Infinite and NaN specular terms beside finite colours: the allowance's own guards.
+            std::span<float> specular = ref.channel(image::aov::specular[trial % 2]);
+            for (std::size_t i = 0; i < specular.size(); i += 5) {
+                specular[i] = i % 3 == 0 ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
+            }
+        }
         const ChannelPlanes planes = planesOf(ref, test, {"R", "G", "B"});
         const std::vector<PixelClass> classes = randomClasses(ref.pixelCount(), random, std::nullopt);
         std::vector<std::uint8_t> judged(ref.pixelCount());
@@ -283,6 +297,30 @@ TEST(FastPaths, PoolMasksOfAllObjectsAtOnceAreThoseObjectByObject) {
     }
 }
 
+// Faceting judged only across the test's primitive boundaries: the flags of every pair
+// judged, on frames whose triangles are blocks of 1 to 4 pixels (steps at most pairs).
+TEST(FastPaths, FacetsOnPrimitiveBoundariesAreThoseOfEveryPair) {
+    Random random{43};
+    DetectorOptions options;
+    std::size_t flagged = 0;
+    for (std::size_t trial = 0; trial < std::size(sizes) * 3; ++trial) {
+        const auto [width, height] = sizes[trial % std::size(sizes)];
+        const bool extremes = trial % 3 == 2;
+        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 4), extremes);
+        const Frame test = perturbed(ref, random, extremes);
+        const std::vector<PixelClass> classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
+                                                               : randomClasses(ref.pixelCount(), random, std::nullopt);
+        const DetectorInput input = makeDetectorInput(ref, test, classes);
+        for (double step : {0.001, 0.02, 0.2}) {
+            options.facetStep = step;
+            const PixelBuffer<std::uint8_t> plain = facetMask(input, options, true);
+            EXPECT_EQ(facetMask(input, options), plain) << describe(width, height, trial) << " step " << step;
+            flagged += static_cast<std::size_t>(std::count(plain.begin(), plain.end(), 1));
+        }
+    }
+    EXPECT_GT(flagged, 0u);  // the frames do facet
+}
+
 // The detectors return an empty result without labelling when their mask is empty or
 // no component is kept: exactly what regionsOf gives for those.
 TEST(FastPaths, RegionsOfNothingAreTheEmptyResult) {
@@ -313,6 +351,108 @@ TEST(FastPaths, RegionsOfNothingAreTheEmptyResult) {
         EXPECT_EQ(found.ignoredPixels, 0u);
         EXPECT_EQ(std::bit_cast<std::uint64_t>(found.energyLost), std::bit_cast<std::uint64_t>(0.0));
         EXPECT_EQ(std::bit_cast<std::uint64_t>(found.energyAdded), std::bit_cast<std::uint64_t>(0.0));
+    }
+}
+
+// The set bytes eight at a time: the visits of a test of every byte, for masks from empty
+// to full and sizes that end inside a word.
+TEST(FastPaths, ForEachSetVisitsEverySetByteInOrder) {
+    Random random{37};
+    for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 63u, 640u, 1001u}) {
+        for (std::uint32_t density : {1u, 2u, 9u, 200u, 0u}) {
+            std::vector<std::uint8_t> mask(n);
+            for (std::uint8_t& m : mask) m = density != 0 && random.chance(density) ? static_cast<std::uint8_t>(1 + random.next() % 255) : 0;
+            std::vector<std::size_t> plain, fast;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (mask[i]) plain.push_back(i);
+            }
+            forEachSet(mask, [&fast](std::size_t i) { fast.push_back(i); });
+            EXPECT_EQ(fast, plain) << n << " bytes, density 1/" << density;
+        }
+    }
+}
+
+// Regions walked over the mask's set pixels: those of the walk over every label.
+TEST(FastPaths, RegionsFromTheMaskAreThoseFromTheLabels) {
+    Random random{41};
+    for (std::size_t trial = 0; trial < std::size(sizes) * 2; ++trial) {
+        const auto [width, height] = sizes[trial % std::size(sizes)];
+        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 3), trial % 2 == 1);
+        const Frame test = perturbed(ref, random, trial % 2 == 1);
+        const std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
+        const DetectorInput input = makeDetectorInput(ref, test, classes);
+        DetectorOptions options;
+        options.minRegionPixels = 1 + trial % 3;
+        std::vector<std::uint8_t> mask(ref.pixelCount());
+        for (std::uint8_t& m : mask) m = random.chance(3) ? 1 : 0;
+        const Components components = connectedComponents(mask, width, height);
+        std::vector<std::uint8_t> kept(static_cast<std::size_t>(components.count));
+        for (std::uint8_t& k : kept) k = random.chance(4) ? 0 : 1;
+        auto json = [](const DetectorResult& found) {
+            Result r;
+            r.artifacts = Artifacts{found, {}, {}, {}, {}};
+            return report::toJson(r).dump();
+        };
+        const DetectorResult byLabels =
+            regionsOf(components, kept, input, options, input.referenceSpecular, input.testSpecular);
+        EXPECT_EQ(json(regionsOf(components, kept, mask, input, options, input.referenceSpecular, input.testSpecular)),
+                  json(byLabels))
+            << describe(width, height, trial);
+        // Each region's primitives: every covered pixel's ids in either frame, sorted and
+        // unique (regionsOf skips repeats as it goes).
+        std::vector<std::vector<PrimitiveId>> ids(kept.size());
+        std::vector<std::size_t> count(kept.size(), 0);
+        for (std::size_t i = 0; i < mask.size(); ++i) {
+            const int label = components.labels[i];
+            if (label < 0) continue;
+            ++count[static_cast<std::size_t>(label)];
+            for (const Frame* frame : {&ref, &test}) {
+                if (frame->channel(image::aov::coverage)[i] < 0.5f) continue;
+                ids[static_cast<std::size_t>(label)].push_back(
+                    {static_cast<int>(frame->channel(image::aov::objectId)[i]),
+                     static_cast<int>(frame->channel(image::aov::primitiveId)[i])});
+            }
+        }
+        std::size_t region = 0;
+        for (std::size_t l = 0; l < kept.size(); ++l) {
+            if (!kept[l] || count[l] < options.minRegionPixels) continue;
+            std::sort(ids[l].begin(), ids[l].end());
+            ids[l].erase(std::unique(ids[l].begin(), ids[l].end()), ids[l].end());
+            ASSERT_LT(region, byLabels.regions.size());
+            EXPECT_TRUE(byLabels.regions[region++].primitives == ids[l]) << describe(width, height, trial) << " label " << l;
+        }
+        EXPECT_EQ(region, byLabels.regions.size());
+        const std::vector<std::uint8_t> all(kept.size(), 1);
+        EXPECT_EQ(json(regionsOf(mask, input, options)),
+                  json(regionsOf(components, all, input, options, input.referenceSpecular, input.testSpecular)))
+            << describe(width, height, trial);
+    }
+}
+
+// Labels written at the set pixels only: there, those of the labelling of every pixel.
+TEST(FastPaths, ComponentsOfTheSetAreTheComponents) {
+    Random random{47};
+    for (const auto& [width, height] : sizes) {
+        const std::size_t n = static_cast<std::size_t>(width) * height;
+        for (std::uint32_t density : {2u, 3u, 50u}) {
+            std::vector<std::uint8_t> mask(n);
+            std::vector<float> group(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                mask[i] = random.chance(density) ? 1 : 0;
+                group[i] = static_cast<float>(((i % width) / 3 + (i / width) / 2) % 3);
+            }
+            for (bool byGroup : {false, true}) {
+                const Components every = byGroup ? connectedComponents(mask, group, width, height)
+                                                 : connectedComponents(mask, width, height);
+                const Components set = byGroup ? componentsOfSet(mask, group, width, height)
+                                               : componentsOfSet(mask, width, height);
+                EXPECT_EQ(set.count, every.count) << width << "x" << height;
+                for (std::size_t i = 0; i < n; ++i) {
+                    if (!mask[i]) continue;
+                    EXPECT_EQ(set.labels[i], every.labels[i]) << width << "x" << height << " pixel " << i;
+                }
+            }
+        }
     }
 }
 
