@@ -18,6 +18,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <map>
 #include <tuple>
 #include <regex>
@@ -260,6 +261,25 @@ void BM_CompareCase(benchmark::State& state) {
     state.counters["process_cpu_ms"] = cpuMs / static_cast<double>(state.iterations());
 }
 
+// The same case's two comparisons as verify runs them (Verifier::verifyCase): the model
+// error on a second thread beside the implementation error. The target row (issue 18:
+// a case compared in at most 10 ms); BM_CompareCase above runs them one after the other.
+void BM_CompareCaseAsVerifyRunsIt(benchmark::State& state) {
+    const RenderedCase& c = renderedCase(modeOf(state.range(0)), 640, 480);
+    double cpuMs = 0.0;
+    for (auto _ : state) {
+        const double cpu = processCpuMs();
+        std::future<compare::Result> model =
+            std::async(std::launch::async, [&c] { return compare::compare(c.exact, c.raster, c.model); });
+        compare::Result implementation = compare::compare(c.trace, c.raster, c.implementation);
+        compare::Result modelError = model.get();
+        cpuMs += processCpuMs() - cpu;
+        benchmark::DoNotOptimize(implementation.overall.mean);
+        benchmark::DoNotOptimize(modelError.overall.mean);
+    }
+    state.counters["process_cpu_ms"] = cpuMs / static_cast<double>(state.iterations());
+}
+
 // At 3840x2160, model error (trace exact against raster), classes and detectors
 // included, beside the statistics alone on the same frames in the same iterations.
 // Target: ratio (explained / statistics_ms) at most 2.
@@ -290,6 +310,7 @@ BENCHMARK(BM_SideBySide)->Arg(0)->Arg(1)->Iterations(5)->UseManualTime()->Unit(b
 BENCHMARK(BM_ShadecheckCompareSerialRead)->Arg(0)->Arg(1)->Iterations(3)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StatisticsInMemory)->Iterations(5)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CompareCase)->DenseRange(0, 2)->MinTime(1.0)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompareCaseAsVerifyRunsIt)->DenseRange(0, 2)->MinTime(1.0)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Compare4KExplainedBesideStatistics)->Arg(1)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 // oiiotool's figure lines; ours printed by formatText in the same words.
