@@ -402,6 +402,19 @@ struct RunTally {
         peak[c] = std::max(peak[c], std::max(std::fabs(p.reference[c][i]), std::fabs(p.test[c][i])));
     }
 
+    // The largest of `largest` and channel c's |value| bit patterns over pixels [begin, end).
+    static std::uint32_t largestMagnitudeBits(const Planes<Fixed>& p, std::size_t c, std::size_t begin,
+                                              std::size_t end, std::uint32_t largest) {
+        const float* r = p.reference[c];
+        const float* v = p.test[c];
+        for (std::size_t i = begin; i < end; ++i) {
+            const std::uint32_t a = std::bit_cast<std::uint32_t>(r[i]) & 0x7fffffffu;
+            const std::uint32_t b = std::bit_cast<std::uint32_t>(v[i]) & 0x7fffffffu;
+            largest = std::max(largest, std::max(a, b));
+        }
+        return largest;
+    }
+
     // The peaks of pixels [begin, end), outside the walk's loop, which then carries twelve
     // operations a pixel fewer. allFinite: no pixel there was left out, so each channel's
     // largest |value| is taken as an integer maximum of the bit patterns with the sign
@@ -415,14 +428,7 @@ struct RunTally {
                 }
                 continue;
             }
-            const float* r = p.reference[c];
-            const float* v = p.test[c];
-            std::uint32_t largest = std::bit_cast<std::uint32_t>(peak[c]);
-            for (std::size_t i = begin; i < end; ++i) {
-                const std::uint32_t a = std::bit_cast<std::uint32_t>(r[i]) & 0x7fffffffu;
-                const std::uint32_t b = std::bit_cast<std::uint32_t>(v[i]) & 0x7fffffffu;
-                largest = std::max(largest, std::max(a, b));
-            }
+            const std::uint32_t largest = largestMagnitudeBits(p, c, begin, end, std::bit_cast<std::uint32_t>(peak[c]));
             peak[c] = std::bit_cast<float>(largest);
         }
     }
@@ -433,14 +439,7 @@ struct RunTally {
     bool peaksIfFinite(const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
         Peaks found = peak;
         for (std::size_t c = 0; c < p.count(); ++c) {
-            const float* r = p.reference[c];
-            const float* v = p.test[c];
-            std::uint32_t largest = std::bit_cast<std::uint32_t>(peak[c]);
-            for (std::size_t i = begin; i < end; ++i) {
-                const std::uint32_t a = std::bit_cast<std::uint32_t>(r[i]) & 0x7fffffffu;
-                const std::uint32_t b = std::bit_cast<std::uint32_t>(v[i]) & 0x7fffffffu;
-                largest = std::max(largest, std::max(a, b));
-            }
+            const std::uint32_t largest = largestMagnitudeBits(p, c, begin, end, std::bit_cast<std::uint32_t>(peak[c]));
             if (largest >= 0x7f800000u) return false;
             found[c] = std::bit_cast<float>(largest);
         }
@@ -495,6 +494,33 @@ struct RunTally {
 // stay in the level-1 cache for their peaks.
 constexpr std::size_t peakChunk = 512;
 
+// Calls visit(i), with d holding pixel i's differences, for each finite pixel of [begin,
+// end) in scan order, counting the others in the tally. In chunks, each one's peaks
+// taken first (RunTally::peaksIfFinite), which tells whether its pixels need the
+// finiteness test.
+template <std::size_t Fixed, bool Relative, typename Visit>
+void walkFinite(RunTally<Fixed, Relative>& run, Tally& tally, const Planes<Fixed>& p, ChannelDoubles<Fixed>& d,
+                std::size_t begin, std::size_t end, Visit visit) {
+    for (std::size_t chunk = begin; chunk < end; chunk += peakChunk) {
+        const std::size_t stop = std::min(end, chunk + peakChunk);
+        if (run.peaksIfFinite(p, chunk, stop)) {
+            for (std::size_t i = chunk; i < stop; ++i) {
+                differencesOf(p, i, d);
+                visit(i);
+            }
+            continue;
+        }
+        for (std::size_t i = chunk; i < stop; ++i) {
+            if (!differences(p, i, d)) {
+                if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
+                continue;
+            }
+            visit(i);
+        }
+        run.peaksOf(p, chunk, stop, false);
+    }
+}
+
 template <std::size_t Fixed, bool Relative>
 void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin, std::size_t end) {
     const std::size_t channels = p.count();
@@ -505,24 +531,7 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
         for (std::size_t c = 0; c < channels; ++c) e = std::max(e, d[c]);
         run.judge(p, t, d, e, i);
     };
-    for (std::size_t chunk = begin; chunk < end; chunk += peakChunk) {
-        const std::size_t stop = std::min(end, chunk + peakChunk);
-        if (run.peaksIfFinite(p, chunk, stop)) {
-            for (std::size_t i = chunk; i < stop; ++i) {
-                differencesOf(p, i, d);
-                judge(i);
-            }
-            continue;
-        }
-        for (std::size_t i = chunk; i < stop; ++i) {
-            if (!differences(p, i, d)) {
-                if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
-                continue;
-            }
-            judge(i);
-        }
-        run.peaksOf(p, chunk, stop, false);
-    }
+    walkFinite(run, tally, p, d, begin, end, judge);
     run.addTo(tally);
 }
 
@@ -545,9 +554,7 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
     }
     RunTally<Fixed, Relative> run(tally, channels);
     std::size_t zeroErrors = 0;
-    // In chunks, each one's peaks taken first (RunTally::peaksIfFinite), which tells
-    // whether its pixels need the finiteness test; the sums' chains go on through the
-    // chunks in scan order.
+    // The sums' chains go on through walkFinite's chunks in scan order.
     auto add = [&](std::size_t i) {
         double e = 0.0;
         for (std::size_t c = 0; c < channels; ++c) {
@@ -563,24 +570,7 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
         else sums.errors.add(e);
         run.judge(p, t, d, e, i);
     };
-    for (std::size_t chunk = begin; chunk < end; chunk += peakChunk) {
-        const std::size_t stop = std::min(end, chunk + peakChunk);
-        if (run.peaksIfFinite(p, chunk, stop)) {
-            for (std::size_t i = chunk; i < stop; ++i) {
-                differencesOf(p, i, d);
-                add(i);
-            }
-            continue;
-        }
-        for (std::size_t i = chunk; i < stop; ++i) {
-            if (!differences(p, i, d)) {
-                if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
-                continue;
-            }
-            add(i);
-        }
-        run.peaksOf(p, chunk, stop, false);
-    }
+    walkFinite(run, tally, p, d, begin, end, add);
     sums.errors.addZeros(zeroErrors);
     for (std::size_t c = 0; c < channels; ++c) {
         sums.sum[c] += sum[c];
