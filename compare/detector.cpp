@@ -138,10 +138,7 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
                          const DetectorOptions& options, const Luminance& reference, const Luminance& test) {
     const Components components = componentsOfSet(mask, input.reference.width(), input.reference.height());
     const std::vector<std::uint8_t> all(static_cast<std::size_t>(components.count), 1);
-    // The labelled pixels are the mask's set ones (the only labels written): its bytes are
-    // a quarter of the labels'.
-    return regionsOfLabelled(
-        components, all, [mask](auto visit) { forEachSet(mask, visit); }, input, options, reference, test);
+    return regionsOf(components, all, mask, input, options, reference, test);
 }
 
 DetectorResult regionsOf(const Components& groups, const DetectorInput& input, const DetectorOptions& options,
@@ -168,6 +165,8 @@ DetectorResult regionsOf(const Components& components, std::span<const std::uint
                          std::span<const std::uint8_t> mask, const DetectorInput& input, const DetectorOptions& options,
                          const Luminance& reference, const Luminance& test) {
     if (mask.size() != components.labels.size()) throw std::invalid_argument("regionsOf: one mask byte per pixel expected");
+    // The labelled pixels are the mask's set ones (the only labels written): its bytes are
+    // a quarter of the labels'.
     return regionsOfLabelled(
         components, kept, [mask](auto visit) { forEachSet(mask, visit); }, input, options, reference, test);
 }

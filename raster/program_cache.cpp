@@ -42,13 +42,14 @@ ProgramCache::ProgramCache(std::optional<fs::path> directory) {
     if (!directory) return;
     GLint formats = 0;
     glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &formats);
-    if (formats > 0) folder = *directory / "programs";
+    if (formats <= 0) return;
+    folder = *directory / "programs";
+    driver = glString(GL_RENDERER) + '\0' + glString(GL_VERSION);
 }
 
 fs::path ProgramCache::entryPath(const StageSources& sources) const {
     image::Sha256 hash;
-    for (const std::string& part : {glString(GL_RENDERER), glString(GL_VERSION), sources.vertex.text(),
-                                    sources.fragment.text()}) {
+    for (const std::string& part : {driver, sources.vertex.text(), sources.fragment.text()}) {
         hash.update(part);
         hash.update(std::string_view("\0", 1));  // so that no two splits of the texts collide
     }
@@ -119,11 +120,7 @@ void ProgramCache::store(unsigned int program, const StageSources& sources) {
         }
     }
     fs::rename(partial, path, error);
-    if (error) {
-        fs::remove(partial, error);
-        return;
-    }
-    ++stored;
+    if (error) fs::remove(partial, error);
 }
 
 }  // namespace shadecheck::raster

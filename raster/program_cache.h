@@ -13,7 +13,7 @@ namespace shadecheck::raster {
 
 // A process that built a program before loads it instead of compiling and linking it
 // again. Mesa's own cache keeps the machine code but still runs the GLSL front end, about
-// 30 ms a process here (README, "Time"). An entry is named by the SHA-256 of the driver
+// 20 ms a process here (README, "Time"). An entry is named by the SHA-256 of the driver
 // (GL_RENDERER, GL_VERSION) and both stages' texts, so an edited shader, a planted
 // mutation or another Mesa is a miss. The cache only saves time: an entry that cannot be
 // read, or that the driver refuses, is a miss and the program is built from its texts;
@@ -33,7 +33,6 @@ public:
     void store(unsigned int program, const StageSources& sources);
 
     std::size_t loads() const { return loaded; }
-    std::size_t stores() const { return stored; }
 
     static constexpr std::size_t maxEntries = 4096;
     static constexpr std::size_t maxEntryBytes = std::size_t{64} << 20;
@@ -42,8 +41,8 @@ private:
     std::filesystem::path entryPath(const StageSources& sources) const;
 
     std::optional<std::filesystem::path> folder;  // nullopt when off or the driver has no binary format
+    std::string driver;                           // GL_RENDERER and GL_VERSION, part of every entry's name
     std::size_t loaded = 0;
-    std::size_t stored = 0;
 };
 
 }  // namespace shadecheck::raster
