@@ -26,6 +26,41 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math)
 if(SHADECHECK_WERROR)
   add_compile_options(-Werror)
 endif()
+
+# The instruction set. x86-64-v3 (AVX2, FMA, BMI2) lets the compiler vectorize compare's
+# mask and plane loops eight floats wide instead of four (README, "Time", has the
+# measured gain). The figures are the same bits either way: nothing is contracted
+# (above), and a vector lane rounds as a scalar does. "auto" takes x86-64-v3 when the
+# machine that builds can run it, else the compiler's default; "default" builds for
+# any x86-64; any other value is passed as -march=VALUE.
+set(SHADECHECK_ISA "auto" CACHE STRING "Instruction set: auto, default, or a -march value such as x86-64-v3")
+set(isa "${SHADECHECK_ISA}")
+if(isa STREQUAL "auto")
+  set(isa "default")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND NOT CMAKE_CROSSCOMPILING)
+    include(CheckCXXSourceRuns)
+    set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
+    # clang 14 knows no "x86-64-v3" feature name: its four defining features instead.
+    check_cxx_source_runs([[
+      int main() {
+        __builtin_cpu_init();
+      #if defined(__clang__)
+        return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+               __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") ? 0 : 1;
+      #else
+        return __builtin_cpu_supports("x86-64-v3") ? 0 : 1;
+      #endif
+      }]] SHADECHECK_BUILDER_RUNS_X86_64_V3)
+    unset(CMAKE_REQUIRED_FLAGS)
+    if(SHADECHECK_BUILDER_RUNS_X86_64_V3)
+      set(isa "x86-64-v3")
+    endif()
+  endif()
+endif()
+if(NOT isa STREQUAL "default")
+  add_compile_options(-march=${isa})
+endif()
+message(STATUS "shadecheck: instruction set ${isa} (SHADECHECK_ISA=${SHADECHECK_ISA})")
 # GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O2 (GCC bug
 # 105329, fixed in 13); it fires on ordinary message building, so it is off there.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
