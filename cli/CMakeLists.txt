@@ -1,6 +1,7 @@
 # The `shadecheck` command: argument parsing and wiring only.
 add_executable(shadecheck
   main.cpp
+  huge_pages.cpp
   info_command.cpp
   scene_options.cpp
   memory_option.cpp

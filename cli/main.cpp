@@ -6,6 +6,7 @@
 
 #include "cli/compare_command.h"
 #include "cli/exit_codes.h"
+#include "cli/huge_pages.h"
 #include "cli/info_command.h"
 #include "cli/mutate_command.h"
 #include "cli/render_command.h"
@@ -21,6 +22,7 @@
 using namespace shadecheck;
 
 int main(int argc, char** argv) {
+    cli::restartOnHugePagesIfUseful(argc, argv);  // before anything is allocated or read
     CLI::App app{"shadecheck: renders one scene with OpenGL and with a ray tracer, evaluating the same\n"
                  "Blinn-Phong formulas, then measures, explains and gates the difference.\n"
                  "Exit codes: 0 pass, 1 warn, 2 fail, 3 images not comparable, 4 input error, 5 internal error.\n"

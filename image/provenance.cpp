@@ -1,6 +1,7 @@
 #include "image/provenance.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <thread>
 
@@ -64,6 +65,24 @@ std::string cpuFeatures() {
     return features.empty() ? "none known" : features;
 }
 
+// The kernel's transparent huge page setting, the bracketed word of "always [madvise]
+// never", and what glibc's malloc was told: both change how much fresh memory costs
+// (cli/huge_pages.h), so they belong beside a run's timings.
+std::string transparentHugePages() {
+    std::ifstream setting("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string text;
+    std::getline(setting, text);
+    const std::size_t open = text.find('['), close = text.find(']');
+    return open != std::string::npos && close != std::string::npos && close > open
+               ? text.substr(open + 1, close - open - 1)
+               : "unknown";
+}
+
+std::string glibcTunables() {
+    const char* value = std::getenv("GLIBC_TUNABLES");
+    return value == nullptr || *value == '\0' ? "none" : value;
+}
+
 }  // namespace
 
 const Provenance& buildProvenance() {
@@ -78,6 +97,8 @@ const Provenance& buildProvenance() {
         r.set("host.cpu", cpuModel());
         r.set("host.cpu_features", cpuFeatures());
         r.set("host.threads", std::to_string(std::thread::hardware_concurrency()));
+        r.set("host.transparent_hugepage", transparentHugePages());
+        r.set("host.glibc_tunables", glibcTunables());
         return r;
     }();
     return record;

@@ -1,5 +1,6 @@
 // End to end: every result the commands write carries the provenance record (README,
 // "Provenance"), its scene hash checked against sha256sum of the file's bytes.
+#include <cstdlib>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -152,6 +153,56 @@ TEST(ProvenanceCli, SweepLawAndMutateRecordTheRunAndTheScene) {
     const json mutate = json::parse(readWholeFile(dir.file("m.json")));
     expectRunRecord(mutate["provenance"]);
     EXPECT_EQ(mutate["scenes"][0]["sha256"], sha256sum(sphere));
+}
+
+// verify's JSON without what may differ between two runs of the same cases.
+json figuresOf(json result) {
+    result.erase("provenance");
+    for (json& c : result["cases"]) {
+        c.erase("provenance");
+        c.erase("timings_ms");
+    }
+    return result;
+}
+
+// cli/huge_pages.h: a rendering command starts over with glibc's malloc on huge pages
+// where the kernel gives them on advice; the record says so, the figures do not change,
+// SHADECHECK_HUGE_PAGES=0 keeps the process as it was, a user's own tunables are kept,
+// and a command that renders nothing (compare) is not started twice.
+TEST(ProvenanceCli, RenderingCommandsRunOnHugePagesWhereTheKernelWaitsForAdvice) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer's malloc takes no glibc tunable, so the command does not start over";
+#endif
+    if (std::getenv("GLIBC_TUNABLES") != nullptr) GTEST_SKIP() << "GLIBC_TUNABLES is set around the test";
+    TempDir dir("provenance-huge-pages");
+    const std::string scene = sceneCopy(dir);
+    auto verifyWith = [&](const std::string& environment, const std::string& name) {
+        const CommandResult run = runCommand(environment + " " + binary + " verify '" + scene +
+                                             "' --modes flat,phong --size 32x32 --json '" + dir.file(name) + "'");
+        EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
+        return json::parse(readWholeFile(dir.file(name)));
+    };
+    const json advised = verifyWith("", "advised.json");
+    if (advised["provenance"]["host.transparent_hugepage"] != "madvise") {
+        GTEST_SKIP() << "the kernel's transparent huge pages are "
+                     << advised["provenance"]["host.transparent_hugepage"] << ", not madvise";
+    }
+    EXPECT_EQ(advised["provenance"]["host.glibc_tunables"], "glibc.malloc.hugetlb=1");
+
+    const json kept = verifyWith("SHADECHECK_HUGE_PAGES=0", "kept.json");
+    EXPECT_EQ(kept["provenance"]["host.glibc_tunables"], "none");
+    EXPECT_EQ(figuresOf(advised), figuresOf(kept));
+
+    const json users = verifyWith("GLIBC_TUNABLES=glibc.malloc.arena_max=2", "users.json");
+    EXPECT_EQ(users["provenance"]["host.glibc_tunables"], "glibc.malloc.arena_max=2:glibc.malloc.hugetlb=1");
+    const json chosen = verifyWith("GLIBC_TUNABLES=glibc.malloc.hugetlb=0", "chosen.json");
+    EXPECT_EQ(chosen["provenance"]["host.glibc_tunables"], "glibc.malloc.hugetlb=0");
+
+    ASSERT_EQ(shadecheck("render '" + scene + "' --size 16x16 --engine trace --shading phong -o '" + dir.file("t.exr") + "'").exitCode, 0);
+    EXPECT_EQ(shadecheck::image::readExr(dir.file("t.exr")).metadata().at("provenance:host.glibc_tunables"),
+              "glibc.malloc.hugetlb=1");
+    ASSERT_EQ(shadecheck("compare '" + dir.file("t.exr") + "' '" + dir.file("t.exr") + "' --json '" + dir.file("c.json") + "'").exitCode, 0);
+    EXPECT_EQ(json::parse(readWholeFile(dir.file("c.json")))["provenance"]["host.glibc_tunables"], "none");
 }
 
 }  // namespace
