@@ -31,8 +31,11 @@
 #include <unistd.h>
 
 #include "compare/compare.h"
+#include "compare/error_stats.h"
+#include "compare/pixel_classes.h"
 #include "compare/read_pair.h"
 #include "report/text_report.h"
+#include "image/aov.h"
 #include "image/exr_io.h"
 #include "image/png_io.h"
 #include "raster/raster_renderer.h"
@@ -280,14 +283,35 @@ void BM_CompareCaseAsVerifyRunsIt(benchmark::State& state) {
     state.counters["process_cpu_ms"] = cpuMs / static_cast<double>(state.iterations());
 }
 
+// The statistics an explained comparison reports, without what finds and explains
+// them: every pixel's and each class's, then the interior's of each shading term, each
+// on every core. What the classes, detectors and excess add comes on top of these.
+void measureExplainedStatistics(const RenderedCase& c, const std::vector<compare::PixelClass>& classes) {
+    const std::vector<std::string> color{"R", "G", "B"};
+    const compare::OverallAndClasses overall = compare::measureOverallAndByClass(
+        compare::planesOf(c.exact, c.raster, color), c.model.thresholds, classes);
+    benchmark::DoNotOptimize(overall.overall.mean);
+    for (const auto& layer : {image::aov::ambient, image::aov::diffuse, image::aov::specular}) {
+        const std::vector<std::string> names(layer.begin(), layer.end());
+        const compare::ErrorStats term = compare::measureClass(compare::planesOf(c.exact, c.raster, names),
+                                                               c.model.thresholds, classes,
+                                                               compare::PixelClass::interior);
+        benchmark::DoNotOptimize(term.mean);
+    }
+}
+
 // At 3840x2160, model error (trace exact against raster), classes and detectors
 // included, beside the statistics alone on the same frames in the same iterations.
-// Target: ratio (explained / statistics_ms) at most 2.
+// Target: ratio (explained / statistics_ms) at most 2. Beside them, the statistics that
+// the explained comparison reports (measureExplainedStatistics): their ratio to the
+// statistics alone is a floor that no explained comparison can go below.
 void BM_Compare4KExplainedBesideStatistics(benchmark::State& state) {
     const RenderedCase& c = renderedCase(modeOf(state.range(0)), 3840, 2160);
     compare::CompareOptions statistics = c.model;
     statistics.explain = false;
-    double explainedMs = 0.0, statisticsMs = 0.0;
+    const std::vector<compare::PixelClass> classes =
+        compare::classifyPixels(c.exact, c.raster, compare::surfaceMatchOf(c.exact, c.raster));
+    double explainedMs = 0.0, statisticsMs = 0.0, reportedMs = 0.0;
     for (auto _ : state) {
         Clock::time_point start = Clock::now();
         compare::Result explained = compare::compare(c.exact, c.raster, c.model);
@@ -297,6 +321,9 @@ void BM_Compare4KExplainedBesideStatistics(benchmark::State& state) {
         start = Clock::now();
         compare::Result alone = compare::compare(c.exact, c.raster, statistics);
         statisticsMs += secondsSince(start) * 1e3;
+        start = Clock::now();
+        measureExplainedStatistics(c, classes);
+        reportedMs += secondsSince(start) * 1e3;
         benchmark::DoNotOptimize(explained.overall.mean);
         benchmark::DoNotOptimize(alone.overall.mean);
     }
@@ -304,6 +331,8 @@ void BM_Compare4KExplainedBesideStatistics(benchmark::State& state) {
     state.counters["explained_ms"] = explainedMs / n;
     state.counters["statistics_ms"] = statisticsMs / n;
     state.counters["ratio"] = explainedMs / statisticsMs;
+    state.counters["reported_statistics_ms"] = reportedMs / n;
+    state.counters["ratio_floor"] = reportedMs / statisticsMs;
 }
 
 BENCHMARK(BM_SideBySide)->Arg(0)->Arg(1)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
