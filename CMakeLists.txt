@@ -28,8 +28,8 @@ if(SHADECHECK_WERROR)
 endif()
 
 # The instruction set. x86-64-v3 (AVX2, FMA, BMI2) lets the compiler vectorize compare's
-# mask and plane loops eight floats wide instead of four (README, "Time", has the
-# measured gain). The figures are the same bits either way: nothing is contracted
+# mask and plane loops eight floats wide instead of four (README, "Instruction set", has
+# the measured gain). The figures are the same bits either way: nothing is contracted
 # (above), and a vector lane rounds as a scalar does. "auto" takes x86-64-v3 when the
 # machine that builds can run it, else the compiler's default; "default" builds for
 # any x86-64; any other value is passed as -march=VALUE.

@@ -1,14 +1,14 @@
 #include "cli/huge_pages.h"
 
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <string_view>
 
 #if defined(__linux__)
 #include <unistd.h>
 #endif
+
+#include "image/provenance.h"
 
 namespace shadecheck::cli {
 
@@ -43,13 +43,6 @@ std::string_view environment(const char* name) {
     return value == nullptr ? std::string_view{} : std::string_view{value};
 }
 
-// "always [madvise] never": the bracketed word is the kernel's setting.
-bool kernelHugePagesOnAdvice() {
-    std::ifstream setting("/sys/kernel/mm/transparent_hugepage/enabled");
-    const std::string text{std::istreambuf_iterator<char>(setting), std::istreambuf_iterator<char>()};
-    return text.find("[madvise]") != std::string::npos;
-}
-
 }  // namespace
 
 void restartOnHugePagesIfUseful(int argc, char** argv) {
@@ -59,7 +52,7 @@ void restartOnHugePagesIfUseful(int argc, char** argv) {
     const std::string_view tunables = environment("GLIBC_TUNABLES");
     if (tunables.find("glibc.malloc.hugetlb") != std::string_view::npos) return;  // set already: by us, or the user
     if (environment("LD_PRELOAD").find("vgpreload") != std::string_view::npos) return;  // valgrind's core
-    if (!kernelHugePagesOnAdvice()) return;  // "always" needs no advice, "never" takes none
+    if (image::transparentHugePages() != "madvise") return;  // "always" needs no advice, "never" takes none
     std::string added(tunables);
     if (!added.empty()) added += ':';
     added += hugePagesTunable;

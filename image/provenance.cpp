@@ -65,9 +65,13 @@ std::string cpuFeatures() {
     return features.empty() ? "none known" : features;
 }
 
-// The kernel's transparent huge page setting, the bracketed word of "always [madvise]
-// never", and what glibc's malloc was told: both change how much fresh memory costs
-// (cli/huge_pages.h), so they belong beside a run's timings.
+std::string glibcTunables() {
+    const char* value = std::getenv("GLIBC_TUNABLES");
+    return value == nullptr || *value == '\0' ? "none" : value;
+}
+
+}  // namespace
+
 std::string transparentHugePages() {
     std::ifstream setting("/sys/kernel/mm/transparent_hugepage/enabled");
     std::string text;
@@ -77,13 +81,6 @@ std::string transparentHugePages() {
                ? text.substr(open + 1, close - open - 1)
                : "unknown";
 }
-
-std::string glibcTunables() {
-    const char* value = std::getenv("GLIBC_TUNABLES");
-    return value == nullptr || *value == '\0' ? "none" : value;
-}
-
-}  // namespace
 
 const Provenance& buildProvenance() {
     static const Provenance record = [] {

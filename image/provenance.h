@@ -39,8 +39,15 @@ void addToMetadata(const Provenance& record, std::map<std::string, std::string>&
 // shadecheck.version and .commit (git, "-dirty" with uncommitted changes, "unknown"
 // outside a checkout), build.compiler, build.type, build.flags, build.fp_flags (the
 // floating-point ones among them), host.cpu (/proc/cpuinfo's model name),
-// host.cpu_features (the vector extensions the CPU reports) and host.threads
-// (hardware threads). Computed once.
+// host.cpu_features (the vector extensions the CPU reports), host.threads (hardware
+// threads), host.transparent_hugepage (below) and host.glibc_tunables (GLIBC_TUNABLES,
+// "none" when unset). Computed once.
 const Provenance& buildProvenance();
+
+// The kernel's transparent huge page setting: "always", "madvise" or "never" (the
+// bracketed word of /sys/kernel/mm/transparent_hugepage/enabled), "unknown" without it.
+// It and what glibc's malloc was told change how much fresh memory costs
+// (cli/huge_pages.h), so the record keeps both beside a run's timings.
+std::string transparentHugePages();
 
 }  // namespace shadecheck::image
