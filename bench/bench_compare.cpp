@@ -284,27 +284,33 @@ void BM_CompareCaseAsVerifyRunsIt(benchmark::State& state) {
 }
 
 // The statistics an explained comparison reports, without what finds and explains
-// them: every pixel's and each class's, then the interior's of each shading term, each
-// on every core. What the classes, detectors and excess add comes on top of these.
+// them, computed as compare() computes them: every pixel's and each class's in one walk
+// on one thread, beside the interior's of each shading term on a second thread. What
+// the classes, detectors and excess cost comes on top of these.
 void measureExplainedStatistics(const RenderedCase& c, const std::vector<compare::PixelClass>& classes) {
-    const std::vector<std::string> color{"R", "G", "B"};
-    const compare::OverallAndClasses overall = compare::measureOverallAndByClass(
-        compare::planesOf(c.exact, c.raster, color), c.model.thresholds, classes);
-    benchmark::DoNotOptimize(overall.overall.mean);
+    constexpr unsigned oneThread = 1;
+    std::future<void> overall = std::async(std::launch::async, [&] {
+        const std::vector<std::string> color{"R", "G", "B"};
+        const compare::OverallAndClasses stats = compare::measureOverallAndByClass(
+            compare::planesOf(c.exact, c.raster, color), c.model.thresholds, classes, oneThread);
+        benchmark::DoNotOptimize(stats.overall.mean);
+    });
     for (const auto& layer : {image::aov::ambient, image::aov::diffuse, image::aov::specular}) {
         const std::vector<std::string> names(layer.begin(), layer.end());
-        const compare::ErrorStats term = compare::measureClass(compare::planesOf(c.exact, c.raster, names),
-                                                               c.model.thresholds, classes,
-                                                               compare::PixelClass::interior);
+        const compare::ErrorStats term =
+            compare::measureClass(compare::planesOf(c.exact, c.raster, names), c.model.thresholds, classes,
+                                  compare::PixelClass::interior, oneThread);
         benchmark::DoNotOptimize(term.mean);
     }
+    overall.get();
 }
 
 // At 3840x2160, model error (trace exact against raster), classes and detectors
 // included, beside the statistics alone on the same frames in the same iterations.
 // Target: ratio (explained / statistics_ms) at most 2. Beside them, the statistics that
-// the explained comparison reports (measureExplainedStatistics): their ratio to the
-// statistics alone is a floor that no explained comparison can go below.
+// the explained comparison reports, as it computes them (measureExplainedStatistics):
+// ratio_floor, their time over the statistics alone, is what an explanation costs
+// before it classifies a pixel or runs a detector.
 void BM_Compare4KExplainedBesideStatistics(benchmark::State& state) {
     const RenderedCase& c = renderedCase(modeOf(state.range(0)), 3840, 2160);
     compare::CompareOptions statistics = c.model;
