@@ -79,6 +79,7 @@ std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<c
     const int width = planes.width;
     const int height = planes.height;
     const std::size_t channels = planes.names.size();
+    static_assert(sizeof(PixelClass) == 1, "the sieve reads the classes as bytes");
     const auto* classBytes = reinterpret_cast<const std::uint8_t*>(classes.data());
     const auto ofByte = static_cast<std::uint8_t>(of);
     std::array<std::uint8_t, sieveStretch> isJudged;
