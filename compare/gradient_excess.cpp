@@ -125,13 +125,8 @@ std::optional<double> largestExcessWith(const ChannelPlanes& planes, std::span<c
                 if (!keep[k]) continue;
                 const int x = x0 + k;
                 const std::size_t i = first + static_cast<std::size_t>(k);
-                double error = 0.0;
-                for (std::size_t c = 0; c < channels; ++c) {
-                    const double r = planes.reference[c][i];
-                    const double t = planes.test[c][i];
-                    if (!std::isfinite(r) || !std::isfinite(t)) return std::nullopt;
-                    error = std::max(error, std::fabs(t - r));
-                }
+                if (notFinite[k]) return std::nullopt;
+                const double error = errors[k];  // the sieve's e: the same maxima of the same d
                 const double ownHere = own[k];
                 const double sofar = *largest;
                 if (!(error - ownHere > sofar)) continue;
