@@ -242,7 +242,7 @@ image::Frame RasterRenderer::render(const scenes::Scene& scene, scenes::ShadingM
     draw(scene, programKeyFor(scene, programKindFor(mode)), t);
     image::Frame frame = made.get();
     readBack(frame, t);
-    label(frame, scene, mode);
+    label(frame, scene, scenes::toString(mode), simulatedEffects(scene));
     return frame;
 }
 
@@ -253,13 +253,14 @@ void RasterRenderer::renderInto(const scenes::Scene& scene, scenes::ShadingMode 
     RasterTimings& t = timings ? *timings : local;
     draw(scene, programKeyFor(scene, programKindFor(mode)), t);
     readBack(frame, t);
-    label(frame, scene, mode);
+    label(frame, scene, scenes::toString(mode), simulatedEffects(scene));
 }
 
-void RasterRenderer::label(image::Frame& frame, const scenes::Scene& scene, scenes::ShadingMode mode) const {
+void RasterRenderer::label(image::Frame& frame, const scenes::Scene& scene, std::string_view shading,
+                           const std::string& effects) {
     frame.metadata()[std::string(image::aov::engineKey)] = "raster";
-    frame.metadata()[std::string(image::aov::shadingKey)] = std::string(scenes::toString(mode));
-    frame.metadata()[std::string(image::aov::effectsKey)] = simulatedEffects(scene);
+    frame.metadata()[std::string(image::aov::shadingKey)] = std::string(shading);
+    frame.metadata()[std::string(image::aov::effectsKey)] = effects;
     frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
 }
 
@@ -271,10 +272,7 @@ void RasterRenderer::renderBaseline(const scenes::Scene& scene, image::Frame& fr
     RasterTimings& t = timings ? *timings : local;
     draw(scene, programKeyFor(scene, kind), t);
     readBack(frame, t);
-    frame.metadata()[std::string(image::aov::engineKey)] = "raster";
-    frame.metadata()[std::string(image::aov::shadingKey)] = std::string(toString(kind));
-    frame.metadata()[std::string(image::aov::effectsKey)] = scenes::toString(scenes::Effects{});
-    frame.metadata()[std::string(image::aov::sceneKey)] = scene.sourceName;
+    label(frame, scene, toString(kind), scenes::toString(scenes::Effects{}));
 }
 
 void RasterRenderer::checkSize(const image::Frame& frame, const scenes::Scene& scene) {
@@ -305,7 +303,6 @@ void RasterRenderer::draw(const scenes::Scene& scene, const ProgramKey& key, Ras
     start = Clock::now();
     context->drawObjects(programName, planted, [this](std::size_t i) { context->bindObjectBlock(i); });
     t.drawMs = millisecondsSince(start);
-
 }
 
 void RasterRenderer::readBack(image::Frame& frame, RasterTimings& t) {

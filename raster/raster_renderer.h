@@ -3,6 +3,8 @@
 
 #include <cstddef>
 #include <memory>
+#include <string>
+#include <string_view>
 
 #include "image/frame.h"
 #include "image/provenance.h"
@@ -123,8 +125,10 @@ private:
     void draw(const scenes::Scene& scene, const ProgramKey& key, RasterTimings& timings);
     // Every render target into the frame's channels.
     void readBack(image::Frame& frame, RasterTimings& timings);
-    // The frame's metadata: engine, shading mode, simulated effects, scene.
-    void label(image::Frame& frame, const scenes::Scene& scene, scenes::ShadingMode mode) const;
+    // The frame's metadata: engine "raster", the shading (a mode's or a baseline's name),
+    // the effects simulated, the scene.
+    static void label(image::Frame& frame, const scenes::Scene& scene, std::string_view shading,
+                      const std::string& effects);
     // The user's program drawn over the current targets and buffers; its color into R G
     // B, its depth's coverage into A.
     void drawUserPass(const scenes::Scene& scene, const UserProgram& program, bool fillUnusedLightSlots,
