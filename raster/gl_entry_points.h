@@ -29,11 +29,12 @@
     X(glEnableVertexAttribArray) X(glFinish) X(glFramebufferRenderbuffer) X(glGenBuffers)    \
     X(glGenFramebuffers) X(glGenRenderbuffers) X(glGenTextures) X(glGenVertexArrays)         \
     X(glGetActiveUniform) X(glGetActiveUniformBlockiv) X(glGetActiveUniformsiv)              \
-    X(glGetError) X(glGetFragDataLocation) X(glGetIntegerv) X(glGetProgramInfoLog)           \
-    X(glGetProgramiv) X(glGetShaderInfoLog) X(glGetShaderiv) X(glGetString)                  \
-    X(glGetUniformBlockIndex) X(glGetUniformIndices) X(glGetUniformLocation)                 \
-    X(glLinkProgram) X(glGetProgramBinary) X(glProgramBinary) X(glProgramParameteri) X(glPixelStorei) X(glProvokingVertex) X(glReadBuffer) X(glReadPixels)   \
-    X(glRenderbufferStorage) X(glScissor) X(glShaderSource) X(glTexImage2D) X(glTexParameteri)            \
+    X(glGetError) X(glGetFragDataLocation) X(glGetIntegerv) X(glGetProgramBinary)           \
+    X(glGetProgramInfoLog) X(glGetProgramiv) X(glGetShaderInfoLog) X(glGetShaderiv)         \
+    X(glGetString) X(glGetUniformBlockIndex) X(glGetUniformIndices) X(glGetUniformLocation) \
+    X(glLinkProgram) X(glPixelStorei) X(glProgramBinary) X(glProgramParameteri)             \
+    X(glProvokingVertex) X(glReadBuffer) X(glReadPixels) X(glRenderbufferStorage)           \
+    X(glScissor) X(glShaderSource) X(glTexImage2D) X(glTexParameteri)                       \
     X(glUniform1f) X(glUniform1i) X(glUniform3fv) X(glUniform4fv) X(glUniformBlockBinding)  \
     X(glUniformMatrix3fv) X(glUniformMatrix4fv) X(glUseProgram) X(glVertexAttribPointer)     \
     X(glViewport)
