@@ -10,12 +10,12 @@
 #include <fstream>
 #include <iterator>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
 #include "raster/raster_renderer.h"
 #include "scenes/parser.h"
+#include "support/frame_bytes.h"
 #include "support/temp_dir.h"
 
 namespace {
@@ -52,11 +52,7 @@ std::string renderAll(std::size_t* fromCache = nullptr) {
     raster::RasterRenderer renderer;
     std::string bytes;
     for (ShadingMode mode : {ShadingMode::flat, ShadingMode::gouraud, ShadingMode::phong}) {
-        const image::Frame frame = renderer.render(scene, mode);
-        for (const std::string& name : frame.channelNames()) {
-            const std::span<const float> values = frame.channel(name);
-            bytes.append(reinterpret_cast<const char*>(values.data()), values.size_bytes());
-        }
+        bytes += test_support::frameBytes(renderer.render(scene, mode));
     }
     if (fromCache) *fromCache = renderer.programsFromCache();
     return bytes;

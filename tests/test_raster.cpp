@@ -34,10 +34,12 @@
 #include "scenes/light_order.h"
 #include "scenes/parser.h"
 #include "shading/shading.h"
+#include "support/frame_bytes.h"
 #include "support/same_bits.h"
 
 namespace {
 
+using shadecheck::test_support::frameBytes;
 using shadecheck::test_support::sameBits;
 
 namespace aov = shadecheck::image::aov;
@@ -746,16 +748,6 @@ TEST(RasterFrame, HasTheAovChannelsAndLayersThatAddUp) {
 
 // ---------------------------------------------------------------------------------
 // Determinism: bit-identical across runs, processes and llvmpipe thread counts.
-
-// Every channel of a frame, as raw bytes.
-std::string frameBytes(const Frame& frame) {
-    std::string bytes;
-    for (const std::string& name : frame.channelNames()) {
-        const std::span<const float> values = frame.channel(name);
-        bytes.append(reinterpret_cast<const char*>(values.data()), values.size_bytes());
-    }
-    return bytes;
-}
 
 // Every channel of every mode of the lecture scene, as raw bytes.
 std::string renderBytes() {
