@@ -49,19 +49,17 @@ void restartOnHugePagesIfUseful(int argc, char** argv) {
 #if defined(__linux__) && defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))
     if (sanitized() || argc < 2 || !rendersFrames(argv[1])) return;
     if (environment("SHADECHECK_HUGE_PAGES") == "0") return;
-    const std::string_view tunables = environment("GLIBC_TUNABLES");
-    if (tunables.find("glibc.malloc.hugetlb") != std::string_view::npos) return;  // set already: by us, or the user
+    const char* given = std::getenv("GLIBC_TUNABLES");
+    const std::string previous = given == nullptr ? "" : given;
+    if (previous.find("glibc.malloc.hugetlb") != std::string::npos) return;  // set already: by us, or the user
     if (environment("LD_PRELOAD").find("vgpreload") != std::string_view::npos) return;  // valgrind's core
     if (image::transparentHugePages() != "madvise") return;  // "always" needs no advice, "never" takes none
-    std::string added(tunables);
-    if (!added.empty()) added += ':';
-    added += hugePagesTunable;
-    const std::string previous(tunables);
-    const bool hadTunables = std::getenv("GLIBC_TUNABLES") != nullptr;
+    const std::string added = previous.empty() ? std::string(hugePagesTunable)
+                                               : previous + ':' + std::string(hugePagesTunable);
     if (::setenv("GLIBC_TUNABLES", added.c_str(), 1) != 0) return;
     ::execv("/proc/self/exe", argv);
     // Still here: the program could not be started again; go on with the environment as it was.
-    if (hadTunables) ::setenv("GLIBC_TUNABLES", previous.c_str(), 1);
+    if (given != nullptr) ::setenv("GLIBC_TUNABLES", previous.c_str(), 1);
     else ::unsetenv("GLIBC_TUNABLES");
 #else
     (void)argc;
