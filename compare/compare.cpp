@@ -31,8 +31,8 @@ bool hasLayer(const image::Frame& frame, const std::array<std::string_view, 3>& 
     return true;
 }
 
-// The statistics of an explained comparison over every pixel and each class (no
-// per-pixel memory), on the calling thread alone.
+// The statistics of an explained comparison over every pixel and each class (a uint16
+// per pixel, the histogram counters of error_stats.h), on the calling thread alone.
 void measureClasses(const ChannelPlanes& planes, const Thresholds& thresholds, const std::vector<PixelClass>& classes,
                     Result& result) {
     constexpr unsigned oneThread = 1;

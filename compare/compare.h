@@ -56,13 +56,15 @@ Result compare(const image::Frame& reference, const image::Frame& test,
 // What compare() allocates per pixel beside the two frames, at its peak, for a caller's
 // memory budget (a bound): with explain, a light-pool detector's two masks, its component
 // labels (int) and flood-fill stack (at most a uint32 per pixel), the excess's seam mask
-// beside it (compare.cpp's tasks) and the Result's pixel class byte (its only per-pixel
-// part, resultBytesPerPixel): 12 B, budgeted as the 15 B of the 64-bit stack before, which
+// and the four statistics walks' histogram counters (a uint16 each, error_stats.cpp),
+// all at once when there are threads for every task (compare.cpp's tasks), and the
+// Result's pixel class byte (its only per-pixel part, resultBytesPerPixel): 20 B, which
 // the README's estimates quote. The detectors read luminance from the frames' planes
 // (detector.h, Luminance), and statistics alone need no per-pixel memory.
 inline constexpr std::size_t workingBytesPerPixel(bool explain) {
-    constexpr std::size_t peak = 2 + sizeof(int) + sizeof(std::uint32_t) + 1 + 1;
-    constexpr std::size_t budgeted = 15;
+    constexpr std::size_t detector = 2 + sizeof(int) + sizeof(std::uint32_t);
+    constexpr std::size_t peak = detector + 1 + 4 * sizeof(std::uint16_t) + 1;
+    constexpr std::size_t budgeted = 20;
     static_assert(peak <= budgeted);
     return explain ? budgeted : 0;
 }

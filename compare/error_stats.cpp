@@ -16,6 +16,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "compare/pixel_buffer.h"
 #include "compare/rank_histogram.h"
 #include "compare/tasks.h"
 
@@ -100,6 +101,7 @@ bool exceeds(double d, double r, double t, double absolute, double relative) {
 // count a compile-time constant (the loops over channels unroll: 3 for RGB); 0 is any.
 template <std::size_t Fixed>
 struct Planes {
+    static_assert(Fixed <= 4, "measureAny fixes 1 to 4 channels, the lanes of error_stats.cpp's Lanes");
     using Pointers = std::conditional_t<Fixed == 0, std::vector<const float*>,
                                         std::array<const float*, Fixed>>;
     Pointers reference{};
@@ -318,8 +320,62 @@ void tallyRunPlain(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, st
 // range, so one test replaces 2C. The maximum and the thresholds look at e = max d: e
 // exceeds a threshold when some d does, and the first channel where d = e is the one
 // the plain walk, moving on a strictly larger d only, ends on.
+//
+// For 1 to 4 channels, a pixel's d are the lanes of one vector (Lanes): a vector's
+// lanes add and multiply as scalars do, each lane's chain the scalar chain of its channel
+// in the same order, so the sums are the same bits; one instruction does what one per
+// channel did, and the walk's twelve chains (sums and squares, each label's and every
+// pixel's) fit in four registers instead of spilling to the stack. Unused lanes hold 0.
+using Lanes = double __attribute__((vector_size(4 * sizeof(double))));
+using LaneBits = std::int64_t __attribute__((vector_size(4 * sizeof(double))));
+constexpr std::size_t laneCount = 4;
+
+// Fixed is 0 (any count, measureAny's default) or at most laneCount.
 template <std::size_t Fixed>
-using ChannelDoubles = std::conditional_t<Fixed == 0, std::vector<double>, std::array<double, Fixed>>;
+using ChannelDoubles = std::conditional_t<Fixed == 0, std::vector<double>, Lanes>;
+
+template <std::size_t Fixed>
+constexpr bool inLanes = Fixed != 0;
+
+// |x| of every lane: the sign bit cleared, as std::fabs does.
+inline Lanes absolute(Lanes x) {
+    constexpr std::int64_t magnitude = std::numeric_limits<std::int64_t>::max();
+    return reinterpret_cast<Lanes>(reinterpret_cast<LaneBits>(x) & magnitude);
+}
+
+// e = max over the channels of d, for d >= 0 and finite (as a walk's visited pixels
+// are): any order of the maxima gives the same value, and the unused lanes' 0 none.
+template <std::size_t Fixed>
+double largestLane(const ChannelDoubles<Fixed>& d, std::size_t channels) {
+    if constexpr (inLanes<Fixed>) {
+        double e = std::max(d[0], d[1]);
+        return std::max(e, std::max(d[2], d[3]));
+    } else {
+        double e = 0.0;
+        for (std::size_t c = 0; c < channels; ++c) e = std::max(e, d[c]);
+        return e;
+    }
+}
+
+// acc[c] += d[c] for every channel.
+template <std::size_t Fixed>
+void addLanes(ChannelDoubles<Fixed>& acc, const ChannelDoubles<Fixed>& d, std::size_t channels) {
+    if constexpr (inLanes<Fixed>) {
+        acc += d;
+    } else {
+        for (std::size_t c = 0; c < channels; ++c) acc[c] += d[c];
+    }
+}
+
+// acc[c] += d[c] * d[c] for every channel (rounded product, then the sum: no FMA).
+template <std::size_t Fixed>
+void addSquares(ChannelDoubles<Fixed>& acc, const ChannelDoubles<Fixed>& d, std::size_t channels) {
+    if constexpr (inLanes<Fixed>) {
+        acc += d * d;
+    } else {
+        for (std::size_t c = 0; c < channels; ++c) acc[c] += d[c] * d[c];
+    }
+}
 
 template <std::size_t Fixed>
 ChannelDoubles<Fixed> zeros(std::size_t channels) {
@@ -342,7 +398,16 @@ bool differences(const Planes<Fixed>& p, std::size_t i, ChannelDoubles<Fixed>& d
 // d of every channel of pixel i into d, for a pixel known to be finite.
 template <std::size_t Fixed>
 void differencesOf(const Planes<Fixed>& p, std::size_t i, ChannelDoubles<Fixed>& d) {
-    for (std::size_t c = 0; c < p.count(); ++c) d[c] = p.difference(c, i);
+    if constexpr (inLanes<Fixed>) {
+        Lanes r{}, t{};
+        for (std::size_t c = 0; c < Fixed; ++c) {
+            r[c] = p.reference[c][i];
+            t[c] = p.test[c][i];
+        }
+        d = absolute(t - r);  // Planes::difference, lane by lane
+    } else {
+        for (std::size_t c = 0; c < p.count(); ++c) d[c] = p.difference(c, i);
+    }
 }
 
 template <std::size_t Fixed, bool Overall>
@@ -362,16 +427,13 @@ void sumRun(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin
     std::size_t zeroErrors = 0;  // counted here, not in the histogram (RankHistogram::addZeros)
     for (std::size_t i = begin; i < end; ++i) {
         if (!differences(p, i, d)) continue;
-        double pixelError = 0.0;
-        for (std::size_t c = 0; c < channels; ++c) {
-            sum[c] += d[c];
-            sumSquares[c] += d[c] * d[c];
-            if constexpr (Overall) {
-                total[c] += d[c];
-                totalSquares[c] += d[c] * d[c];
-            }
-            pixelError = std::max(pixelError, d[c]);
+        addLanes<Fixed>(sum, d, channels);
+        addSquares<Fixed>(sumSquares, d, channels);
+        if constexpr (Overall) {
+            addLanes<Fixed>(total, d, channels);
+            addSquares<Fixed>(totalSquares, d, channels);
         }
+        const double pixelError = largestLane<Fixed>(d, channels);
         if (pixelError == 0.0) ++zeroErrors;
         else sums.errors.add(pixelError);
     }
@@ -495,12 +557,12 @@ struct RunTally {
 constexpr std::size_t peakChunk = 512;
 
 // Calls visit(i), with d holding pixel i's differences, for each finite pixel of [begin,
-// end) in scan order, counting the others in the tally. In chunks, each one's peaks
-// taken first (RunTally::peaksIfFinite), which tells whether its pixels need the
-// finiteness test.
-template <std::size_t Fixed, bool Relative, typename Visit>
+// end) in scan order, counting the others in the tally and calling skip(i) for them. In
+// chunks, each one's peaks taken first (RunTally::peaksIfFinite), which tells whether
+// its pixels need the finiteness test.
+template <std::size_t Fixed, bool Relative, typename Visit, typename Skip>
 void walkFinite(RunTally<Fixed, Relative>& run, Tally& tally, const Planes<Fixed>& p, ChannelDoubles<Fixed>& d,
-                std::size_t begin, std::size_t end, Visit visit) {
+                std::size_t begin, std::size_t end, Visit visit, Skip skip) {
     for (std::size_t chunk = begin; chunk < end; chunk += peakChunk) {
         const std::size_t stop = std::min(end, chunk + peakChunk);
         if (run.peaksIfFinite(p, chunk, stop)) {
@@ -513,6 +575,7 @@ void walkFinite(RunTally<Fixed, Relative>& run, Tally& tally, const Planes<Fixed
         for (std::size_t i = chunk; i < stop; ++i) {
             if (!differences(p, i, d)) {
                 if (tally.nonFinite++ == 0) tally.firstNonFinite = i;
+                skip(i);
                 continue;
             }
             visit(i);
@@ -526,20 +589,25 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
     const std::size_t channels = p.count();
     ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
     RunTally<Fixed, Relative> run(tally, channels);
-    auto judge = [&](std::size_t i) {
-        double e = 0.0;
-        for (std::size_t c = 0; c < channels; ++c) e = std::max(e, d[c]);
-        run.judge(p, t, d, e, i);
-    };
-    walkFinite(run, tally, p, d, begin, end, judge);
+    auto judge = [&](std::size_t i) { run.judge(p, t, d, largestLane<Fixed>(d, channels), i); };
+    walkFinite(run, tally, p, d, begin, end, judge, [](std::size_t) {});
     run.addTo(tally);
 }
 
+// Pass 2's shortcut after a walk on one thread (measureLabelled's keepCounters): each
+// pixel's histogram counter (RankHistogram::counterOf its e), two bytes a pixel, so that
+// pass 2 finds the pixels of rank k's bucket by one comparison each instead of reading
+// every compared plane again. notCounted marks a pixel left out (not finite); noCounter
+// is written nowhere, the target of a slot that collects nothing.
+constexpr std::uint16_t notCounted = 0xFFFF;
+constexpr std::uint16_t noCounter = 0xFFFE;
+
 // sumRun and tallyRun in one walk, each pixel's d computed once: what one thread runs
-// (the tally of one walk in scan order is the merge of its blocks' tallies).
+// (the tally of one walk in scan order is the merge of its blocks' tallies); with
+// counters, each pixel's histogram counter kept there.
 template <std::size_t Fixed, bool Overall, bool Relative>
 void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>& p, const Thresholds& t,
-                    std::size_t begin, std::size_t end) {
+                    std::size_t begin, std::size_t end, std::uint16_t* counters) {
     const std::size_t channels = p.count();
     ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
     ChannelDoubles<Fixed> sum = zeros<Fixed>(channels);
@@ -556,21 +624,21 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
     std::size_t zeroErrors = 0;
     // The sums' chains go on through walkFinite's chunks in scan order.
     auto add = [&](std::size_t i) {
-        double e = 0.0;
-        for (std::size_t c = 0; c < channels; ++c) {
-            sum[c] += d[c];
-            sumSquares[c] += d[c] * d[c];
-            if constexpr (Overall) {
-                total[c] += d[c];
-                totalSquares[c] += d[c] * d[c];
-            }
-            e = std::max(e, d[c]);
+        addLanes<Fixed>(sum, d, channels);
+        addSquares<Fixed>(sumSquares, d, channels);
+        if constexpr (Overall) {
+            addLanes<Fixed>(total, d, channels);
+            addSquares<Fixed>(totalSquares, d, channels);
         }
+        const double e = largestLane<Fixed>(d, channels);
         if (e == 0.0) ++zeroErrors;
         else sums.errors.add(e);
+        if (counters != nullptr) counters[i] = RankHistogram::counterOf(e);
         run.judge(p, t, d, e, i);
     };
-    walkFinite(run, tally, p, d, begin, end, add);
+    walkFinite(run, tally, p, d, begin, end, add, [counters](std::size_t i) {
+        if (counters != nullptr) counters[i] = notCounted;
+    });
     sums.errors.addZeros(zeroErrors);
     for (std::size_t c = 0; c < channels; ++c) {
         sums.sum[c] += sum[c];
@@ -704,7 +772,8 @@ ErrorStats finish(const Tally& tally, const Sums& sums, const ChannelPlanes& p) 
 // in block order; the selected rank does not depend on that order anyway.
 template <std::size_t Fixed, typename LabelOf>
 std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresholds& t, std::size_t labels,
-                                        LabelOf labelOf, unsigned askedThreads, bool overall, bool plain) {
+                                        LabelOf labelOf, unsigned askedThreads, bool overall, bool plain,
+                                        bool keepCounters) {
     const Planes<Fixed> p(named);
     const std::size_t n = static_cast<std::size_t>(named.width) * named.height;
     const std::size_t blocks = (n + blockPixels - 1) / blockPixels;
@@ -717,17 +786,22 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
     sums.reserve(slots);
     for (std::size_t l = 0; l < slots; ++l) sums.emplace_back(named.names.size());
     std::vector<Tally> tally(slots);
-    if (threads == 1 && !plain) {
+    const bool oneWalk = threads == 1 && !plain;
+    // Written where pass 1 measures, read only there: left unwritten elsewhere (PixelBuffer).
+    PixelBuffer<std::uint16_t> counters(oneWalk && keepCounters ? n : 0);
+    if (oneWalk) {
         // One thread: one walk for both parts of pass 1.
+        std::uint16_t* kept = counters.empty() ? nullptr : counters.data();
         forEachRun(0, n, labelOf, [&](std::size_t label, std::size_t begin, std::size_t end) {
             Sums* every = overall ? &sums[labels] : nullptr;
-            if (overall && relative) sumAndTallyRun<Fixed, true, true>(sums[label], every, tally[label], p, t, begin, end);
-            else if (overall) sumAndTallyRun<Fixed, true, false>(sums[label], every, tally[label], p, t, begin, end);
-            else if (relative) sumAndTallyRun<Fixed, false, true>(sums[label], every, tally[label], p, t, begin, end);
-            else sumAndTallyRun<Fixed, false, false>(sums[label], every, tally[label], p, t, begin, end);
+            Sums& mine = sums[label];
+            if (overall && relative) sumAndTallyRun<Fixed, true, true>(mine, every, tally[label], p, t, begin, end, kept);
+            else if (overall) sumAndTallyRun<Fixed, true, false>(mine, every, tally[label], p, t, begin, end, kept);
+            else if (relative) sumAndTallyRun<Fixed, false, true>(mine, every, tally[label], p, t, begin, end, kept);
+            else sumAndTallyRun<Fixed, false, false>(mine, every, tally[label], p, t, begin, end, kept);
         });
     }
-    const std::size_t tallyBlocks = threads == 1 && !plain ? 0 : blocks;
+    const std::size_t tallyBlocks = oneWalk ? 0 : blocks;
     std::vector<Tally> blockTallies(tallyBlocks * labels);  // [block * labels + label]
     if (tallyBlocks > 0) runTasks(1 + blocks, threads, [&](std::size_t task) {
         if (task == 0) {
@@ -792,7 +866,37 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
         const bool everyCollects = overall && collect[labels];
         const float everyLow = everyCollects ? candidates[labels].low : infinity;
         const float everyHigh = everyCollects ? candidates[labels].high : -infinity;
-        if (!plain) runTasks(blocks, threads, [&](std::size_t b) {
+        if (!counters.empty()) {
+            // With the counters kept: a pixel is in rank k's bucket exactly when its
+            // counter is that bucket's, found sixteen at a time; e only for those.
+            std::vector<std::uint16_t> targets(labels, noCounter);
+            for (std::size_t l = 0; l < labels; ++l) {
+                if (collect[l]) targets[l] = RankHistogram::counterOfBucket(where[l].bucket);
+            }
+            const std::uint16_t everyTarget =
+                everyCollects ? RankHistogram::counterOfBucket(where[labels].bucket) : noCounter;
+            const std::uint16_t* kept = counters.data();
+            for (std::size_t b = 0; b < blocks; ++b) {
+                forEachRun(blockBegin(b), blockBegin(b + 1), labelOf, [&](std::size_t l, std::size_t begin, std::size_t end) {
+                    const std::uint16_t mine = targets[l];
+                    if (mine == noCounter && everyTarget == noCounter) return;  // no slot of these pixels collects
+                    constexpr std::size_t tile = 256;
+                    for (std::size_t t0 = begin; t0 < end; t0 += tile) {
+                        const std::size_t stop = std::min(end, t0 + tile);
+                        std::uint32_t found = 0;
+                        for (std::size_t i = t0; i < stop; ++i) found += (kept[i] == mine) | (kept[i] == everyTarget);
+                        if (found == 0) continue;
+                        for (std::size_t i = t0; i < stop; ++i) {
+                            const bool inMine = kept[i] == mine, inEvery = kept[i] == everyTarget;
+                            if (!(inMine | inEvery)) continue;
+                            const double e = p.pixelError(i);
+                            if (inMine) blockValues[b * slots + l].push_back(e);
+                            if (inEvery) blockValues[b * slots + labels].push_back(e);
+                        }
+                    }
+                });
+            }
+        } else if (!plain) runTasks(blocks, threads, [&](std::size_t b) {
             constexpr std::size_t tile = 256;
             std::array<float, tile> errorF;
             auto keep = [&](std::size_t slot, double e) {
@@ -874,13 +978,14 @@ std::vector<ErrorStats> measureLabelled(const ChannelPlanes& named, const Thresh
 // measureLabelled with the channel count fixed at compile time for 1 to 4 channels.
 template <typename LabelOf>
 std::vector<ErrorStats> measureAny(const ChannelPlanes& named, const Thresholds& t, std::size_t labels,
-                                   LabelOf labelOf, unsigned threads, bool overall = false, bool plain = false) {
+                                   LabelOf labelOf, unsigned threads, bool overall = false, bool plain = false,
+                                   bool keepCounters = false) {
     switch (named.names.size()) {
-    case 1: return measureLabelled<1>(named, t, labels, labelOf, threads, overall, plain);
-    case 2: return measureLabelled<2>(named, t, labels, labelOf, threads, overall, plain);
-    case 3: return measureLabelled<3>(named, t, labels, labelOf, threads, overall, plain);
-    case 4: return measureLabelled<4>(named, t, labels, labelOf, threads, overall, plain);
-    default: return measureLabelled<0>(named, t, labels, labelOf, threads, overall, plain);
+    case 1: return measureLabelled<1>(named, t, labels, labelOf, threads, overall, plain, keepCounters);
+    case 2: return measureLabelled<2>(named, t, labels, labelOf, threads, overall, plain, keepCounters);
+    case 3: return measureLabelled<3>(named, t, labels, labelOf, threads, overall, plain, keepCounters);
+    case 4: return measureLabelled<4>(named, t, labels, labelOf, threads, overall, plain, keepCounters);
+    default: return measureLabelled<0>(named, t, labels, labelOf, threads, overall, plain, keepCounters);
     }
 }
 
@@ -965,7 +1070,9 @@ OverallAndClasses measureOverallAndByClass(const ChannelPlanes& planes, const Th
     if (classes.size() != n) {
         throw std::invalid_argument("measureOverallAndByClass: one class per pixel expected");
     }
-    std::vector<ErrorStats> stats = measureAny(planes, thresholds, pixelClassCount, ByClass{classes}, threads, true);
+    constexpr bool overall = true, plain = false, keepCounters = true;
+    std::vector<ErrorStats> stats =
+        measureAny(planes, thresholds, pixelClassCount, ByClass{classes}, threads, overall, plain, keepCounters);
     OverallAndClasses result;
     std::move(stats.begin(), stats.begin() + pixelClassCount, result.byClass.begin());
     result.overall = std::move(stats.back());
@@ -978,7 +1085,8 @@ ErrorStats measureClass(const ChannelPlanes& planes, const Thresholds& threshold
     if (classes.size() != n) {
         throw std::invalid_argument("measureClass: one class per pixel expected");
     }
-    return measureAny(planes, thresholds, 1, OnlyClass{classes, only}, threads)[0];
+    constexpr bool overall = false, plain = false, keepCounters = true;
+    return measureAny(planes, thresholds, 1, OnlyClass{classes, only}, threads, overall, plain, keepCounters)[0];
 }
 
 }  // namespace shadecheck::compare

@@ -112,7 +112,9 @@ std::array<ErrorStats, pixelClassCount> measureByClassPlain(const ChannelPlanes&
                                                             std::span<const PixelClass> classes, unsigned threads = 0);
 
 // measure(...) and measureByClass(...) in the same two passes over the pixels: the same
-// figures, bit for bit (every pixel's sums run in scan order beside each class's).
+// figures, bit for bit (every pixel's sums run in scan order beside each class's). On one
+// thread it keeps each pixel's histogram counter (a uint16 per pixel), so that pass 2
+// reads those instead of every compared plane; measureClass does too.
 struct OverallAndClasses {
     ErrorStats overall;
     std::array<ErrorStats, pixelClassCount> byClass;

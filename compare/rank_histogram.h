@@ -36,10 +36,15 @@ public:
     // value: 0 or a nonzero difference of two finite floats (above). One increment and a
     // select, nothing else: it runs once per pixel (a running total would put a
     // dependency chain through memory into that loop; locate adds the counts instead).
-    void add(double value) {
-        const std::uint32_t bucket = bucketOf(value);
-        ++counts[bucket >= firstCounted ? bucket - firstCounted + 1 : 0];
+    void add(double value) { ++counts[counterOf(value)]; }
+    // The counter that add(value) increments: 0 for the value 0, else at most 17,792, so
+    // that two bytes a pixel can keep it (pass 2 of error_stats.cpp).
+    static std::uint16_t counterOf(double value) { return counterOfBucket(bucketOf(value)); }
+    static std::uint16_t counterOfBucket(std::uint32_t bucket) {
+        return static_cast<std::uint16_t>(bucket >= firstCounted ? bucket - firstCounted + 1 : 0);
     }
+    static constexpr std::uint16_t lastCounter = lastCounted - firstCounted + 1;
+    static_assert(lastCounter < 0xFFFE, "two uint16 values stay free for error_stats.cpp's marks");
     // `count` values 0 at once: a frame's background is a long run of them, whose
     // increments of one counter would form a chain through memory.
     void addZeros(std::size_t count) { counts[0] += static_cast<std::uint32_t>(count); }
