@@ -194,12 +194,12 @@ void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t heigh
     }
 }
 
-// out[i] = the class of pixel i (classifyPixelsPlain's chain of tests), with `split`
-// the surface test that tells interior from `splitClass` (seam or edge). out may hold
-// what split reads at i.
+// out[i] = the class of pixel i (classifyPixelsPlain's chain of tests) for i in [begin,
+// end), with `split` the surface test that tells interior from `splitClass` (seam or
+// edge). out may hold what split reads at i.
 template <typename Split>
 void decideClasses(const SurfacePlanes& refPlanes, const SurfacePlanes& testPlanes, PixelClass splitClass,
-                   std::size_t pixels, Split split, std::uint8_t* out) {
+                   std::size_t begin, std::size_t end, Split split, std::uint8_t* out) {
     // Copies (and a split holding copies): a byte store may alias a referenced object's
     // pointers, which would be loaded again for every pixel and keep the loop scalar.
     const SurfacePlanes ref = refPlanes;
@@ -208,7 +208,7 @@ void decideClasses(const SurfacePlanes& refPlanes, const SurfacePlanes& testPlan
     const auto coverage = static_cast<std::uint8_t>(PixelClass::coverage);
     const auto interior = static_cast<std::uint8_t>(PixelClass::interior);
     const auto other = static_cast<std::uint8_t>(splitClass);
-    for (std::size_t i = 0; i < pixels; ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
         const bool refCovered = ref.covered(i);
         const bool testCovered = tst.covered(i);
         const bool neither = !refCovered & !testCovered;
@@ -293,29 +293,30 @@ std::vector<PixelClass> classifyPixels(const image::Frame& reference, const imag
     std::vector<PixelClass> classes(reference.pixelCount(), PixelClass::interior);
     static_assert(sizeof(PixelClass) == 1 && static_cast<int>(PixelClass::interior) == 0);
     auto* mark = reinterpret_cast<std::uint8_t*>(classes.data());
-    if (match == SurfaceMatch::trueSurface && threads >= 2) {
-        // Each frame's boundaries on a thread of its own, the test's in a mask of its own.
-        PixelBuffer<std::uint8_t> testMark(classes.size(), 0);
+    const std::size_t n = classes.size();
+    // A pixel's class depends on its own ids and marks alone: the frame is decided in
+    // `threads` parts side by side, the same classes for any count.
+    const std::size_t parts = std::max(threads, 1u);
+    auto decide = [&](PixelClass splitClass, auto split) {
+        runTasks(parts, threads, [&](std::size_t part) {
+            decideClasses(ref, tst, splitClass, part * n / parts, (part + 1) * n / parts, split, mark);
+        });
+    };
+    if (match == SurfaceMatch::sameMesh) {
+        decide(PixelClass::seam, [ref, tst](std::size_t i) { return ref.primitiveAt(i) != tst.primitiveAt(i); });
+    } else if (threads >= 2) {
+        // Each frame's boundaries on a thread of its own, the test's in a mask of its own,
+        // which the decision reads beside the reference's.
+        PixelBuffer<std::uint8_t> testMark(n, 0);
         runTasks(2, 2, [&](std::size_t frame) {
             if (frame == 0) markBoundaries(ref, width, height, mark);
             else markBoundaries(tst, width, height, testMark.data());
         });
-        // Locals (mark is captured by the tasks' lambda): a byte store may alias what is
-        // held elsewhere, which would keep the loop from vectorizing.
-        const std::size_t n = classes.size();
-        const std::uint8_t* other = testMark.data();
-        std::uint8_t* merged = mark;
-        for (std::size_t i = 0; i < n; ++i) merged[i] |= other[i];
-    } else if (match == SurfaceMatch::trueSurface) {
+        decide(PixelClass::edge, [mark, other = testMark.data()](std::size_t i) { return (mark[i] | other[i]) != 0; });
+    } else {
         markBoundaries(ref, width, height, mark);
         markBoundaries(tst, width, height, mark);
-    }
-    if (match == SurfaceMatch::sameMesh) {
-        decideClasses(ref, tst, PixelClass::seam, classes.size(), [ref, tst](std::size_t i) {
-            return ref.primitiveAt(i) != tst.primitiveAt(i);
-        }, mark);
-    } else {
-        decideClasses(ref, tst, PixelClass::edge, classes.size(), [&](std::size_t i) { return mark[i] != 0; }, mark);
+        decide(PixelClass::edge, [mark](std::size_t i) { return mark[i] != 0; });
     }
     return classes;
 }

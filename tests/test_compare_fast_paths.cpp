@@ -221,7 +221,8 @@ TEST(FastPaths, P99OfEveryClassIsTheSortsValue) {
     }
 }
 
-// Boundaries of both frames marked side by side: the plain classes.
+// Boundaries of both frames marked side by side, the classes decided in two or three
+// parts (an odd split of every size): the plain classes.
 TEST(FastPaths, ClassesOnTwoThreadsAreThePlainClasses) {
     Random random{29};
     for (std::size_t trial = 0; trial < std::size(sizes) * 2; ++trial) {
@@ -229,8 +230,20 @@ TEST(FastPaths, ClassesOnTwoThreadsAreThePlainClasses) {
         const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 3), trial % 2 == 0);
         const Frame test = perturbed(ref, random, trial % 2 == 0);
         for (SurfaceMatch match : {SurfaceMatch::sameMesh, SurfaceMatch::trueSurface}) {
-            EXPECT_EQ(classifyPixels(ref, test, match, 2), classifyPixelsPlain(ref, test, match))
-                << describe(width, height, trial);
+            for (unsigned threads : {2u, 3u}) {
+                EXPECT_EQ(classifyPixels(ref, test, match, threads), classifyPixelsPlain(ref, test, match))
+                    << describe(width, height, trial) << ", " << threads << " threads";
+            }
+        }
+        // Every pixel background in one frame, covered at random in the other: no class
+        // is interior, which a pixel no part decided would still read as.
+        Frame empty = ref;
+        for (float& a : empty.channel(image::aov::coverage)) a = 0.0f;
+        for (SurfaceMatch match : {SurfaceMatch::sameMesh, SurfaceMatch::trueSurface}) {
+            for (unsigned threads : {2u, 3u}) {
+                EXPECT_EQ(classifyPixels(empty, test, match, threads), classifyPixelsPlain(empty, test, match))
+                    << describe(width, height, trial) << ", " << threads << " threads, empty reference";
+            }
         }
     }
 }
