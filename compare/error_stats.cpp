@@ -559,17 +559,15 @@ constexpr std::size_t peakChunk = 512;
 // Calls visit(i), with d holding pixel i's differences, for each finite pixel of [begin,
 // end) in scan order, counting the others in the tally and calling skip(i) for them. In
 // chunks, each one's peaks taken first (RunTally::peaksIfFinite), which tells whether
-// its pixels need the finiteness test.
-template <std::size_t Fixed, bool Relative, typename Visit, typename Skip>
+// its pixels need the finiteness test; a chunk that does not goes to visitFinite(chunk,
+// stop) whole (the overload below: visit for each pixel).
+template <std::size_t Fixed, bool Relative, typename Visit, typename Skip, typename VisitFinite>
 void walkFinite(RunTally<Fixed, Relative>& run, Tally& tally, const Planes<Fixed>& p, ChannelDoubles<Fixed>& d,
-                std::size_t begin, std::size_t end, Visit visit, Skip skip) {
+                std::size_t begin, std::size_t end, Visit visit, Skip skip, VisitFinite visitFinite) {
     for (std::size_t chunk = begin; chunk < end; chunk += peakChunk) {
         const std::size_t stop = std::min(end, chunk + peakChunk);
         if (run.peaksIfFinite(p, chunk, stop)) {
-            for (std::size_t i = chunk; i < stop; ++i) {
-                differencesOf(p, i, d);
-                visit(i);
-            }
+            visitFinite(chunk, stop);
             continue;
         }
         for (std::size_t i = chunk; i < stop; ++i) {
@@ -584,6 +582,17 @@ void walkFinite(RunTally<Fixed, Relative>& run, Tally& tally, const Planes<Fixed
     }
 }
 
+template <std::size_t Fixed, bool Relative, typename Visit, typename Skip>
+void walkFinite(RunTally<Fixed, Relative>& run, Tally& tally, const Planes<Fixed>& p, ChannelDoubles<Fixed>& d,
+                std::size_t begin, std::size_t end, Visit visit, Skip skip) {
+    walkFinite(run, tally, p, d, begin, end, visit, skip, [&](std::size_t chunk, std::size_t stop) {
+        for (std::size_t i = chunk; i < stop; ++i) {
+            differencesOf(p, i, d);
+            visit(i);
+        }
+    });
+}
+
 template <std::size_t Fixed, bool Relative>
 void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::size_t begin, std::size_t end) {
     const std::size_t channels = p.count();
@@ -593,6 +602,81 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
     walkFinite(run, tally, p, d, begin, end, judge, [](std::size_t) {});
     run.addTo(tally);
 }
+
+// A chunk of finite pixels (at most peakChunk) in planes of its own: each channel's d
+// and the pixel's e, for the loops over the chunk that need no order (counts, maximum,
+// histogram counters), which vectorize across pixels; the sums take d as lanes.
+template <std::size_t Fixed>
+struct ChunkTile {
+    static constexpr std::size_t channels = Fixed == 0 ? 1 : Fixed;
+    alignas(32) std::array<std::array<double, peakChunk>, channels> d;
+    alignas(32) std::array<double, peakChunk> e;
+    std::array<std::uint16_t, peakChunk> counter;
+
+    void fill(const Planes<Fixed>& p, std::size_t begin, std::size_t n) {
+        for (std::size_t c = 0; c < channels; ++c) {
+            const float* r = p.reference[c] + begin;
+            const float* t = p.test[c] + begin;
+            double* out = d[c].data();
+            for (std::size_t j = 0; j < n; ++j) out[j] = std::fabs(static_cast<double>(t[j]) - static_cast<double>(r[j]));
+        }
+        double* largest = e.data();
+        for (std::size_t j = 0; j < n; ++j) largest[j] = d[0][j];
+        for (std::size_t c = 1; c < channels; ++c) {
+            const double* dc = d[c].data();
+            for (std::size_t j = 0; j < n; ++j) largest[j] = std::max(largest[j], dc[j]);
+        }
+    }
+
+    // Pixel j's d as lanes (differencesOf's).
+    Lanes lanes(std::size_t j) const {
+        Lanes x{};
+        for (std::size_t c = 0; c < channels; ++c) x[c] = d[c][j];
+        return x;
+    }
+
+    // out[j] = RankHistogram::counterOf(e[j]); returns how many are 0 (e = 0).
+    std::size_t countersInto(std::size_t n, std::uint16_t* out) const {
+        std::size_t zeros = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+            out[j] = RankHistogram::counterOf(e[j]);
+            zeros += e[j] == 0.0;
+        }
+        return zeros;
+    }
+
+    // RunTally::judge of every pixel, absolute thresholds: the counts, and the maximum
+    // moved only by a strictly larger e, to the first pixel and channel holding it.
+    template <bool Relative>
+    void judge(RunTally<Fixed, Relative>& run, const Thresholds& t, std::size_t begin, std::size_t n) const {
+        std::size_t warn = 0, fail = 0;
+        for (std::size_t j = 0; j < n; ++j) {
+            warn += e[j] > t.warn;
+            fail += e[j] > t.fail;
+        }
+        // The maximum four pixels at a time: e holds no NaN, so any order of the maxima
+        // gives the same value (a loop of std::max the compiler keeps in order).
+        Lanes four = {-1.0, -1.0, -1.0, -1.0};
+        std::size_t j = 0;
+        for (; j + laneCount <= n; j += laneCount) {
+            Lanes x;
+            std::memcpy(&x, e.data() + j, sizeof x);
+            four = four < x ? x : four;
+        }
+        double largest = std::max(std::max(four[0], four[1]), std::max(four[2], four[3]));
+        for (; j < n; ++j) largest = std::max(largest, e[j]);
+        run.pixels += n;
+        run.warn += warn;
+        run.fail += fail;
+        if (!(largest > run.maxError)) return;
+        j = 0;
+        while (e[j] != largest) ++j;
+        run.maxError = largest;
+        run.maxPixel = begin + j;
+        run.maxChannel = 0;
+        while (d[run.maxChannel][j] != largest) ++run.maxChannel;
+    }
+};
 
 // Pass 2's shortcut after a walk on one thread (measureLabelled's keepCounters): each
 // pixel's histogram counter (RankHistogram::counterOf its e), two bytes a pixel, so that
@@ -622,6 +706,30 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
     }
     RunTally<Fixed, Relative> run(tally, channels);
     std::size_t zeroErrors = 0;
+    ChunkTile<Fixed> tile;
+    // A chunk of finite pixels with absolute thresholds, the figures of each kind taken
+    // over the whole chunk (ChunkTile): the sums' chains pixel by pixel in scan order, the
+    // rest in loops the compiler vectorizes.
+    auto addChunk = [&](std::size_t chunk, std::size_t stop) {
+        if constexpr (inLanes<Fixed>) {
+            const std::size_t n = stop - chunk;
+            tile.fill(p, chunk, n);
+            for (std::size_t j = 0; j < n; ++j) {
+                const Lanes x = tile.lanes(j);
+                const Lanes squares = x * x;
+                sum += x;
+                sumSquares += squares;
+                if constexpr (Overall) {
+                    total += x;
+                    totalSquares += squares;
+                }
+            }
+            std::uint16_t* kept = counters != nullptr ? counters + chunk : tile.counter.data();
+            zeroErrors += tile.countersInto(n, kept);
+            sums.errors.addNonzeroCounters(kept, n);
+            tile.judge(run, t, chunk, n);
+        }
+    };
     // The sums' chains go on through walkFinite's chunks in scan order.
     auto add = [&](std::size_t i) {
         addLanes<Fixed>(sum, d, channels);
@@ -636,9 +744,11 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
         if (counters != nullptr) counters[i] = RankHistogram::counterOf(e);
         run.judge(p, t, d, e, i);
     };
-    walkFinite(run, tally, p, d, begin, end, add, [counters](std::size_t i) {
+    auto skip = [counters](std::size_t i) {
         if (counters != nullptr) counters[i] = notCounted;
-    });
+    };
+    if constexpr (inLanes<Fixed> && !Relative) walkFinite(run, tally, p, d, begin, end, add, skip, addChunk);
+    else walkFinite(run, tally, p, d, begin, end, add, skip);
     sums.errors.addZeros(zeroErrors);
     for (std::size_t c = 0; c < channels; ++c) {
         sums.sum[c] += sum[c];

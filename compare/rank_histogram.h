@@ -45,6 +45,13 @@ public:
     }
     static constexpr std::uint16_t lastCounter = lastCounted - firstCounted + 1;
     static_assert(lastCounter < 0xFFFE, "two uint16 values stay free for error_stats.cpp's marks");
+    // The values whose counters (counterOf) are counters[0 .. n), but for the zeros
+    // (counter 0), which addZeros counts.
+    void addNonzeroCounters(const std::uint16_t* counters, std::size_t n) {
+        for (std::size_t j = 0; j < n; ++j) {
+            if (counters[j] != 0) ++counts[counters[j]];
+        }
+    }
     // `count` values 0 at once: a frame's background is a long run of them, whose
     // increments of one counter would form a chain through memory.
     void addZeros(std::size_t count) { counts[0] += static_cast<std::uint32_t>(count); }

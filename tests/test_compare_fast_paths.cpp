@@ -141,9 +141,11 @@ TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
         Frame test = perturbed(ref, random, trial % 2 == 0);
         const std::vector<std::string>& channels = channelSets[trial % std::size(channelSets)];
         if (trial % 2 == 1) {
-            // The largest error twice in one pixel (G and B) and in two pixels: ties go to
-            // the first channel and the first pixel in scan order.
-            for (std::size_t i : {ref.pixelCount() / 2, ref.pixelCount() - 1}) {
+            // The largest error twice in one pixel (G and B) and in three pixels, two of
+            // them a few apart (in one stretch of a fast walk): ties go to the first
+            // channel and the first pixel in scan order.
+            const std::size_t n = ref.pixelCount();
+            for (std::size_t i : {n / 2, std::min(n / 2 + 3, n - 1), n - 1}) {
                 for (std::string_view c : {"G", "B"}) {
                     ref.channel(c)[i] = 0.5f;
                     test.channel(c)[i] = 4.5f;
@@ -158,8 +160,10 @@ TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
         Thresholds thresholds;
         thresholds.warn = trial % 5 == 2 ? 0.0 : 1e-4;
         thresholds.fail = 1e-2;
-        thresholds.warnRelative = trial % 4 == 1 ? 0.01 : 0.0;
-        thresholds.failRelative = trial % 4 == 3 ? 0.1 : 0.0;
+        // Relative thresholds in two of the three trials with ties (the third's ties then
+        // go through the walks that take absolute thresholds a stretch at a time).
+        thresholds.warnRelative = trial % 6 == 1 ? 0.01 : 0.0;
+        thresholds.failRelative = trial % 6 == 3 ? 0.1 : 0.0;
         const ErrorStats overall = measurePlain(planes, thresholds, 1);
         const auto byClass = measureByClassPlain(planes, thresholds, classes, 1);
         for (unsigned threads : {1u, 2u}) {
