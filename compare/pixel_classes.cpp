@@ -7,7 +7,6 @@
 #include <string>
 #include <stdexcept>
 
-#include "compare/pixel_buffer.h"
 #include "compare/tasks.h"
 #include "image/aov.h"
 
@@ -146,57 +145,112 @@ void differsRow(const SurfaceRow& ra, const float* depthA, std::size_t da, const
     }
 }
 
-// mark[i] |= 1 for every pixel with an 8-neighbour that shows another surface
-// (onBoundary), from the pairs of neighbours, each looked at once: per row the
-// horizontal pairs, and towards the next row the vertical and both diagonal ones. The
-// pairs go into row buffers padded by one at each end, so that each pixel then ORs its
-// pairs at fixed offsets: loops without branches. Each row's identities are computed
-// once (SurfaceRow), for it and for the row above.
-template <bool HasDepth>
-void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t height, std::uint8_t* mark) {
-    std::vector<std::uint8_t> pairs(4 * (width + 2), 0);
-    std::uint8_t* across = pairs.data() + 1;                // (x, y)-(x+1, y) at across[x]
-    std::uint8_t* down = across + (width + 2);              // (x, y)-(x, y+1)
-    std::uint8_t* downRight = down + (width + 2);           // (x, y)-(x+1, y+1)
-    std::uint8_t* downLeft = downRight + (width + 2);       // (x+1, y)-(x, y+1) at downLeft[x]
-    // The same rows read one to the left ([x] is the row's [x - 1], its leading pad at
-    // x = 0): pointers one back, as an index x - 1 would wrap around at x = 0.
-    const std::uint8_t* acrossLeft = across - 1;
-    const std::uint8_t* downRightLeft = downRight - 1;
-    const std::uint8_t* downLeftLeft = downLeft - 1;
-    SurfaceRow rows[2] = {SurfaceRow(width), SurfaceRow(width)};
-    const float* noDepth = nullptr;
-    auto depthRow = [&](std::size_t row) { return HasDepth ? s.depth + row : noDepth; };
-    if (height == 0) return;
-    rows[0].fill(s, 0);
-    for (std::size_t y = 0; y < height; ++y) {
-        const std::size_t row = y * width;
-        const SurfaceRow& here = rows[y % 2];
-        SurfaceRow& nextRow = rows[(y + 1) % 2];
-        if (width > 0) differsRow<HasDepth>(here, depthRow(row), 0, here, depthRow(row), 1, width - 1, across);
+// One frame's rows for the band walk (classifyRows): the identities of a row and the
+// next (SurfaceRow), each computed once, and the pairs of neighbours, each looked at
+// once: per row the horizontal pairs, towards the next row the vertical and both
+// diagonal ones. The pairs go into row buffers padded by one at each end, so that each
+// pixel then ORs its pairs at fixed offsets: loops without branches.
+class BoundaryRows {
+public:
+    BoundaryRows(const SurfacePlanes& planes, std::size_t width)
+        : s(planes), width(width), rows{SurfaceRow(width), SurfaceRow(width)}, pairs(4 * (width + 2), 0) {}
+
+    const SurfaceRow& row(std::size_t y) const { return rows[y % 2]; }
+    void fill(std::size_t y) { rows[y % 2].fill(s, y * width); }
+
+    // marks[x] |= 1 where (x, y) shows another surface than its left or right neighbour.
+    void markAcross(std::size_t y, std::uint8_t* marks) {
+        std::uint8_t* across = pad(0);  // (x, y)-(x+1, y) at across[x]
+        differs(y, 0, y, 1, width - 1, across);
         across[width - 1] = 0;
-        std::uint8_t* marks = mark + row;
+        const std::uint8_t* acrossLeft = across - 1;  // [x] is across[x - 1], the leading pad at x = 0
         for (std::size_t x = 0; x < width; ++x) marks[x] |= across[x] | acrossLeft[x];
-        if (y + 1 == height) break;
-        const std::size_t below = row + width;
-        nextRow.fill(s, below);
-        differsRow<HasDepth>(here, depthRow(row), 0, nextRow, depthRow(below), 0, width, down);
-        if (width > 0) {
-            differsRow<HasDepth>(here, depthRow(row), 0, nextRow, depthRow(below), 1, width - 1, downRight);
-            differsRow<HasDepth>(here, depthRow(row), 1, nextRow, depthRow(below), 0, width - 1, downLeft);
-        }
+    }
+
+    // The pairs between rows y and y + 1 (both filled): above[x] |= 1 where (x, y) shows
+    // another surface than one of its three neighbours below (above may be null), below[x]
+    // the same for (x, y + 1) and its three neighbours above.
+    void markDown(std::size_t y, std::uint8_t* above, std::uint8_t* below) {
+        std::uint8_t* down = pad(1);       // (x, y)-(x, y+1)
+        std::uint8_t* downRight = pad(2);  // (x, y)-(x+1, y+1)
+        std::uint8_t* downLeft = pad(3);   // (x+1, y)-(x, y+1) at downLeft[x]
+        differs(y, 0, y + 1, 0, width, down);
+        differs(y, 0, y + 1, 1, width - 1, downRight);
+        differs(y, 1, y + 1, 0, width - 1, downLeft);
         downRight[width - 1] = downLeft[width - 1] = 0;
-        std::uint8_t* next = mark + below;
-        for (std::size_t x = 0; x < width; ++x) {
-            marks[x] |= down[x] | downRight[x] | downLeftLeft[x];
-            next[x] |= down[x] | downRightLeft[x] | downLeft[x];
+        const std::uint8_t* downRightLeft = downRight - 1;
+        const std::uint8_t* downLeftLeft = downLeft - 1;
+        if (above != nullptr) {
+            for (std::size_t x = 0; x < width; ++x) above[x] |= down[x] | downRight[x] | downLeftLeft[x];
         }
+        for (std::size_t x = 0; x < width; ++x) below[x] |= down[x] | downRightLeft[x] | downLeft[x];
+    }
+
+private:
+    std::uint8_t* pad(std::size_t k) { return pairs.data() + k * (width + 2) + 1; }
+    const float* depthRow(std::size_t y) const { return s.depth + y * width; }
+    void differs(std::size_t ya, std::size_t da, std::size_t yb, std::size_t db, std::size_t count,
+                 std::uint8_t* out) const {
+        if (s.depth != nullptr) differsRow<true>(row(ya), depthRow(ya), da, row(yb), depthRow(yb), db, count, out);
+        else differsRow<false>(row(ya), nullptr, da, row(yb), nullptr, db, count, out);
+    }
+
+    const SurfacePlanes s;
+    const std::size_t width;
+    SurfaceRow rows[2];
+    std::vector<std::uint8_t> pairs;
+};
+
+// out[x] = the class of pixel x of a row (classifyPixelsPlain's chain of tests) from
+// both frames' identities there and the row's boundary marks (either frame's, ORed).
+void decideRow(const SurfaceRow& ref, const SurfaceRow& tst, const std::uint8_t* marks, std::size_t width,
+               std::uint8_t* out) {
+    const auto background = static_cast<std::uint8_t>(PixelClass::background);
+    const auto coverage = static_cast<std::uint8_t>(PixelClass::coverage);
+    const auto interior = static_cast<std::uint8_t>(PixelClass::interior);
+    const auto edge = static_cast<std::uint8_t>(PixelClass::edge);
+    const std::uint8_t *rc = ref.covered.data(), *tc = tst.covered.data();
+    const float *ro = ref.object.data(), *to = tst.object.data();
+    for (std::size_t x = 0; x < width; ++x) {
+        const bool neither = (rc[x] | tc[x]) == 0;
+        const bool differ = (rc[x] != tc[x]) | (ro[x] != to[x]);
+        const std::uint8_t inner = marks[x] != 0 ? edge : interior;
+        out[x] = neither ? background : differ ? coverage : inner;
+    }
+}
+
+// The classes of rows [y0, y1) of the true-surface match, each row decided as soon as
+// its marks are complete, from the identities just computed for them (so that a band
+// reads each plane once). The row above the band is read too, for its pairs with row y0.
+void classifyRows(const SurfacePlanes& ref, const SurfacePlanes& tst, std::size_t width, std::size_t height,
+                  std::size_t y0, std::size_t y1, std::uint8_t* classes) {
+    if (y0 >= y1 || width == 0) return;
+    BoundaryRows frames[2] = {BoundaryRows(ref, width), BoundaryRows(tst, width)};
+    std::vector<std::uint8_t> markRows(2 * width, 0);  // rows y and y + 1, by parity
+    auto marksOf = [&](std::size_t y) { return markRows.data() + (y % 2) * width; };
+    for (BoundaryRows& frame : frames) {
+        frame.fill(y0);
+        if (y0 == 0) continue;
+        frame.fill(y0 - 1);
+        frame.markDown(y0 - 1, nullptr, marksOf(y0));
+    }
+    for (std::size_t y = y0; y < y1; ++y) {
+        std::uint8_t* marks = marksOf(y);
+        std::uint8_t* next = marksOf(y + 1);
+        std::fill(next, next + width, std::uint8_t{0});
+        for (BoundaryRows& frame : frames) {
+            frame.markAcross(y, marks);
+            if (y + 1 == height) continue;
+            frame.fill(y + 1);
+            frame.markDown(y, marks, next);
+        }
+        decideRow(frames[0].row(y), frames[1].row(y), marks, width, classes + y * width);
     }
 }
 
 // out[i] = the class of pixel i (classifyPixelsPlain's chain of tests) for i in [begin,
-// end), with `split` the surface test that tells interior from `splitClass` (seam or
-// edge). out may hold what split reads at i.
+// end), with `split` the surface test that tells interior from `splitClass` (the seam of
+// the same-mesh match).
 template <typename Split>
 void decideClasses(const SurfacePlanes& refPlanes, const SurfacePlanes& testPlanes, PixelClass splitClass,
                    std::size_t begin, std::size_t end, Split split, std::uint8_t* out) {
@@ -216,11 +270,6 @@ void decideClasses(const SurfacePlanes& refPlanes, const SurfacePlanes& testPlan
         const std::uint8_t inner = split(i) ? other : interior;
         out[i] = neither ? background : differ ? coverage : inner;
     }
-}
-
-void markBoundaries(const SurfacePlanes& s, std::size_t width, std::size_t height, std::uint8_t* mark) {
-    if (s.depth != nullptr) markBoundaries<true>(s, width, height, mark);
-    else markBoundaries<false>(s, width, height, mark);
 }
 
 }  // namespace
@@ -289,34 +338,24 @@ std::vector<PixelClass> classifyPixels(const image::Frame& reference, const imag
     const auto height = static_cast<std::size_t>(reference.height());
     const SurfacePlanes ref(reference);
     const SurfacePlanes tst(test);
-    // The classes' own memory holds the boundary marks first (trueSurface only).
     std::vector<PixelClass> classes(reference.pixelCount(), PixelClass::interior);
-    static_assert(sizeof(PixelClass) == 1 && static_cast<int>(PixelClass::interior) == 0);
-    auto* mark = reinterpret_cast<std::uint8_t*>(classes.data());
+    static_assert(sizeof(PixelClass) == 1);
+    auto* out = reinterpret_cast<std::uint8_t*>(classes.data());
     const std::size_t n = classes.size();
-    // A pixel's class depends on its own ids and marks alone: the frame is decided in
-    // `threads` parts side by side, the same classes for any count.
+    // A pixel's class depends on its own ids and its 3x3 neighbourhood alone: the frame
+    // is decided in parts side by side (pixels, or bands of rows), the same classes for
+    // any count.
     const std::size_t parts = std::max(threads, 1u);
-    auto decide = [&](PixelClass splitClass, auto split) {
-        runTasks(parts, threads, [&](std::size_t part) {
-            decideClasses(ref, tst, splitClass, part * n / parts, (part + 1) * n / parts, split, mark);
-        });
-    };
     if (match == SurfaceMatch::sameMesh) {
-        decide(PixelClass::seam, [ref, tst](std::size_t i) { return ref.primitiveAt(i) != tst.primitiveAt(i); });
-    } else if (threads >= 2) {
-        // Each frame's boundaries on a thread of its own, the test's in a mask of its own,
-        // which the decision reads beside the reference's.
-        PixelBuffer<std::uint8_t> testMark(n, 0);
-        runTasks(2, 2, [&](std::size_t frame) {
-            if (frame == 0) markBoundaries(ref, width, height, mark);
-            else markBoundaries(tst, width, height, testMark.data());
+        runTasks(parts, threads, [&](std::size_t part) {
+            decideClasses(ref, tst, PixelClass::seam, part * n / parts, (part + 1) * n / parts,
+                          [ref, tst](std::size_t i) { return ref.primitiveAt(i) != tst.primitiveAt(i); }, out);
         });
-        decide(PixelClass::edge, [mark, other = testMark.data()](std::size_t i) { return (mark[i] | other[i]) != 0; });
     } else {
-        markBoundaries(ref, width, height, mark);
-        markBoundaries(tst, width, height, mark);
-        decide(PixelClass::edge, [mark](std::size_t i) { return mark[i] != 0; });
+        const std::size_t bands = std::min(parts, std::max<std::size_t>(height, 1));
+        runTasks(bands, threads, [&](std::size_t band) {
+            classifyRows(ref, tst, width, height, band * height / bands, (band + 1) * height / bands, out);
+        });
     }
     return classes;
 }

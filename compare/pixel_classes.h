@@ -57,8 +57,8 @@ bool canClassify(const image::Frame& reference, const image::Frame& test);
 
 // Row-major, one class per pixel. Throws std::invalid_argument unless the frames have
 // the same size and canClassify holds. Depth discontinuities need Z in a frame; a frame
-// without it has none. threads >= 2: the two frames' boundaries are found side by side,
-// and the classes decided in `threads` parts (the same classes for any count).
+// without it has none. threads >= 2: the frame is classified in `threads` parts side by
+// side, bands of rows for the true-surface match (the same classes for any count).
 std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match,
                                        unsigned threads = 1);
 
