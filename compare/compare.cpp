@@ -87,11 +87,11 @@ void detectRegions(const image::Frame& reference, const image::Frame& test, cons
         result.effectChanges = EffectChanges{detectShadows(input, options.detectors),
                                              detectReflections(input, options.detectors)};
     } else {
+        LightPools pools = detectLightPools(input, options.detectors);
         result.artifacts = Artifacts{detectMissedHighlights(input, options.detectors),
                                      detectSmearedHighlights(input, options.detectors),
-                                     detectFaceting(input, options.detectors),
-                                     detectMissedLightPools(input, options.detectors),
-                                     detectSmearedLightPools(input, options.detectors)};
+                                     detectFaceting(input, options.detectors), std::move(pools.missed),
+                                     std::move(pools.smeared)};
     }
 }
 

@@ -16,13 +16,13 @@ namespace shadecheck::compare {
 
 namespace {
 
-// Flags the pools among `sets` (the connected sets of one object's pixels where `present`
-// exceeds `absent` by the threshold; `candidate` their mask, the pixels labelled): those
-// over which `absent` carries less than `ratio` of `present`'s energy and whose brightest
-// pixel is the light's maximum.
-void flagPools(const Components& sets, std::span<const std::uint8_t> candidate, const DetectorInput& input,
+// Keeps set in `candidate` (the mask of `sets`, the connected sets of one object's pixels
+// where `present` exceeds `absent` by the threshold, the pixels labelled) only the pools:
+// the sets over which `absent` carries less than `ratio` of `present`'s energy and whose
+// brightest pixel is the light's maximum.
+void keepPools(const Components& sets, PixelBuffer<std::uint8_t>& candidate, const DetectorInput& input,
                const DetectorOptions& options, const Luminance& present, const Luminance& absent,
-               std::span<const float> object, PixelBuffer<std::uint8_t>& flagged) {
+               std::span<const float> object) {
     const int width = input.reference.width();
     const int height = input.reference.height();
     std::vector<double> presentEnergy(static_cast<std::size_t>(sets.count), 0.0);
@@ -59,17 +59,23 @@ void flagPools(const Components& sets, std::span<const std::uint8_t> candidate, 
     for (std::size_t l = 0; l < isFlagged.size(); ++l) {
         isFlagged[l] = absentEnergy[l] < options.highlightRatio * presentEnergy[l] && isPool(l);
     }
-    forEachSet(candidate, [&](std::size_t i) {
-        if (isFlagged[static_cast<std::size_t>(sets.labels[i])]) flagged[i] = 1;
-    });
+    forEachSet(candidate, [&](std::size_t i) { candidate[i] = isFlagged[static_cast<std::size_t>(sets.labels[i])]; });
 }
 
-DetectorResult detectPools(const DetectorInput& input, const DetectorOptions& options,
-                           const Luminance& present, const Luminance& absent) {
-    if (present.empty() || absent.empty()) return {};
-    const PixelBuffer<std::uint8_t> flagged = poolMask(input, options, present, absent);
+// The pools among a mask's candidates (poolMasks), kept in the mask itself.
+void keepPoolsOf(PixelBuffer<std::uint8_t>& candidate, bool any, const DetectorInput& input,
+                 const DetectorOptions& options, const Luminance& present, const Luminance& absent) {
+    if (!any) return;  // no set, no pool
+    const std::span<const float> object = input.reference.channel(image::aov::objectId);
+    const Components sets = componentsOfSet(candidate, object, input.reference.width(), input.reference.height());
+    keepPools(sets, candidate, input, options, present, absent, object);
+}
+
+// The regions of a mask of pools, energies in the frames' own roles: lost is the
+// reference's surplus, added the test's.
+DetectorResult poolRegions(const PixelBuffer<std::uint8_t>& flagged, const DetectorInput& input,
+                           const DetectorOptions& options) {
     if (std::find(flagged.begin(), flagged.end(), 1) == flagged.end()) return {};  // what regionsOf finds in an empty mask
-    // Energies in the frames' own roles: lost is the reference's surplus, added the test's.
     return regionsOf(flagged, input, options, input.referenceDiffuse, input.testDiffuse);
 }
 
@@ -104,46 +110,56 @@ PixelBuffer<std::uint8_t> poolMaskPlain(const DetectorInput& input, const Detect
         for (std::size_t i = 0; i < candidate.size(); ++i) {
             candidate[i] = input.eligible(i) && object[i] == id && present[i] - absent[i] >= options.poolThreshold;
         }
-        flagPools(connectedComponents(candidate, width, height), candidate, input, options, present, absent, object,
-                  flagged);
+        keepPools(connectedComponents(candidate, width, height), candidate, input, options, present, absent, object);
+        for (std::size_t i = 0; i < candidate.size(); ++i) flagged[i] |= candidate[i];
     }
     return flagged;
 }
 
-PixelBuffer<std::uint8_t> poolMask(const DetectorInput& input, const DetectorOptions& options,
-                                   const Luminance& present, const Luminance& absent) {
-    const std::span<const float> object = input.reference.channel(image::aov::objectId);
-    PixelBuffer<std::uint8_t> flagged(present.size(), 0);
-    PixelBuffer<std::uint8_t> candidate(present.size(), 0);
-    std::uint8_t any = 0;
+PoolMasks poolMasks(const DetectorInput& input, const DetectorOptions& options) {
+    const Luminance& reference = input.referenceDiffuse;
+    const Luminance& test = input.testDiffuse;
+    PoolMasks masks{PixelBuffer<std::uint8_t>(reference.size(), 0), PixelBuffer<std::uint8_t>(reference.size(), 0)};
+    std::uint8_t anyMissed = 0, anySmeared = 0;
     {
         // Locals and bitwise operators, as in highlights.cpp: a loop the compiler vectorizes.
+        // Both masks from one lift Yr - Yt: the smeared one's Yt - Yr is its exact negation.
         const PixelClass* classes = input.classes.data();
-        const float* id = object.data();
-        const float *pr = present.r.data(), *pg = present.g.data(), *pb = present.b.data();
-        const float *ar = absent.r.data(), *ag = absent.g.data(), *ab = absent.b.data();
+        const float* id = input.reference.channel(image::aov::objectId).data();
+        const float *rr = reference.r.data(), *rg = reference.g.data(), *rb = reference.b.data();
+        const float *tr = test.r.data(), *tg = test.g.data(), *tb = test.b.data();
         const double threshold = options.poolThreshold;
-        std::uint8_t* out = candidate.data();
-        for (std::size_t i = 0; i < candidate.size(); ++i) {
+        std::uint8_t* missed = masks.missed.data();
+        std::uint8_t* smeared = masks.smeared.data();
+        for (std::size_t i = 0; i < masks.missed.size(); ++i) {
             // id[i] == id[i]: a NaN id is no object (the plain path's "== id" never holds).
-            const double lift = specularLuminance(pr[i], pg[i], pb[i]) - specularLuminance(ar[i], ag[i], ab[i]);
-            const bool set = DetectorInput::eligibleClass(classes[i]) & (id[i] == id[i]) & (lift >= threshold);
-            out[i] = set;
-            any |= set;
+            const double lift = specularLuminance(rr[i], rg[i], rb[i]) - specularLuminance(tr[i], tg[i], tb[i]);
+            const bool candidate = DetectorInput::eligibleClass(classes[i]) & (id[i] == id[i]);
+            const bool isMissed = candidate & (lift >= threshold);
+            const bool isSmeared = candidate & (-lift >= threshold);
+            missed[i] = isMissed;
+            smeared[i] = isSmeared;
+            anyMissed |= isMissed;
+            anySmeared |= isSmeared;
         }
     }
-    if (!any) return flagged;  // no set, no pool
-    const Components sets = componentsOfSet(candidate, object, input.reference.width(), input.reference.height());
-    flagPools(sets, candidate, input, options, present, absent, object, flagged);
-    return flagged;
+    keepPoolsOf(masks.missed, anyMissed, input, options, reference, test);
+    keepPoolsOf(masks.smeared, anySmeared, input, options, test, reference);
+    return masks;
+}
+
+LightPools detectLightPools(const DetectorInput& input, const DetectorOptions& options) {
+    if (input.referenceDiffuse.empty() || input.testDiffuse.empty()) return {};
+    const PoolMasks masks = poolMasks(input, options);
+    return {poolRegions(masks.missed, input, options), poolRegions(masks.smeared, input, options)};
 }
 
 DetectorResult detectMissedLightPools(const DetectorInput& input, const DetectorOptions& options) {
-    return detectPools(input, options, input.referenceDiffuse, input.testDiffuse);
+    return detectLightPools(input, options).missed;
 }
 
 DetectorResult detectSmearedLightPools(const DetectorInput& input, const DetectorOptions& options) {
-    return detectPools(input, options, input.testDiffuse, input.referenceDiffuse);
+    return detectLightPools(input, options).smeared;
 }
 
 DetectorResult detectShadows(const DetectorInput& input, const DetectorOptions& options) {

@@ -28,14 +28,25 @@ DetectorResult detectMissedLightPools(const DetectorInput& input, const Detector
 // spreading its brightness over the large triangles around it).
 DetectorResult detectSmearedLightPools(const DetectorInput& input, const DetectorOptions& options);
 
-// The pixels of the pools that detectMissedLightPools (present = the reference's diffuse
-// luminance, absent = the test's) or detectSmearedLightPools (the converse) flags: every
-// object's sets labelled at once, neighbours connecting only on the same object.
-// present and absent must not be empty.
-PixelBuffer<std::uint8_t> poolMask(const DetectorInput& input, const DetectorOptions& options,
-                                   const Luminance& present, const Luminance& absent);
-// The same mask found object by object, each with a mask and a labelling of its own: the
-// plain path the tests hold poolMask to, bit for bit.
+// Both detectors at once, their candidates found in one pass over the diffuse planes
+// (compare() runs both).
+struct LightPools {
+    DetectorResult missed;
+    DetectorResult smeared;
+};
+LightPools detectLightPools(const DetectorInput& input, const DetectorOptions& options);
+
+// The pixels of the pools that detectMissedLightPools and detectSmearedLightPools flag,
+// both from one pass over the planes: every object's sets labelled at once, neighbours
+// connecting only on the same object. input must carry the diffuse layers.
+struct PoolMasks {
+    PixelBuffer<std::uint8_t> missed;
+    PixelBuffer<std::uint8_t> smeared;
+};
+PoolMasks poolMasks(const DetectorInput& input, const DetectorOptions& options);
+// One of them found object by object, each with a mask and a labelling of its own (present
+// = the reference's diffuse luminance and absent = the test's for the missed pools, the
+// converse for the smeared ones): the plain path the tests hold poolMasks to, bit for bit.
 PixelBuffer<std::uint8_t> poolMaskPlain(const DetectorInput& input, const DetectorOptions& options,
                                         const Luminance& present, const Luminance& absent);
 

@@ -302,10 +302,11 @@ TEST(FastPaths, PoolMasksOfAllObjectsAtOnceAreThoseObjectByObject) {
         const DetectorInput input = makeDetectorInput(ref, test, classes);
         for (double threshold : {0.01, 0.05, 0.2}) {
             options.poolThreshold = threshold;
+            const PoolMasks both = poolMasks(input, options);
             for (bool missed : {true, false}) {
                 const Luminance& present = missed ? input.referenceDiffuse : input.testDiffuse;
                 const Luminance& absent = missed ? input.testDiffuse : input.referenceDiffuse;
-                const PixelBuffer<std::uint8_t> fast = poolMask(input, options, present, absent);
+                const PixelBuffer<std::uint8_t>& fast = missed ? both.missed : both.smeared;
                 const PixelBuffer<std::uint8_t> plain = poolMaskPlain(input, options, present, absent);
                 EXPECT_TRUE(std::equal(fast.begin(), fast.end(), plain.begin(), plain.end()))
                     << describe(width, height, trial) << " threshold " << threshold << (missed ? " missed" : " smeared");
