@@ -120,10 +120,11 @@ PoolMasks poolMasks(const DetectorInput& input, const DetectorOptions& options) 
     const Luminance& reference = input.referenceDiffuse;
     const Luminance& test = input.testDiffuse;
     PoolMasks masks{PixelBuffer<std::uint8_t>(reference.size(), 0), PixelBuffer<std::uint8_t>(reference.size(), 0)};
-    std::uint8_t anyMissed = 0, anySmeared = 0;
+    std::uint8_t any = 0;  // bit 0: a missed candidate, bit 1: a smeared one
     {
-        // Locals and bitwise operators, as in highlights.cpp: a loop the compiler vectorizes.
-        // Both masks from one lift Yr - Yt: the smeared one's Yt - Yr is its exact negation.
+        // Locals and bitwise operators, as in highlights.cpp: loops the compiler vectorizes
+        // (with one store a pixel; a second loop parts the two bits). Both masks from one
+        // lift Yr - Yt: the smeared one's Yt - Yr is its exact negation.
         const PixelClass* classes = input.classes.data();
         const float* id = input.reference.channel(image::aov::objectId).data();
         const float *rr = reference.r.data(), *rg = reference.g.data(), *rb = reference.b.data();
@@ -131,20 +132,24 @@ PoolMasks poolMasks(const DetectorInput& input, const DetectorOptions& options) 
         const double threshold = options.poolThreshold;
         std::uint8_t* missed = masks.missed.data();
         std::uint8_t* smeared = masks.smeared.data();
-        for (std::size_t i = 0; i < masks.missed.size(); ++i) {
+        const std::size_t n = masks.missed.size();  // a local: the byte stores may alias the vector's size
+        for (std::size_t i = 0; i < n; ++i) {
             // id[i] == id[i]: a NaN id is no object (the plain path's "== id" never holds).
             const double lift = specularLuminance(rr[i], rg[i], rb[i]) - specularLuminance(tr[i], tg[i], tb[i]);
             const bool candidate = DetectorInput::eligibleClass(classes[i]) & (id[i] == id[i]);
             const bool isMissed = candidate & (lift >= threshold);
             const bool isSmeared = candidate & (-lift >= threshold);
-            missed[i] = isMissed;
-            smeared[i] = isSmeared;
-            anyMissed |= isMissed;
-            anySmeared |= isSmeared;
+            const auto both = static_cast<std::uint8_t>(isMissed | (isSmeared << 1));
+            missed[i] = both;
+            any |= both;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            smeared[i] = missed[i] >> 1;
+            missed[i] &= 1;
         }
     }
-    keepPoolsOf(masks.missed, anyMissed, input, options, reference, test);
-    keepPoolsOf(masks.smeared, anySmeared, input, options, test, reference);
+    keepPoolsOf(masks.missed, (any & 1) != 0, input, options, reference, test);
+    keepPoolsOf(masks.smeared, (any & 2) != 0, input, options, test, reference);
     return masks;
 }
 
