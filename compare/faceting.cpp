@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -37,12 +38,19 @@ double step(const ColorPlanes& color, std::size_t p, std::size_t q) {
 Components byObject(std::span<const std::uint8_t> mask, std::span<const float> object) {
     Components groups{PixelBuffer<int>(mask.size()), 0};
     std::map<float, int> numberOf;
-    for (std::size_t i = 0; i < mask.size(); ++i) {
-        if (!mask[i]) continue;
-        const auto [at, added] = numberOf.try_emplace(object[i], groups.count);
-        if (added) ++groups.count;
-        groups.labels[i] = at->second;
-    }
+    // The flagged pixels in scan order (eight clear bytes skipped at once), the map asked
+    // only when the object changes: flagged pixels come in runs along a triangle's edge.
+    std::optional<float> lastObject;
+    int lastNumber = 0;
+    forEachSet(mask, [&](std::size_t i) {
+        if (lastObject != object[i]) {  // a NaN id never equals: asked every time, as before
+            const auto [at, added] = numberOf.try_emplace(object[i], groups.count);
+            if (added) ++groups.count;
+            lastObject = object[i];
+            lastNumber = at->second;
+        }
+        groups.labels[i] = lastNumber;
+    });
     return groups;
 }
 
