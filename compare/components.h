@@ -40,6 +40,14 @@ void forEachSet(std::span<const std::uint8_t> mask, Visit visit) {
     }
 }
 
+// Whether any pixel of a mask is set: an OR of every byte, a loop the compiler vectorizes
+// (a search stopping at the first set byte tests them one by one).
+inline bool anySet(std::span<const std::uint8_t> mask) {
+    std::uint8_t any = 0;
+    for (const std::uint8_t m : mask) any |= m;
+    return any != 0;
+}
+
 // Pixels p and q are connected when both are set and q is one of p's 8 neighbours
 // (diagonal steps connect: a one-pixel-wide diagonal highlight stays one region).
 // mask is row-major, width * height entries, nonzero = set.

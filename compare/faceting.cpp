@@ -134,7 +134,7 @@ PixelBuffer<std::uint8_t> facetMask(const DetectorInput& input, const DetectorOp
 
 DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions& options) {
     const PixelBuffer<std::uint8_t> mask = facetMask(input, options);
-    if (std::find(mask.begin(), mask.end(), 1) == mask.end()) return {};  // what regionsOf finds in an empty mask
+    if (!anySet(mask)) return {};  // what regionsOf finds in an empty mask
     const std::span<const float> object = input.test.channel(image::aov::objectId);
     const Components groups = byObject(mask, object);
     const std::vector<std::uint8_t> all(static_cast<std::size_t>(groups.count), 1);

@@ -75,7 +75,7 @@ void keepPoolsOf(PixelBuffer<std::uint8_t>& candidate, bool any, const DetectorI
 // reference's surplus, added the test's.
 DetectorResult poolRegions(const PixelBuffer<std::uint8_t>& flagged, const DetectorInput& input,
                            const DetectorOptions& options) {
-    if (std::find(flagged.begin(), flagged.end(), 1) == flagged.end()) return {};  // what regionsOf finds in an empty mask
+    if (!anySet(flagged)) return {};  // what regionsOf finds in an empty mask
     return regionsOf(flagged, input, options, input.referenceDiffuse, input.testDiffuse);
 }
 
