@@ -119,7 +119,8 @@ PixelBuffer<std::uint8_t> poolMaskPlain(const DetectorInput& input, const Detect
 PoolMasks poolMasks(const DetectorInput& input, const DetectorOptions& options) {
     const Luminance& reference = input.referenceDiffuse;
     const Luminance& test = input.testDiffuse;
-    PoolMasks masks{PixelBuffer<std::uint8_t>(reference.size(), 0), PixelBuffer<std::uint8_t>(reference.size(), 0)};
+    // Left unwritten (PixelBuffer): the loops below write every byte.
+    PoolMasks masks{PixelBuffer<std::uint8_t>(reference.size()), PixelBuffer<std::uint8_t>(reference.size())};
     std::uint8_t any = 0;  // bit 0: a missed candidate, bit 1: a smeared one
     {
         // Locals and bitwise operators, as in highlights.cpp: loops the compiler vectorizes

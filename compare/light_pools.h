@@ -29,7 +29,7 @@ DetectorResult detectMissedLightPools(const DetectorInput& input, const Detector
 DetectorResult detectSmearedLightPools(const DetectorInput& input, const DetectorOptions& options);
 
 // Both detectors at once, their candidates found in one pass over the diffuse planes
-// (compare() runs both).
+// (compare() runs both; each of the two above runs this and keeps its half).
 struct LightPools {
     DetectorResult missed;
     DetectorResult smeared;

@@ -149,7 +149,7 @@ void differsRow(const SurfaceRow& ra, const float* depthA, std::size_t da, const
 // next (SurfaceRow), each computed once, and the pairs of neighbours, each looked at
 // once: per row the horizontal pairs, towards the next row the vertical and both
 // diagonal ones. The pairs go into row buffers padded by one at each end, so that each
-// pixel then ORs its pairs at fixed offsets: loops without branches.
+// pixel then ORs its pairs at fixed offsets: loops without branches. width >= 1.
 class BoundaryRows {
 public:
     BoundaryRows(const SurfacePlanes& planes, std::size_t width)
