@@ -384,6 +384,47 @@ ChannelDoubles<Fixed> zeros(std::size_t channels) {
     return values;
 }
 
+// The sums of one fast walk over a run of one label, kept in locals while it runs: the
+// label's d and d^2 per channel from zero, then added to its totals (addTo); with
+// Overall, every pixel's as well, continuing the chains of `overall` (see sumRunPlain).
+template <std::size_t Fixed, bool Overall>
+struct RunSums {
+    std::size_t channels;
+    ChannelDoubles<Fixed> sum = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> sumSquares = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> total = zeros<Fixed>(channels);
+    ChannelDoubles<Fixed> totalSquares = zeros<Fixed>(channels);
+
+    RunSums(std::size_t count, const Sums* overall) : channels(count) {
+        if constexpr (Overall) {
+            for (std::size_t c = 0; c < channels; ++c) {
+                total[c] = overall->sum[c];
+                totalSquares[c] = overall->sumSquares[c];
+            }
+        }
+    }
+
+    void add(const ChannelDoubles<Fixed>& d) {
+        addLanes<Fixed>(sum, d, channels);
+        addSquares<Fixed>(sumSquares, d, channels);
+        if constexpr (Overall) {
+            addLanes<Fixed>(total, d, channels);
+            addSquares<Fixed>(totalSquares, d, channels);
+        }
+    }
+
+    void addTo(Sums& sums, Sums* overall) const {
+        for (std::size_t c = 0; c < channels; ++c) {
+            sums.sum[c] += sum[c];
+            sums.sumSquares[c] += sumSquares[c];
+            if constexpr (Overall) {
+                overall->sum[c] = total[c];
+                overall->sumSquares[c] = totalSquares[c];
+            }
+        }
+    }
+};
+
 // d of every channel of pixel i into d; returns whether the pixel is finite.
 template <std::size_t Fixed>
 bool differences(const Planes<Fixed>& p, std::size_t i, ChannelDoubles<Fixed>& d) {
@@ -414,38 +455,17 @@ template <std::size_t Fixed, bool Overall>
 void sumRun(Sums& sums, Sums* overall, const Planes<Fixed>& p, std::size_t begin, std::size_t end) {
     const std::size_t channels = p.count();
     ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
-    ChannelDoubles<Fixed> sum = zeros<Fixed>(channels);
-    ChannelDoubles<Fixed> sumSquares = zeros<Fixed>(channels);
-    ChannelDoubles<Fixed> total = zeros<Fixed>(channels);
-    ChannelDoubles<Fixed> totalSquares = zeros<Fixed>(channels);
-    if constexpr (Overall) {
-        for (std::size_t c = 0; c < channels; ++c) {
-            total[c] = overall->sum[c];
-            totalSquares[c] = overall->sumSquares[c];
-        }
-    }
+    RunSums<Fixed, Overall> run(channels, overall);
     std::size_t zeroErrors = 0;  // counted here, not in the histogram (RankHistogram::addZeros)
     for (std::size_t i = begin; i < end; ++i) {
         if (!differences(p, i, d)) continue;
-        addLanes<Fixed>(sum, d, channels);
-        addSquares<Fixed>(sumSquares, d, channels);
-        if constexpr (Overall) {
-            addLanes<Fixed>(total, d, channels);
-            addSquares<Fixed>(totalSquares, d, channels);
-        }
+        run.add(d);
         const double pixelError = largestLane<Fixed>(d, channels);
         if (pixelError == 0.0) ++zeroErrors;
         else sums.errors.add(pixelError);
     }
     sums.errors.addZeros(zeroErrors);
-    for (std::size_t c = 0; c < channels; ++c) {
-        sums.sum[c] += sum[c];
-        sums.sumSquares[c] += sumSquares[c];
-        if constexpr (Overall) {
-            overall->sum[c] = total[c];
-            overall->sumSquares[c] = totalSquares[c];
-        }
-    }
+    run.addTo(sums, overall);
 }
 
 // What a walk adds to a Tally, kept in locals while it runs (tallyRun, sumAndTallyRun):
@@ -694,16 +714,7 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
                     std::size_t begin, std::size_t end, std::uint16_t* counters) {
     const std::size_t channels = p.count();
     ChannelDoubles<Fixed> d = zeros<Fixed>(channels);
-    ChannelDoubles<Fixed> sum = zeros<Fixed>(channels);
-    ChannelDoubles<Fixed> sumSquares = zeros<Fixed>(channels);
-    ChannelDoubles<Fixed> total = zeros<Fixed>(channels);
-    ChannelDoubles<Fixed> totalSquares = zeros<Fixed>(channels);
-    if constexpr (Overall) {
-        for (std::size_t c = 0; c < channels; ++c) {
-            total[c] = overall->sum[c];
-            totalSquares[c] = overall->sumSquares[c];
-        }
-    }
+    RunSums<Fixed, Overall> runSums(channels, overall);
     RunTally<Fixed, Relative> run(tally, channels);
     std::size_t zeroErrors = 0;
     ChunkTile<Fixed> tile;
@@ -714,16 +725,7 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
         if constexpr (inLanes<Fixed>) {
             const std::size_t n = stop - chunk;
             tile.fill(p, chunk, n);
-            for (std::size_t j = 0; j < n; ++j) {
-                const Lanes x = tile.lanes(j);
-                const Lanes squares = x * x;
-                sum += x;
-                sumSquares += squares;
-                if constexpr (Overall) {
-                    total += x;
-                    totalSquares += squares;
-                }
-            }
+            for (std::size_t j = 0; j < n; ++j) runSums.add(tile.lanes(j));
             std::uint16_t* kept = counters != nullptr ? counters + chunk : tile.counter.data();
             zeroErrors += tile.countersInto(n, kept);
             sums.errors.addNonzeroCounters(kept, n);
@@ -732,12 +734,7 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
     };
     // The sums' chains go on through walkFinite's chunks in scan order.
     auto add = [&](std::size_t i) {
-        addLanes<Fixed>(sum, d, channels);
-        addSquares<Fixed>(sumSquares, d, channels);
-        if constexpr (Overall) {
-            addLanes<Fixed>(total, d, channels);
-            addSquares<Fixed>(totalSquares, d, channels);
-        }
+        runSums.add(d);
         const double e = largestLane<Fixed>(d, channels);
         if (e == 0.0) ++zeroErrors;
         else sums.errors.add(e);
@@ -750,14 +747,7 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
     if constexpr (inLanes<Fixed> && !Relative) walkFinite(run, tally, p, d, begin, end, add, skip, addChunk);
     else walkFinite(run, tally, p, d, begin, end, add, skip);
     sums.errors.addZeros(zeroErrors);
-    for (std::size_t c = 0; c < channels; ++c) {
-        sums.sum[c] += sum[c];
-        sums.sumSquares[c] += sumSquares[c];
-        if constexpr (Overall) {
-            overall->sum[c] = total[c];
-            overall->sumSquares[c] = totalSquares[c];
-        }
-    }
+    runSums.addTo(sums, overall);
     run.addTo(tally);
 }
 
