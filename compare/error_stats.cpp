@@ -628,17 +628,15 @@ void tallyRun(Tally& tally, const Planes<Fixed>& p, const Thresholds& t, std::si
 // histogram counters), which vectorize across pixels; the sums take d as lanes.
 template <std::size_t Fixed>
 struct ChunkTile {
-    static constexpr std::size_t channels = Fixed == 0 ? 1 : Fixed;
+    static constexpr std::size_t channels = Fixed;  // 1 to laneCount
     alignas(32) std::array<std::array<double, peakChunk>, channels> d;
     alignas(32) std::array<double, peakChunk> e;
     std::array<std::uint16_t, peakChunk> counter;
 
     void fill(const Planes<Fixed>& p, std::size_t begin, std::size_t n) {
         for (std::size_t c = 0; c < channels; ++c) {
-            const float* r = p.reference[c] + begin;
-            const float* t = p.test[c] + begin;
             double* out = d[c].data();
-            for (std::size_t j = 0; j < n; ++j) out[j] = std::fabs(static_cast<double>(t[j]) - static_cast<double>(r[j]));
+            for (std::size_t j = 0; j < n; ++j) out[j] = p.difference(c, begin + j);
         }
         double* largest = e.data();
         for (std::size_t j = 0; j < n; ++j) largest[j] = d[0][j];
@@ -717,13 +715,13 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
     RunSums<Fixed, Overall> runSums(channels, overall);
     RunTally<Fixed, Relative> run(tally, channels);
     std::size_t zeroErrors = 0;
-    ChunkTile<Fixed> tile;
     // A chunk of finite pixels with absolute thresholds, the figures of each kind taken
     // over the whole chunk (ChunkTile): the sums' chains pixel by pixel in scan order, the
     // rest in loops the compiler vectorizes.
     auto addChunk = [&](std::size_t chunk, std::size_t stop) {
         if constexpr (inLanes<Fixed>) {
             const std::size_t n = stop - chunk;
+            ChunkTile<Fixed> tile;  // on the stack, left unwritten until fill
             tile.fill(p, chunk, n);
             for (std::size_t j = 0; j < n; ++j) runSums.add(tile.lanes(j));
             std::uint16_t* kept = counters != nullptr ? counters + chunk : tile.counter.data();
