@@ -723,10 +723,16 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
             const std::size_t n = stop - chunk;
             ChunkTile<Fixed> tile;  // on the stack, left unwritten until fill
             tile.fill(p, chunk, n);
-            for (std::size_t j = 0; j < n; ++j) runSums.add(tile.lanes(j));
             std::uint16_t* kept = counters != nullptr ? counters + chunk : tile.counter.data();
-            zeroErrors += tile.countersInto(n, kept);
-            sums.errors.addNonzeroCounters(kept, n);
+            const std::size_t zeros = tile.countersInto(n, kept);
+            // A chunk where every d is 0 (a background both frames leave black) adds +0 to
+            // sums that are >= +0, which leaves their bits as they are, and no nonzero
+            // counter: its chains and its histogram loop are skipped.
+            if (zeros < n) {
+                for (std::size_t j = 0; j < n; ++j) runSums.add(tile.lanes(j));
+                sums.errors.addNonzeroCounters(kept, n);
+            }
+            zeroErrors += zeros;
             tile.judge(run, t, chunk, n);
         }
     };
