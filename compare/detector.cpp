@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -103,6 +105,48 @@ bool canDetect(const image::Frame& reference, const image::Frame& test) {
     return true;
 }
 
+std::vector<RowStretch> eligibleStretches(std::span<const PixelClass> classes, int width, int height) {
+    const auto w = static_cast<std::size_t>(width);
+    if (classes.size() != w * static_cast<std::size_t>(height)) {
+        throw std::invalid_argument("eligibleStretches: one pixel class per pixel expected");
+    }
+    // Eight classes at a time, from each end of a row: a word holds no eligible pixel when
+    // every byte is coverage (2) or background (3), i.e. is 2 with its low bit cleared.
+    static_assert(sizeof(PixelClass) == 1 && static_cast<int>(PixelClass::coverage) == 2 &&
+                  static_cast<int>(PixelClass::background) == 3);
+    constexpr std::uint64_t twos = 0x0202020202020202u, highBits = 0xFEFEFEFEFEFEFEFEu;
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(classes.data());
+    auto noneIn = [bytes](std::size_t i) {
+        std::uint64_t word;
+        std::memcpy(&word, bytes + i, sizeof word);
+        return ((word ^ twos) & highBits) == 0;
+    };
+    auto eligible = [&classes](std::size_t i) { return DetectorInput::eligibleClass(classes[i]); };
+    std::vector<RowStretch> rows(static_cast<std::size_t>(height));
+    for (std::size_t y = 0; y < rows.size(); ++y) {
+        const std::size_t row = y * w, rowEnd = row + w;
+        std::size_t first = row;
+        while (first + 8 <= rowEnd && noneIn(first)) first += 8;
+        while (first < rowEnd && !eligible(first)) ++first;
+        if (first == rowEnd) {
+            rows[y] = {row, row};
+            continue;
+        }
+        std::size_t last = rowEnd;  // one past the last eligible pixel; first is one
+        while (last >= first + 8 && noneIn(last - 8)) last -= 8;
+        while (!eligible(last - 1)) --last;
+        rows[y] = {first, last};
+    }
+    return rows;
+}
+
+std::vector<RowStretch> wholeRows(int width, int height) {
+    const auto w = static_cast<std::size_t>(width);
+    std::vector<RowStretch> rows(static_cast<std::size_t>(height));
+    for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = {y * w, (y + 1) * w};
+    return rows;
+}
+
 DetectorInput makeDetectorInput(const image::Frame& reference, const image::Frame& test,
                                 std::span<const PixelClass> classes) {
     if (reference.width() != test.width() || reference.height() != test.height()) {
@@ -121,7 +165,8 @@ DetectorInput makeDetectorInput(const image::Frame& reference, const image::Fram
                         Luminance(reference, image::aov::specular),
                         Luminance(test, image::aov::specular),
                         Luminance(reference, image::aov::diffuse),
-                        Luminance(test, image::aov::diffuse)};
+                        Luminance(test, image::aov::diffuse),
+                        eligibleStretches(classes, reference.width(), reference.height())};
     if (input.referenceDiffuse.empty() || input.testDiffuse.empty()) {  // both or neither
         input.referenceDiffuse = {};
         input.testDiffuse = {};

@@ -109,6 +109,21 @@ struct DetectorResult {
 
 std::ostream& operator<<(std::ostream& out, const Region& region);
 
+// The pixels [begin, end) of one row (indices into the frame) that hold all of its
+// eligible pixels (DetectorInput::eligible): from the first to one past the last, begin
+// == end for a row without any.
+struct RowStretch {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    bool operator==(const RowStretch&) const = default;
+};
+
+// Each row's stretch of eligible pixels (RowStretch), from the classes, top to bottom.
+std::vector<RowStretch> eligibleStretches(std::span<const PixelClass> classes, int width, int height);
+
+// Each row whole: the stretches of a frame where every pixel might be eligible.
+std::vector<RowStretch> wholeRows(int width, int height);
+
 // The frames plus what every detector needs of them, computed once. It refers to the
 // frames and the classes: they must outlive it.
 struct DetectorInput {
@@ -119,6 +134,10 @@ struct DetectorInput {
     Luminance testSpecular;       // Yt per pixel
     Luminance referenceDiffuse;   // diffuse luminance per pixel; empty without the layer in both frames
     Luminance testDiffuse;
+    // eligibleStretches of the classes. The detectors' mask loops run there only, the
+    // masks being 0 elsewhere: a frame's background, often most of it, is never read.
+    // wholeRows gives the same masks (the plain walk the tests hold them to).
+    std::vector<RowStretch> eligibleRows;
 
     // Interior or edge: covered by the same object in both frames. Detectors look only
     // there; coverage differences are the coverage class's business.

@@ -56,9 +56,9 @@ Components byObject(std::span<const std::uint8_t> mask, std::span<const float> o
 
 // The pairs to judge, each given to consider(p, q, stride, before, after): with `plain`
 // every pair, else only those on a test primitive boundary within one object of eligible
-// pixels (found per row by a loop the compiler vectorizes: a few pairs in a hundred), the
-// others being the ones consider rejects first. consider only sets flags, so the order of
-// the pairs does not matter.
+// pixels (found per row, within the rows' eligible stretches, by a loop the compiler
+// vectorizes: a few pairs in a hundred), the others being the ones consider rejects
+// first. consider only sets flags, so the order of the pairs does not matter.
 template <typename Consider>
 void forEachPair(const DetectorInput& input, bool plain, Consider consider) {
     const auto width = static_cast<std::size_t>(input.test.width());
@@ -78,23 +78,29 @@ void forEachPair(const DetectorInput& input, bool plain, Consider consider) {
     const float* object = input.test.channel(image::aov::objectId).data();
     const float* primitive = input.test.channel(image::aov::primitiveId).data();
     std::vector<std::uint8_t> pairs(width);
-    auto mark = [&](std::size_t first, std::size_t count, std::size_t stride) {
+    // The pairs (p, p + stride) for p in [first, last): their flags, then consider for those set.
+    auto judge = [&](std::size_t first, std::size_t last, std::size_t stride, auto considerPair) {
+        if (first >= last) return;
         std::uint8_t* out = pairs.data();
+        const std::size_t count = last - first;
         for (std::size_t x = 0; x < count; ++x) {
             const std::size_t p = first + x, q = p + stride;
             out[x] = DetectorInput::eligibleClass(classes[p]) & DetectorInput::eligibleClass(classes[q]) &
                      (object[p] == object[q]) & (primitive[p] != primitive[q]);
         }
+        forEachSet(std::span<const std::uint8_t>(pairs.data(), count), [&](std::size_t x) { considerPair(first + x); });
     };
     for (std::size_t y = 0; y < height; ++y) {
         const std::size_t row = y * width;
-        mark(row, width - 1, 1);
-        forEachSet(std::span<const std::uint8_t>(pairs.data(), width - 1),
-                   [&](std::size_t x) { consider(row + x, row + x + 1, 1, x > 0, x + 2 < width); });
+        // Both pixels of a pair are eligible, so within their rows' stretches.
+        const RowStretch& here = input.eligibleRows[y];
+        judge(here.begin, here.end == here.begin ? here.end : here.end - 1, 1, [&](std::size_t p) {
+            consider(p, p + 1, 1, p > row, p + 2 < row + width);
+        });
         if (y + 1 == height) break;
-        mark(row, width, width);
-        forEachSet(std::span<const std::uint8_t>(pairs.data(), width),
-                   [&](std::size_t x) { consider(row + x, row + x + width, width, y > 0, y + 2 < height); });
+        const RowStretch& below = input.eligibleRows[y + 1];  // its pixels are p + width
+        judge(std::max(here.begin, below.begin - width), std::min(here.end, below.end - width), width,
+              [&](std::size_t p) { consider(p, p + width, width, y > 0, y + 2 < height); });
     }
 }
 

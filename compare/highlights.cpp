@@ -25,10 +25,14 @@ DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& o
         const double threshold = options.highlightThreshold;
         std::uint8_t* out = highlight.data();
         std::uint8_t any = 0;
-        for (std::size_t i = 0; i < highlight.size(); ++i) {
-            const bool set = DetectorInput::eligibleClass(classes[i]) & (specularLuminance(r[i], g[i], b[i]) >= threshold);
-            out[i] = set;
-            any |= set;
+        for (const RowStretch& row : input.eligibleRows) {  // the mask stays 0 outside
+            const std::size_t end = row.end;
+            for (std::size_t i = row.begin; i < end; ++i) {
+                const bool set =
+                    DetectorInput::eligibleClass(classes[i]) & (specularLuminance(r[i], g[i], b[i]) >= threshold);
+                out[i] = set;
+                any |= set;
+            }
         }
         if (!any) return {};  // what regionsOf finds in an empty mask
     }

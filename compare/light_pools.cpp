@@ -84,9 +84,11 @@ DetectorResult detectColorChange(const DetectorInput& input, const DetectorOptio
     const Luminance reference(input.reference, image::aov::color);
     const Luminance test(input.test, image::aov::color);
     PixelBuffer<std::uint8_t> flagged(reference.size(), 0);
-    for (std::size_t i = 0; i < flagged.size(); ++i) {
-        const double change = darker ? test[i] - reference[i] : reference[i] - test[i];
-        flagged[i] = input.eligible(i) && change >= options.effectThreshold;
+    for (const RowStretch& row : input.eligibleRows) {
+        for (std::size_t i = row.begin; i < row.end; ++i) {
+            const double change = darker ? test[i] - reference[i] : reference[i] - test[i];
+            flagged[i] = input.eligible(i) && change >= options.effectThreshold;
+        }
     }
     return regionsOf(flagged, input, options, reference, test);
 }
@@ -119,8 +121,8 @@ PixelBuffer<std::uint8_t> poolMaskPlain(const DetectorInput& input, const Detect
 PoolMasks poolMasks(const DetectorInput& input, const DetectorOptions& options) {
     const Luminance& reference = input.referenceDiffuse;
     const Luminance& test = input.testDiffuse;
-    // Left unwritten (PixelBuffer): the loops below write every byte.
-    PoolMasks masks{PixelBuffer<std::uint8_t>(reference.size()), PixelBuffer<std::uint8_t>(reference.size())};
+    // 0 outside the eligible stretches, where the loops below write every byte.
+    PoolMasks masks{PixelBuffer<std::uint8_t>(reference.size(), 0), PixelBuffer<std::uint8_t>(reference.size(), 0)};
     std::uint8_t any = 0;  // bit 0: a missed candidate, bit 1: a smeared one
     {
         // Locals and bitwise operators, as in highlights.cpp: loops the compiler vectorizes
@@ -133,20 +135,22 @@ PoolMasks poolMasks(const DetectorInput& input, const DetectorOptions& options) 
         const double threshold = options.poolThreshold;
         std::uint8_t* missed = masks.missed.data();
         std::uint8_t* smeared = masks.smeared.data();
-        const std::size_t n = masks.missed.size();  // a local: the byte stores may alias the vector's size
-        for (std::size_t i = 0; i < n; ++i) {
-            // id[i] == id[i]: a NaN id is no object (the plain path's "== id" never holds).
-            const double lift = specularLuminance(rr[i], rg[i], rb[i]) - specularLuminance(tr[i], tg[i], tb[i]);
-            const bool candidate = DetectorInput::eligibleClass(classes[i]) & (id[i] == id[i]);
-            const bool isMissed = candidate & (lift >= threshold);
-            const bool isSmeared = candidate & (-lift >= threshold);
-            const auto both = static_cast<std::uint8_t>(isMissed | (isSmeared << 1));
-            missed[i] = both;
-            any |= both;
-        }
-        for (std::size_t i = 0; i < n; ++i) {
-            smeared[i] = missed[i] >> 1;
-            missed[i] &= 1;
+        for (const RowStretch& row : input.eligibleRows) {
+            const std::size_t begin = row.begin, end = row.end;  // locals: the byte stores may alias them
+            for (std::size_t i = begin; i < end; ++i) {
+                // id[i] == id[i]: a NaN id is no object (the plain path's "== id" never holds).
+                const double lift = specularLuminance(rr[i], rg[i], rb[i]) - specularLuminance(tr[i], tg[i], tb[i]);
+                const bool candidate = DetectorInput::eligibleClass(classes[i]) & (id[i] == id[i]);
+                const bool isMissed = candidate & (lift >= threshold);
+                const bool isSmeared = candidate & (-lift >= threshold);
+                const auto both = static_cast<std::uint8_t>(isMissed | (isSmeared << 1));
+                missed[i] = both;
+                any |= both;
+            }
+            for (std::size_t i = begin; i < end; ++i) {
+                smeared[i] = missed[i] >> 1;
+                missed[i] &= 1;
+            }
         }
     }
     keepPoolsOf(masks.missed, (any & 1) != 0, input, options, reference, test);

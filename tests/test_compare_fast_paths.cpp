@@ -2,6 +2,7 @@
 // render frames: blocky objects and triangles, smooth and noisy shading terms, NaN,
 // extreme and denormal values, empty classes, 1x1 and odd sizes, 1 and 2 threads.
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -20,6 +21,7 @@
 #include "compare/error_stats.h"
 #include "compare/faceting.h"
 #include "compare/gradient_excess.h"
+#include "compare/highlights.h"
 #include "compare/light_pools.h"
 #include "compare/pixel_classes.h"
 #include "image/aov.h"
@@ -122,6 +124,22 @@ std::vector<PixelClass> randomClasses(std::size_t pixels, Random& random, std::o
         c = current;
     }
     return classes;
+}
+
+// The classes with a background around each row's stretch of random bounds (some rows
+// all background, some whole), so that the detectors' eligible stretches are not every
+// row whole: the frame of a scene whose objects cover part of the image.
+void surroundWithBackground(std::vector<PixelClass>& classes, int width, Random& random) {
+    const auto w = static_cast<std::size_t>(width);
+    for (std::size_t row = 0; row < classes.size(); row += w) {
+        std::size_t first = random.next() % (w + 1), last = random.next() % (w + 1);
+        if (first > last) std::swap(first, last);
+        if (random.chance(5)) first = last;      // a row of background only
+        else if (random.chance(5)) first = 0, last = w;  // a row left as it was
+        for (std::size_t x = 0; x < w; ++x) {
+            if (x < first || x >= last) classes[row + x] = PixelClass::background;
+        }
+    }
 }
 
 // Over 2^18 pixels, where the statistics cut the frame into blocks on several threads;
@@ -297,8 +315,9 @@ TEST(FastPaths, PoolMasksOfAllObjectsAtOnceAreThoseObjectByObject) {
         const bool extremes = trial % 4 == 3;
         const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 6), extremes);
         const Frame test = perturbed(ref, random, extremes);
-        const std::vector<PixelClass> classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
-                                                               : randomClasses(ref.pixelCount(), random, std::nullopt);
+        std::vector<PixelClass> classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
+                                                         : randomClasses(ref.pixelCount(), random, std::nullopt);
+        if (trial % 3 != 0) surroundWithBackground(classes, width, random);
         const DetectorInput input = makeDetectorInput(ref, test, classes);
         for (double threshold : {0.01, 0.05, 0.2}) {
             options.poolThreshold = threshold;
@@ -326,8 +345,9 @@ TEST(FastPaths, FacetsOnPrimitiveBoundariesAreThoseOfEveryPair) {
         const bool extremes = trial % 3 == 2;
         const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 4), extremes);
         const Frame test = perturbed(ref, random, extremes);
-        const std::vector<PixelClass> classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
-                                                               : randomClasses(ref.pixelCount(), random, std::nullopt);
+        std::vector<PixelClass> classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
+                                                         : randomClasses(ref.pixelCount(), random, std::nullopt);
+        if (trial % 3 != 1) surroundWithBackground(classes, width, random);
         const DetectorInput input = makeDetectorInput(ref, test, classes);
         for (double step : {0.001, 0.02, 0.2}) {
             options.facetStep = step;
@@ -337,6 +357,107 @@ TEST(FastPaths, FacetsOnPrimitiveBoundariesAreThoseOfEveryPair) {
         }
     }
     EXPECT_GT(flagged, 0u);  // the frames do facet
+}
+
+// Each row's eligible stretch, found eight classes at a time from both ends: from its
+// first eligible pixel to one past its last, empty where it has none; widths around the
+// word's eight, rows of every kind.
+TEST(FastPaths, EligibleStretchesHoldEveryEligiblePixel) {
+    Random random{47};
+    for (int width : {1, 2, 7, 8, 9, 16, 17, 64, 101}) {
+        for (std::size_t trial = 0; trial < 6; ++trial) {
+            int height = 1 + static_cast<int>(trial % 4) * 5;
+            const auto w = static_cast<std::size_t>(width);
+            std::vector<PixelClass> classes = randomClasses(w * height, random, std::nullopt, 1 + trial % 3 * 20);
+            if (trial % 2 == 1) surroundWithBackground(classes, width, random);
+            if (trial == 5) {
+                // Every bound once: row k's eligible pixels are k and those from width - k on,
+                // background or coverage around them.
+                height = width + 1;
+                classes.assign(w * static_cast<std::size_t>(height), PixelClass::background);
+                for (std::size_t k = 0; k <= w; ++k) {
+                    for (std::size_t x = 0; x < w; ++x) {
+                        if (x % 3 == 0) classes[k * w + x] = PixelClass::coverage;
+                        if (x == k || x + k >= w) classes[k * w + x] = static_cast<PixelClass>(k % 2 == 0 ? 0 : 4);
+                    }
+                }
+            }
+            const std::vector<RowStretch> found = eligibleStretches(classes, width, height);
+            ASSERT_EQ(found.size(), static_cast<std::size_t>(height));
+            for (std::size_t y = 0; y < found.size(); ++y) {
+                RowStretch plain{y * w, y * w};
+                bool any = false;
+                for (std::size_t i = y * w; i < (y + 1) * w; ++i) {
+                    if (!DetectorInput::eligibleClass(classes[i])) continue;
+                    if (!any) plain.begin = i;
+                    plain.end = i + 1;
+                    any = true;
+                }
+                if (!any) plain.end = plain.begin;
+                EXPECT_TRUE(found[y] == plain) << width << "x" << height << " trial " << trial << " row " << y
+                                               << ": " << found[y].begin << "-" << found[y].end << ", plain "
+                                               << plain.begin << "-" << plain.end;
+            }
+        }
+    }
+}
+
+// The detectors whose masks are made within the eligible stretches (highlights, light
+// pools, faceting, the traced effects): the regions they find when every row is walked
+// whole, on frames with and without a background around the objects.
+TEST(FastPaths, DetectorsInTheEligibleStretchesAreThoseOfWholeRows) {
+    Random random{53};
+    auto json = [](const DetectorResult& found) {
+        Result r;
+        r.artifacts = Artifacts{found, {}, {}, {}, {}};
+        return report::toJson(r).dump();
+    };
+    std::array<std::size_t, 7> regions{};  // per detector, below
+    for (std::size_t trial = 0; trial < std::size(sizes) * 3; ++trial) {
+        const auto [width, height] = sizes[trial % std::size(sizes)];
+        const bool extremes = trial % 3 == 2;
+        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 4), extremes);
+        Frame test = perturbed(ref, random, extremes);
+        // Something for each detector to find: in blocks of 3x3 pixels, a highlight or pool
+        // dimmed or brightened; across the test's triangles, a step of color.
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                const std::size_t i = static_cast<std::size_t>(y) * width + x;
+                const std::uint32_t block = static_cast<std::uint32_t>((x / 3) * 31 + (y / 3) * 17);
+                for (const auto& [layer, salt] : {std::pair{image::aov::specular, 0u}, std::pair{image::aov::diffuse, 1u}}) {
+                    const float scale = (block + salt) % 4 == 0 ? 0.1f : (block + salt) % 4 == 1 ? 3.0f : 1.0f;
+                    for (std::string_view c : layer) test.channel(c)[i] *= scale;
+                }
+                const float step = 0.05f * static_cast<float>(static_cast<int>(test.channel(image::aov::primitiveId)[i]) % 3);
+                for (std::string_view c : image::aov::color) test.channel(c)[i] += step;
+            }
+        }
+        std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
+        if (trial % 3 != 0) surroundWithBackground(classes, width, random);
+        const DetectorInput input = makeDetectorInput(ref, test, classes);
+        DetectorInput whole = input;
+        whole.eligibleRows = wholeRows(width, height);
+        DetectorOptions options;
+        options.minRegionPixels = 1;
+        options.highlightThreshold = 0.3;
+        options.poolThreshold = 0.01;
+        options.facetStep = 0.001;
+        const LightPools pools = detectLightPools(input, options), poolsWhole = detectLightPools(whole, options);
+        const std::array<std::pair<DetectorResult, DetectorResult>, regions.size()> pairs = {{
+            {detectMissedHighlights(input, options), detectMissedHighlights(whole, options)},
+            {detectSmearedHighlights(input, options), detectSmearedHighlights(whole, options)},
+            {pools.missed, poolsWhole.missed},
+            {pools.smeared, poolsWhole.smeared},
+            {detectFaceting(input, options), detectFaceting(whole, options)},
+            {detectShadows(input, options), detectShadows(whole, options)},
+            {detectReflections(input, options), detectReflections(whole, options)},
+        }};
+        for (std::size_t k = 0; k < pairs.size(); ++k) {
+            EXPECT_EQ(json(pairs[k].first), json(pairs[k].second)) << describe(width, height, trial) << " detector " << k;
+            regions[k] += pairs[k].second.count();
+        }
+    }
+    for (std::size_t k = 0; k < regions.size(); ++k) EXPECT_GT(regions[k], 0u) << "detector " << k << " finds nothing here";
 }
 
 // The detectors return an empty result without labelling when their mask is empty or
