@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <span>
 #include <string>
 #include <stdexcept>
@@ -101,25 +103,37 @@ struct SurfacePlanes {
 };
 
 // One row's surface identity, computed once per pixel rather than in each of the eight
-// pairs it takes part in: covered (0 or 1) and objectAt.
+// pairs it takes part in: covered (0 or 1), and the objectID where covered. Where not,
+// object holds any value: a pair with an uncovered pixel differs by coverage, or both
+// are background, whose class no boundary mark changes; so no class reads it. [first,
+// end) are the columns from the first covered pixel to one past the last (first == end:
+// none), the only ones whose ids are read: a frame's background costs its coverage alone.
 struct SurfaceRow {
     std::vector<std::uint8_t> covered;
     std::vector<float> object;
+    std::size_t first = 0;
+    std::size_t end = 0;
 
     explicit SurfaceRow(std::size_t width) : covered(width), object(width) {}
 
     void fill(const SurfacePlanes& s, std::size_t row) {
         const std::size_t width = covered.size();
         std::uint8_t* c = covered.data();
-        float* o = object.data();
         const float* coverage = s.coverage + row;
-        const float* id = s.object + row;
-        for (std::size_t x = 0; x < width; ++x) {
-            const bool on = coverage[x] >= 0.5f;  // NaN: uncovered
-            const float v = id[x];                // loaded whatever the coverage: a select, no branch
-            c[x] = on;
-            o[x] = on ? v : image::aov::noId;
-        }
+        for (std::size_t x = 0; x < width; ++x) c[x] = coverage[x] >= 0.5f;  // NaN: uncovered
+        // The covered columns' bounds, eight at a time from each end.
+        auto clear = [c](std::size_t x) {
+            std::uint64_t word;
+            std::memcpy(&word, c + x, sizeof word);
+            return word == 0;
+        };
+        first = 0;
+        while (first + 8 <= width && clear(first)) first += 8;
+        while (first < width && c[first] == 0) ++first;
+        end = width;
+        while (end >= first + 8 && clear(end - 8)) end -= 8;
+        while (end > first && c[end - 1] == 0) --end;
+        std::copy(s.object + row + first, s.object + row + end, object.data() + first);
     }
 };
 
@@ -127,6 +141,8 @@ struct SurfaceRow {
 // of `rb`), x in [0, count), from the rows' identities and the depth planes read from the
 // rows' starts `depthA`, `depthB`; without branches (bitwise | and & on bools evaluate
 // every operand), so that the loop vectorizes.
+// The depth test counts only where a is covered, so depth is read only within a's
+// covered columns (SurfaceRow's first and end).
 template <bool HasDepth>
 void differsRow(const SurfaceRow& ra, const float* depthA, std::size_t da, const SurfaceRow& rb, const float* depthB,
                 std::size_t db, std::size_t count, std::uint8_t* out) {
@@ -134,14 +150,14 @@ void differsRow(const SurfaceRow& ra, const float* depthA, std::size_t da, const
     const std::uint8_t* cb = rb.covered.data() + db;
     const float* oa = ra.object.data() + da;
     const float* ob = rb.object.data() + db;
-    for (std::size_t x = 0; x < count; ++x) {
-        bool result = (ca[x] != cb[x]) | (oa[x] != ob[x]);
-        if constexpr (HasDepth) {
+    for (std::size_t x = 0; x < count; ++x) out[x] = (ca[x] != cb[x]) | (oa[x] != ob[x]);
+    if constexpr (HasDepth) {
+        const std::size_t from = std::max(ra.first, da) - da, to = std::min(std::max(ra.end, da) - da, count);
+        for (std::size_t x = from; x < to; ++x) {
             const float za = depthA[da + x], zb = depthB[db + x];
             const float near = zb < za ? zb : za;  // std::min(za, zb), NaN included
-            result |= (ca[x] != 0) & (std::fabs(za - zb) > depthJump * near);
+            out[x] |= (ca[x] != 0) & (std::fabs(za - zb) > depthJump * near);
         }
-        out[x] = result;
     }
 }
 

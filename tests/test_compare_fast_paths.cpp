@@ -243,16 +243,29 @@ TEST(FastPaths, P99OfEveryClassIsTheSortsValue) {
     }
 }
 
-// Boundaries of both frames marked side by side, the classes decided in two or three
-// parts (an odd split of every size): the plain classes.
+// Boundaries of both frames marked side by side, the classes decided in one, two or
+// three parts (an odd split of every size), on frames covered throughout and on objects
+// amid a background: the plain classes.
 TEST(FastPaths, ClassesOnTwoThreadsAreThePlainClasses) {
     Random random{29};
     for (std::size_t trial = 0; trial < std::size(sizes) * 2; ++trial) {
         const auto [width, height] = sizes[trial % std::size(sizes)];
-        const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 3), trial % 2 == 0);
-        const Frame test = perturbed(ref, random, trial % 2 == 0);
+        Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 3), trial % 2 == 0);
+        Frame test = perturbed(ref, random, trial % 2 == 0);
+        if (trial % 3 != 0) {
+            // Objects amid a background: each frame uncovered around a stretch of each row
+            // (its own stretches), the ids under A = 0 left as they were.
+            for (Frame* frame : {&ref, &test}) {
+                std::vector<PixelClass> stretches(frame->pixelCount(), PixelClass::interior);
+                surroundWithBackground(stretches, width, random);
+                std::span<float> a = frame->channel(image::aov::coverage);
+                for (std::size_t i = 0; i < a.size(); ++i) {
+                    if (stretches[i] == PixelClass::background) a[i] = 0.0f;
+                }
+            }
+        }
         for (SurfaceMatch match : {SurfaceMatch::sameMesh, SurfaceMatch::trueSurface}) {
-            for (unsigned threads : {2u, 3u}) {
+            for (unsigned threads : {1u, 2u, 3u}) {
                 EXPECT_EQ(classifyPixels(ref, test, match, threads), classifyPixelsPlain(ref, test, match))
                     << describe(width, height, trial) << ", " << threads << " threads";
             }
@@ -266,6 +279,25 @@ TEST(FastPaths, ClassesOnTwoThreadsAreThePlainClasses) {
                 EXPECT_EQ(classifyPixels(empty, test, match, threads), classifyPixelsPlain(empty, test, match))
                     << describe(width, height, trial) << ", " << threads << " threads, empty reference";
             }
+        }
+    }
+    // Every bound of the covered columns, around the eight-column words: row k of both
+    // frames covered on a run of one to three columns from column k, the same in both,
+    // their ids and depths those of random frames.
+    for (int width : {9, 17, 26}) {
+        const int height = width + 1;
+        Frame ref = randomFrame(width, height, random, 2, false);
+        Frame test = perturbed(ref, random, false);
+        for (Frame* frame : {&ref, &test}) {
+            std::span<float> a = frame->channel(image::aov::coverage);
+            for (int k = 0; k < height; ++k) {
+                for (int x = 0; x < width; ++x) a[static_cast<std::size_t>(k) * width + x] = x >= k && x <= k + k % 3;
+            }
+        }
+        for (unsigned threads : {1u, 2u}) {
+            EXPECT_EQ(classifyPixels(ref, test, SurfaceMatch::trueSurface, threads),
+                      classifyPixelsPlain(ref, test, SurfaceMatch::trueSurface))
+                << width << " columns, " << threads << " threads";
         }
     }
 }
