@@ -140,13 +140,6 @@ std::vector<RowStretch> eligibleStretches(std::span<const PixelClass> classes, i
     return rows;
 }
 
-std::vector<RowStretch> wholeRows(int width, int height) {
-    const auto w = static_cast<std::size_t>(width);
-    std::vector<RowStretch> rows(static_cast<std::size_t>(height));
-    for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = {y * w, (y + 1) * w};
-    return rows;
-}
-
 DetectorInput makeDetectorInput(const image::Frame& reference, const image::Frame& test,
                                 std::span<const PixelClass> classes) {
     if (reference.width() != test.width() || reference.height() != test.height()) {
@@ -181,7 +174,8 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
 
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
                          const DetectorOptions& options, const Luminance& reference, const Luminance& test) {
-    const Components components = componentsOfSet(mask, input.reference.width(), input.reference.height());
+    const Components components =
+        componentsOfSet(mask, input.eligibleRows, input.reference.width(), input.reference.height());
     const std::vector<std::uint8_t> all(static_cast<std::size_t>(components.count), 1);
     return regionsOf(components, all, mask, input, options, reference, test);
 }
@@ -213,7 +207,8 @@ DetectorResult regionsOf(const Components& components, std::span<const std::uint
     // The labelled pixels are the mask's set ones (the only labels written): its bytes are
     // a quarter of the labels'.
     return regionsOfLabelled(
-        components, kept, [mask](auto visit) { forEachSet(mask, visit); }, input, options, reference, test);
+        components, kept, [mask, &input](auto visit) { forEachSet(mask, input.eligibleRows, visit); }, input, options,
+        reference, test);
 }
 
 namespace {

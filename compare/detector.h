@@ -109,20 +109,9 @@ struct DetectorResult {
 
 std::ostream& operator<<(std::ostream& out, const Region& region);
 
-// The pixels [begin, end) of one row (indices into the frame) that hold all of its
-// eligible pixels (DetectorInput::eligible): from the first to one past the last, begin
-// == end for a row without any.
-struct RowStretch {
-    std::size_t begin = 0;
-    std::size_t end = 0;
-    bool operator==(const RowStretch&) const = default;
-};
-
-// Each row's stretch of eligible pixels (RowStretch), from the classes, top to bottom.
+// Each row's stretch (components.h) of eligible pixels (DetectorInput::eligible), from
+// the classes, top to bottom.
 std::vector<RowStretch> eligibleStretches(std::span<const PixelClass> classes, int width, int height);
-
-// Each row whole: the stretches of a frame where every pixel might be eligible.
-std::vector<RowStretch> wholeRows(int width, int height);
 
 // The frames plus what every detector needs of them, computed once. It refers to the
 // frames and the classes: they must outlive it.
@@ -134,9 +123,9 @@ struct DetectorInput {
     Luminance testSpecular;       // Yt per pixel
     Luminance referenceDiffuse;   // diffuse luminance per pixel; empty without the layer in both frames
     Luminance testDiffuse;
-    // eligibleStretches of the classes. The detectors' mask loops run there only, the
-    // masks being 0 elsewhere: a frame's background, often most of it, is never read.
-    // wholeRows gives the same masks (the plain walk the tests hold them to).
+    // eligibleStretches of the classes. The detectors' masks are made and walked there
+    // only, being 0 elsewhere: a frame's background, often most of it, is never read.
+    // wholeRows gives the same regions (the plain walk the tests hold them to).
     std::vector<RowStretch> eligibleRows;
 
     // Interior or edge: covered by the same object in both frames. Detectors look only
@@ -160,6 +149,8 @@ DetectorInput makeDetectorInput(const image::Frame& reference, const image::Fram
 
 // The regions of a row-major mask of flagged pixels, their peaks and energies measured
 // on `reference` and `test` (one luminance per pixel; the specular planes by default).
+// Its set pixels lie within input.eligibleRows (a detector flags eligible pixels only),
+// the only stretches read; a mask set elsewhere needs an input of wholeRows.
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
                          const DetectorOptions& options);
 DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput& input,
@@ -169,8 +160,8 @@ DetectorResult regionsOf(std::span<const std::uint8_t> mask, const DetectorInput
 DetectorResult regionsOf(const Components& components, std::span<const std::uint8_t> kept,
                          const DetectorInput& input, const DetectorOptions& options, const Luminance& reference,
                          const Luminance& test);
-// The same for components labelled from `mask` (its set pixels are the labelled ones),
-// which the walk reads instead of the labels.
+// The same for components labelled from `mask` (its set pixels are the labelled ones,
+// within input.eligibleRows), which the walk reads instead of the labels.
 DetectorResult regionsOf(const Components& components, std::span<const std::uint8_t> kept,
                          std::span<const std::uint8_t> mask, const DetectorInput& input, const DetectorOptions& options,
                          const Luminance& reference, const Luminance& test);

@@ -646,6 +646,19 @@ struct ChunkTile {
         }
     }
 
+    // Whether pixels [begin, begin + n) hold the same bits in both frames, every channel:
+    // then every d is 0, for finite values (the caller knows them finite). An OR of XORs,
+    // a loop the compiler vectorizes.
+    static bool same(const Planes<Fixed>& p, std::size_t begin, std::size_t n) {
+        std::uint32_t differ = 0;
+        for (std::size_t c = 0; c < channels; ++c) {
+            const float* r = p.reference[c] + begin;
+            const float* t = p.test[c] + begin;
+            for (std::size_t j = 0; j < n; ++j) differ |= std::bit_cast<std::uint32_t>(r[j]) ^ std::bit_cast<std::uint32_t>(t[j]);
+        }
+        return differ == 0;
+    }
+
     // Pixel j's d as lanes (differencesOf's).
     Lanes lanes(std::size_t j) const {
         Lanes x{};
@@ -721,13 +734,23 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
     auto addChunk = [&](std::size_t chunk, std::size_t stop) {
         if constexpr (inLanes<Fixed>) {
             const std::size_t n = stop - chunk;
+            if (ChunkTile<Fixed>::same(p, chunk, n)) {
+                // Every e is 0: counter 0, no sum changes (below), no threshold exceeded, and
+                // the maximum moves (to the chunk's first pixel and channel) only from none.
+                if (counters != nullptr) std::fill(counters + chunk, counters + stop, std::uint16_t{0});
+                zeroErrors += n;
+                run.pixels += n;
+                if (0.0 > run.maxError) run.maxError = 0.0, run.maxPixel = chunk, run.maxChannel = 0;
+                return;
+            }
             ChunkTile<Fixed> tile;  // on the stack, left unwritten until fill
             tile.fill(p, chunk, n);
             std::uint16_t* kept = counters != nullptr ? counters + chunk : tile.counter.data();
             const std::size_t zeros = tile.countersInto(n, kept);
-            // A chunk where every d is 0 (a background both frames leave black) adds +0 to
-            // sums that are >= +0, which leaves their bits as they are, and no nonzero
-            // counter: its chains and its histogram loop are skipped.
+            // A pixel whose every d is 0 (a background both frames leave black, a term
+            // both engines give exactly) adds +0 to sums that are >= +0, which leaves their
+            // bits as they are, and no nonzero counter: the chains and the histogram take
+            // the other pixels only, in scan order.
             if (zeros < n) {
                 for (std::size_t j = 0; j < n; ++j) runSums.add(tile.lanes(j));
                 sums.errors.addNonzeroCounters(kept, n);

@@ -35,14 +35,14 @@ double step(const ColorPlanes& color, std::size_t p, std::size_t q) {
 // The flagged pixels grouped by the test's object: one faceted surface per object, however
 // many of its triangle edges step, numbered in scan order of each object's first flagged
 // pixel. Labels are written at the flagged pixels only, as componentsOfSet's.
-Components byObject(std::span<const std::uint8_t> mask, std::span<const float> object) {
+Components byObject(std::span<const std::uint8_t> mask, std::span<const RowStretch> rows, std::span<const float> object) {
     Components groups{PixelBuffer<int>(mask.size()), 0};
     std::map<float, int> numberOf;
     // The flagged pixels in scan order (eight clear bytes skipped at once), the map asked
     // only when the object changes: flagged pixels come in runs along a triangle's edge.
     std::optional<float> lastObject;
     int lastNumber = 0;
-    forEachSet(mask, [&](std::size_t i) {
+    forEachSet(mask, rows, [&](std::size_t i) {
         if (lastObject != object[i]) {  // a NaN id never equals: asked every time, as before
             const auto [at, added] = numberOf.try_emplace(object[i], groups.count);
             if (added) ++groups.count;
@@ -140,9 +140,9 @@ PixelBuffer<std::uint8_t> facetMask(const DetectorInput& input, const DetectorOp
 
 DetectorResult detectFaceting(const DetectorInput& input, const DetectorOptions& options) {
     const PixelBuffer<std::uint8_t> mask = facetMask(input, options);
-    if (!anySet(mask)) return {};  // what regionsOf finds in an empty mask
+    if (!anySet(mask, input.eligibleRows)) return {};  // what regionsOf finds in an empty mask
     const std::span<const float> object = input.test.channel(image::aov::objectId);
-    const Components groups = byObject(mask, object);
+    const Components groups = byObject(mask, input.eligibleRows, object);
     const std::vector<std::uint8_t> all(static_cast<std::size_t>(groups.count), 1);
     return regionsOf(groups, all, mask, input, options, input.referenceSpecular, input.testSpecular);
 }

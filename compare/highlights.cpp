@@ -36,10 +36,11 @@ DetectorResult detectAbsent(const DetectorInput& input, const DetectorOptions& o
         }
         if (!any) return {};  // what regionsOf finds in an empty mask
     }
-    Components highlights = componentsOfSet(highlight, input.reference.width(), input.reference.height());
+    Components highlights =
+        componentsOfSet(highlight, input.eligibleRows, input.reference.width(), input.reference.height());
     std::vector<double> presentEnergy(static_cast<std::size_t>(highlights.count), 0.0);
     std::vector<double> absentEnergy(presentEnergy.size(), 0.0);
-    forEachSet(highlight, [&](std::size_t i) {  // the labelled pixels, in scan order
+    forEachSet(highlight, input.eligibleRows, [&](std::size_t i) {  // the labelled pixels, in scan order
         const auto label = static_cast<std::size_t>(highlights.labels[i]);
         presentEnergy[label] += present[i];
         absentEnergy[label] += absent[i];

@@ -17,19 +17,19 @@ namespace shadecheck::compare {
 namespace {
 
 // Keeps set in `candidate` (the mask of `sets`, the connected sets of one object's pixels
-// where `present` exceeds `absent` by the threshold, the pixels labelled) only the pools:
-// the sets over which `absent` carries less than `ratio` of `present`'s energy and whose
-// brightest pixel is the light's maximum.
-void keepPools(const Components& sets, PixelBuffer<std::uint8_t>& candidate, const DetectorInput& input,
-               const DetectorOptions& options, const Luminance& present, const Luminance& absent,
-               std::span<const float> object) {
+// where `present` exceeds `absent` by the threshold, the pixels labelled, all within
+// `rows`) only the pools: the sets over which `absent` carries less than `ratio` of
+// `present`'s energy and whose brightest pixel is the light's maximum.
+void keepPools(const Components& sets, PixelBuffer<std::uint8_t>& candidate, std::span<const RowStretch> rows,
+               const DetectorInput& input, const DetectorOptions& options, const Luminance& present,
+               const Luminance& absent, std::span<const float> object) {
     const int width = input.reference.width();
     const int height = input.reference.height();
     std::vector<double> presentEnergy(static_cast<std::size_t>(sets.count), 0.0);
     std::vector<double> absentEnergy(presentEnergy.size(), 0.0);
     std::vector<std::size_t> peak(presentEnergy.size(), 0);  // the set's brightest pixel of `present`
     std::vector<bool> seen(presentEnergy.size(), false);
-    forEachSet(candidate, [&](std::size_t i) {  // the labelled pixels, in scan order
+    forEachSet(candidate, rows, [&](std::size_t i) {  // the labelled pixels, in scan order
         const auto l = static_cast<std::size_t>(sets.labels[i]);
         presentEnergy[l] += present[i];
         absentEnergy[l] += absent[i];
@@ -59,7 +59,7 @@ void keepPools(const Components& sets, PixelBuffer<std::uint8_t>& candidate, con
     for (std::size_t l = 0; l < isFlagged.size(); ++l) {
         isFlagged[l] = absentEnergy[l] < options.highlightRatio * presentEnergy[l] && isPool(l);
     }
-    forEachSet(candidate, [&](std::size_t i) { candidate[i] = isFlagged[static_cast<std::size_t>(sets.labels[i])]; });
+    forEachSet(candidate, rows, [&](std::size_t i) { candidate[i] = isFlagged[static_cast<std::size_t>(sets.labels[i])]; });
 }
 
 // The pools among a mask's candidates (poolMasks), kept in the mask itself.
@@ -67,15 +67,16 @@ void keepPoolsOf(PixelBuffer<std::uint8_t>& candidate, bool any, const DetectorI
                  const DetectorOptions& options, const Luminance& present, const Luminance& absent) {
     if (!any) return;  // no set, no pool
     const std::span<const float> object = input.reference.channel(image::aov::objectId);
-    const Components sets = componentsOfSet(candidate, object, input.reference.width(), input.reference.height());
-    keepPools(sets, candidate, input, options, present, absent, object);
+    const Components sets =
+        componentsOfSet(candidate, object, input.eligibleRows, input.reference.width(), input.reference.height());
+    keepPools(sets, candidate, input.eligibleRows, input, options, present, absent, object);
 }
 
 // The regions of a mask of pools, energies in the frames' own roles: lost is the
 // reference's surplus, added the test's.
 DetectorResult poolRegions(const PixelBuffer<std::uint8_t>& flagged, const DetectorInput& input,
                            const DetectorOptions& options) {
-    if (!anySet(flagged)) return {};  // what regionsOf finds in an empty mask
+    if (!anySet(flagged, input.eligibleRows)) return {};  // what regionsOf finds in an empty mask
     return regionsOf(flagged, input, options, input.referenceDiffuse, input.testDiffuse);
 }
 
@@ -101,6 +102,7 @@ PixelBuffer<std::uint8_t> poolMaskPlain(const DetectorInput& input, const Detect
     const int height = input.reference.height();
     const std::span<const float> object = input.reference.channel(image::aov::objectId);
     PixelBuffer<std::uint8_t> flagged(present.size(), 0);
+    const std::vector<RowStretch> everyRow = wholeRows(width, height);
     // One object at a time: a pool on the floor and a brighter patch on the teapot beside
     // it are two sets, each with its own maximum.
     std::set<float> objects;
@@ -112,7 +114,8 @@ PixelBuffer<std::uint8_t> poolMaskPlain(const DetectorInput& input, const Detect
         for (std::size_t i = 0; i < candidate.size(); ++i) {
             candidate[i] = input.eligible(i) && object[i] == id && present[i] - absent[i] >= options.poolThreshold;
         }
-        keepPools(connectedComponents(candidate, width, height), candidate, input, options, present, absent, object);
+        keepPools(connectedComponents(candidate, width, height), candidate, everyRow, input, options, present, absent,
+                  object);
         for (std::size_t i = 0; i < candidate.size(); ++i) flagged[i] |= candidate[i];
     }
     return flagged;

@@ -158,6 +158,20 @@ TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
         Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 5), trial % 2 == 0);
         Frame test = perturbed(ref, random, trial % 2 == 0);
         const std::vector<std::string>& channels = channelSets[trial % std::size(channelSets)];
+        if (trial % 4 == 1 || trial % 4 == 2) {
+            // Long stretches the frames share bit for bit (a background both leave black):
+            // whole chunks of the fast walks where every d is 0, the first at the frame's
+            // start; in some trials every pixel.
+            const std::size_t n = ref.pixelCount();
+            const std::size_t shared = trial % 8 == 1 ? n : n / 3;
+            for (const std::string& name : ref.channelNames()) {
+                const std::span<const float> from = ref.channel(name);
+                const std::span<float> to = test.channel(name);
+                std::copy(from.begin(), from.begin() + static_cast<std::ptrdiff_t>(shared), to.begin());
+                std::copy(from.begin() + static_cast<std::ptrdiff_t>(n / 2),
+                          from.begin() + static_cast<std::ptrdiff_t>(n / 2 + n / 5), to.begin() + static_cast<std::ptrdiff_t>(n / 2));
+            }
+        }
         if (trial % 2 == 1) {
             // The largest error twice in one pixel (G and B) and in three pixels, two of
             // them a few apart (in one stretch of a fast walk): ties go to the first
@@ -551,7 +565,8 @@ TEST(FastPaths, RegionsFromTheMaskAreThoseFromTheLabels) {
         const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 3), trial % 2 == 1);
         const Frame test = perturbed(ref, random, trial % 2 == 1);
         const std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
-        const DetectorInput input = makeDetectorInput(ref, test, classes);
+        DetectorInput input = makeDetectorInput(ref, test, classes);
+        input.eligibleRows = wholeRows(width, height);  // the mask below is set anywhere
         DetectorOptions options;
         options.minRegionPixels = 1 + trial % 3;
         std::vector<std::uint8_t> mask(ref.pixelCount());
@@ -612,6 +627,13 @@ TEST(FastPaths, ComponentsOfTheSetAreTheComponents) {
                 mask[i] = random.chance(density) ? 1 : 0;
                 group[i] = static_cast<float>(((i % width) / 3 + (i / width) / 2) % 3);
             }
+            // Also within rows' stretches (eligibleStretches of classes set around random
+            // stretches), the mask cleared outside them.
+            std::vector<PixelClass> classes(n, PixelClass::interior);
+            surroundWithBackground(classes, width, random);
+            const std::vector<RowStretch> rows = eligibleStretches(classes, width, height);
+            std::vector<std::uint8_t> within = mask;
+            for (std::size_t i = 0; i < n; ++i) within[i] &= classes[i] == PixelClass::interior;
             for (bool byGroup : {false, true}) {
                 const Components every = byGroup ? connectedComponents(mask, group, width, height)
                                                  : connectedComponents(mask, width, height);
@@ -622,6 +644,23 @@ TEST(FastPaths, ComponentsOfTheSetAreTheComponents) {
                     if (!mask[i]) continue;
                     EXPECT_EQ(set.labels[i], every.labels[i]) << width << "x" << height << " pixel " << i;
                 }
+                const Components everyWithin = byGroup ? connectedComponents(within, group, width, height)
+                                                       : connectedComponents(within, width, height);
+                const Components setWithin = byGroup ? componentsOfSet(within, group, rows, width, height)
+                                                     : componentsOfSet(within, rows, width, height);
+                EXPECT_EQ(setWithin.count, everyWithin.count) << width << "x" << height << " within stretches";
+                for (std::size_t i = 0; i < n; ++i) {
+                    if (!within[i]) continue;
+                    EXPECT_EQ(setWithin.labels[i], everyWithin.labels[i])
+                        << width << "x" << height << " pixel " << i << " within stretches";
+                }
+                std::vector<std::size_t> visited, plain;
+                forEachSet(within, rows, [&visited](std::size_t i) { visited.push_back(i); });
+                for (std::size_t i = 0; i < n; ++i) {
+                    if (within[i]) plain.push_back(i);
+                }
+                EXPECT_EQ(visited, plain) << width << "x" << height;
+                EXPECT_EQ(anySet(within, rows), !plain.empty()) << width << "x" << height;
             }
         }
     }
