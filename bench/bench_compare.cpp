@@ -287,7 +287,7 @@ void BM_CompareCaseAsVerifyRunsIt(benchmark::State& state) {
 // them, computed as compare() computes them: every pixel's and each class's in one walk
 // on one thread, beside the interior's of each shading term on a second thread. What
 // the classes, detectors and excess cost comes on top of these.
-void measureExplainedStatistics(const RenderedCase& c, const std::vector<compare::PixelClass>& classes) {
+void measureExplainedStatistics(const RenderedCase& c, const compare::PixelClasses& classes) {
     constexpr unsigned oneThread = 1;
     std::future<void> overall = std::async(std::launch::async, [&] {
         const std::vector<std::string> color{"R", "G", "B"};
@@ -311,12 +311,21 @@ void measureExplainedStatistics(const RenderedCase& c, const std::vector<compare
 // the explained comparison reports, as it computes them (measureExplainedStatistics):
 // ratio_floor, their time over the statistics alone, is what an explanation costs
 // before it classifies a pixel or runs a detector.
+// The first explained comparison of a process touches its working memory (about 150 MB
+// at 4K: counters, masks, labels) fresh, which costs about 7 us per 4 KiB page on these
+// VMs (PLATFORM_FACTS.md), once: it runs before the iterations, timed apart
+// (first_explained_ms), so that the iterations measure what each later comparison of one
+// size costs, as verify's later cases and a sweep's frames find it.
 void BM_Compare4KExplainedBesideStatistics(benchmark::State& state) {
     const RenderedCase& c = renderedCase(modeOf(state.range(0)), 3840, 2160);
     compare::CompareOptions statistics = c.model;
     statistics.explain = false;
-    const std::vector<compare::PixelClass> classes =
+    const compare::PixelClasses classes =
         compare::classifyPixels(c.exact, c.raster, compare::surfaceMatchOf(c.exact, c.raster));
+    const Clock::time_point first = Clock::now();
+    benchmark::DoNotOptimize(compare::compare(c.exact, c.raster, c.model).overall.mean);
+    state.counters["first_explained_ms"] = secondsSince(first) * 1e3;
+    measureExplainedStatistics(c, classes);  // its counters, fresh the first time too
     double explainedMs = 0.0, statisticsMs = 0.0, reportedMs = 0.0;
     for (auto _ : state) {
         Clock::time_point start = Clock::now();
@@ -346,7 +355,7 @@ BENCHMARK(BM_ShadecheckCompareSerialRead)->Arg(0)->Arg(1)->Iterations(3)->UseRea
 BENCHMARK(BM_StatisticsInMemory)->Iterations(5)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CompareCase)->DenseRange(0, 2)->MinTime(1.0)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CompareCaseAsVerifyRunsIt)->DenseRange(0, 2)->MinTime(1.0)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Compare4KExplainedBesideStatistics)->Arg(1)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Compare4KExplainedBesideStatistics)->Arg(1)->Iterations(8)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 // oiiotool's figure lines; ours printed by formatText in the same words.
 std::map<std::string, std::string> figures(const std::string& text) {

@@ -33,7 +33,7 @@ bool hasLayer(const image::Frame& frame, const std::array<std::string_view, 3>& 
 
 // The statistics of an explained comparison over every pixel and each class (a uint16
 // per pixel, the histogram counters of error_stats.h), on the calling thread alone.
-void measureClasses(const ChannelPlanes& planes, const Thresholds& thresholds, const std::vector<PixelClass>& classes,
+void measureClasses(const ChannelPlanes& planes, const Thresholds& thresholds, const PixelClasses& classes,
                     Result& result) {
     constexpr unsigned oneThread = 1;
     OverallAndClasses measured = measureOverallAndByClass(planes, thresholds, classes, oneThread);
@@ -56,7 +56,7 @@ constexpr std::array<std::pair<std::string_view, std::array<std::string_view, 3>
 
 std::optional<ErrorStats> measureTerm(const image::Frame& reference, const image::Frame& test,
                                       const std::array<std::string_view, 3>& channels, const Thresholds& thresholds,
-                                      const std::vector<PixelClass>& classes) {
+                                      const PixelClasses& classes) {
     if (!hasLayer(reference, channels) || !hasLayer(test, channels)) return std::nullopt;
     std::vector<std::string> names(channels.begin(), channels.end());
     constexpr unsigned oneThread = 1;
@@ -67,7 +67,7 @@ std::optional<ErrorStats> measureTerm(const image::Frame& reference, const image
 // byte per pixel, is all the memory it needs).
 void measureExcess(const image::Frame& reference, const image::Frame& test, const ChannelPlanes& planes,
                    const CompareOptions& options, Result& result) {
-    const std::vector<PixelClass>& classes = result.pixelClasses;
+    const PixelClasses& classes = result.pixelClasses;
     ClassBreakdown& b = *result.classes;
     const SpecularAllowance allowance(reference, options.specularRelativeError);
     b.interiorExcess = largestExcess(planes, classes, PixelClass::interior, {}, allowance);
@@ -80,7 +80,7 @@ void measureExcess(const image::Frame& reference, const image::Frame& test, cons
 // memory at its peak is one detector's (workingBytesPerPixel).
 void detectRegions(const image::Frame& reference, const image::Frame& test, const CompareOptions& options,
                    Result& result) {
-    const std::vector<PixelClass>& classes = result.pixelClasses;
+    const PixelClasses& classes = result.pixelClasses;
     if (!canDetect(reference, test)) return;
     DetectorInput input = makeDetectorInput(reference, test, classes);
     if (options.detect == DetectorSet::effects) {

@@ -319,13 +319,13 @@ SurfaceMatch surfaceMatchOf(const image::Frame& reference, const image::Frame& t
     return isExact(reference) != isExact(test) ? SurfaceMatch::trueSurface : SurfaceMatch::sameMesh;
 }
 
-std::vector<PixelClass> classifyPixelsPlain(const image::Frame& reference, const image::Frame& test, SurfaceMatch match) {
+PixelClasses classifyPixelsPlain(const image::Frame& reference, const image::Frame& test, SurfaceMatch match) {
     checkClassifiable(reference, test);
     const int width = reference.width();
     const int height = reference.height();
     Surfaces ref = surfacesOf(reference);
     Surfaces tst = surfacesOf(test);
-    std::vector<PixelClass> classes(reference.pixelCount());
+    PixelClasses classes(reference.pixelCount());
     for (int y = 0; y < height; ++y) {
         for (int x = 0; x < width; ++x) {
             std::size_t i = static_cast<std::size_t>(y) * width + x;
@@ -347,14 +347,14 @@ std::vector<PixelClass> classifyPixelsPlain(const image::Frame& reference, const
     return classes;
 }
 
-std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match,
+PixelClasses classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match,
                                        unsigned threads) {
     checkClassifiable(reference, test);
     const auto width = static_cast<std::size_t>(reference.width());
     const auto height = static_cast<std::size_t>(reference.height());
     const SurfacePlanes ref(reference);
     const SurfacePlanes tst(test);
-    std::vector<PixelClass> classes(reference.pixelCount(), PixelClass::interior);
+    PixelClasses classes(reference.pixelCount(), PixelClass::interior);
     static_assert(sizeof(PixelClass) == 1);
     auto* out = reinterpret_cast<std::uint8_t*>(classes.data());
     const std::size_t n = classes.size();

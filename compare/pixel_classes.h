@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "compare/pixel_buffer.h"
 #include "image/frame.h"
 
 namespace shadecheck::compare {
@@ -37,6 +38,11 @@ namespace shadecheck::compare {
 enum class PixelClass : std::uint8_t { interior = 0, edge = 1, coverage = 2, background = 3, seam = 4 };
 inline constexpr std::size_t pixelClassCount = 5;
 
+// A frame's classes, row-major, one per pixel. From the plane allocator (PixelBuffer):
+// a byte a pixel that a comparison makes and drops each time, which malloc would map
+// afresh (and fault in page by page) every time or two.
+using PixelClasses = PixelBuffer<PixelClass>;
+
 enum class SurfaceMatch { sameMesh, trueSurface };
 
 // Neighbouring pixels of one continuous surface differ in depth by z * a * tan(theta)
@@ -59,12 +65,12 @@ bool canClassify(const image::Frame& reference, const image::Frame& test);
 // the same size and canClassify holds. Depth discontinuities need Z in a frame; a frame
 // without it has none. threads >= 2: the frame is classified in `threads` parts side by
 // side, bands of rows for the true-surface match (the same classes for any count).
-std::vector<PixelClass> classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match,
+PixelClasses classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match,
                                        unsigned threads = 1);
 
 // The same classes computed the plain way, each pixel from copies of both frames' ids
 // and its own 8 neighbours: the reference the tests hold classifyPixels to, bit for bit.
-std::vector<PixelClass> classifyPixelsPlain(const image::Frame& reference, const image::Frame& test,
+PixelClasses classifyPixelsPlain(const image::Frame& reference, const image::Frame& test,
                                             SurfaceMatch match);
 
 }  // namespace shadecheck::compare

@@ -40,11 +40,11 @@ void cover(Frame& frame, int x0, int y0, int x1, int y1, int object, int primiti
     }
 }
 
-PixelClass classAt(const std::vector<PixelClass>& classes, const Frame& frame, int x, int y) {
+PixelClass classAt(const PixelClasses& classes, const Frame& frame, int x, int y) {
     return classes[static_cast<std::size_t>(y) * frame.width() + x];
 }
 
-std::size_t countOf(const std::vector<PixelClass>& classes, PixelClass c) {
+std::size_t countOf(const PixelClasses& classes, PixelClass c) {
     return static_cast<std::size_t>(std::count(classes.begin(), classes.end(), c));
 }
 
@@ -59,13 +59,13 @@ Frame twoTriangles(int split = 10) {
 // Frames of one mesh (raster M against trace M): the class is what both engines hit at
 // the pixel centre, whatever the neighbours show.
 TEST(SameMeshClasses, TheSameTriangleIsInteriorRightUpToItsEdge) {
-    std::vector<PixelClass> classes = classifyPixels(twoTriangles(), twoTriangles(), SurfaceMatch::sameMesh);
+    PixelClasses classes = classifyPixels(twoTriangles(), twoTriangles(), SurfaceMatch::sameMesh);
     EXPECT_EQ(countOf(classes, PixelClass::interior), 200u);  // the boundary at x = 10 too
 }
 
 TEST(SameMeshClasses, AnotherTriangleOfTheObjectIsASeam) {
     // The engines give column 10 to different sides of the edge.
-    std::vector<PixelClass> classes = classifyPixels(twoTriangles(10), twoTriangles(11), SurfaceMatch::sameMesh);
+    PixelClasses classes = classifyPixels(twoTriangles(10), twoTriangles(11), SurfaceMatch::sameMesh);
     for (int y = 0; y < 10; ++y) {
         for (int x = 0; x < 20; ++x) {
             EXPECT_EQ(classAt(classes, twoTriangles(), x, y), x == 10 ? PixelClass::seam : PixelClass::interior)
@@ -87,7 +87,7 @@ TEST(SameMeshClasses, CoverageAndObjectsAsBefore) {
     cover(ref, 4, 2, 14, 8, 0, 0);   // 10 x 6
     cover(test, 4, 2, 16, 8, 0, 0);  // 12 x 6: columns 14 and 15 are covered by the test only
     cover(test, 4, 2, 6, 8, 2, 0);   // and columns 4, 5 by another object there
-    std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::sameMesh);
+    PixelClasses classes = classifyPixels(ref, test, SurfaceMatch::sameMesh);
     EXPECT_EQ(countOf(classes, PixelClass::coverage), 24u);
     EXPECT_EQ(classAt(classes, ref, 14, 4), PixelClass::coverage);
     EXPECT_EQ(classAt(classes, ref, 5, 4), PixelClass::coverage);
@@ -101,7 +101,7 @@ TEST(SameMeshClasses, CoverageAndObjectsAsBefore) {
 TEST(TrueSurfaceClasses, TheMeshInnerEdgesAreNotEdges) {
     Frame exact = twoTriangles();
     cover(exact, 0, 0, 20, 10, 0, 0);  // one analytic primitive
-    std::vector<PixelClass> classes = classifyPixels(exact, twoTriangles(), SurfaceMatch::trueSurface);
+    PixelClasses classes = classifyPixels(exact, twoTriangles(), SurfaceMatch::trueSurface);
     EXPECT_EQ(countOf(classes, PixelClass::interior), 200u);
     EXPECT_EQ(countOf(classes, PixelClass::seam), 0u);
 }
@@ -111,7 +111,7 @@ TEST(TrueSurfaceClasses, CoverageAndObjectBoundariesOfEitherFrameAreEdges) {
     Frame test = image::aov::makeRenderFrame(20, 10);
     cover(ref, 4, 2, 14, 8, 0, 0);
     cover(test, 4, 2, 16, 8, 0, 0);
-    std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
+    PixelClasses classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
     EXPECT_EQ(countOf(classes, PixelClass::coverage), 12u);
     EXPECT_EQ(classAt(classes, ref, 13, 4), PixelClass::edge);  // the reference's rim
     EXPECT_EQ(classAt(classes, ref, 4, 4), PixelClass::edge);   // on both rims
@@ -135,7 +135,7 @@ TEST(TrueSurfaceClasses, ADepthJumpIsAnEdgeASlopeIsNot) {
             set(ref, "Z", x, y, x < 12 ? 5.0f * (1.0f + 0.02f * static_cast<float>(x)) : 5.0f);
         }
     }
-    std::vector<PixelClass> classes = classifyPixels(ref, ref, SurfaceMatch::trueSurface);
+    PixelClasses classes = classifyPixels(ref, ref, SurfaceMatch::trueSurface);
     for (int x = 0; x < 20; ++x) {
         EXPECT_EQ(classAt(classes, ref, x, 5), x == 11 || x == 12 ? PixelClass::edge : PixelClass::interior) << x;
     }
@@ -337,8 +337,8 @@ TEST(ClassifyPixels, TheFastPathClassesEveryPixelAsThePlainOneDoes) {
             const Frame test = randomIds(width, height, seed + 1, withDepth && seed % 3 != 0);  // some without Z
             seed += 2;
             for (SurfaceMatch match : {SurfaceMatch::sameMesh, SurfaceMatch::trueSurface}) {
-                const std::vector<PixelClass> fast = classifyPixels(reference, test, match);
-                const std::vector<PixelClass> plain = classifyPixelsPlain(reference, test, match);
+                const PixelClasses fast = classifyPixels(reference, test, match);
+                const PixelClasses plain = classifyPixelsPlain(reference, test, match);
                 EXPECT_EQ(fast, plain) << width << "x" << height << (withDepth ? " with Z" : "") << " match "
                                        << static_cast<int>(match);
                 // Against itself too: the same frame is all interior, background and edges.

@@ -454,7 +454,7 @@ TEST(CompareRegions, KeptComponentsAreTheRegionsOfTheirUnion) {
         }
         if (next() % 11 == 0) reference.channel("A")[i] = 0.0f;  // background: no primitive
     }
-    const std::vector<PixelClass> classes = classifyPixels(reference, test, SurfaceMatch::sameMesh);
+    const PixelClasses classes = classifyPixels(reference, test, SurfaceMatch::sameMesh);
     const DetectorInput input = makeDetectorInput(reference, test, classes);
     const Components components = connectedComponents(mask, 40, 40);
     ASSERT_GT(components.count, 20);

@@ -111,9 +111,9 @@ std::string describe(int width, int height, std::size_t trial) {
 
 // Classes in runs of random length (about meanRun pixels); with `skip`, that class never
 // occurs (an empty one).
-std::vector<PixelClass> randomClasses(std::size_t pixels, Random& random, std::optional<PixelClass> skip,
+PixelClasses randomClasses(std::size_t pixels, Random& random, std::optional<PixelClass> skip,
                                       std::uint32_t meanRun = 6) {
-    std::vector<PixelClass> classes(pixels);
+    PixelClasses classes(pixels);
     PixelClass current = PixelClass::interior;
     for (PixelClass& c : classes) {
         if (random.chance(meanRun)) {
@@ -129,7 +129,7 @@ std::vector<PixelClass> randomClasses(std::size_t pixels, Random& random, std::o
 // The classes with a background around each row's stretch of random bounds (some rows
 // all background, some whole), so that the detectors' eligible stretches are not every
 // row whole: the frame of a scene whose objects cover part of the image.
-void surroundWithBackground(std::vector<PixelClass>& classes, int width, Random& random) {
+void surroundWithBackground(PixelClasses& classes, int width, Random& random) {
     const auto w = static_cast<std::size_t>(width);
     for (std::size_t row = 0; row < classes.size(); row += w) {
         std::size_t first = random.next() % (w + 1), last = random.next() % (w + 1);
@@ -186,7 +186,7 @@ TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
         }
         const ChannelPlanes planes = planesOf(ref, test, channels);
         // Runs of about 6 and of about 40 pixels: the run ends found eight classes at a time.
-        const std::vector<PixelClass> classes =
+        const PixelClasses classes =
             randomClasses(ref.pixelCount(), random, trial % 3 == 0 ? std::optional(PixelClass::seam) : std::nullopt,
                           trial % 2 == 0 ? 6 : 40);
         Thresholds thresholds;
@@ -225,7 +225,7 @@ TEST(FastPaths, P99OfEveryClassIsTheSortsValue) {
         const Frame ref = randomFrame(width, height, random, 2, trial % 2 == 0);
         const Frame test = perturbed(ref, random, trial % 2 == 0);
         const ChannelPlanes planes = planesOf(ref, test, {"R", "G", "B"});
-        const std::vector<PixelClass> classes = randomClasses(ref.pixelCount(), random, std::nullopt);
+        const PixelClasses classes = randomClasses(ref.pixelCount(), random, std::nullopt);
         std::vector<std::vector<double>> errors(pixelClassCount + 1);  // the classes, then every pixel
         for (std::size_t i = 0; i < classes.size(); ++i) {
             double e = 0.0;
@@ -270,7 +270,7 @@ TEST(FastPaths, ClassesOnTwoThreadsAreThePlainClasses) {
             // Objects amid a background: each frame uncovered around a stretch of each row
             // (its own stretches), the ids under A = 0 left as they were.
             for (Frame* frame : {&ref, &test}) {
-                std::vector<PixelClass> stretches(frame->pixelCount(), PixelClass::interior);
+                PixelClasses stretches(frame->pixelCount(), PixelClass::interior);
                 surroundWithBackground(stretches, width, random);
                 std::span<float> a = frame->channel(image::aov::coverage);
                 for (std::size_t i = 0; i < a.size(); ++i) {
@@ -331,7 +331,7 @@ TEST(FastPaths, LargestExcessSkippingIsTheFullWalk) {
             }
         }
         const ChannelPlanes planes = planesOf(ref, test, {"R", "G", "B"});
-        const std::vector<PixelClass> classes = randomClasses(ref.pixelCount(), random, std::nullopt);
+        const PixelClasses classes = randomClasses(ref.pixelCount(), random, std::nullopt);
         std::vector<std::uint8_t> judged(ref.pixelCount());
         for (std::uint8_t& j : judged) j = random.chance(3) ? 0 : 1;
         for (double relative : {0.0, 1e-3, 0.5}) {
@@ -361,7 +361,7 @@ TEST(FastPaths, PoolMasksOfAllObjectsAtOnceAreThoseObjectByObject) {
         const bool extremes = trial % 4 == 3;
         const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 6), extremes);
         const Frame test = perturbed(ref, random, extremes);
-        std::vector<PixelClass> classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
+        PixelClasses classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
                                                          : randomClasses(ref.pixelCount(), random, std::nullopt);
         if (trial % 3 != 0) surroundWithBackground(classes, width, random);
         const DetectorInput input = makeDetectorInput(ref, test, classes);
@@ -391,7 +391,7 @@ TEST(FastPaths, FacetsOnPrimitiveBoundariesAreThoseOfEveryPair) {
         const bool extremes = trial % 3 == 2;
         const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 4), extremes);
         const Frame test = perturbed(ref, random, extremes);
-        std::vector<PixelClass> classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
+        PixelClasses classes = trial % 2 == 0 ? classifyPixels(ref, test, SurfaceMatch::trueSurface)
                                                          : randomClasses(ref.pixelCount(), random, std::nullopt);
         if (trial % 3 != 1) surroundWithBackground(classes, width, random);
         const DetectorInput input = makeDetectorInput(ref, test, classes);
@@ -414,7 +414,7 @@ TEST(FastPaths, EligibleStretchesHoldEveryEligiblePixel) {
         for (std::size_t trial = 0; trial < 6; ++trial) {
             int height = 1 + static_cast<int>(trial % 4) * 5;
             const auto w = static_cast<std::size_t>(width);
-            std::vector<PixelClass> classes = randomClasses(w * height, random, std::nullopt, 1 + trial % 3 * 20);
+            PixelClasses classes = randomClasses(w * height, random, std::nullopt, 1 + trial % 3 * 20);
             if (trial % 2 == 1) surroundWithBackground(classes, width, random);
             if (trial == 5) {
                 // Every bound once: row k's eligible pixels are k and those from width - k on,
@@ -478,7 +478,7 @@ TEST(FastPaths, DetectorsInTheEligibleStretchesAreThoseOfWholeRows) {
                 for (std::string_view c : image::aov::color) test.channel(c)[i] += step;
             }
         }
-        std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
+        PixelClasses classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
         if (trial % 3 != 0) surroundWithBackground(classes, width, random);
         const DetectorInput input = makeDetectorInput(ref, test, classes);
         DetectorInput whole = input;
@@ -512,7 +512,7 @@ TEST(FastPaths, RegionsOfNothingAreTheEmptyResult) {
     Random random{31};
     const Frame ref = randomFrame(17, 13, random, 3, false);
     const Frame test = perturbed(ref, random, false);
-    const std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
+    const PixelClasses classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
     const DetectorInput input = makeDetectorInput(ref, test, classes);
     const DetectorOptions options;
     const std::vector<std::uint8_t> empty(ref.pixelCount(), 0);
@@ -564,7 +564,7 @@ TEST(FastPaths, RegionsFromTheMaskAreThoseFromTheLabels) {
         const auto [width, height] = sizes[trial % std::size(sizes)];
         const Frame ref = randomFrame(width, height, random, 1 + static_cast<int>(trial % 3), trial % 2 == 1);
         const Frame test = perturbed(ref, random, trial % 2 == 1);
-        const std::vector<PixelClass> classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
+        const PixelClasses classes = classifyPixels(ref, test, SurfaceMatch::trueSurface);
         DetectorInput input = makeDetectorInput(ref, test, classes);
         input.eligibleRows = wholeRows(width, height);  // the mask below is set anywhere
         DetectorOptions options;
@@ -629,7 +629,7 @@ TEST(FastPaths, ComponentsOfTheSetAreTheComponents) {
             }
             // Also within rows' stretches (eligibleStretches of classes set around random
             // stretches), the mask cleared outside them.
-            std::vector<PixelClass> classes(n, PixelClass::interior);
+            PixelClasses classes(n, PixelClass::interior);
             surroundWithBackground(classes, width, random);
             const std::vector<RowStretch> rows = eligibleStretches(classes, width, height);
             std::vector<std::uint8_t> within = mask;

@@ -754,7 +754,7 @@ TEST(CompareStats, MeasureClassIsMeasureByClassOfThatClass) {
             }
         }
         // Classes in runs, seam never used: an empty class.
-        std::vector<PixelClass> classes(ref.pixelCount());
+        PixelClasses classes(ref.pixelCount());
         PixelClass current = PixelClass::interior;
         for (PixelClass& c : classes) {
             if (next() % 7 == 0) current = static_cast<PixelClass>(next() % 4);

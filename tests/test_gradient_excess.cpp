@@ -111,7 +111,7 @@ TEST(SpecularAllowance, InPlaceIsThePlanesFloatsBitForBit) {
         for (std::size_t i = 0; i < plane.size(); ++i) {
             EXPECT_EQ(std::bit_cast<std::uint32_t>(inPlace[i]), std::bit_cast<std::uint32_t>(plane[i])) << i;
         }
-        const std::vector<PixelClass> classes = classifyPixels(reference, test, SurfaceMatch::sameMesh);
+        const PixelClasses classes = classifyPixels(reference, test, SurfaceMatch::sameMesh);
         const ChannelPlanes planes = planesOf(reference, test, {"R", "G", "B"});
         EXPECT_EQ(largestExcess(planes, classes, PixelClass::interior, {}, inPlace),
                   largestExcess(planes, classes, PixelClass::interior, {}, plane));

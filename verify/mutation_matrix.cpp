@@ -69,7 +69,7 @@ double judgedChange(const image::Frame& unmutatedColor, const CaseFrames& mutate
                     double specularRelativeError, double anywhere) {
     const compare::NamedComparison* implementation = c.find("implementation");
     if (!std::isfinite(anywhere) || !implementation || implementation->result.pixelClasses.empty()) return anywhere;
-    const std::vector<compare::PixelClass>& classes = implementation->result.pixelClasses;
+    const compare::PixelClasses& classes = implementation->result.pixelClasses;
     const std::vector<std::string> color(image::aov::color.begin(), image::aov::color.end());
     const compare::ChannelPlanes planes = compare::planesOf(unmutatedColor, mutated.raster, color);
     const std::vector<float> allowance = compare::specularAllowance(mutated.trace, specularRelativeError);

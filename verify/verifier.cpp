@@ -90,7 +90,7 @@ SceneReferences traceReferences(const scenes::Scene& scene, const VerifySettings
 
 void dropPixelClasses(compare::SuiteCase& verified) {
     for (compare::NamedComparison& comparison : verified.comparisons) {
-        std::vector<compare::PixelClass>().swap(comparison.result.pixelClasses);
+        compare::PixelClasses().swap(comparison.result.pixelClasses);
     }
 }
 
