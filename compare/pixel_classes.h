@@ -66,11 +66,10 @@ bool canClassify(const image::Frame& reference, const image::Frame& test);
 // without it has none. threads >= 2: the frame is classified in `threads` parts side by
 // side, bands of rows for the true-surface match (the same classes for any count).
 PixelClasses classifyPixels(const image::Frame& reference, const image::Frame& test, SurfaceMatch match,
-                                       unsigned threads = 1);
+                            unsigned threads = 1);
 
 // The same classes computed the plain way, each pixel from copies of both frames' ids
 // and its own 8 neighbours: the reference the tests hold classifyPixels to, bit for bit.
-PixelClasses classifyPixelsPlain(const image::Frame& reference, const image::Frame& test,
-                                            SurfaceMatch match);
+PixelClasses classifyPixelsPlain(const image::Frame& reference, const image::Frame& test, SurfaceMatch match);
 
 }  // namespace shadecheck::compare

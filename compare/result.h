@@ -62,7 +62,7 @@ struct Result {
 
     ErrorStats overall;                       // every pixel; the verdict is taken from it
     std::optional<ClassBreakdown> classes;    // nullopt: the frames lack the id layers
-    PixelClasses pixelClasses;     // row-major; empty when classes is nullopt
+    PixelClasses pixelClasses;                // row-major; empty when classes is nullopt
     std::optional<SurfaceMatch> surfaces;     // the rule the classes were decided by
     std::optional<Artifacts> artifacts;       // nullopt: the frames lack the needed layers
     std::optional<EffectChanges> effectChanges;  // for DetectorSet::effects instead of artifacts
