@@ -63,7 +63,9 @@ Components grouped(std::span<const std::uint8_t> mask, std::span<const float> gr
                 [group](std::size_t i, std::size_t j) { return group[i] == group[j]; });
 }
 
-bool anyLink(std::size_t, std::size_t) { return true; }
+// Every set neighbour connects (a closure, not a function pointer: fill's per-neighbour
+// call is then inlined).
+constexpr auto anyLink = [](std::size_t, std::size_t) { return true; };
 
 }  // namespace
 

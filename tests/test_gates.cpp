@@ -2,11 +2,15 @@
 // the run's reports (report/suite_report.h: text, JSON, JUnit XML).
 #include <unistd.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -362,6 +366,42 @@ TEST(FiniteCheck, FindsTheFirstNonFiniteValueInAnyLayer) {
     EXPECT_EQ(found->x, 1);
     EXPECT_EQ(found->y, 2);
     EXPECT_TRUE(std::isinf(found->value));
+}
+
+// On a frame whose channels are longer than a vector's lanes, values of every kind (NaN
+// of both signs and payloads, infinities, the largest float, denormals) at odd places:
+// the count and the first of a value-by-value scan with std::isfinite.
+TEST(FiniteCheck, CountsAndFindsWhatAScanOfEveryValueFinds) {
+    Frame f = image::aov::makeRenderFrame(37, 11);
+    const float specials[] = {std::numeric_limits<float>::quiet_NaN(), -std::numeric_limits<float>::quiet_NaN(),
+                              std::numeric_limits<float>::signaling_NaN(), std::numeric_limits<float>::infinity(),
+                              -std::numeric_limits<float>::infinity(), std::numeric_limits<float>::max(),
+                              -std::numeric_limits<float>::max(), std::numeric_limits<float>::denorm_min(), -0.0f};
+    std::uint32_t state = 5;
+    for (const std::string& name : f.channelNames()) {
+        for (float& v : f.channel(name)) {
+            state = state * 1664525u + 1013904223u;
+            v = (state >> 8) % 29 == 0 ? specials[(state >> 16) % std::size(specials)] : 0.5f;
+        }
+    }
+    std::size_t values = 0;
+    std::optional<std::pair<std::string, std::size_t>> first;
+    for (const std::string& name : f.channelNames()) {
+        const std::span<const float> c = f.channel(name);
+        for (std::size_t i = 0; i < c.size(); ++i) {
+            if (std::isfinite(c[i])) continue;
+            ++values;
+            if (!first) first = std::pair{name, i};
+        }
+    }
+    ASSERT_TRUE(first);
+    const auto found = findNonFinite(f);
+    ASSERT_TRUE(found);
+    EXPECT_EQ(found->values, values);
+    EXPECT_EQ(found->channel, first->first);
+    EXPECT_EQ(found->x, static_cast<int>(first->second % 37));
+    EXPECT_EQ(found->y, static_cast<int>(first->second / 37));
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(found->value), std::bit_cast<std::uint32_t>(f.channel(first->first)[first->second]));
 }
 
 }  // namespace
