@@ -19,7 +19,9 @@ Components fill(std::span<const std::uint8_t> mask, std::span<const RowStretch> 
     const std::size_t n = static_cast<std::size_t>(width) * height;
     if (mask.size() != n) throw std::invalid_argument("connectedComponents: mask size");
     if (n > std::numeric_limits<std::uint32_t>::max()) throw std::invalid_argument("connectedComponents: too many pixels");
-    if (rows.size() != static_cast<std::size_t>(height)) throw std::invalid_argument("connectedComponents: one stretch per row");
+    if (rows.size() != static_cast<std::size_t>(height)) {
+        throw std::invalid_argument("connectedComponents: one stretch per row");
+    }
     Components result;
     if (every) {
         result.labels.assign(n, -1);

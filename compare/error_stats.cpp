@@ -654,7 +654,9 @@ struct ChunkTile {
         for (std::size_t c = 0; c < channels; ++c) {
             const float* r = p.reference[c] + begin;
             const float* t = p.test[c] + begin;
-            for (std::size_t j = 0; j < n; ++j) differ |= std::bit_cast<std::uint32_t>(r[j]) ^ std::bit_cast<std::uint32_t>(t[j]);
+            for (std::size_t j = 0; j < n; ++j) {
+                differ |= std::bit_cast<std::uint32_t>(r[j]) ^ std::bit_cast<std::uint32_t>(t[j]);
+            }
         }
         return differ == 0;
     }
@@ -740,17 +742,20 @@ void sumAndTallyRun(Sums& sums, Sums* overall, Tally& tally, const Planes<Fixed>
                 if (counters != nullptr) std::fill(counters + chunk, counters + stop, std::uint16_t{0});
                 zeroErrors += n;
                 run.pixels += n;
-                if (0.0 > run.maxError) run.maxError = 0.0, run.maxPixel = chunk, run.maxChannel = 0;
+                if (0.0 > run.maxError) {
+                    run.maxError = 0.0;
+                    run.maxPixel = chunk;
+                    run.maxChannel = 0;
+                }
                 return;
             }
             ChunkTile<Fixed> tile;  // on the stack, left unwritten until fill
             tile.fill(p, chunk, n);
             std::uint16_t* kept = counters != nullptr ? counters + chunk : tile.counter.data();
             const std::size_t zeros = tile.countersInto(n, kept);
-            // A pixel whose every d is 0 (a background both frames leave black, a term
-            // both engines give exactly) adds +0 to sums that are >= +0, which leaves their
-            // bits as they are, and no nonzero counter: the chains and the histogram take
-            // the other pixels only, in scan order.
+            // A chunk whose every d is 0 though not the same bits (-0 against +0) adds +0
+            // to sums that are >= +0, which leaves their bits as they are, and no nonzero
+            // counter: its chains and its histogram loop are skipped.
             if (zeros < n) {
                 for (std::size_t j = 0; j < n; ++j) runSums.add(tile.lanes(j));
                 sums.errors.addNonzeroCounters(kept, n);

@@ -34,8 +34,10 @@ double step(const ColorPlanes& color, std::size_t p, std::size_t q) {
 
 // The flagged pixels grouped by the test's object: one faceted surface per object, however
 // many of its triangle edges step, numbered in scan order of each object's first flagged
-// pixel. Labels are written at the flagged pixels only, as componentsOfSet's.
-Components byObject(std::span<const std::uint8_t> mask, std::span<const RowStretch> rows, std::span<const float> object) {
+// pixel. Labels are written at the flagged pixels only (all within rows), as
+// componentsOfSet's.
+Components byObject(std::span<const std::uint8_t> mask, std::span<const RowStretch> rows,
+                    std::span<const float> object) {
     Components groups{PixelBuffer<int>(mask.size()), 0};
     std::map<float, int> numberOf;
     // The flagged pixels in scan order (eight clear bytes skipped at once), the map asked

@@ -59,7 +59,8 @@ void keepPools(const Components& sets, PixelBuffer<std::uint8_t>& candidate, std
     for (std::size_t l = 0; l < isFlagged.size(); ++l) {
         isFlagged[l] = absentEnergy[l] < options.highlightRatio * presentEnergy[l] && isPool(l);
     }
-    forEachSet(candidate, rows, [&](std::size_t i) { candidate[i] = isFlagged[static_cast<std::size_t>(sets.labels[i])]; });
+    forEachSet(candidate, rows,
+               [&](std::size_t i) { candidate[i] = isFlagged[static_cast<std::size_t>(sets.labels[i])]; });
 }
 
 // The pools among a mask's candidates (poolMasks), kept in the mask itself.

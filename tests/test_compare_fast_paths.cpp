@@ -168,8 +168,8 @@ TEST(FastPaths, StatisticsAreThoseOfThePlainLoops) {
                 const std::span<const float> from = ref.channel(name);
                 const std::span<float> to = test.channel(name);
                 std::copy(from.begin(), from.begin() + static_cast<std::ptrdiff_t>(shared), to.begin());
-                std::copy(from.begin() + static_cast<std::ptrdiff_t>(n / 2),
-                          from.begin() + static_cast<std::ptrdiff_t>(n / 2 + n / 5), to.begin() + static_cast<std::ptrdiff_t>(n / 2));
+                const auto middle = static_cast<std::ptrdiff_t>(n / 2), length = static_cast<std::ptrdiff_t>(n / 5);
+                std::copy(from.begin() + middle, from.begin() + middle + length, to.begin() + middle);
             }
         }
         if (trial % 2 == 1) {
@@ -470,11 +470,13 @@ TEST(FastPaths, DetectorsInTheEligibleStretchesAreThoseOfWholeRows) {
             for (int x = 0; x < width; ++x) {
                 const std::size_t i = static_cast<std::size_t>(y) * width + x;
                 const std::uint32_t block = static_cast<std::uint32_t>((x / 3) * 31 + (y / 3) * 17);
-                for (const auto& [layer, salt] : {std::pair{image::aov::specular, 0u}, std::pair{image::aov::diffuse, 1u}}) {
+                for (const auto& [layer, salt] :
+                     {std::pair{image::aov::specular, 0u}, std::pair{image::aov::diffuse, 1u}}) {
                     const float scale = (block + salt) % 4 == 0 ? 0.1f : (block + salt) % 4 == 1 ? 3.0f : 1.0f;
                     for (std::string_view c : layer) test.channel(c)[i] *= scale;
                 }
-                const float step = 0.05f * static_cast<float>(static_cast<int>(test.channel(image::aov::primitiveId)[i]) % 3);
+                const int primitive = static_cast<int>(test.channel(image::aov::primitiveId)[i]);
+                const float step = 0.05f * static_cast<float>(primitive % 3);
                 for (std::string_view c : image::aov::color) test.channel(c)[i] += step;
             }
         }
@@ -499,11 +501,14 @@ TEST(FastPaths, DetectorsInTheEligibleStretchesAreThoseOfWholeRows) {
             {detectReflections(input, options), detectReflections(whole, options)},
         }};
         for (std::size_t k = 0; k < pairs.size(); ++k) {
-            EXPECT_EQ(json(pairs[k].first), json(pairs[k].second)) << describe(width, height, trial) << " detector " << k;
+            EXPECT_EQ(json(pairs[k].first), json(pairs[k].second))
+                << describe(width, height, trial) << " detector " << k;
             regions[k] += pairs[k].second.count();
         }
     }
-    for (std::size_t k = 0; k < regions.size(); ++k) EXPECT_GT(regions[k], 0u) << "detector " << k << " finds nothing here";
+    for (std::size_t k = 0; k < regions.size(); ++k) {
+        EXPECT_GT(regions[k], 0u) << "detector " << k << " finds nothing here";
+    }
 }
 
 // The detectors return an empty result without labelling when their mask is empty or
