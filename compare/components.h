@@ -61,14 +61,9 @@ void forEachSet(std::span<const std::uint8_t> mask, std::span<const RowStretch> 
     for (const RowStretch& row : rows) forEachSetIn(mask.data(), row.begin, row.end, visit);
 }
 
-// Whether any pixel of a mask is set (within rows, outside which it is clear): an OR of
+// Whether any pixel of a mask is set, within rows, outside which it is clear: an OR of
 // every byte, a loop the compiler vectorizes (a search stopping at the first set byte
 // tests them one by one).
-inline bool anySet(std::span<const std::uint8_t> mask) {
-    std::uint8_t any = 0;
-    for (const std::uint8_t m : mask) any |= m;
-    return any != 0;
-}
 inline bool anySet(std::span<const std::uint8_t> mask, std::span<const RowStretch> rows) {
     std::uint8_t any = 0;
     for (const RowStretch& row : rows) {
